@@ -1,0 +1,27 @@
+# The two commands a fresh machine needs (see README.md):
+#   make book   installs everything, then builds the HTML book into _build/html
+#   make test   installs everything (Chromium included), then runs the whole test suite
+PYTHON ?= python3
+PIP    ?= $(PYTHON) -m pip
+STAMP  := .make
+
+.PHONY: install browser book test clean
+
+$(STAMP)/installed: requirements.txt pyproject.toml
+	$(PIP) install -q -r requirements.txt
+	@mkdir -p $(STAMP) && touch $@
+
+install: $(STAMP)/installed
+
+# Debian's Chromium, driven by Playwright's Python package (its own browser download cannot work here).
+browser:
+	@test -x /usr/bin/chromium || (apt-get update -qq && apt-get install -y -qq chromium)
+
+book: install
+	jupyter-book build . -W -n --keep-going
+
+test: install browser
+	$(PYTHON) -m pytest
+
+clean:
+	rm -rf _build $(STAMP)

@@ -1,0 +1,3 @@
+# The one place that sets chapter order.
+format: jb-book
+root: book/intro
