@@ -1,3 +1,22 @@
 # The one place that sets chapter order.
 format: jb-book
 root: book/intro
+parts:
+  - caption: "Part I: From complex numbers to quaternions"
+    numbered: true
+    chapters:
+      - file: book/01-complex-numbers
+      - file: book/02-powers-of-i
+      - file: book/03-complex-plane-and-rotors
+      - file: book/04-quaternion-algebra
+  - caption: "Part II: Rotations and interpolation"
+    numbered: true
+    chapters:
+      - file: book/05-rotations
+      - file: book/06-slerp
+      - file: book/07-squad
+      - file: book/08-quaternions-matrices-euler-angles
+  - caption: "Appendices"
+    chapters:
+      - file: book/appendix-errata-and-equation-index
+      - file: book/teachers-guide
