@@ -116,3 +116,69 @@ def quaternion_readout(q, digits: int = 3) -> str:
     s, x, y, z = (float(c) + 0.0 for c in q.components)  # + 0.0 turns −0.0 into 0.0
     f = f"{{:+.{digits}f}}"
     return f"q = [{f.format(s)}, ({f.format(x)}, {f.format(y)}, {f.format(z)})]"
+
+
+# --------------------------------------------------------------- live notebook sliders
+from dataclasses import dataclass, field  # noqa: E402
+
+
+@dataclass
+class LiveSlider:
+    """A notebook slider: which figure it draws, and the controls that drive it.
+
+    Parameters
+    ----------
+    name : str
+        A short id, e.g. ``"rotor"``.
+    draw : callable
+        ``draw(fig, **values)`` draws the picture for those slider values into the
+        matplotlib figure ``fig`` (which it may clear first). It is what runs on every
+        slider move, so it should be cheap; it must not produce NaN at the extremes.
+    controls : dict
+        ``{argument: (minimum, maximum, step, initial)}``; angles are in degrees.
+    """
+
+    name: str
+    draw: "Callable"
+    controls: dict = field(default_factory=dict)
+
+    def extremes(self) -> list[dict]:
+        """Every combination of each control at its minimum, maximum and initial value."""
+        combos = [{}]
+        for arg, (lo, hi, _step, initial) in self.controls.items():
+            combos = [dict(c, **{arg: v}) for c in combos for v in (lo, hi, initial)]
+        return combos
+
+
+def live_widget(slider: LiveSlider, figsize=(6, 4)):
+    """The ipywidgets UI of a :class:`LiveSlider`: sliders, and a figure redrawn on each move.
+
+    Works with the plain inline backend (no ipympl): each move redraws one
+    persistent figure and shows it in an ``ipywidgets.Output``.
+    """
+    import ipywidgets as widgets
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    was_interactive = plt.isinteractive()
+    plt.ioff()
+    fig = plt.figure(figsize=figsize)
+    if was_interactive:
+        plt.ion()
+    output = widgets.Output()
+    sliders = {
+        arg: widgets.FloatSlider(min=lo, max=hi, step=step, value=initial, description=arg, continuous_update=True)
+        for arg, (lo, hi, step, initial) in slider.controls.items()
+    }
+
+    def redraw(_change=None):
+        fig.clear()
+        slider.draw(fig, **{arg: w.value for arg, w in sliders.items()})
+        with output:
+            output.clear_output(wait=True)
+            display(fig)
+
+    for w in sliders.values():
+        w.observe(redraw, names="value")
+    redraw()
+    return widgets.VBox([*sliders.values(), output])
