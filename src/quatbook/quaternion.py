@@ -382,12 +382,11 @@ class Quaternion:
         vlen = f.sqrt(v2)
         log_norm = f.log(n2) / 2
         if f is NUMERIC:
-            angle = np.arctan2(vlen, self.s)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                factor = np.where(vlen > 0, angle / np.where(vlen > 0, vlen, 1), 1 / np.where(self.s != 0, self.s, 1))
+            angle = np.arctan2(vlen, self.s)  # acos(s/|q|), accurately
+            safe = np.where(vlen > 0, vlen, 1.0)
+            ux, uy, uz = self.x / safe, self.y / safe, self.z / safe  # v̂, or 0 where v = 0
             negative_real = (vlen == 0) & (self.s < 0)
-            x = np.where(negative_real, np.pi, factor * self.x)
-            return Quaternion(log_norm, x, factor * self.y, factor * self.z)
+            return Quaternion(log_norm, np.where(negative_real, np.pi, angle * ux), angle * uy, angle * uz)
         if sympy.simplify(v2) == 0:
             if sympy.ask(sympy.Q.negative(self.s)):
                 return Quaternion(log_norm, sympy.pi, 0, 0)
