@@ -1,0 +1,226 @@
+"""The exercise registry and the generic checkers of quatbook.exercises.
+
+Each generic helper is tried on a right answer, on its accepted equivalents
+(−q, a matrix, another form of the same expression) and on the typical
+mistakes it promises to diagnose, so that the feedback a student reads is tested.
+"""
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy
+
+from quatbook import Quaternion, from_axis_angle, slerp
+from quatbook import exercises as ex
+from quatbook.complex_plane import ComplexNumber
+from quatbook.exercises import AnswerError, Feedback, check, checker, exercise_ids
+
+BOOK = Path(__file__).resolve().parents[1] / "book"
+Q45 = from_axis_angle([0, 0, 1], np.pi / 4)
+
+
+@pytest.fixture
+def registered():
+    """Register throw-away checkers and remove them afterwards."""
+    added = []
+
+    def add(exercise_id, function):
+        checker(exercise_id)(function)
+        added.append(exercise_id)
+
+    yield add
+    for exercise_id in added:
+        del ex._CHECKERS[exercise_id]
+
+
+# ------------------------------------------------------------------ the registry
+def test_check_gives_feedback_for_right_and_wrong(registered):
+    registered("test-rotation", lambda a: ex.same_rotation(a, Q45))
+    right = check("test-rotation", Q45)
+    assert isinstance(right, Feedback) and right and right.exercise == "test-rotation"
+    assert repr(right).startswith("✔ right (test-rotation)")
+    assert right._repr_markdown_().startswith("✔ **Right.**")
+    wrong = check("test-rotation", Quaternion(np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)))
+    assert not wrong and "half angle" in wrong.message and "90°" in wrong.message and "45°" in wrong.message
+    assert wrong._repr_markdown_().startswith("✘ **Not yet.**")
+
+
+def test_unanswered_and_unreadable_answers_never_raise(registered):
+    registered("test-any", lambda a: ex.same_rotation(a, Q45))
+    for answer in (..., [..., 0, 0, 0], None, "q", [1, 2, 3], {"s": 1}, np.full(4, np.nan), Quaternion.from_array(np.ones((2, 4)))):
+        feedback = check("test-any", answer)
+        assert not feedback and feedback.message
+    assert "replace the ..." in check("test-any", ...).message
+    assert "3 numbers" in check("test-any", [1, 2, 3]).message
+    assert "NaN" in check("test-any", np.full(4, np.nan)).message
+
+
+def test_checker_may_return_bool_or_feedback_and_a_broken_one_is_reported(registered):
+    registered("test-bool", lambda a: a == 3)
+    registered("test-feedback", lambda a: Feedback("ignored", True, "fine"))
+    registered("test-broken", lambda a: 1 / 0)
+    assert check("test-bool", 3) and not check("test-bool", 4)
+    assert check("test-feedback", 0).exercise == "test-feedback"
+    broken = check("test-broken", 1)
+    assert not broken and "ZeroDivisionError" in broken.message
+
+
+def test_registry_rejects_duplicates_bad_ids_and_unknown_exercises(registered):
+    registered("test-once", lambda a: True)
+    with pytest.raises(ValueError, match="already has a checker"):
+        checker("test-once")(lambda a: True)
+    for bad in ("", "two words", None, "-leading"):
+        with pytest.raises(ValueError, match="exercise id"):
+            checker(bad)
+    with pytest.raises(ValueError, match="there is no exercise 'nope'.*test-once"):
+        check("nope", 1)
+    assert "test-once" in exercise_ids() and exercise_ids("test-on") == ["test-once"]
+
+
+# ------------------------------------------------------------------- rotations
+@pytest.mark.parametrize(
+    "answer, fragment",
+    [
+        (Q45, "a turn of 45° about (0, 0, 1)"),
+        (-Q45, "double cover"),
+        (list(Q45.components), "45°"),
+        (Q45.to_matrix(), "45°"),
+        (sympy.algebras.quaternion.Quaternion(sympy.cos(sympy.pi / 8), 0, 0, sympy.sin(sympy.pi / 8)), "45°"),
+    ],
+)
+def test_same_rotation_accepts_equivalent_answers(answer, fragment):
+    correct, message = ex.same_rotation(answer, Q45)
+    assert correct and fragment in message
+
+
+@pytest.mark.parametrize(
+    "answer, fragment",
+    [
+        (Quaternion(np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)), "rotates by 90°, the exercise asks for 45°: did you forget the half angle"),
+        (-Quaternion(np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)), "forget the half angle"),
+        (from_axis_angle([0, 0, 1], np.pi / 8), "halved twice"),
+        (from_axis_angle([0, 0, 1], 45), "np.radians(45)"),
+        (Q45.conjugate(), "the other way"),
+        (from_axis_angle([0, 0, -1], np.pi / 4), "the other way"),
+        (Quaternion(Q45.x, Q45.y, Q45.z, Q45.s), "scalar is written last"),
+        (2 * Q45, "divide it by q.norm()"),
+        (from_axis_angle([0, 0, 1], np.pi / 3), "the axis is right"),
+        (from_axis_angle([1, 0, 0], np.pi / 4), "the angle is right (45°), but the axis"),
+        (Quaternion(0, 0, 0, 0), "zero quaternion"),
+    ],
+)
+def test_same_rotation_diagnoses_typical_mistakes(answer, fragment):
+    correct, message = ex.same_rotation(answer, Q45)
+    assert not correct and fragment in message
+
+
+def test_same_rotation_extremes_and_custom_mistakes():
+    identity = Quaternion(1, 0, 0, 0)
+    assert ex.same_rotation(identity, identity)[0] and ex.same_rotation(-identity, identity)[0]
+    assert "identity" in ex.same_rotation(identity, identity)[1]
+    half_turn = from_axis_angle([0, 1, 0], np.pi)
+    assert ex.same_rotation(-half_turn, half_turn)[0]
+    assert not ex.same_rotation(identity, half_turn)[0]
+    assert ex.same_rotation(2 * Q45, Q45, require_unit=False)[0]
+    special = from_axis_angle([1, 1, 0], 1.0)
+    correct, message = ex.same_rotation(-special, Q45, mistakes=[(special, "a custom hint")])
+    assert not correct and message == "a custom hint"
+
+
+def test_same_composition_diagnoses_the_order_of_multiplication():
+    q1, q2 = from_axis_angle([1, 0, 0], 0.3), from_axis_angle([0, 1, 0], 1.0)
+    assert ex.same_composition(q2 * q1, q1, q2)[0]
+    assert ex.same_composition(-(q2 * q1), q1, q2)[0]
+    correct, message = ex.same_composition(q1 * q2, q1, q2)
+    assert not correct and "wrong order" in message
+
+
+def test_same_rotated_vector():
+    p = [1.0, 0.0, 0.0]
+    assert ex.same_rotated_vector(Q45.rotate(p), Q45, p)[0]
+    assert ex.same_rotated_vector(Quaternion.pure(Q45.rotate(p)), Q45, p)[0]
+    assert "q⁻¹ p q" in ex.same_rotated_vector(Q45.conjugate().rotate(p), Q45, p)[1]
+    assert "twice the angle" in ex.same_rotated_vector((Q45 * Q45).rotate(p), Q45, p)[1]
+    assert "vector part of q p" in ex.same_rotated_vector((Q45 * Quaternion.pure(p)).vector, Q45, p)[1]
+
+
+def test_same_slerp_diagnoses_the_long_way_round():
+    q1, q2 = from_axis_angle([0, 0, 1], 0.2), -from_axis_angle([0, 0, 1], 2.5)
+    assert q1.dot(q2) < 0
+    assert ex.same_slerp(slerp(q1, q2, 0.3), q1, q2, 0.3)[0]
+    assert ex.same_slerp(-slerp(q1, q2, 0.3), q1, q2, 0.3)[0]
+    correct, message = ex.same_slerp(slerp(q1, q2, 0.3, shortest=False), q1, q2, 0.3)
+    assert not correct and "long way round" in message
+    assert "swapped" in ex.same_slerp(slerp(q2, q1, 0.3), q1, q2, 0.3)[1]
+    a, b = from_axis_angle([0, 0, 1], 0.0), from_axis_angle([0, 0, 1], 2.0)
+    assert "lerp" in ex.same_slerp(0.7 * a + 0.3 * b, a, b, 0.3)[1]
+
+
+# -------------------------------------------------------------- algebra
+def test_same_product_and_same_quaternion():
+    a, b = Quaternion(1, 2, 3, 4), Quaternion(0.5, -1, 2, 0.3)
+    assert ex.same_product(a * b, a, b)[0]
+    assert "wrong order" in ex.same_product(b * a, a, b)[1]
+    no_cross = a * b - Quaternion.pure(np.cross(a.vector, b.vector))
+    assert "cross product" in ex.same_product(no_cross, a, b)[1]
+    assert "minus the answer" in ex.same_product(-(a * b), a, b)[1]
+    assert "conjugate" in ex.same_quaternion(a.conjugate(), a)[1]
+    assert "scalar is written last" in ex.same_quaternion([2, 3, 4, 1], a)[1]
+
+
+# ------------------------------------------------------------------ sympy
+def test_same_expression_up_to_simplification_and_symbol_names():
+    theta = sympy.symbols("theta", real=True)
+    plain = sympy.Symbol("theta")  # a student's symbol without assumptions
+    assert ex.same_expression(sympy.cos(plain) ** 2 - sympy.sin(plain) ** 2, sympy.cos(2 * theta))[0]
+    assert ex.same_expression("2*sin(theta)*cos(theta)", sympy.sin(2 * theta))[0]
+    assert "minus" in ex.same_expression(-sympy.sin(2 * theta), sympy.sin(2 * theta))[1]
+    assert "twice" in ex.same_expression(2 * sympy.sin(theta / 2), sympy.sin(theta / 2))[1]
+    assert "does not depend" in ex.same_expression(sympy.sin(theta) + sympy.Symbol("t"), sympy.sin(theta))[1]
+    assert "depends on theta" in ex.same_expression(sympy.Integer(3), sympy.sin(theta))[1]
+    q = Quaternion(sympy.cos(theta / 2), 0, 0, sympy.sin(theta / 2))
+    assert ex.same_expression(q * q.conjugate(), Quaternion(1, 0, 0, 0))[0]
+    assert "4 component(s)" in ex.same_expression(sympy.Integer(1), Quaternion(1, 0, 0, 0))[1]
+
+
+# ------------------------------------------------------------------ numbers
+def test_numbers_angles_complex_vectors_choices():
+    assert ex.same_number(0.5000000001, 0.5)[0]
+    assert "wrong sign" in ex.same_number(-0.5, 0.5)[1]
+    assert "twice" in ex.same_number(1.0, 0.5)[1]
+    assert ex.same_angle(np.pi / 4, np.pi / 4)[0] and ex.same_angle(45, np.pi / 4, degrees=True)[0]
+    assert "in degrees" in ex.same_angle(45, np.pi / 4)[1]
+    assert "in radians" in ex.same_angle(np.pi / 4, np.pi / 4, degrees=True)[1]
+    assert "half angle" in ex.same_angle(np.pi / 2, np.pi / 4)[1]
+    assert "long way round" in ex.same_angle(2 * np.pi - 1.0, 1.0)[1]
+    assert ex.same_complex((3, 4), 3 + 4j)[0] and ex.same_complex(ComplexNumber(3, 4), 3 + 4j)[0]
+    assert ex.same_complex(3 + 4 * sympy.I, 3 + 4j)[0]
+    assert "conjugate" in ex.same_complex(3 - 4j, 3 + 4j)[1]
+    assert "quarter turn" in ex.same_complex(-4 + 3j, 3 + 4j)[1]
+    assert ex.same_vector(Quaternion(0, 1, 2, 3), [1, 2, 3])[0]
+    assert "opposite" in ex.same_vector([-1, -2, -3], [1, 2, 3])[1]
+    assert ex.same_choice(" b) ", "B")[0] and ex.same_choice("True", True)[0]
+    assert ex.same_choice("a", "B", explanations={"A": "A rotates twice"}) == (False, "A rotates twice")
+    with pytest.raises(AnswerError):
+        ex.same_number("0.5", 0.5)
+    with pytest.raises(AnswerError, match="symbols"):
+        ex.same_number(sympy.Symbol("x"), 0.5)
+
+
+# --------------------------------------------------------- the book's exercises
+CHAPTERS = sorted(p for p in BOOK.glob("[0-9][0-9]-*.md"))
+CHECK_CALL = re.compile(r"""check\(\s*["']([^"']+)["']""")
+
+
+def test_every_exercise_in_the_book_has_a_checker():
+    known = set(exercise_ids())
+    used = {(p.name, i) for p in CHAPTERS for i in CHECK_CALL.findall(p.read_text(encoding="utf-8"))}
+    assert not {u for u in used if u[1] not in known}, "check() calls with no registered checker"
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS, ids=lambda p: p.stem)
+def test_every_chapter_has_two_checked_exercises(chapter):
+    ids = set(CHECK_CALL.findall(chapter.read_text(encoding="utf-8"))) & set(exercise_ids())
+    assert len(ids) >= 2, f"{chapter.name} has {len(ids)} checked exercise(s): {sorted(ids)}"
