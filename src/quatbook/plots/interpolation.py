@@ -1,0 +1,288 @@
+"""Figures and sliders for interpolation (article §7): SLERP, its two pitfalls, and SQUAD.
+
+All orientations are computed by the core (:func:`~quatbook.slerp`,
+:func:`~quatbook.squad_path`, :func:`~quatbook.slerp_path` …); this module draws them.
+
+Sliders registered in :data:`SLIDERS`:
+
+* ``"slerp"`` — t from 0 to 1 between two orientations whose quaternions have a
+  negative dot product: the short way (with the sign flip of §7.1.4) next to the
+  long way (eq. 98 taken literally).
+* ``"squad"`` — a parameter u along a path through five keys: SQUAD (eq. 103)
+  next to piecewise slerp, with the angular velocity of both.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import plotly.graph_objects as go
+
+from ..interactive import LiveSlider, quaternion_readout, slider_figure
+from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
+from ..quaternion import Quaternion
+from ..rotation import from_axis_angle
+from .rotation import _scene, _setup_axes3d, draw_object, object_traces
+
+#: The slerp example: q₂ is q₁ followed by 270° about a tilted axis, so q₁·q₂ = cos 135° < 0.
+SLERP_Q1 = from_axis_angle([1.0, 0.0, 0.0], np.radians(20.0))
+SLERP_AXIS = np.array([0.2, 0.3, 1.0])
+SLERP_Q2 = SLERP_Q1 * from_axis_angle(SLERP_AXIS, np.radians(270.0))
+
+#: Five key orientations for the squad path (axis, angle in degrees).
+SQUAD_KEYS_AXIS_ANGLE = [
+    ((0.0, 0.0, 1.0), 0.0),
+    ((0.0, 0.0, 1.0), 80.0),
+    ((1.0, 0.0, 0.0), 90.0),
+    ((0.0, 1.0, 1.0), 150.0),
+    ((1.0, 1.0, 0.0), 60.0),
+]
+
+#: The point of the object whose trail is drawn (the tip of its long side).
+NOSE = np.array([1.0, 0.0, 0.0])
+
+
+def squad_keys() -> Quaternion:
+    """The five key quaternions of the squad examples, with consistent signs (make_continuous)."""
+    keys = np.array([from_axis_angle(axis, np.radians(angle)).as_array() for axis, angle in SQUAD_KEYS_AXIS_ANGLE])
+    return make_continuous(Quaternion.from_array(keys))
+
+
+def turned_so_far(q1, qt) -> float:
+    """The rotation angle in degrees from q₁ to q_t: twice the 4D angle between them (eq. 68, eq. 88)."""
+    return float(np.degrees(2 * q1.angle_to(qt)))
+
+
+def slerp_ways(t) -> dict:
+    """The short and the long way from SLERP_Q1 to SLERP_Q2 at t, and how far each has turned."""
+    short = slerp(SLERP_Q1, SLERP_Q2, t)  # flips q₂ → −q₂ because q₁·q₂ < 0
+    long = slerp(SLERP_Q1, SLERP_Q2, t, shortest=False)  # eq. 98 as written
+    return {
+        "short": short,
+        "long": long,
+        "short_turned": turned_so_far(SLERP_Q1, short),
+        "long_turned": turned_so_far(SLERP_Q1, long),
+        "dot": float(SLERP_Q1.dot(SLERP_Q2)),
+    }
+
+
+def _trail(path_quaternions, point=NOSE):
+    return path_quaternions.rotate(np.broadcast_to(point, path_quaternions.shape + (3,)))
+
+
+# ------------------------------------------------------------ slerp: matplotlib (live)
+def draw_slerp(fig, t: float = 0.5):
+    """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t."""
+    ts = np.linspace(0, 1, 61)
+    data = slerp_ways(t)
+    for n, (name, title) in enumerate((("short", "short way (q₂ → −q₂)"), ("long", "long way (eq. 98 as written)"))):
+        ax = fig.add_subplot(1, 2, n + 1, projection="3d")
+        _setup_axes3d(ax, title, limit=1.3)
+        trail = _trail(slerp(SLERP_Q1, SLERP_Q2, ts, shortest=(name == "short")))
+        ax.plot(*trail.T, color="0.5", lw=1)
+        tip = data[name].rotate(NOSE)
+        ax.scatter(*tip, color="k", s=15)
+        draw_object(ax, data[name])
+        fig.text(0.08 + 0.5 * n, 0.03, f"{quaternion_readout(data[name])}\nturned so far {data[name + '_turned']:.0f}°",
+                 fontsize=8, family="monospace")
+    fig.suptitle(f"t = {t:.2f}    q₁·q₂ = {data['dot']:+.3f} < 0", fontsize=10)
+    fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
+
+
+# ------------------------------------------------------------ slerp: plotly (kernel-free)
+def slerp_figure(steps: int = 41) -> go.Figure:
+    """The kernel-free t slider: the short way and the long way side by side, t from 0 to 1."""
+    ts = np.linspace(0, 1, 61)
+    trails = {name: _trail(slerp(SLERP_Q1, SLERP_Q2, ts, shortest=(name == "short"))) for name in ("short", "long")}
+
+    def traces(t):
+        data = slerp_ways(t)
+        out = []
+        for scene, name in (("scene", "short"), ("scene2", "long")):
+            trail = trails[name]
+            tip = data[name].rotate(NOSE)
+            out += object_traces(data[name], scene=scene)
+            out.append(go.Scatter3d(x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
+                                    line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(go.Scatter3d(x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers", marker={"size": 4, "color": "black"},
+                                    scene=scene, showlegend=False, hoverinfo="skip"))
+        return out
+
+    def annotations(t):
+        data = slerp_ways(t)
+        notes = [{"x": 0.5, "y": 1.07, "xref": "paper", "yref": "paper", "showarrow": False,
+                  "text": f"q₁·q₂ = {data['dot']:+.3f} < 0: the same two orientations, two ways round"}]
+        for x, name, title in ((0.25, "short", "short way (q₂ → −q₂)"), (0.75, "long", "long way (eq. 98 as written)")):
+            notes.append({"x": x, "y": 0.0, "xref": "paper", "yref": "paper", "showarrow": False,
+                          "font": {"family": "monospace", "size": 12},
+                          "text": f"<b>{title}</b><br>{quaternion_readout(data[name])}<br>turned so far {data[name + '_turned']:.0f}°"})
+        return notes
+
+    return slider_figure(
+        traces, np.linspace(0, 1, steps), label=lambda t: f"{t:.3f}".rstrip("0").rstrip(".") if t else "0", prefix="t = ",
+        annotations_at=annotations, active=steps // 2,
+        layout={"scene": _scene([0.0, 0.5], limit=1.3), "scene2": _scene([0.5, 1.0], limit=1.3), "height": 540, "showlegend": False},
+    )
+
+
+def speed_comparison(q1=None, q2=None, samples: int = 201) -> dict:
+    """Angular speed along [0, 1] of slerp, nlerp and lerp, and the norm of lerp, from q₁ to q₂.
+
+    lerp's quaternions are not unit, but as rotations they point the same way as
+    nlerp's, so their angular speed is the same; what differs is the norm, which dips.
+    """
+    q1 = SLERP_Q1 if q1 is None else q1
+    q2 = SLERP_Q1 * from_axis_angle(SLERP_AXIS, np.radians(160.0)) if q2 is None else q2
+    t = np.linspace(0, 1, samples)
+    dt = t[1] - t[0]
+    paths = {
+        "slerp": slerp(q1, q2, t),
+        "nlerp": nlerp(q1, q2, t),
+        "lerp (normalised to rotate)": lerp(q1, q2, t).normalized(),
+    }
+    return {
+        "t_mid": (t[:-1] + t[1:]) / 2,
+        "t": t,
+        "speed": {name: np.degrees(angular_speed(path, dt)) for name, path in paths.items()},
+        "lerp_norm": np.asarray(lerp(q1, q2, t).norm()),
+    }
+
+
+def plot_speed_comparison(fig=None):
+    """Angular speed of slerp, nlerp and lerp (left) and the norm of lerp's quaternions (right)."""
+    import matplotlib.pyplot as plt
+
+    fig = fig or plt.figure(figsize=(9, 3.4))
+    data = speed_comparison()
+    left, right = fig.subplots(1, 2)
+    styles = {"slerp": "-", "nlerp": "--", "lerp (normalised to rotate)": ":"}
+    for name, speed in data["speed"].items():
+        left.plot(data["t_mid"], speed, styles[name], lw=2, label=name)
+    left.set_xlabel("t")
+    left.set_ylabel("angular speed (° per unit t)")
+    left.set_title("a 160° turn: how fast does each move?")
+    left.legend(fontsize=8)
+    right.plot(data["t"], data["lerp_norm"], lw=2, color="tab:purple")
+    right.axhline(1, color="0.6", lw=1)
+    right.set_xlabel("t")
+    right.set_ylabel("|lerp(q₁, q₂, t)|")
+    right.set_title("lerp leaves the unit sphere")
+    fig.tight_layout()
+    return fig
+
+
+# ------------------------------------------------------------ squad
+def squad_comparison(samples: int = 401) -> dict:
+    """SQUAD and piecewise slerp through :func:`squad_keys`, sampled, with their angular velocities.
+
+    The angular velocity (in the world frame) is ω ≈ 2 log(q_{n+1} q_n⁻¹) / Δu, by the core's log (eq. 93).
+    """
+    keys = squad_keys()
+    u = np.linspace(0, len(keys) - 1, samples)
+    du = u[1] - u[0]
+    out = {"keys": keys, "u": u, "u_mid": (u[:-1] + u[1:]) / 2}
+    for name, function in (("squad", squad_path), ("slerp", slerp_path)):
+        path = function(keys, u)
+        omega = 2 * np.asarray((path[1:] * path[:-1].conjugate()).log().vector, dtype=float) / du
+        out[name] = path
+        out[name + "_omega"] = np.degrees(omega)
+        out[name + "_speed"] = np.degrees(angular_speed(path, du))
+    return out
+
+
+def plot_angular_velocity(fig=None):
+    """The three components of the angular velocity along SQUAD and along piecewise slerp."""
+    import matplotlib.pyplot as plt
+
+    fig = fig or plt.figure(figsize=(9, 3.6))
+    data = squad_comparison()
+    axes = fig.subplots(1, 2, sharey=True)
+    for ax, name, title in ((axes[0], "slerp", "piecewise slerp: jumps at every key"), (axes[1], "squad", "SQUAD: continuous (C¹)")):
+        for c, label in enumerate("xyz"):
+            ax.plot(data["u_mid"], data[name + "_omega"][:, c], lw=2, label=f"ω_{label}")
+        for key in range(len(data["keys"])):
+            ax.axvline(key, color="0.8", lw=1, zorder=0)
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("u (key i at u = i)")
+    axes[0].set_ylabel("angular velocity (° per unit u)")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def draw_squad(fig, u: float = 1.5):
+    """Draw the object at u on SQUAD (left) and on piecewise slerp (right), with the nose trails and keys."""
+    data = squad_comparison(samples=161)
+    keys = data["keys"]
+    key_tips = _trail(keys)
+    for n, name in enumerate(("squad", "slerp")):
+        ax = fig.add_subplot(2, 2, n + 1, projection="3d")
+        _setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2)
+        ax.plot(*_trail(data[name]).T, color="tab:blue" if name == "squad" else "tab:orange", lw=1.5)
+        ax.scatter(*key_tips.T, color="k", s=12)
+        q = (squad_path if name == "squad" else slerp_path)(keys, u)
+        draw_object(ax, q, alpha=0.6)
+        ax.text2D(0.0, 0.95, quaternion_readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
+    ax = fig.add_subplot(2, 1, 2)
+    ax.plot(data["u_mid"], data["squad_speed"], color="tab:blue", lw=2, label="SQUAD")
+    ax.plot(data["u_mid"], data["slerp_speed"], color="tab:orange", lw=2, label="piecewise slerp")
+    ax.axvline(u, color="k", lw=1)
+    ax.set_xlabel("u")
+    ax.set_ylabel("|ω| (°/unit u)")
+    ax.legend(fontsize=8, loc="upper right")
+    fig.suptitle(f"u = {u:.2f}", fontsize=10)
+    fig.tight_layout()
+
+
+def squad_figure(steps: int = 41) -> go.Figure:
+    """The kernel-free squad slider: u along the path, SQUAD (left) next to piecewise slerp (right)."""
+    data = squad_comparison(samples=97)
+    keys = data["keys"]
+    key_tips = _trail(keys)
+    trails = {name: _trail(data[name]) for name in ("squad", "slerp")}
+    colours = {"squad": "#1f77b4", "slerp": "#ff7f0e"}
+    max_speed = float(max(data["squad_speed"].max(), data["slerp_speed"].max()))
+
+    def traces(u):
+        out = []
+        for scene, name in (("scene", "squad"), ("scene2", "slerp")):
+            q = (squad_path if name == "squad" else slerp_path)(keys, u)
+            tip = q.rotate(NOSE)
+            out += object_traces(q, scene=scene, opacity=0.7)
+            out.append(go.Scatter3d(x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2], mode="lines",
+                                    line={"color": colours[name], "width": 4}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(go.Scatter3d(x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
+                                    marker={"size": 4, "color": "black"}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(go.Scatter3d(x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers",
+                                    marker={"size": 6, "color": colours[name]}, scene=scene, showlegend=False, hoverinfo="skip"))
+        for name, label in (("squad", "SQUAD"), ("slerp", "piecewise slerp")):
+            out.append(go.Scatter(x=data["u_mid"], y=data[name + "_speed"], mode="lines", name=label,
+                                  line={"color": colours[name], "width": 2}, xaxis="x", yaxis="y"))
+        out.append(go.Scatter(x=[u, u], y=[0, max_speed * 1.05], mode="lines", line={"color": "black", "width": 1},
+                              showlegend=False, xaxis="x", yaxis="y", hoverinfo="skip"))
+        return out
+
+    def annotations(u):
+        notes = []
+        for x, name, title in ((0.25, "squad", "SQUAD (eq. 103)"), (0.75, "slerp", "piecewise slerp")):
+            q = (squad_path if name == "squad" else slerp_path)(keys, u)
+            notes.append({"x": x, "y": 1.06, "xref": "paper", "yref": "paper", "showarrow": False,
+                          "font": {"family": "monospace", "size": 12}, "text": f"<b>{title}</b><br>{quaternion_readout(q)}"})
+        return notes
+
+    return slider_figure(
+        traces, np.linspace(0, len(keys) - 1, steps), label=lambda u: f"{u:.2f}", prefix="u = ",
+        annotations_at=annotations, active=steps // 3,
+        layout={
+            "scene": dict(_scene([0.0, 0.5], limit=1.2), domain={"x": [0.0, 0.5], "y": [0.42, 1.0]}),
+            "scene2": dict(_scene([0.5, 1.0], limit=1.2), domain={"x": [0.5, 1.0], "y": [0.42, 1.0]}),
+            "xaxis": {"domain": [0.06, 0.98], "anchor": "y", "title": "u (key i at u = i)"},
+            "yaxis": {"domain": [0.0, 0.3], "anchor": "x", "title": "|ω| (°/unit u)", "range": [0, max_speed * 1.05]},
+            "height": 700, "legend": {"x": 0.75, "y": 0.3},
+        },
+    )
+
+
+SLIDERS = {
+    "slerp": LiveSlider("slerp", draw_slerp, {"t": (0.0, 1.0, 0.02, 0.5)}),
+    "squad": LiveSlider("squad", draw_squad, {"u": (0.0, float(len(SQUAD_KEYS_AXIS_ANGLE) - 1), 0.05, 1.5)}),
+}

@@ -1,0 +1,337 @@
+"""Figures and sliders for rotations (article §6): the half-angle discovery and axis-angle.
+
+Everything numeric here is computed by the core (:class:`~quatbook.Quaternion`,
+:func:`~quatbook.from_axis_angle`); this module only measures and draws.
+
+Two sliders are registered in :data:`SLIDERS`:
+
+* ``"half-angle"`` — the article's vectors (p = 2i, v̂ = (i + k)/√2, eq. 81) with
+  q = [cos θ, sin θ v̂] (eq. 71). It shows qp next to q p q⁻¹: the real part, the
+  length of the vector part and the angle actually turned about v̂.
+* ``"axis-angle"`` — an object turned by q = [cos θ/2, sin θ/2 v̂] (eq. 88), with
+  the live quaternion. A zero-length axis shows a message instead of crashing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import plotly.graph_objects as go
+
+from ..interactive import LiveSlider, quaternion_readout, slider_figure
+from ..quaternion import Quaternion
+from ..rotation import from_axis_angle
+
+#: The article's example (eq. 81): the axis 45° away from p, and p itself.
+ARTICLE_AXIS = np.array([np.sqrt(2) / 2, 0.0, np.sqrt(2) / 2])
+ARTICLE_P = np.array([2.0, 0.0, 0.0])
+
+# ------------------------------------------------------------------ measuring
+def turned_about(axis, before, after) -> float:
+    """The angle in degrees, in [0, 360), by which ``after`` is turned from ``before`` about ``axis``.
+
+    Both vectors are projected on the plane perpendicular to the axis and the
+    signed angle between the projections is measured (right-hand rule). This is
+    the "angle actually turned" of a rotation about that axis; it is NaN-free:
+    if a projection is (almost) zero, the answer is 0.
+    """
+    n = np.asarray(axis, dtype=float)
+    n = n / np.linalg.norm(n)
+    a = np.asarray(before, dtype=float)
+    b = np.asarray(after, dtype=float)
+    a_perp = a - np.dot(a, n) * n
+    b_perp = b - np.dot(b, n) * n
+    if np.linalg.norm(a_perp) < 1e-12 or np.linalg.norm(b_perp) < 1e-12:
+        return 0.0
+    angle = np.degrees(np.arctan2(np.dot(n, np.cross(a_perp, b_perp)), np.dot(a_perp, b_perp)))
+    angle = angle % 360.0
+    return 0.0 if np.isclose(angle, 360.0) else float(angle)
+
+
+def half_angle_comparison(theta_degrees: float) -> dict:
+    """qp and q p q⁻¹ for the article's vectors at one angle θ, with q = [cos θ, sin θ v̂] (eq. 71).
+
+    Returns
+    -------
+    dict
+        ``q``, ``qp`` and ``sandwich`` (Quaternions) and, for each product, its real
+        part, the length of its vector part, its full norm, the component of its
+        vector part along v̂ (p has √2 there) and the angle (degrees) by which its
+        vector part is turned from p about v̂.
+    """
+    theta = np.radians(theta_degrees)
+    q = Quaternion.from_scalar_vector(np.cos(theta), np.sin(theta) * ARTICLE_AXIS)  # eq. 71, no half angle
+    p = Quaternion.pure(ARTICLE_P)  # eq. 72
+    qp = q * p  # eq. 82
+    sandwich = q * p * q.inverse()  # eq. 86
+    result = {"q": q, "theta": theta_degrees}
+    for name, product in (("qp", qp), ("sandwich", sandwich)):
+        vector = product.vector
+        result[name] = product
+        result[name + "_real"] = float(product.scalar)
+        result[name + "_length"] = float(np.linalg.norm(vector))
+        result[name + "_norm"] = float(product.norm())
+        result[name + "_along"] = float(np.dot(vector, ARTICLE_AXIS))
+        result[name + "_turned"] = turned_about(ARTICLE_AXIS, ARTICLE_P, vector)
+    return result
+
+
+def _cone_circle(axis, p, n=73):
+    """The circle that p sweeps when it is truly rotated about the axis (computed with eq. 88)."""
+    angles = np.linspace(0, 2 * np.pi, n)
+    q = from_axis_angle(np.broadcast_to(axis, (n, 3)), angles)
+    return q.rotate(np.broadcast_to(p, (n, 3)))
+
+
+# ------------------------------------------------------------ matplotlib (live)
+def _arrow3d(ax, vector, color, label=None, lw=2.5):
+    x, y, z = vector
+    ax.plot([0, x], [0, y], [0, z], color=color, lw=lw, label=label)
+    ax.scatter([x], [y], [z], color=color, s=18)
+
+
+def _setup_axes3d(ax, title, limit=2.2):
+    ax.set_xlim(-limit, limit)
+    ax.set_ylim(-limit, limit)
+    ax.set_zlim(-limit, limit)
+    ax.set_xlabel("x (i)")
+    ax.set_ylabel("y (j)")
+    ax.set_zlabel("z (k)")
+    ax.set_title(title, fontsize=10)
+    ax.view_init(elev=22, azim=-60)
+
+
+def draw_half_angle(fig, theta: float = 45.0):
+    """Draw qp (left) and q p q⁻¹ (right) for q = [cos θ, sin θ v̂] with the article's p and v̂.
+
+    ``theta`` is in degrees. The grey circle is where p goes under true rotations about v̂.
+    """
+    data = half_angle_comparison(theta)
+    circle = _cone_circle(ARTICLE_AXIS, ARTICLE_P)
+    panels = (
+        ("qp", "qp  (eq. 82)", "tab:red"),
+        ("sandwich", "q p q⁻¹  (eq. 86)", "tab:green"),
+    )
+    for n, (name, title, color) in enumerate(panels):
+        ax = fig.add_subplot(1, 2, n + 1, projection="3d")
+        _setup_axes3d(ax, title)
+        ax.plot(*circle.T, color="0.75", lw=1)
+        _arrow3d(ax, 2 * ARTICLE_AXIS, "0.3", "axis v̂", lw=1.5)
+        _arrow3d(ax, ARTICLE_P, "tab:blue", "p = 2i")
+        _arrow3d(ax, data[name].vector, color, "vector part")
+        fig.text(
+            0.12 + 0.5 * n,
+            0.02,
+            f"real part {data[name + '_real']:+.3f}\n"
+            f"|vector part| {data[name + '_length']:.3f}\n"
+            f"along v̂ {data[name + '_along']:+.3f}\n"
+            f"turned about v̂ {data[name + '_turned']:.1f}°",
+            fontsize=9,
+            family="monospace",
+        )
+        if n == 0:
+            ax.legend(loc="upper left", fontsize=7)
+    fig.suptitle(f"θ = {theta:.0f}°   q = [cos θ, sin θ v̂]:  {quaternion_readout(data['q'])}", fontsize=9)
+    fig.subplots_adjust(bottom=0.28, top=0.88, left=0.0, right=0.95, wspace=0.05)
+
+
+# ------------------------------------------------------------ the object to turn
+#: A flat box, longer along x, with a fin on top: its orientation is easy to read.
+_BOX = np.array(
+    [[x, y, z] for x in (-1.0, 1.0) for y in (-0.5, 0.5) for z in (-0.2, 0.2)]
+)
+_FIN = np.array([[-1.0, 0.0, 0.2], [-0.2, 0.0, 0.2], [-1.0, 0.0, 0.8]])
+_BOX_FACES = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 4), (1, 3, 7, 5)]
+_FACE_COLOURS = ["#4c72b0", "#4c72b0", "#dd8452", "#dd8452", "#55a868", "#c44e52"]
+
+
+def object_vertices(q) -> tuple[np.ndarray, np.ndarray]:
+    """The box's and the fin's vertices turned by the quaternion q (via ``q.rotate``)."""
+    q = q if isinstance(q, Quaternion) else Quaternion.from_array(q)
+    return q.rotate(_BOX), q.rotate(_FIN)
+
+
+def _triangles():
+    """The box faces split into triangles, for plotly's mesh3d (i, j, k) and their colours."""
+    i, j, k, colours = [], [], [], []
+    for face, colour in zip(_BOX_FACES, _FACE_COLOURS):
+        a, b, c, d = face
+        i += [a, a]
+        j += [b, c]
+        k += [c, d]
+        colours += [colour, colour]
+    return i, j, k, colours
+
+
+def object_traces(q, scene="scene", offset=(0.0, 0.0, 0.0), opacity=1.0, name="object"):
+    """Plotly traces of the object turned by q: a box (mesh3d) and its fin."""
+    box, fin = object_vertices(q)
+    box = box + np.asarray(offset)
+    fin = fin + np.asarray(offset)
+    i, j, k, colours = _triangles()
+    return [
+        go.Mesh3d(
+            x=box[:, 0], y=box[:, 1], z=box[:, 2], i=i, j=j, k=k, facecolor=colours,
+            flatshading=True, opacity=opacity, scene=scene, name=name, hoverinfo="skip",
+        ),
+        go.Scatter3d(
+            x=list(fin[:, 0]) + [fin[0, 0]], y=list(fin[:, 1]) + [fin[0, 1]], z=list(fin[:, 2]) + [fin[0, 2]],
+            mode="lines", line={"color": "black", "width": 5}, scene=scene, showlegend=False, hoverinfo="skip",
+        ),
+    ]
+
+
+def draw_object(ax, q, alpha=0.85):
+    """Draw the object turned by q into a matplotlib 3D axes."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    box, fin = object_vertices(q)
+    polygons = [box[list(face)] for face in _BOX_FACES]
+    ax.add_collection3d(Poly3DCollection(polygons, facecolors=_FACE_COLOURS, edgecolors="k", linewidths=0.5, alpha=alpha))
+    ax.add_collection3d(Poly3DCollection([fin], facecolors="0.2", edgecolors="k", alpha=alpha))
+
+
+# ------------------------------------------------------------ axis-angle (live)
+def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float = 1.0, axis_z: float = 1.0):
+    """Draw the object turned by θ = ``angle`` degrees about (axis_x, axis_y, axis_z), with its quaternion.
+
+    An axis of length zero has no direction: the figure says so instead of failing.
+    """
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    _setup_axes3d(ax, "", limit=1.5)
+    axis = np.array([axis_x, axis_y, axis_z], dtype=float)
+    try:
+        q = from_axis_angle(axis, np.radians(angle))  # eq. 88
+    except ValueError as error:
+        ax.set_title("The axis (0, 0, 0) has no direction:\nmove an axis slider away from 0.", fontsize=10, color="tab:red")
+        ax.text2D(0.0, -0.05, str(error), transform=ax.transAxes, fontsize=7, wrap=True)
+        draw_object(ax, Quaternion(1.0, 0.0, 0.0, 0.0), alpha=0.25)
+        return
+    unit = axis / np.linalg.norm(axis)
+    ax.plot(*np.array([-1.5 * unit, 1.5 * unit]).T, color="k", lw=1.5, ls="--")
+    draw_object(ax, q)
+    ax.set_title(f"θ = {angle:.0f}° about v̂ = ({unit[0]:.2f}, {unit[1]:.2f}, {unit[2]:.2f})\n{quaternion_readout(q)}", fontsize=9)
+
+
+# ------------------------------------------------------------ plotly (kernel-free)
+def _arrow_trace(vector, color, name, scene, width=6):
+    return go.Scatter3d(
+        x=[0, vector[0]], y=[0, vector[1]], z=[0, vector[2]], mode="lines+markers",
+        line={"color": color, "width": width}, marker={"size": [0, 4], "color": color},
+        name=name, scene=scene,
+    )
+
+
+def _scene(domain_x, limit=2.2, title=""):
+    axis = {"range": [-limit, limit], "autorange": False}
+    return {
+        "domain": {"x": domain_x, "y": [0.12, 1.0]},
+        "xaxis": dict(axis, title="x"),
+        "yaxis": dict(axis, title="y"),
+        "zaxis": dict(axis, title="z"),
+        "aspectmode": "cube",
+        "camera": {"eye": {"x": 1.4, "y": -1.6, "z": 0.8}},
+        "annotations": [],
+    }
+
+
+def half_angle_figure(step_degrees: float = 10.0) -> go.Figure:
+    """The kernel-free half-angle slider: qp (left) next to q p q⁻¹ (right), θ from 0° to 360°."""
+    circle = _cone_circle(ARTICLE_AXIS, ARTICLE_P)
+    angles = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
+
+    def traces(theta):
+        data = half_angle_comparison(theta)
+        out = []
+        for scene, name, color in (("scene", "qp", "#d62728"), ("scene2", "sandwich", "#2ca02c")):
+            out += [
+                go.Scatter3d(x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines",
+                             line={"color": "#bbbbbb", "width": 2}, name="true rotations of p", scene=scene,
+                             showlegend=scene == "scene"),
+                _arrow_trace(2 * ARTICLE_AXIS, "#444444", "axis v̂", scene, width=3),
+                _arrow_trace(ARTICLE_P, "#1f77b4", "p = 2i", scene),
+                _arrow_trace(data[name].vector, color, "vector part of qp" if name == "qp" else "vector part of q p q⁻¹", scene),
+            ]
+        for trace in out[4:7]:
+            trace.showlegend = False
+        return out
+
+    def annotations(theta):
+        data = half_angle_comparison(theta)
+        notes = []
+        for x, name, title in ((0.22, "qp", "qp"), (0.78, "sandwich", "q p q⁻¹")):
+            notes.append({
+                "x": x, "y": 0.02, "xref": "paper", "yref": "paper", "showarrow": False, "align": "left",
+                "font": {"family": "monospace", "size": 12},
+                "text": (f"<b>{title}</b><br>real part {data[name + '_real']:+.3f}<br>"
+                         f"|vector part| {data[name + '_length']:.3f}<br>"
+                         f"along v̂ {data[name + '_along']:+.3f}<br>"
+                         f"turned about v̂ {data[name + '_turned']:.0f}°"),
+            })
+        notes.append({"x": 0.5, "y": 1.08, "xref": "paper", "yref": "paper", "showarrow": False,
+                      "font": {"family": "monospace", "size": 12},
+                      "text": f"q = [cos θ, sin θ v̂] = {quaternion_readout(data['q'])[4:]}"})
+        return notes
+
+    return slider_figure(
+        traces, angles, label=lambda a: f"{a:.0f}°", prefix="θ = ", annotations_at=annotations,
+        active=int(round(45 / step_degrees)),
+        layout={"scene": _scene([0.0, 0.5]), "scene2": _scene([0.5, 1.0]), "height": 560,
+                "legend": {"orientation": "h", "y": 1.0, "x": 0.0}},
+    )
+
+
+#: Axes offered by the kernel-free axis-angle figure's buttons.
+PRESET_AXES = {"z axis": (0.0, 0.0, 1.0), "x axis": (1.0, 0.0, 0.0), "(1, 1, 1)": (1.0, 1.0, 1.0)}
+
+
+def axis_angle_figure(step_degrees: float = 10.0, axes: dict | None = None) -> go.Figure:
+    """The kernel-free axis-angle slider: θ from 0° to 360°, buttons choose the axis, readout shows q."""
+    axes = axes or PRESET_AXES
+    angles = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
+    names = list(axes)
+
+    def traces(angle):
+        out = []
+        for name in names:
+            axis = np.asarray(axes[name], dtype=float)
+            unit = axis / np.linalg.norm(axis)
+            q = from_axis_angle(axis, np.radians(angle))
+            line = np.array([-1.6 * unit, 1.6 * unit])
+            out += object_traces(q)
+            out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
+                                    line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
+            out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:  {quaternion_readout(q)}"],
+                                  textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y",
+                                  showlegend=False, hoverinfo="skip"))
+        return out
+
+    figure = slider_figure(
+        traces, angles, label=lambda a: f"{a:.0f}°", prefix="θ = ", active=int(round(60 / step_degrees)),
+        layout={
+            "scene": dict(_scene([0.0, 1.0], limit=1.6), domain={"x": [0.0, 1.0], "y": [0.12, 1.0]}),
+            "xaxis": {"domain": [0.0, 1.0], "visible": False, "range": [-1, 1]},
+            "yaxis": {"domain": [0.0, 0.1], "visible": False, "range": [-1, 1]},
+            "height": 560, "showlegend": False,
+        },
+    )
+    per_axis = len(figure.data) // len(names)
+    for n, trace in enumerate(figure.data):
+        trace.visible = n // per_axis == 0
+    buttons = []
+    for a, name in enumerate(names):
+        visible = [n // per_axis == a for n in range(len(figure.data))]
+        buttons.append({"label": f"axis: {name}", "method": "restyle", "args": [{"visible": visible}]})
+    figure.update_layout(updatemenus=[{"type": "buttons", "direction": "right", "x": 0.0, "y": 1.08,
+                                       "xanchor": "left", "buttons": buttons}])
+    return figure
+
+
+SLIDERS = {
+    "half-angle": LiveSlider("half-angle", draw_half_angle, {"theta": (0.0, 360.0, 5.0, 45.0)}),
+    "axis-angle": LiveSlider(
+        "axis-angle",
+        draw_axis_angle,
+        {"angle": (0.0, 360.0, 5.0, 60.0), "axis_x": (-1.0, 1.0, 0.1, 1.0), "axis_y": (-1.0, 1.0, 0.1, 1.0),
+         "axis_z": (-1.0, 1.0, 0.1, 1.0)},
+    ),
+}
