@@ -1,0 +1,328 @@
+"""Drawings and sliders for the complex plane (chapters 1–3 of the book, article §2–4).
+
+Every point drawn here is computed by :mod:`quatbook.complex_plane`; this module
+only decides where the ink goes. It holds
+
+* matplotlib figures: :func:`operations_figure` (§2), :func:`powers_of_i_figure` (§3),
+  :func:`quarter_turns_figure` (§4, eq. 16–20);
+* the live notebook slider ``SLIDERS["rotor"]`` (§4.1, eq. 21–22), drawn by :func:`draw_rotor`;
+* its kernel-free plotly twin for the HTML book, :func:`rotor_slider_figure`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import plotly.graph_objects as go
+from matplotlib.figure import Figure
+
+from .. import complex_plane as cp
+from ..interactive import LiveSlider, slider_figure
+
+#: Colours used consistently in Part I.
+BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
+
+
+def xy(z) -> tuple[float, float]:
+    """The point (a, b) of the complex number a + bi, as two floats."""
+    c = cp.as_complex_number(z)
+    return float(c.re), float(c.im)
+
+
+def setup_plane(ax, limit: float = 3.0, title: str | None = None) -> None:
+    """Draw the real and imaginary axes on ``ax`` with equal scales, from −limit to limit."""
+    ax.axhline(0, color="black", lw=0.8, zorder=0)
+    ax.axvline(0, color="black", lw=0.8, zorder=0)
+    ax.set_xlim(-limit, limit)
+    ax.set_ylim(-limit, limit)
+    ax.set_aspect("equal")
+    ax.grid(True, color="#dddddd", lw=0.6)
+    ax.set_xlabel("real part", fontsize=9)
+    ax.set_ylabel("imaginary part", fontsize=9)
+    ax.tick_params(labelsize=8)
+    if title:
+        ax.set_title(title, fontsize=10)
+
+
+def arrow(ax, z, start=0, color=BLUE, label: str | None = None, offset=(6, 6)) -> None:
+    """An arrow from ``start`` to ``z`` (both complex numbers), with an optional label at the tip."""
+    x0, y0 = xy(start)
+    x1, y1 = xy(z)
+    ax.annotate("", xy=(x1, y1), xytext=(x0, y0),
+                arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.6, "shrinkA": 0, "shrinkB": 0})
+    if label:
+        ax.annotate(label, (x1, y1), textcoords="offset points", xytext=offset, color=color, fontsize=9)
+
+
+def operations_figure(z1=cp.ComplexNumber(3, 1), z2=cp.ComplexNumber(1, 2)) -> Figure:
+    """Four pictures of §2: the sum (eq. 5), a scalar multiple (eq. 7), the conjugate (eq. 10), |z| (eq. 12).
+
+    Parameters
+    ----------
+    z1, z2 : complex-like
+        The two numbers drawn (a ComplexNumber, a Python complex or a pair).
+    """
+    z1, z2 = cp.as_complex_number(z1), cp.as_complex_number(z2)
+    fig = Figure(figsize=(9, 8.6), layout="constrained")
+    axes = fig.subplots(2, 2)
+    limit = 1.1 * max(float(cp.absolute(cp.add(z1, z2))), 1.5 * float(cp.absolute(z1)), 2.5)
+
+    ax = axes[0, 0]
+    setup_plane(ax, limit, "sum: add the arrows tip to tail (eq. 5)")
+    total = cp.add(z1, z2)
+    arrow(ax, z1, color=BLUE, label="$z_1$")
+    arrow(ax, z2, color=ORANGE, label="$z_2$")
+    arrow(ax, total, start=z1, color=ORANGE)
+    arrow(ax, total, start=z2, color=BLUE)
+    arrow(ax, total, color=GREEN, label="$z_1+z_2$")
+
+    ax = axes[0, 1]
+    setup_plane(ax, limit, "scalar multiple: stretch the arrow (eq. 7)")
+    arrow(ax, cp.scale(1.5, z1), color=GREEN, label=r"$1.5\,z_1$", offset=(-10, 8))
+    arrow(ax, z1, color=BLUE, label="$z_1$", offset=(6, -12))
+    arrow(ax, cp.scale(-1, z1), color=RED, label="$-z_1$", offset=(-20, -14))
+
+    ax = axes[1, 0]
+    setup_plane(ax, limit, "conjugate: mirror in the real axis (eq. 10)")
+    arrow(ax, z2, color=ORANGE, label="$z_2$")
+    arrow(ax, cp.conjugate(z2), color=RED, label="$z_2^*$")
+    x, y = xy(z2)
+    ax.plot([x, x], [y, -y], ls=":", color=GREY)
+
+    ax = axes[1, 1]
+    r = float(cp.absolute(z1))
+    setup_plane(ax, limit, "absolute value: the length of the arrow (eq. 12)")
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.plot(r * np.cos(t), r * np.sin(t), color=GREY, lw=1, ls="--")
+    arrow(ax, z1, color=BLUE, label=f"$z_1$, $|z_1| = {r:.3f}$", offset=(-30, 10))
+    x, y = xy(z1)
+    ax.plot([x, x], [0, y], color=BLUE, lw=0.8, ls=":")
+    ax.annotate(f"a = {x:g}", (x / 2, 0), textcoords="offset points", xytext=(0, -12), ha="center", fontsize=8)
+    ax.annotate(f"b = {y:g}", (x, y / 2), textcoords="offset points", xytext=(4, 0), fontsize=8)
+    return fig
+
+
+def format_complex(z, digits: int = 3) -> str:
+    """a + bi as text, e.g. '2 + i', '−1 + 2i', '1 − 2i', '0.5 − 0.866i' (−0 shown as 0)."""
+    a, b = (round(v, digits) + 0.0 for v in xy(z))
+    num = lambda v: f"{v:.{digits}f}".rstrip("0").rstrip(".")
+    if b == 0:
+        return num(a).replace("-", "−")
+    im = "i" if abs(b) == 1 else f"{num(abs(b))}i"
+    if a == 0:
+        return ("−" if b < 0 else "") + im
+    return f"{num(a)} {'−' if b < 0 else '+'} {im}".replace("-", "−")
+
+
+def _exponent_label(exponents) -> str:
+    return ", ".join(f"$i^{{{n}}}$" for n in exponents)
+
+
+def powers_of_i_figure(n_min: int = -8, n_max: int = 8) -> Figure:
+    """iⁿ for n_min ≤ n ≤ n_max (eq. 14–15): where the powers land, and the period-4 wave they make.
+
+    Left: the four values 1, i, −1, −i on the unit circle, each labelled with the
+    exponents that land on it, and the quarter turns that multiplying by i makes.
+    Right: the real and imaginary parts of iⁿ against n.
+    """
+    if n_min > n_max:
+        raise ValueError(f"n_min ({n_min}) must not exceed n_max ({n_max}).")
+    exponents = list(range(n_min, n_max + 1))
+    values = [cp.power_of_i(n) for n in exponents]
+    fig = Figure(figsize=(10, 4.4), layout="constrained")
+    left, right = fig.subplots(1, 2, width_ratios=[1, 1.5])
+
+    setup_plane(left, 1.75, "where $i^n$ lands")
+    t = np.linspace(0, 2 * np.pi, 200)
+    left.plot(np.cos(t), np.sin(t), color=GREY, lw=0.8, ls="--")
+    landing = {}
+    for n, v in zip(exponents, values):
+        landing.setdefault(xy(v), []).append(n)
+    offsets = {(1.0, 0.0): (0.12, 0.12), (0.0, 1.0): (0.1, 0.15), (-1.0, 0.0): (-0.1, 0.12), (0.0, -1.0): (0.1, -0.25)}
+    for (x, y), ns in landing.items():
+        left.plot(x, y, "o", color=BLUE, ms=7)
+        dx, dy = offsets.get((x, y), (0.1, 0.1))
+        shown = sorted(ns, key=abs)[:5]
+        left.text(x + dx, y + dy, _exponent_label(shown), fontsize=8, ha="left" if dx > 0 else "right")
+    for start in range(4):  # the quarter turn from iⁿ to iⁿ⁺¹, computed by the core
+        a = np.pi / 2 * start + 0.2
+        b = np.pi / 2 * (start + 1) - 0.2
+        s = np.linspace(a, b, 30)
+        left.plot(0.8 * np.cos(s), 0.8 * np.sin(s), color=ORANGE, lw=1.2)
+        left.annotate("", xy=(0.8 * np.cos(b), 0.8 * np.sin(b)), xytext=(0.8 * np.cos(b - 0.05), 0.8 * np.sin(b - 0.05)),
+                      arrowprops={"arrowstyle": "-|>", "color": ORANGE})
+    left.text(0, 0, "× i\n(90° turn)", ha="center", va="center", fontsize=8, color=ORANGE)
+
+    re = [float(v.re) for v in values]
+    im = [float(v.im) for v in values]
+    right.axhline(0, color="black", lw=0.8)
+    right.plot(exponents, re, "o-", color=BLUE, label="real part of $i^n$")
+    right.plot(exponents, im, "s--", color=RED, label="imaginary part of $i^n$")
+    for start in range(n_min - n_min % 4, n_max + 1, 4):
+        right.axvspan(start - 0.5, start + 3.5, color="#f3f3f3" if (start // 4) % 2 else "white", zorder=0)
+    right.set_xlim(n_min - 0.5, n_max + 0.5)
+    right.set_ylim(-1.4, 1.6)
+    right.set_xticks(exponents)
+    right.set_xlabel("exponent n", fontsize=9)
+    right.set_title("the pattern repeats every 4 steps (shaded blocks)", fontsize=10)
+    right.legend(loc="upper right", fontsize=8, ncols=2)
+    right.tick_params(labelsize=8)
+    return fig
+
+
+def quarter_turns(p=cp.ComplexNumber(2, 1), turns: int = 4) -> list[cp.ComplexNumber]:
+    """p, p i, p i², … : the points of eq. 16–20, each found by multiplying the last one by i."""
+    points = [cp.as_complex_number(p)]
+    for _ in range(turns):
+        points.append(cp.multiply(points[-1], cp.I_UNIT))
+    return points
+
+
+def quarter_turns_figure(p=cp.ComplexNumber(2, 1)) -> Figure:
+    """The article's walk p → q → r → s → t = p (eq. 16–20), each step a multiplication by i."""
+    points = quarter_turns(p, 4)
+    names = ["p", "q", "r", "s", "t"]
+    fig = Figure(figsize=(5.2, 5.2), layout="constrained")
+    ax = fig.subplots()
+    r = float(cp.absolute(points[0]))
+    setup_plane(ax, 1.35 * r + 0.3, "multiplying by i, four times")
+    t = np.linspace(0, 2 * np.pi, 300)
+    ax.plot(r * np.cos(t), r * np.sin(t), color=GREY, lw=0.8, ls="--")
+    for n, (z, name) in enumerate(zip(points[:4], names)):
+        x, y = xy(z)
+        arrow(ax, z, color=BLUE)
+        label = f"${name}$ = {format_complex(z)}"
+        if n == 0:
+            label += "  (= $t$)"
+        ax.annotate(label, (x, y), textcoords="offset points", xytext=(8 if x >= 0 else -8, 6 if y >= 0 else -14),
+                    ha="left" if x >= 0 else "right", fontsize=9, color=BLUE)
+    for a, b in zip(points[:-1], points[1:]):  # a quarter arc from each point to the next
+        start, end = np.angle(cp.to_python_complex(a)), np.angle(cp.to_python_complex(b))
+        end = start + (end - start) % (2 * np.pi)
+        s = np.linspace(start + 0.12, end - 0.12, 40)
+        ax.plot(0.55 * r * np.cos(s), 0.55 * r * np.sin(s), color=ORANGE, lw=1.2)
+        ax.annotate("", xy=(0.55 * r * np.cos(s[-1]), 0.55 * r * np.sin(s[-1])),
+                    xytext=(0.55 * r * np.cos(s[-2]), 0.55 * r * np.sin(s[-2])),
+                    arrowprops={"arrowstyle": "-|>", "color": ORANGE})
+        mid = (s[0] + s[-1]) / 2
+        ax.text(0.38 * r * np.cos(mid), 0.38 * r * np.sin(mid), "×i", color=ORANGE, ha="center", va="center", fontsize=9)
+    return fig
+
+
+# ------------------------------------------------------------------ the rotor slider (§4.1)
+
+#: A small flag, as complex numbers, standing near p = 2 + i. Its pennant points one
+#: way only, so a rotation (which keeps it) can be told from a reflection (which flips it).
+FLAG = cp.ComplexNumber(
+    np.array([2.0, 2.0, 2.7, 2.0, 2.0]),
+    np.array([1.0, 2.0, 1.75, 1.5, 1.0]),
+)
+#: The point the slider follows: the article's p = 2 + i (eq. 16).
+P = cp.ComplexNumber(2.0, 1.0)
+
+
+def rotor_state(theta_degrees: float) -> dict:
+    """Everything the rotor slider shows at angle θ (degrees), computed by :mod:`quatbook.complex_plane`.
+
+    Returns a dict with the rotor ``q`` (eq. 21), the rotated point ``p_rotated`` = p q and the
+    rotated ``flag`` (eq. 22), and the rotation ``matrix`` (eq. 23).
+    """
+    theta = np.radians(float(theta_degrees))
+    if not np.isfinite(theta):
+        raise ValueError(f"the angle must be a finite number of degrees; got {theta_degrees!r}.")
+    return {
+        "theta": theta,
+        "q": cp.rotor(theta),
+        "p_rotated": cp.rotate(P, theta),
+        "flag": cp.rotate(FLAG, theta),
+        "matrix": cp.rotor_matrix(theta),
+    }
+
+
+def rotor_readout(state: dict) -> str:
+    """'q = cos θ + i sin θ = … ;  p q = …' with three decimals (−0 shown as 0)."""
+    qa, qb = (float(c) + 0.0 for c in state["q"])
+    pa, pb = (float(c) + 0.0 for c in state["p_rotated"])
+    return f"q = cos θ + i sin θ = {qa:+.3f} {qb:+.3f}i     p q = {pa:+.3f} {pb:+.3f}i"
+
+
+def draw_rotor(fig: Figure, theta: float = 30.0) -> None:
+    """Draw the rotor q = cos θ + i sin θ turning p = 2 + i and a flag (θ in degrees, eq. 21–22)."""
+    state = rotor_state(theta)
+    fig.clear()
+    ax = fig.add_subplot()
+    setup_plane(ax, 3.2)
+    t = np.linspace(0, 2 * np.pi, 120)
+    ax.plot(np.cos(t), np.sin(t), color=GREY, lw=0.8, ls="--")
+    r = float(cp.absolute(P))
+    ax.plot(r * np.cos(t), r * np.sin(t), color="#cccccc", lw=0.6)
+    arc = np.linspace(0, state["theta"], 60)
+    ax.plot(0.45 * np.cos(arc), 0.45 * np.sin(arc), color=ORANGE, lw=1.5)
+    ax.fill(FLAG.re, FLAG.im, color=BLUE, alpha=0.15, lw=0)
+    ax.plot(FLAG.re, FLAG.im, color=BLUE, lw=0.8, alpha=0.5)
+    fx, fy = (np.asarray(c, dtype=float) for c in state["flag"])
+    ax.fill(fx, fy, color=GREEN, alpha=0.35, lw=0)
+    ax.plot(fx, fy, color=GREEN, lw=1.5)
+    arrow(ax, P, color=BLUE, label="p = 2 + i", offset=(6, -14))
+    arrow(ax, state["p_rotated"], color=GREEN, label="p q", offset=(6, -14))
+    arrow(ax, state["q"], color=ORANGE, label="q", offset=(5, 3))
+    ax.set_title(f"θ = {float(theta):.0f}°", fontsize=11)
+    fig.text(0.5, 0.01, rotor_readout(state), ha="center", fontsize=9, family="monospace")
+
+
+SLIDERS = {
+    "rotor": LiveSlider("rotor", draw_rotor, {"theta": (0.0, 360.0, 1.0, 30.0)}),
+}
+
+
+def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
+    """The kernel-free rotor slider for the HTML book: θ from 0° to 360° in steps (eq. 21–22).
+
+    Each step's picture is computed at build time by :func:`rotor_state`, i.e. by the core.
+    """
+    if not step_degrees > 0:
+        raise ValueError(f"the step must be a positive number of degrees; got {step_degrees!r}.")
+    degrees = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
+    t = np.linspace(0, 2 * np.pi, 90)
+
+    def traces_at(deg):
+        state = rotor_state(deg)
+        arc = np.linspace(0, state["theta"], 40)
+        fx, fy = (np.asarray(c, dtype=float) for c in state["flag"])
+        qa, qb = xy(state["q"])
+        pa, pb = xy(state["p_rotated"])
+        return [
+            go.Scatter(x=np.cos(t), y=np.sin(t), mode="lines", line={"color": GREY, "dash": "dash", "width": 1},
+                       name="unit circle", hoverinfo="skip"),
+            go.Scatter(x=FLAG.re, y=FLAG.im, mode="lines", fill="toself", line={"color": BLUE, "width": 1},
+                       opacity=0.4, name="flag at θ = 0", hoverinfo="skip"),
+            go.Scatter(x=fx, y=fy, mode="lines", fill="toself", line={"color": GREEN, "width": 2},
+                       name="flag turned by θ", hoverinfo="skip"),
+            go.Scatter(x=0.45 * np.cos(arc), y=0.45 * np.sin(arc), mode="lines", line={"color": ORANGE, "width": 2},
+                       name="θ", hoverinfo="skip"),
+            go.Scatter(x=[0, 2], y=[0, 1], mode="lines+markers+text", text=["", "p"], textposition="bottom right",
+                       line={"color": BLUE}, name="p = 2 + i"),
+            go.Scatter(x=[0, pa], y=[0, pb], mode="lines+markers+text", text=["", "pq"], textposition="bottom right",
+                       line={"color": GREEN}, name="p q"),
+            go.Scatter(x=[0, qa], y=[0, qb], mode="lines+markers+text", text=["", "q"], textposition="top left",
+                       line={"color": ORANGE}, name="q = cos θ + i sin θ"),
+        ]
+
+    def readout(deg):
+        return [{"text": rotor_readout(rotor_state(deg)), "x": 0.5, "y": 1.0, "xref": "paper", "yref": "paper",
+                 "xanchor": "center", "yanchor": "bottom", "showarrow": False, "font": {"family": "monospace", "size": 12}}]
+
+    return slider_figure(
+        traces_at,
+        degrees,
+        label=lambda d: f"{d:.0f}°",
+        prefix="θ = ",
+        annotations_at=readout,
+        active=int(np.argmin(np.abs(degrees - 30))),
+        layout={
+            "xaxis": {"range": [-3.2, 3.2], "zeroline": True, "title": "real part"},
+            "yaxis": {"range": [-3.2, 3.2], "scaleanchor": "x", "scaleratio": 1, "title": "imaginary part"},
+            "height": 620,
+            "showlegend": True,
+            "legend": {"orientation": "h", "y": -0.32},
+        },
+    )
