@@ -1,0 +1,327 @@
+"""Checkers for the exercises of Part II: rotations, slerp, squad and the comparison chapter.
+
+Each checker takes a student's answer and returns ``(correct, message)``. Answers
+may be :class:`~quatbook.Quaternion` objects, lists or arrays ``[s, x, y, z]`` (or
+``[x, y, z]`` for vectors), and may hold sympy numbers such as ``sqrt(2)/2``. A
+rotation is accepted as q or −q, since both rotate alike (eq. 88). The expected
+answers are computed by the core, never typed in.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy
+
+from ..interpolation import make_continuous, nlerp, slerp, squad_control_points
+from ..quaternion import Quaternion
+from ..rotation import from_axis_angle, from_euler, from_matrix, to_axis_angle, to_matrix
+from . import checker
+
+TOLERANCE = 1e-6
+
+
+# ------------------------------------------------------------------ reading answers
+def _numbers(answer, size: int, what: str) -> np.ndarray:
+    """The answer as a float array of ``size`` numbers; sympy numbers are evaluated."""
+    if isinstance(answer, Quaternion):
+        values = answer.components
+    elif isinstance(answer, sympy.MatrixBase):
+        values = list(answer)
+    else:
+        values = np.asarray(answer, dtype=object).ravel().tolist()
+    try:
+        array = np.array([float(sympy.N(v)) if isinstance(v, sympy.Basic) else float(v) for v in values])
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must contain numbers only.") from None
+    if array.size != size:
+        raise ValueError(f"{what} must have {size} numbers; yours has {array.size}.")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{what} contains NaN or infinity.")
+    return array
+
+
+def _quaternion(answer) -> Quaternion:
+    return Quaternion.from_array(_numbers(answer, 4, "a quaternion [s, x, y, z]"))
+
+
+def _vector(answer):
+    """A 3-vector from a 3-component answer or from a pure quaternion; ``(None, why)`` if it is not pure."""
+    if isinstance(answer, Quaternion) or np.size(np.asarray(answer, dtype=object)) == 4:
+        q = _quaternion(answer)
+        if abs(q.s) > TOLERANCE:
+            return None, (
+                f"your answer is the quaternion {_show(q)}, with real part {q.s:+.4f}: a rotated vector "
+                "is a pure quaternion. Did you compute qp instead of the sandwich q p q⁻¹?"
+            )
+        return q.vector, ""
+    return _numbers(answer, 3, "a vector [x, y, z]"), ""
+
+
+def _show(q: Quaternion) -> str:
+    return "[" + ", ".join(f"{float(c):+.4f}" for c in q.components) + "]"
+
+
+def _same_rotation(a: Quaternion, b: Quaternion) -> bool:
+    """True when a and b are the same rotation: equal up to sign once normalised."""
+    return abs(float(a.normalized().dot(b.normalized()))) > 1 - TOLERANCE
+
+
+def _close(a, b) -> bool:
+    return bool(np.allclose(a, b, atol=1e-6))
+
+
+def _diagnose_rotation(answer: Quaternion, axis, angle: float) -> str:
+    """Explain how a wrong rotation quaternion differs from the one for ``angle`` about ``axis``."""
+    if answer.norm_squared() < 1e-12:
+        return "your quaternion is zero, which is no rotation at all."
+    expected_axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    given_axis, given_angle = to_axis_angle(answer)
+    given_degrees, expected_degrees = np.degrees(given_angle), np.degrees(angle)
+    along = float(np.dot(given_axis, expected_axis))
+    if abs(abs(along) - 1) < 1e-6:
+        signed = given_degrees if along > 0 else -given_degrees
+        signed = (signed + 180) % 360 - 180
+        wanted = (expected_degrees + 180) % 360 - 180
+        if np.isclose(signed, (2 * wanted + 180) % 360 - 180, atol=1e-4):
+            return (f"your quaternion rotates by {abs(signed):.0f}°, twice the {abs(wanted):.0f}° asked for: "
+                    "did you forget the half angle? Use [cos θ/2, sin θ/2 v̂] (eq. 88).")
+        if np.isclose(signed, -wanted, atol=1e-4):
+            return (f"your quaternion turns by {abs(wanted):.0f}° the other way round: "
+                    "the sign of the vector part (or of the axis) is flipped.")
+        return (f"the axis is right, but your quaternion turns by {signed:.1f}° instead of {wanted:.0f}°. "
+                "Check cos θ/2 and sin θ/2, in radians.")
+    return (f"your quaternion turns about the axis ({given_axis[0]:.3f}, {given_axis[1]:.3f}, {given_axis[2]:.3f}), "
+            f"not about ({expected_axis[0]:.3f}, {expected_axis[1]:.3f}, {expected_axis[2]:.3f}). "
+            "The vector part must point along the (normalised) axis.")
+
+
+def _unit_note(answer: Quaternion) -> str:
+    norm = float(answer.norm())
+    if abs(norm - 1) > 1e-6:
+        return (f" Note: your quaternion has norm {norm:.4f}. It still rotates correctly in q p q⁻¹, "
+                "but a rotation quaternion is usually kept unit, so that q⁻¹ = q*.")
+    return ""
+
+
+# ------------------------------------------------------------------ rotations (chapter 5)
+#: rotations-1: the quaternion of a 90° turn about the y axis.
+ROTATIONS_1 = {"axis": (0.0, 1.0, 0.0), "angle": np.pi / 2}
+
+
+@checker("rotations-1")
+def _rotations_1(answer):
+    q = _quaternion(answer)
+    expected = from_axis_angle(ROTATIONS_1["axis"], ROTATIONS_1["angle"])
+    if _same_rotation(q, expected):
+        sign = "" if q.dot(expected) > 0 else " (you gave −q, which is the same rotation as q)"
+        return True, f"q = [cos 45°, sin 45° j] turns by 90° about y{sign}.{_unit_note(q)}"
+    return False, _diagnose_rotation(q, ROTATIONS_1["axis"], ROTATIONS_1["angle"])
+
+
+#: rotations-2: p = (1, 0, 0) turned by 120° about (1, 1, 1).
+ROTATIONS_2 = {"axis": (1.0, 1.0, 1.0), "angle": 2 * np.pi / 3, "p": (1.0, 0.0, 0.0)}
+
+
+@checker("rotations-2")
+def _rotations_2(answer):
+    p = np.array(ROTATIONS_2["p"])
+    q = from_axis_angle(ROTATIONS_2["axis"], ROTATIONS_2["angle"])
+    v, why = _vector(answer)
+    if v is None:
+        return False, why
+    expected = q.rotate(p)
+    if _close(v, expected):
+        return True, f"120° about (1, 1, 1) cycles the axes: i goes to j, so p′ = {np.round(expected, 6) + 0.0}."
+    full_angle = from_axis_angle(ROTATIONS_2["axis"], 2 * ROTATIONS_2["angle"])
+    if _close(v, full_angle.rotate(p)):
+        return False, ("that is p turned by 240° (or by −120°: the same here). Either the angle was not halved "
+                       "in q = [cos θ/2, sin θ/2 v̂], or you computed q⁻¹ p q, which turns the other way.")
+    if not _close(np.linalg.norm(v), np.linalg.norm(p)):
+        return False, (f"your vector has length {np.linalg.norm(v):.4f}, but a rotation keeps the length 1 of p. "
+                       "Did you normalise the axis (1, 1, 1) to v̂ = (1, 1, 1)/√3?")
+    return False, "not the rotated vector: compute q [0, p] q⁻¹ with q = [cos 60°, sin 60° (1, 1, 1)/√3]."
+
+
+#: rotations-4: first 90° about x, then 90° about y, as one quaternion.
+ROTATIONS_4 = {"first": ((1.0, 0.0, 0.0), np.pi / 2), "second": ((0.0, 1.0, 0.0), np.pi / 2)}
+
+
+@checker("rotations-4")
+def _rotations_4(answer):
+    q = _quaternion(answer)
+    first = from_axis_angle(*ROTATIONS_4["first"])
+    second = from_axis_angle(*ROTATIONS_4["second"])
+    if _same_rotation(q, second * first):
+        return True, "q = q_y q_x: the rotation applied first stands on the right, next to p."
+    if _same_rotation(q, first * second):
+        return False, ("that is q_x q_y, which turns about y first and then about x: wrong multiplication order. "
+                       "In q₂ q₁ p q₁⁻¹ q₂⁻¹ the first rotation sits next to p.")
+    if _same_rotation(q, from_axis_angle(*ROTATIONS_4["second"]) * from_axis_angle((1.0, 0.0, 0.0), np.pi)):
+        return False, "check the half angles: each factor should be [cos 45°, sin 45° axis]."
+    return False, "compose the two rotation quaternions with a Hamilton product: q = q_y q_x."
+
+
+# ------------------------------------------------------------------ slerp (chapter 6)
+#: slerp-1: a third of the way from the identity to 90° about z.
+SLERP_1 = {"q1": Quaternion(1.0, 0.0, 0.0, 0.0), "q2": from_axis_angle((0.0, 0.0, 1.0), np.pi / 2), "t": 1 / 3}
+
+
+@checker("slerp-1")
+def _slerp_1(answer):
+    q = _quaternion(answer)
+    q1, q2, t = SLERP_1["q1"], SLERP_1["q2"], SLERP_1["t"]
+    expected = slerp(q1, q2, t)
+    if _same_rotation(q, expected) and abs(float(q.norm()) - 1) < 1e-6:
+        return True, "a third of 90° is 30° about z: slerp moves at constant angular speed."
+    if _close(q.as_array(), ((1 - t) * q1 + t * q2).as_array()):
+        return False, "that is plain lerp: it leaves the unit sphere and does not turn at constant speed."
+    if _same_rotation(q, nlerp(q1, q2, t)):
+        return False, ("that is nlerp, the normalised straight line: close, but it turns by "
+                       f"{np.degrees(to_axis_angle(q)[1]):.2f}°, not 30°. Use the sine weights of eq. 98.")
+    if _same_rotation(q, expected):
+        return False, f"the right direction, but your quaternion has norm {float(q.norm()):.4f}: slerp stays on the unit sphere."
+    return False, _diagnose_rotation(q, (0.0, 0.0, 1.0), np.pi / 6)
+
+
+#: slerp-2: the halfway orientation between two quaternions whose dot product is negative.
+SLERP_2 = {"q1": from_axis_angle((1.0, 0.0, 0.0), np.radians(10.0)),
+           "q2": -from_axis_angle((0.0, 1.0, 0.0), np.radians(70.0))}
+
+
+@checker("slerp-2")
+def _slerp_2(answer):
+    q = _quaternion(answer)
+    q1, q2 = SLERP_2["q1"], SLERP_2["q2"]
+    if _same_rotation(q, slerp(q1, q2, 0.5)):
+        return True, "halfway along the short way: you flipped q₂ to −q₂ because q₁·q₂ < 0."
+    if _same_rotation(q, slerp(q1, q2, 0.5, shortest=False)):
+        return False, ("that is halfway along the long way round: q₁·q₂ is negative, so replace q₂ by −q₂ first "
+                       "(the same orientation) and slerp again (§7.1.4).")
+    return False, "compute slerp(q₁, q₂, 1/2) after making q₁·q₂ ≥ 0."
+
+
+#: slerp-3: the logarithm of the rotation by 120° about z.
+SLERP_3 = {"q": from_axis_angle((0.0, 0.0, 1.0), 2 * np.pi / 3)}
+
+
+@checker("slerp-3")
+def _slerp_3(answer):
+    q = _quaternion(answer)
+    expected = SLERP_3["q"].log()
+    if _close(q.as_array(), expected.as_array()):
+        return True, "log [cos 60°, sin 60° k] = [0, (π/3) k]: the half angle, in radians, along the axis."
+    if abs(q.s) > 1e-6:
+        return False, "the logarithm of a unit quaternion is pure: its real part is ln|q| = 0 (eq. 93)."
+    if _close(q.as_array(), 2 * expected.as_array()):
+        return False, "that is the full rotation angle 2π/3; the logarithm holds θ of q = [cos θ, sin θ v̂], i.e. half of it."
+    if _close(q.as_array(), np.degrees(expected.as_array())):
+        return False, "the angle must be in radians: 60° is π/3."
+    return False, "write q as [cos θ, sin θ v̂] and read off log q = [0, θ v̂] (eq. 93)."
+
+
+# ------------------------------------------------------------------ squad (chapter 7)
+#: squad-1: the control point s₁ for three keys.
+SQUAD_KEYS = Quaternion.from_array(np.array([
+    from_axis_angle((0.0, 0.0, 1.0), 0.0).as_array(),
+    from_axis_angle((0.0, 0.0, 1.0), np.pi / 2).as_array(),
+    from_axis_angle((1.0, 0.0, 0.0), np.pi / 2).as_array(),
+]))
+
+
+@checker("squad-1")
+def _squad_1(answer):
+    q = _quaternion(answer)
+    keys = SQUAD_KEYS
+    expected = Quaternion.from_array(squad_control_points(keys).as_array()[1])
+    if _same_rotation(q, expected):
+        return True, "s₁ = exp(−(log(q₂q₁⁻¹) + log(q₀q₁⁻¹))/4) q₁ (eq. 101)."
+    q0, q1, q2 = keys[0], keys[1], keys[2]
+    inverse = q1.inverse()
+    tangent = (q2 * inverse).log() + (q0 * inverse).log()
+    if _same_rotation(q, (tangent * 0.25).exp() * q1):
+        return False, "the sign: eq. 101 has exp(−(…)/4), a minus in front."
+    if _same_rotation(q, (tangent * -0.5).exp() * q1):
+        return False, "divide the sum of the logarithms by 4, not by 2."
+    if _same_rotation(q, (tangent * -0.25).exp()):
+        return False, "you forgot the final factor q₁: s₁ = exp(…) q₁."
+    return False, "compute s₁ = exp(−(log(q₂ q₁⁻¹) + log(q₀ q₁⁻¹))/4) q₁ with the core's log and exp."
+
+
+#: squad-2: make a list of keys sign-consistent.
+SQUAD_2_KEYS = np.array([
+    from_axis_angle((0.0, 0.0, 1.0), np.radians(a)).as_array() * sign
+    for a, sign in ((0.0, 1), (60.0, -1), (120.0, -1), (180.0, 1), (240.0, -1))
+])
+
+
+@checker("squad-2")
+def _squad_2(answer):
+    array = np.asarray(answer.as_array() if isinstance(answer, Quaternion) else answer, dtype=object)
+    if array.shape != SQUAD_2_KEYS.shape:
+        return False, f"give all {len(SQUAD_2_KEYS)} keys, as an array of shape {SQUAD_2_KEYS.shape}."
+    given = np.vectorize(lambda v: float(sympy.N(v)), otypes=[float])(array)
+    expected = make_continuous(SQUAD_2_KEYS)
+    for g, k in zip(given, SQUAD_2_KEYS):
+        if not (_close(g, k) or _close(g, -k)):
+            return False, "only flip signs: each key must stay ±itself, or it changes the orientation."
+    if _close(given, expected) or _close(given, -expected):
+        return True, "each key now has a non-negative dot product with the one before it."
+    if _close(given, SQUAD_2_KEYS):
+        return False, "these are the keys as given: flip the sign of each key whose dot product with the previous one is negative."
+    dots = np.einsum("ij,ij->i", given[:-1], given[1:])
+    bad = int(np.argmax(dots < 0))
+    if np.any(dots < 0):
+        return False, (f"keys {bad} and {bad + 1} still have a negative dot product ({dots[bad]:+.3f}). "
+                       "Compare each key with the previous key after its own flip, not with the original list.")
+    return False, "compare each key with the one before it and flip it when the dot product is negative."
+
+
+# ------------------------------------------------------------------ comparison (chapter 8)
+#: comparison-1: the matrix of a quaternion.
+COMPARISON_1 = {"q": from_axis_angle((0.0, 0.0, 1.0), np.pi / 2)}
+
+
+@checker("comparison-1")
+def _comparison_1(answer):
+    m = _numbers(answer, 9, "a 3×3 matrix").reshape(3, 3)
+    expected = to_matrix(COMPARISON_1["q"])
+    if _close(m, expected):
+        return True, "90° about z sends x to y and y to −x: the columns of R are the images of the axes."
+    if _close(m, expected.T):
+        return False, "that is the transpose, the inverse rotation: the columns (not the rows) are the rotated axes."
+    return False, "apply q to i, j and k and put the results in the columns of R."
+
+
+#: comparison-2: a second Euler triple for the same gimbal-locked orientation.
+COMPARISON_2 = {"given": (30.0, 90.0, 10.0)}
+
+
+@checker("comparison-2")
+def _comparison_2(answer):
+    yaw, pitch, roll = _numbers(answer, 3, "(yaw, pitch, roll) in degrees")
+    given = COMPARISON_2["given"]
+    if _close([yaw, pitch, roll], given):
+        return False, "that is the triple you were given: find a different one."
+    target = from_euler(*np.radians(given))
+    mine = from_euler(*np.radians([yaw, pitch, roll]))
+    if _same_rotation(target, mine):
+        return True, (f"yes: at pitch 90° only yaw − roll counts ({yaw:.0f}° − {roll:.0f}° = "
+                      f"{(yaw - roll + 180) % 360 - 180:.0f}°), so infinitely many triples give this orientation.")
+    if np.isclose(pitch, 90.0) and np.isclose((yaw + roll - 40.0 + 180) % 360 - 180, 0.0):
+        return False, "close: at pitch +90° the difference yaw − roll is what counts, not the sum."
+    return False, "keep pitch at 90° and change yaw and roll by the same amount."
+
+
+#: comparison-3: the quaternion of a rotation matrix.
+COMPARISON_3 = {"matrix": to_matrix(from_axis_angle((1.0, 1.0, 0.0), np.radians(60.0)))}
+
+
+@checker("comparison-3")
+def _comparison_3(answer):
+    q = _quaternion(answer)
+    expected = from_matrix(COMPARISON_3["matrix"])
+    if _same_rotation(q, expected):
+        return True, "60° about (1, 1, 0)/√2; q and −q are both right."
+    if _same_rotation(q, expected.conjugate()):
+        return False, "that is the inverse rotation (the conjugate): did you read the matrix transposed?"
+    return False, "read s from the trace, 4s² = 1 + R₀₀ + R₁₁ + R₂₂, then x, y, z from the off-diagonal differences."
