@@ -1,0 +1,412 @@
+"""Teacher and student notebooks (.ipynb) from the book's MyST Markdown chapters.
+
+Run ``python -m quatbook.notebooks`` at the root of the book (where ``_toc.yml`` is).
+For every chapter listed in ``_toc.yml`` it writes two notebooks into
+``_build/notebooks`` (or ``--out DIR``):
+
+* ``<chapter>-teacher.ipynb``: every cell, the solutions included;
+* ``<chapter>-student.ipynb``: the same without the solutions. Each exercise stays
+  in place, with its cell ``answer = ...  # your answer here`` and ``check(...)``.
+
+Both start with a setup cell that installs ``quatbook`` when it is missing (on
+Colab, Binder or a fresh JupyterHub, from the repository in ``_config.yml``),
+selects the inline matplotlib backend (the sliders need no ipympl) and imports
+the checker. Jupyter does not understand MyST's directives and roles, so they
+become plain Markdown: an ``{exercise}`` becomes a bold heading, a
+``{solution}`` a ``<details>`` block, ``{eq}`eq-38``` the text (38).
+
+Cells tagged ``html-slider`` are left out: they are the HTML book's kernel-free
+copies of the live sliders, which the notebook has. Cells tagged ``solution``
+are teacher-only, like the ``{solution-start}`` … ``{solution-end}`` blocks.
+
+The conversion uses jupytext (MyST → notebook) and nbformat (writing .ipynb).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import re
+import sys
+from pathlib import Path
+
+import jupytext
+import nbformat
+import yaml
+
+SETUP_TAG = "quatbook-setup"
+EDITIONS = ("teacher", "student")
+DEFAULT_REPOSITORY = "https://github.com/understanding-quaternions/book"
+
+# An opening fence of a MyST directive: ```{name} argument  or  :::{name} argument
+_OPEN = re.compile(r"^(?P<indent> {0,3})(?P<fence>`{3,}|:{3,})\{(?P<name>[a-zA-Z0-9_:-]+)\}\s*(?P<arg>.*)$")
+_OPTION = re.compile(r"^\s*:(?P<key>[a-zA-Z0-9_-]+):\s*(?P<value>.*)$")
+_ROLE = re.compile(r"\{(?P<name>[a-zA-Z0-9_:-]+)\}`(?P<text>[^`]*)`")
+_EQUATION_LABEL = re.compile(r"\$\$\s*\((?P<label>[^)\s]+)\)\s*$")
+_TARGET = re.compile(r"^\s*\((?P<label>[^)\s]+)\)=\s*$")
+
+_ADMONITIONS = {
+    "note": "Note", "tip": "Tip", "hint": "Hint", "important": "Important", "warning": "Warning",
+    "caution": "Caution", "attention": "Attention", "danger": "Danger", "error": "Error",
+    "seealso": "See also", "admonition": "",
+}
+
+
+# ================================================================== the book
+def find_book_root(start: Path | str = ".") -> Path:
+    """The nearest folder at or above ``start`` that holds ``_toc.yml``.
+
+    Raises
+    ------
+    ValueError
+        If there is none.
+    """
+    start = Path(start).resolve()
+    for folder in (start, *start.parents):
+        if (folder / "_toc.yml").is_file():
+            return folder
+    raise ValueError(f"no _toc.yml in {start} or above it: run this at the root of the book, or pass --book.")
+
+
+def toc_sources(root: Path | str) -> list[Path]:
+    """The source files listed in ``_toc.yml``, in the book's order (root, parts, chapters, sections)."""
+    root = Path(root)
+    toc = yaml.safe_load((root / "_toc.yml").read_text(encoding="utf-8"))
+    names: list[str] = []
+
+    def walk(entry):
+        if isinstance(entry, dict):
+            for key in ("root", "file"):
+                if key in entry:
+                    names.append(entry[key])
+            for key in ("parts", "chapters", "sections"):
+                for child in entry.get(key, []) or []:
+                    walk(child)
+        elif isinstance(entry, list):
+            for child in entry:
+                walk(child)
+
+    walk(toc)
+    sources = []
+    for name in names:
+        matches = [root / f"{name}{suffix}" for suffix in ("", ".md", ".ipynb") if (root / f"{name}{suffix}").is_file()]
+        if not matches:
+            raise ValueError(f"_toc.yml lists {name!r}, but there is no {name}.md in {root}.")
+        sources.append(matches[0])
+    return sources
+
+
+def repository(root: Path | str) -> tuple[str, str]:
+    """The repository URL and branch from ``_config.yml`` (``repository.url`` and ``.branch``)."""
+    config_file = Path(root) / "_config.yml"
+    config = yaml.safe_load(config_file.read_text(encoding="utf-8")) if config_file.is_file() else {}
+    repo = (config or {}).get("repository") or {}
+    return repo.get("url") or DEFAULT_REPOSITORY, repo.get("branch") or "main"
+
+
+def notebook_name(source: Path | str, edition: str) -> str:
+    """``book/05-rotations.md`` → ``05-rotations-student.ipynb``."""
+    if edition not in EDITIONS:
+        raise ValueError(f"the edition is 'teacher' or 'student', not {edition!r}.")
+    return f"{Path(source).stem}-{edition}.ipynb"
+
+
+def is_notebook_source(source: Path | str) -> bool:
+    """True for a notebook worth downloading: a MyST Markdown notebook (it has a kernelspec in its
+    front matter) or an .ipynb, with at least one code cell."""
+    source = Path(source)
+    if source.suffix != ".ipynb":
+        text = source.read_text(encoding="utf-8")
+        if not (text.startswith("---") and "kernelspec:" in text.split("\n---", 1)[0]):
+            return False
+    return any(cell.cell_type == "code" for cell in jupytext.read(source).cells)
+
+
+# ============================================================ the setup cell
+def setup_source(repo_url: str, branch: str = "main") -> str:
+    """The first cell of every notebook: install quatbook if missing, inline plots, import the checker."""
+    requirement = f"quatbook @ git+{repo_url.rstrip('/')}.git@{branch}"
+    return f'''# Run this cell first. It installs quatbook when it is missing (on Colab, Binder or a new JupyterHub).
+import importlib, importlib.util, subprocess, sys
+
+if importlib.util.find_spec("quatbook") is None:
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "{requirement}"], check=True)
+    importlib.invalidate_caches()
+if "google.colab" in sys.modules:  # Colab shows ipywidgets 8 sliders with its custom widget manager
+    from google.colab import output
+    output.enable_custom_widget_manager()
+
+%matplotlib inline
+import quatbook
+from quatbook.exercises import check
+
+print(f"quatbook {{quatbook.__version__}} is ready. The sliders redraw with plain inline matplotlib (no ipympl needed).")'''
+
+
+# ======================================================= MyST → Markdown
+def _parse_directive(lines: list[str], start: int):
+    """The directive opening at ``lines[start]``: (name, argument, options, body lines, index after its end).
+
+    The end is the first line that is only the same fence character, at least as
+    long as the opening fence; a directive that is never closed runs to the end.
+    """
+    opening = _OPEN.match(lines[start])
+    fence = opening["fence"]
+    close = re.compile(rf"^ {{0,3}}{re.escape(fence[0])}{{{len(fence)},}}\s*$")
+    end = start + 1
+    while end < len(lines) and not close.match(lines[end]):
+        end += 1
+    body = lines[start + 1:end]
+    options = {}
+    while body and _OPTION.match(body[0]):
+        option = _OPTION.match(body[0])
+        options[option["key"]] = option["value"].strip()
+        body = body[1:]
+    if body and body[0].strip() == "---":  # YAML-style options block
+        try:
+            stop = body.index("---", 1)
+        except ValueError:
+            stop = 0
+        if stop:
+            options.update(yaml.safe_load("\n".join(body[1:stop])) or {})
+            body = body[stop + 1:]
+    return opening["name"], opening["arg"].strip(), options, body, min(end + 1, len(lines))
+
+
+def _roles(text: str) -> str:
+    """Replace MyST roles by plain text: {eq}`eq-38` → (38), {math}`x` → $x$, {ref}`text <label>` → text."""
+
+    def replace(match):
+        name, text = match["name"], match["text"]
+        shown = re.sub(r"\s*<[^>]*>\s*$", "", text).strip() or text
+        if name == "eq":
+            number = re.fullmatch(r"eq-(\d+)", text.strip())
+            return f"({number[1]})" if number else f"({text})"
+        if name == "math":
+            return f"${text}$"
+        if name in ("code", "kbd", "file", "command", "samp"):
+            return f"`{text}`"
+        if name in ("sub", "sup", "abbr"):
+            return shown
+        return shown.lstrip("~")
+
+    return _ROLE.sub(replace, text)
+
+
+def _equation(lines: list[str]) -> list[str]:
+    """``$$ … $$ (eq-38)`` → ``$$ … \\tag{38} $$`` (Jupyter's MathJax knows \\tag, not MyST labels)."""
+    out = []
+    for line in lines:
+        label = _EQUATION_LABEL.search(line)
+        if label:
+            number = re.fullmatch(r"eq-(\d+)", label["label"])
+            tag = f" \\tag{{{number[1]}}}" if number else ""
+            line = line[: label.start()] + f"{tag} $$"
+        out.append(line)
+    return out
+
+
+def myst_to_markdown(text: str, edition: str = "teacher", state: dict | None = None) -> str:
+    """Turn one Markdown cell's MyST into Markdown that Jupyter and Colab render.
+
+    ``state["in_solution"]`` carries a gated ``{solution-start}`` across cells:
+    for students everything from ``{solution-start}`` to ``{solution-end}`` is dropped.
+    """
+    state = state if state is not None else {"in_solution": False}
+    lines = text.split("\n")
+    out: list[str] = []
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        opening = _OPEN.match(line)
+        if state["in_solution"] and edition == "student":
+            if opening and opening["name"] == "solution-end":
+                _, _, _, _, i = _parse_directive(lines, i)
+                state["in_solution"] = False
+            else:
+                i += 1
+            continue
+        if not opening:
+            if _TARGET.match(line) or re.match(r"^%(?!%)", line):  # (label)= targets and % comments
+                i += 1
+                continue
+            out.append(line)
+            i += 1
+            continue
+        name, argument, options, body, i = _parse_directive(lines, i)
+        out.extend(_directive(name, argument, options, body, edition, state))
+    result = "\n".join(out)
+    result = "\n".join(_equation(result.split("\n")))
+    return re.sub(r"\n{3,}", "\n\n", _roles(result)).strip("\n")
+
+
+def _directive(name, argument, options, body, edition, state) -> list[str]:
+    inner = myst_to_markdown("\n".join(body), edition, {"in_solution": False}).split("\n") if body else []
+    title = _roles(argument)
+    if name in ("exercise", "exercise-start"):
+        heading = "**✏️ Exercise" + (f": {title}**" if title else "**")
+        return ["", heading, "", *inner, ""]
+    if name == "exercise-end":
+        return []
+    if name == "solution":
+        if edition == "student":
+            return []
+        return ["", "<details><summary><b>Solution</b> (click to show)</summary>", "", *inner, "", "</details>", ""]
+    if name == "solution-start":
+        if edition == "student":
+            state["in_solution"] = True
+            return []
+        return ["", "**Solution** (the code cells below, up to *end of solution*):", "", *inner, ""]
+    if name == "solution-end":
+        return [] if edition == "student" else ["", "*(end of solution)*", ""]
+    if name in ("math",):
+        label = options.get("label", "")
+        number = re.fullmatch(r"eq-(\d+)", str(label))
+        tag = f"\\tag{{{number[1]}}}" if number else ""
+        return ["", "$$", *body, tag, "$$", ""] if tag else ["", "$$", *body, "$$", ""]
+    if name in ("code-block", "code", "sourcecode"):
+        return ["", f"```{argument}", *body, "```", ""]
+    if name in ("figure", "image"):
+        alt = options.get("alt", "")
+        caption = " ".join(inner).strip()
+        return ["", f"![{alt or caption}]({argument})", "", f"*{caption}*" if caption else "", ""]
+    if name in _ADMONITIONS or name in ("dropdown", "margin", "sidebar", "epigraph", "topic", "proof:proof"):
+        label = _ADMONITIONS.get(name) or title or name.capitalize()
+        if name == "admonition" or (title and name not in _ADMONITIONS):
+            label = title or label
+        quoted = [f"> {line}" if line else ">" for line in inner]
+        return ["", f"> **{label}**", ">", *quoted, ""]
+    if name.startswith("glue"):
+        return [f"*(see the HTML book for the figure {argument})*"] if name != "glue:math" else []
+    return ["", *( [f"**{title}**", ""] if title else []), *inner, ""]
+
+
+# ======================================================= notebook editions
+def _tags(cell) -> list[str]:
+    return list(cell.get("metadata", {}).get("tags", []))
+
+
+def _clean_metadata(notebook) -> None:
+    notebook.metadata.pop("jupytext", None)
+    notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    notebook.metadata["language_info"] = {"name": "python", "pygments_lexer": "ipython3"}
+
+
+def make_edition(notebook, edition: str, repo_url: str = DEFAULT_REPOSITORY, branch: str = "main", title: str = ""):
+    """The teacher or student notebook made from a chapter read by jupytext.
+
+    Parameters
+    ----------
+    notebook : nbformat.NotebookNode
+        The chapter, as ``jupytext.read("book/05-rotations.md")`` returns it.
+    edition : {"teacher", "student"}
+        Teachers get everything; students get no solutions.
+    repo_url, branch : str
+        Where the setup cell installs quatbook from when it is missing.
+
+    Returns
+    -------
+    nbformat.NotebookNode
+        A new notebook with no outputs; the input is not changed.
+    """
+    if edition not in EDITIONS:
+        raise ValueError(f"the edition is 'teacher' or 'student', not {edition!r}.")
+    source = copy.deepcopy(notebook)
+    cells = []
+    state = {"in_solution": False}
+    for cell in source.cells:
+        tags = _tags(cell)
+        if cell.cell_type == "markdown":
+            cell.source = myst_to_markdown(cell.source, edition, state)
+            if cell.source.strip():
+                cells.append(cell)
+            continue
+        if state["in_solution"] and edition == "student":
+            continue
+        if "html-slider" in tags:
+            continue
+        if "solution" in tags and edition == "student":
+            continue
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+        cells.append(cell)
+    setup = nbformat.v4.new_code_cell(setup_source(repo_url, branch), metadata={"tags": [SETUP_TAG]})
+    if edition == "student":
+        note = (
+            f"*Student notebook{': ' + title if title else ''}.* The solutions are not in this notebook. In each "
+            "exercise, replace the `...` in `answer = ...  # your answer here` with your answer and run the cell: "
+            "`check(...)` tells you whether it is right, and if not, why."
+        )
+    else:
+        note = (
+            f"*Teacher notebook{': ' + title if title else ''}.* Everything is here, the solutions included; "
+            "hand out the student notebook of the same chapter, which has no solutions."
+        )
+    source.cells = [setup, nbformat.v4.new_markdown_cell(note), *cells]
+    _clean_metadata(source)
+    source.nbformat, source.nbformat_minor = 4, 5
+    for n, cell in enumerate(source.cells):  # cell ids that stay the same from one build to the next
+        cell["id"] = f"{edition}-{n:03d}"
+    return source
+
+
+def _title(notebook) -> str:
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            heading = re.search(r"^#\s+(.+)$", cell.source, re.M)
+            if heading:
+                return heading[1].strip()
+    return ""
+
+
+def write_notebooks(source: Path | str, out_dir: Path | str, repo_url: str = DEFAULT_REPOSITORY, branch: str = "main") -> list[Path]:
+    """Write ``<chapter>-teacher.ipynb`` and ``<chapter>-student.ipynb`` for one chapter; return their paths."""
+    source, out_dir = Path(source), Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    chapter = jupytext.read(source)
+    title = _title(chapter)
+    written = []
+    for edition in EDITIONS:
+        path = out_dir / notebook_name(source, edition)
+        nbformat.write(make_edition(chapter, edition, repo_url, branch, title), path)
+        written.append(path)
+    return written
+
+
+def build_all(root: Path | str = ".", out_dir: Path | str | None = None, only: list[str] | None = None) -> list[Path]:
+    """Write both notebooks for every notebook chapter in ``_toc.yml`` (or those whose name contains one of ``only``)."""
+    root = find_book_root(root)
+    out_dir = Path(out_dir) if out_dir else root / "_build" / "notebooks"
+    repo_url, branch = repository(root)
+    written = []
+    for source in toc_sources(root):
+        if not is_notebook_source(source):
+            continue
+        if only and not any(o in source.stem for o in only):
+            continue
+        written += write_notebooks(source, out_dir, repo_url, branch)
+    return written
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m quatbook.notebooks",
+        description="Write teacher (.ipynb with solutions) and student (.ipynb without) notebooks for every chapter in _toc.yml.",
+    )
+    parser.add_argument("chapters", nargs="*", help="only chapters whose file name contains one of these, e.g. 05 slerp")
+    parser.add_argument("--book", default=".", help="the book's root folder, where _toc.yml is (default: here or above)")
+    parser.add_argument("--out", default=None, help="where to write the notebooks (default: <book>/_build/notebooks)")
+    args = parser.parse_args(argv)
+    try:
+        written = build_all(args.book, args.out, args.chapters or None)
+    except ValueError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    for path in written:
+        print(path)
+    print(f"{len(written)} notebooks written.", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
