@@ -29,7 +29,18 @@ html:
   use_issues_button: false
   use_edit_page_button: false
 
+# Launch buttons (plain links: nothing is fetched until a reader clicks one). A teacher sets
+# jupyterhub_url to the class hub, e.g. https://hub.example.edu; empty hides that button.
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: https://mybinder.org
+  colab_url: https://colab.research.google.com
+  jupyterhub_url: ""
+  thebe: false
+
 sphinx:
+  local_extensions:
+    notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
   extra_extensions:
     - sphinx_exercise
   config:
