@@ -4,7 +4,8 @@ author: The Understanding Quaternions team
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, README.md, .ci, tests, benchmarks, src, "**.ipynb_checkpoints"]
+exclude_patterns: [_build, README.md, .ci, tests, benchmarks, src, "**.ipynb_checkpoints", .pytest_cache, .hypothesis,
+                   .benchmarks, .make, book/_static, book/_ext]
 
 execute:
   execute_notebooks: cache
@@ -28,6 +29,7 @@ html:
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
+  favicon: book/_static/favicon.svg   # a local icon (else browsers ask for /favicon.ico)
 
 # Launch buttons (plain links: nothing is fetched until a reader clicks one). A teacher sets
 # jupyterhub_url to the class hub, e.g. https://hub.example.edu; empty hides that button.
@@ -39,7 +41,9 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  # book/_ext/offline_assets.py: one shared local plotly.js, and a build warning for anything remote.
   local_extensions:
+    offline_assets: book/_ext
     notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
   extra_extensions:
     - sphinx_exercise
@@ -48,3 +52,12 @@ sphinx:
     nb_execution_show_tb: true
     math_numfig: true
     numfig: true
+    # The book works offline: every script, font and style sheet is served by the book itself.
+    html_static_path: [book/_static]
+    html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
+    mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)
+    nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
+                                                 # live widgets are notebook-only (remove-cell)
+    # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book
+    # renders the text/html. An output with nothing renderable still warns (mystnb.mime_priority).
+    suppress_warnings: [mystnb.unknown_mime_type]

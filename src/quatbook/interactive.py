@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import itertools
+import json
 from typing import Callable, Iterable, Sequence
 
 import numpy as np
@@ -87,27 +88,81 @@ def _numeric(value) -> bool:
 
 
 class PlotlyHTML:
-    """A plotly figure shown as a bare ``<div>``: the page supplies plotly.js once.
+    """A plotly figure for both kinds of reader, without plotly.js inside.
 
-    In the HTML book the shared local plotly.js renders it; in JupyterLab the
-    plotly mimetype renders it as well.
+    It offers two representations and lets the front end choose:
+
+    * ``application/vnd.plotly.v1+json``: the figure itself, which JupyterLab,
+      Notebook 7 and VS Code draw with their own plotly renderer;
+    * ``text/html``: a ``<div>`` and a short script calling ``Plotly.newPlot``.
+      The HTML book picks this one (MyST-NB renders ``text/html`` before
+      unknown types) and loads one shared local copy of plotly.js on each page
+      that has a figure (``book/_ext/offline_assets.py``), so the page works
+      with no network. A front end that shows only HTML and has no plotly.js
+      (e.g. Colab) gets plotly.js from its CDN as a last resort; in the book
+      that branch never runs, and the browser tests check that no request
+      leaves the machine.
     """
 
     def __init__(self, figure: go.Figure):
         self.figure = figure
 
+    def _figure_dict(self) -> dict:
+        import plotly.io as pio
+
+        return json.loads(pio.to_json(self.figure, validate=False))
+
+    def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
+        figure = self._figure_dict()
+        figure["config"] = dict(PLOTLY_CONFIG)
+        return {"application/vnd.plotly.v1+json": figure, "text/html": self._repr_html_()}
+
     def _repr_html_(self) -> str:
+        from plotly.offline import get_plotlyjs_version
+
         div_id = f"quatbook-figure-{next(_figure_ids)}"
-        return self.figure.to_html(
-            full_html=False,
-            include_plotlyjs=False,
-            div_id=div_id,
-            config={"displaylogo": False, "responsive": True},
+        figure = self._figure_dict()
+        height = figure.get("layout", {}).get("height")
+        style = f"height:{height}px; width:100%;" if height else "width:100%;"
+
+        def as_json(value) -> str:
+            # "</" would end the <script> element early inside an HTML page.
+            return json.dumps(value, separators=(",", ":")).replace("</", "<\\/")
+
+        frames = figure.get("frames")
+        add_frames = f".then(function () {{ return Plotly.addFrames(div, {as_json(frames)}); }})" if frames else ""
+        fallback = f"https://cdn.plot.ly/plotly-{get_plotlyjs_version()}.min.js"
+        return (
+            f'<div id="{div_id}" class="quatbook-plotly" style="{style}"></div>\n'
+            '<script type="text/javascript">\n'
+            "(function () {\n"
+            f'  var div = document.getElementById("{div_id}");\n'
+            "  function draw() {\n"
+            f"    Plotly.newPlot(div, {as_json(figure.get('data', []))}, {as_json(figure.get('layout', {}))}, "
+            f"{as_json(PLOTLY_CONFIG)}){add_frames};\n"
+            "  }\n"
+            "  if (window.Plotly) { draw(); return; }\n"
+            "  // Only outside the book (which always loads its local plotly.js first).\n"
+            '  var script = document.createElement("script");\n'
+            f'  script.src = "{fallback}";\n'
+            "  script.onload = draw;\n"
+            "  document.head.appendChild(script);\n"
+            "})();\n"
+            "</script>"
         )
 
 
+#: The plotly config of every book figure: no plotly logo, no link to plotly's cloud.
+PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False}
+
+
 def show(figure: go.Figure) -> PlotlyHTML:
-    """Display a plotly figure for the HTML book (use as the last line of a cell)."""
+    """Display a plotly figure in the HTML book and in a live notebook (last line of a cell).
+
+    The book's pages share one local plotly.js; notebooks use their own plotly renderer.
+    """
+    if not isinstance(figure, go.Figure):
+        raise ValueError(f"show() expects a plotly Figure (e.g. from slider_figure), got {type(figure).__name__}.")
     return PlotlyHTML(figure)
 
 

@@ -1,0 +1,450 @@
+"""Open the built HTML book in a real browser with the network cut off, and say what works.
+
+Shared by ``tests/test_browser.py`` (which asserts) and ``benchmarks/page_weight.py``
+(which measures). The browser is Debian's Chromium driven by Playwright's Python
+package; the book is served from a thread on 127.0.0.1, and every request for any
+other address is blocked (and counted) before it leaves the machine.
+
+Environment variables
+---------------------
+QUATBOOK_HTML
+    A built ``_build/html`` folder to use as it is (for example
+    ``/tmp/build-html/_build/html``). Without it the repository's own
+    ``_build/html`` is used, and (re)built first if any source is newer.
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import io
+import os
+import re
+import subprocess
+import sys
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+CHROMIUM = "/usr/bin/chromium"
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    # Belt and braces: no host name but 127.0.0.1 resolves, even for a request the routes missed.
+    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1",
+]
+LOCAL_HOSTS = {"127.0.0.1"}
+VIEWPORT = {"width": 1280, "height": 900}
+
+#: TeX that MathJax should have replaced; found in a page's text it means the maths did not render.
+RAW_TEX = re.compile(r"\$\$|\\\(|\\\)|\\\[|\\\]|\\begin\{|\$[^$\n]*\\[A-Za-z]+[^$\n]*\$")
+
+
+# ----------------------------------------------------------------------------- the pages
+def toc_pages(book_root: Path = REPO) -> list[str]:
+    """Every document listed in the book's ``_toc.yml``, in order (e.g. ``"book/intro"``)."""
+    toc = yaml.safe_load((Path(book_root) / "_toc.yml").read_text(encoding="utf-8"))
+    pages: list[str] = []
+
+    def walk(entry):
+        if isinstance(entry, list):
+            for item in entry:
+                walk(item)
+        elif isinstance(entry, dict):
+            if "file" in entry:
+                pages.append(str(entry["file"]).removesuffix(".md").removesuffix(".ipynb"))
+            for key in ("parts", "chapters", "sections"):
+                walk(entry.get(key, []))
+
+    pages.append(str(toc["root"]).removesuffix(".md").removesuffix(".ipynb"))
+    walk(toc)
+    return pages
+
+
+def page_url_path(page: str) -> str:
+    """The URL path of a document's HTML page, e.g. ``book/intro`` → ``book/intro.html``."""
+    return f"{page}.html"
+
+
+# ----------------------------------------------------------------------------- the build
+SOURCE_GLOBS = ("_config.yml", "_toc.yml", "requirements.txt", "book/**/*", "src/quatbook/**/*.py")
+
+
+def newest_source_mtime(book_root: Path = REPO) -> float:
+    newest = 0.0
+    for pattern in SOURCE_GLOBS:
+        for path in Path(book_root).glob(pattern):
+            if path.is_file() and "__pycache__" not in path.parts and ".ipynb_checkpoints" not in path.parts:
+                newest = max(newest, path.stat().st_mtime)
+    return newest
+
+
+def build_time(html: Path) -> float:
+    """When the HTML was last built: Sphinx rewrites searchindex.js on every build."""
+    marker = Path(html) / "searchindex.js"
+    return marker.stat().st_mtime if marker.is_file() else 0.0
+
+
+def is_fresh(html: Path, book_root: Path = REPO) -> bool:
+    return (Path(html) / "index.html").is_file() and build_time(html) >= newest_source_mtime(book_root)
+
+
+@dataclass
+class Build:
+    html: Path
+    built_now: bool
+    returncode: int = 0
+    log_tail: str = ""
+
+
+def ensure_build(book_root: Path = REPO) -> Build:
+    """The HTML to test: $QUATBOOK_HTML as it is, else the repository's _build/html, rebuilt if stale."""
+    if os.environ.get("QUATBOOK_HTML"):
+        html = Path(os.environ["QUATBOOK_HTML"]).resolve()
+        if not (html / "index.html").is_file():
+            raise FileNotFoundError(f"QUATBOOK_HTML={html} holds no built book (no index.html).")
+        return Build(html, built_now=False)
+    html = Path(book_root) / "_build" / "html"
+    if is_fresh(html, book_root):
+        return Build(html, built_now=False)
+    command = ["jupyter-book", "build", str(book_root), "-W", "-n", "--keep-going"]
+    result = subprocess.run(command, cwd=book_root, capture_output=True, text=True)
+    log = result.stdout + result.stderr
+    tail = "\n".join(line for line in log.splitlines()[-60:])
+    if not (html / "index.html").is_file():
+        raise RuntimeError(f"`{' '.join(command)}` produced no HTML:\n{tail}")
+    return Build(html, built_now=True, returncode=result.returncode, log_tail=tail)
+
+
+# ----------------------------------------------------------------------------- the server
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, format, *args):  # noqa: A002 - the base class's name
+        pass
+
+
+class LocalServer:
+    """Serve a folder on 127.0.0.1 (a free port) from a daemon thread; use as a context manager."""
+
+    def __init__(self, directory: Path):
+        handler = functools.partial(_QuietHandler, directory=str(directory))
+        self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/"
+        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
+
+    def __enter__(self) -> "LocalServer":
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.httpd.shutdown()
+        self.httpd.server_close()
+        self.thread.join(timeout=5)
+
+
+def launch_chromium(playwright):
+    if not Path(CHROMIUM).exists():
+        raise FileNotFoundError(f"{CHROMIUM} is missing: `apt-get install chromium` (make browser does it).")
+    return playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+
+
+# ----------------------------------------------------------------------------- offline guard
+def is_local(url: str) -> bool:
+    parts = urlsplit(url)
+    if parts.scheme in ("data", "blob", "about", "javascript"):
+        return True
+    return parts.hostname in LOCAL_HOSTS
+
+
+class OfflineContext:
+    """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted."""
+
+    def __init__(self, browser):
+        self.context = browser.new_context(viewport=VIEWPORT, service_workers="block")
+        self.blocked: list[str] = []
+        self.requested_elsewhere: list[str] = []
+        self.context.route("**/*", self._route)
+        self.context.route_web_socket(re.compile(".*"), self._route_websocket)
+        self.context.on("request", self._on_request)
+
+    def _route(self, route):
+        url = route.request.url
+        if is_local(url):
+            route.continue_()
+        else:
+            self.blocked.append(url)
+            route.abort("blockedbyclient")
+
+    def _route_websocket(self, ws):
+        # Not connected to any server: the socket never leaves the browser.
+        if not is_local(ws.url):
+            self.blocked.append(ws.url)
+        ws.close()
+
+    def _on_request(self, request):
+        if not is_local(request.url):
+            self.requested_elsewhere.append(request.url)
+
+    def external(self) -> list[str]:
+        """Every distinct non-local address the pages asked for (all were blocked)."""
+        return sorted(set(self.blocked) | set(self.requested_elsewhere))
+
+    def close(self):
+        self.context.close()
+
+
+# ----------------------------------------------------------------------------- page checks
+@dataclass
+class SliderResult:
+    figure: int
+    slider: int
+    steps: int
+    labels: list[str]
+    prefix: str
+    moved: bool = False
+    changed: bool = False
+    note: str = ""
+
+
+@dataclass
+class PageReport:
+    url: str
+    status: int | None = None
+    load_ms: float = 0.0
+    interactive_ms: float = 0.0
+    errors: list[str] = field(default_factory=list)
+    external: list[str] = field(default_factory=list)
+    failed_local: list[str] = field(default_factory=list)
+    math_elements: int = 0
+    math_rendered: int = 0
+    math_errors: int = 0
+    raw_tex: list[str] = field(default_factory=list)
+    figures: int = 0
+    figures_drawn: int = 0
+    broken_images: list[str] = field(default_factory=list)
+    dead_widgets: int = 0
+    sliders: list[SliderResult] = field(default_factory=list)
+    local_paths: set[str] = field(default_factory=set)  # URL paths the page loaded from the book
+
+    @property
+    def sliders_moved(self) -> int:
+        return sum(s.moved and s.changed for s in self.sliders)
+
+    def problems(self) -> list[str]:
+        """Everything that is wrong on this page, in words (empty when the page works)."""
+        out = []
+        if self.status != 200:
+            out.append(f"HTTP status {self.status}")
+        out += [f"page error: {e}" for e in self.errors]
+        out += [f"request left the machine: {u}" for u in self.external]
+        out += [f"local request failed: {u}" for u in self.failed_local]
+        if self.math_rendered < self.math_elements:
+            out.append(f"MathJax rendered {self.math_rendered} of {self.math_elements} maths elements")
+        if self.math_errors:
+            out.append(f"{self.math_errors} MathJax TeX error(s) (mjx-merror)")
+        out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
+        if self.figures_drawn < self.figures:
+            out.append(f"only {self.figures_drawn} of {self.figures} plotly figures drawn")
+        out += [f"image not shown: {src}" for src in self.broken_images]
+        if self.dead_widgets:
+            out.append(f"{self.dead_widgets} ipywidgets output(s) shown (dead without a kernel)")
+        for s in self.sliders:
+            if not (s.moved and s.changed):
+                out.append(
+                    f"figure {s.figure} slider {s.slider} ({s.prefix}{s.labels[:1]}…): "
+                    f"{'moved' if s.moved else 'did not move'}, figure {'changed' if s.changed else 'unchanged'}"
+                    + (f" ({s.note})" if s.note else "")
+                )
+        return out
+
+
+_READY_JS = """
+async () => {
+  await document.fonts.ready;
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+  // Without plotly.js nothing will draw: do not wait for it (the figures are reported undrawn).
+  const deadline = performance.now() + (window.Plotly ? 10000 : 0);
+  const drawn = () => Array.from(document.querySelectorAll('.quatbook-plotly, .plotly-graph-div'))
+      .every(d => d._fullLayout && d.querySelector('.main-svg'));
+  while (!drawn() && performance.now() < deadline) { await new Promise(r => setTimeout(r, 20)); }
+  await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  return performance.now();
+}
+"""
+
+_INSPECT_JS = r"""
+() => {
+  const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
+  const maths = Array.from(article.querySelectorAll('.math'));
+  const clone = article.cloneNode(true);
+  clone.querySelectorAll('pre, code, script, style, mjx-container, .highlight, textarea').forEach(e => e.remove());
+  const figures = Array.from(document.querySelectorAll('.quatbook-plotly, .plotly-graph-div'));
+  return {
+    math_elements: maths.length,
+    math_rendered: maths.filter(m => m.querySelector('mjx-container')).length,
+    math_errors: article.querySelectorAll('mjx-merror').length,
+    text: clone.textContent,
+    figures: figures.length,
+    figures_drawn: figures.filter(d => d._fullLayout && d.querySelector('.main-svg')).length,
+    broken_images: Array.from(article.querySelectorAll('img'))
+        .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src')),
+    dead_widgets: document.querySelectorAll(
+        'script[type="application/vnd.jupyter.widget-view+json"], script[type="application/vnd.jupyter.widget-state+json"], .jupyter-widgets').length,
+  };
+}
+"""
+
+_SLIDERS_JS = """
+() => Array.from(document.querySelectorAll('.js-plotly-plot')).map((div, f) => {
+  div.setAttribute('data-quatbook-index', f);
+  const sliders = (div._fullLayout && div._fullLayout.sliders) || [];
+  return sliders.filter(s => s.visible !== false).map(s => ({
+    steps: s.steps.filter(t => t.visible !== false).length,
+    active: s.active,
+    labels: s.steps.map(t => t.label),
+    prefix: (s.currentvalue && s.currentvalue.prefix) || '',
+  }));
+})
+"""
+
+
+def _screenshot_without_sliders(page, figure_index: int) -> bytes:
+    """The figure's pixels, with its slider and button areas painted over (they move by design)."""
+    from PIL import Image, ImageDraw
+
+    div = page.locator(f'[data-quatbook-index="{figure_index}"]')
+    png = div.screenshot(animations="disabled")
+    boxes = page.evaluate(
+        """(f) => {
+          const div = document.querySelector(`[data-quatbook-index="${f}"]`);
+          const origin = div.getBoundingClientRect();
+          return Array.from(div.querySelectorAll('.slider-container, .updatemenu-container, .modebar-container'))
+            .map(e => e.getBoundingClientRect())
+            .map(r => [r.left - origin.left, r.top - origin.top, r.right - origin.left, r.bottom - origin.top]);
+        }""",
+        figure_index,
+    )
+    image = Image.open(io.BytesIO(png)).convert("RGB")
+    scale = image.width / max(1.0, div.bounding_box()["width"])
+    draw = ImageDraw.Draw(image)
+    margin = 8  # the grip at an end of the rail, and its anti-aliasing, reach a little outside the box
+    for left, top, right, bottom in boxes:
+        box = [(left - margin) * scale, (top - margin) * scale, (right + margin) * scale, (bottom + margin) * scale]
+        draw.rectangle(box, fill=(255, 0, 255))
+    return image.tobytes()
+
+
+def move_slider(page, figure_index: int, slider_index: int, info: dict) -> SliderResult:
+    """Click another step of one plotly slider, then compare the figure with what it was."""
+    result = SliderResult(figure_index, slider_index, info["steps"], info["labels"], info["prefix"])
+    if info["steps"] < 2:
+        result.note = "fewer than two steps"
+        return result
+    div = page.locator(f'[data-quatbook-index="{figure_index}"]')
+    div.scroll_into_view_if_needed()
+    group = div.locator(".slider-group").nth(slider_index)
+    ticks = group.locator(".slider-tick-rect")
+    target = (info["active"] + max(1, info["steps"] // 2)) % info["steps"]
+    page.mouse.move(0, 0)  # a hover label would change the picture by itself
+    before = _screenshot_without_sliders(page, figure_index)
+    rail = group.locator(".slider-rail-touch-rect").bounding_box()
+    if ticks.count() == info["steps"]:
+        tick = ticks.nth(target).bounding_box()
+        x = tick["x"] + tick["width"] / 2
+    else:  # plotly draws a tick per step; fall back on the rail's geometry
+        x = rail["x"] + rail["width"] * (0.1 + 0.8 * target / (info["steps"] - 1))
+    page.mouse.click(x, rail["y"] + rail["height"] / 2)
+    page.mouse.move(0, 0)
+    active = page.evaluate(
+        "([f, s]) => document.querySelector(`[data-quatbook-index=\"${f}\"]`)._fullLayout.sliders"
+        ".filter(t => t.visible !== false)[s].active",
+        [figure_index, slider_index],
+    )
+    result.moved = active != info["active"]
+    if not result.moved:
+        result.note = f"a click on step {target} left the slider at step {active}"
+        return result
+    # Plotly redraws (WebGL scenes too) on the next frames: look a few times before giving up.
+    for _ in range(8):
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        if _screenshot_without_sliders(page, figure_index) != before:
+            result.changed = True
+            break
+        page.wait_for_timeout(100)
+    if not result.changed:
+        result.note = f"step {info['labels'][info['active']]!r} → {info['labels'][active]!r} drew the same picture"
+    return result
+
+
+def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> PageReport:
+    """Open one page offline and report what renders and what moves."""
+    report = PageReport(url)
+    page = offline.context.new_page()
+    page.on("pageerror", lambda error: report.errors.append(str(error)))
+    page.on("console", lambda msg: report.errors.append(f"console {msg.type}: {msg.text}") if msg.type == "error" else None)
+
+    def finished(response):
+        if is_local(response.url):
+            report.local_paths.add(urlsplit(response.url).path)
+            if response.status >= 400:
+                report.failed_local.append(f"{response.url} (HTTP {response.status})")
+
+    page.on("response", finished)
+    page.on("requestfailed", lambda r: report.failed_local.append(f"{r.url} ({r.failure})") if is_local(r.url) else None)
+    external_before = set(offline.external())
+    try:
+        response = page.goto(url, wait_until="load", timeout=30_000)
+        report.status = response.status if response else None
+        report.load_ms = page.evaluate("performance.getEntriesByType('navigation')[0].loadEventEnd")
+        report.interactive_ms = page.evaluate(_READY_JS)
+        seen = page.evaluate(_INSPECT_JS)
+        for key in ("math_elements", "math_rendered", "math_errors", "figures", "figures_drawn", "broken_images", "dead_widgets"):
+            setattr(report, key, seen[key])
+        report.raw_tex = sorted(set(m.group(0)[:60] for m in RAW_TEX.finditer(seen["text"])))
+        if move_sliders:
+            for f, sliders in enumerate(page.evaluate(_SLIDERS_JS)):
+                for s, info in enumerate(sliders):
+                    report.sliders.append(move_slider(page, f, s, info))
+            page.wait_for_timeout(50)  # let errors from the redraws arrive
+    finally:
+        page.close()
+    report.external = sorted(set(offline.external()) - external_before)
+    return report
+
+
+def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:
+    """Search the book for ``query``; return the number of results and the page errors."""
+    errors: list[str] = []
+    page = offline.context.new_page()
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.on("console", lambda msg: errors.append(f"console {msg.type}: {msg.text}") if msg.type == "error" else None)
+    try:
+        page.goto(f"{base_url}search.html?q={query}", wait_until="load")
+        try:
+            page.wait_for_function("document.querySelectorAll('#search-results li').length > 0", timeout=15_000)
+        except Exception:  # noqa: BLE001 - zero results is reported, not raised
+            pass
+        count = page.evaluate("document.querySelectorAll('#search-results li').length")
+    finally:
+        page.close()
+    return count, errors
+
+
+def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
+    for r in reports:
+        for p in r.problems():
+            print(f"{r.url}: {p}", file=file)
+
+
+__all__ = [
+    "REPO", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
+    "check_page", "check_search", "ensure_build", "is_fresh", "launch_chromium", "page_url_path",
+    "toc_pages",
+]

@@ -1,0 +1,187 @@
+"""The built HTML book in a real browser with the network cut off.
+
+For every page that ``_toc.yml`` lists: no page or console error, no request
+leaves the machine, MathJax rendered the maths, every plotly slider moves and
+changes its figure, images and figures appear, no dead ipywidget is shown. The
+search page finds "quaternion".
+
+The book is built first when ``_build/html`` is missing or older than a source
+(see ``tests/browser_support.py``); set ``QUATBOOK_HTML`` to test another build,
+and ``QUATBOOK_BOOK`` to another book root (whose ``_toc.yml`` lists the pages).
+
+The last tests feed the same checks small hand-made pages that are broken on
+purpose, so that a check which cannot fail would show up here.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import plotly.graph_objects as go
+import pytest
+
+from browser_support import (
+    REPO,
+    LocalServer,
+    OfflineContext,
+    check_page,
+    check_search,
+    ensure_build,
+    launch_chromium,
+    page_url_path,
+    toc_pages,
+)
+
+BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
+PAGES = toc_pages(BOOK)
+
+
+@pytest.fixture(scope="session")
+def book_build():
+    return ensure_build(BOOK)
+
+
+@pytest.fixture(scope="session")
+def site(book_build):
+    with LocalServer(book_build.html) as server:
+        yield server
+
+
+@pytest.fixture(scope="session")
+def browser():
+    playwright_api = pytest.importorskip("playwright.sync_api")
+    with playwright_api.sync_playwright() as playwright:
+        browser = launch_chromium(playwright)
+        yield browser
+        browser.close()
+
+
+@pytest.fixture
+def offline(browser):
+    context = OfflineContext(browser)
+    yield context
+    context.close()
+
+
+# ------------------------------------------------------------------------------ the book
+def test_book_build_is_clean(book_build):
+    if not book_build.built_now:
+        pytest.skip(f"reused the fresh build in {book_build.html}")
+    assert book_build.returncode == 0, f"jupyter-book build -W failed:\n{book_build.log_tail}"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_works_offline(page, site, offline):
+    report = check_page(offline, site.url + page_url_path(page))
+    problems = report.problems()
+    assert not problems, f"{page}:\n  " + "\n  ".join(problems)
+
+
+def test_search_page_finds_quaternion(site, offline):
+    results, errors = check_search(offline, site.url, "quaternion")
+    assert not errors, errors
+    assert results > 0, "search.html?q=quaternion found nothing"
+    assert not offline.external(), offline.external()
+
+
+def test_plotly_js_is_shared(book_build):
+    """One copy of plotly.js for the whole book, and none inside a page."""
+    html = Path(book_build.html)
+    copies = [p for p in html.rglob("*.js") if p.name.startswith("plotly") and p.stat().st_size > 1_000_000]
+    assert [p.relative_to(html).as_posix() for p in copies] == ["_static/vendor/plotly/plotly.min.js"]
+    for page in PAGES:
+        text = (html / page_url_path(page)).read_text(encoding="utf-8")
+        assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.interactive.show"
+        if "Plotly.newPlot" in text:
+            assert "_static/vendor/plotly/plotly.min.js" in text, f"{page} draws plotly figures without plotly.js"
+
+
+# ------------------------------------------------------------- the checks can fail
+PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotly.min.js"
+MATHJAX = REPO / "book" / "_static" / "vendor" / "mathjax"
+
+
+def _page(head: str, body: str) -> str:
+    return f"<!DOCTYPE html><html><head><meta charset='utf-8'>{head}</head><body><main>{body}</main></body></html>"
+
+
+@pytest.fixture(scope="module")
+def broken_site(tmp_path_factory):
+    """Small pages, each broken in one way (and two that work), served like the book."""
+    from quatbook.interactive import show, slider_figure
+
+    root = tmp_path_factory.mktemp("broken-site")
+    shutil.copy(PLOTLY_JS, root / "plotly.min.js")
+    shutil.copytree(MATHJAX, root / "mathjax")
+    plotly = "<script src='plotly.min.js'></script>"
+    angles = np.radians(np.arange(0, 361, 30))
+    label = lambda t: f"{np.degrees(t):.0f}°"  # noqa: E731
+    turning = slider_figure(lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
+    frozen = slider_figure(lambda t: [go.Scatter(x=[0, 1], y=[0, 0])], angles, label=label)
+    pages = {
+        "good-slider.html": _page(plotly, show(turning)._repr_html_()),
+        "frozen-slider.html": _page(plotly, show(frozen)._repr_html_()),
+        "no-plotly.html": _page("", show(turning)._repr_html_()),
+        "cdn.html": _page("<script src='https://cdn.invalid/lib.js'></script>", "<p>hello</p>"),
+        "font.html": _page("<link rel='stylesheet' href='https://fonts.invalid/css?family=Lato'>", "<p>hi</p>"),
+        "raw-tex.html": _page("", "<p>The maths $$q p q^{-1}$$ stayed as text, and so did $\\theta$.</p>"),
+        "mathjax.html": _page(
+            "<script defer src='mathjax/tex-chtml.js'></script>",
+            "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>",
+        ),
+        "error.html": _page("", "<script>undefinedFunction();</script>"),
+        "widget.html": _page("", "<script type='application/vnd.jupyter.widget-view+json'>{}</script>"),
+    }
+    for name, text in pages.items():
+        (root / name).write_text(text, encoding="utf-8")
+    with LocalServer(root) as server:
+        yield server
+
+
+def test_checks_pass_a_working_slider_page(broken_site, offline):
+    report = check_page(offline, broken_site.url + "good-slider.html")
+    assert report.problems() == []
+    assert [(s.moved, s.changed) for s in report.sliders] == [(True, True)]
+    assert report.sliders[0].labels[:3] == ["0°", "30°", "60°"]
+
+
+def test_checks_catch_a_slider_that_changes_nothing(broken_site, offline):
+    report = check_page(offline, broken_site.url + "frozen-slider.html")
+    assert [(s.moved, s.changed) for s in report.sliders] == [(True, False)]
+    assert any("unchanged" in p for p in report.problems())
+
+
+def test_checks_catch_a_figure_without_plotly_js(broken_site, offline):
+    """Without the book's plotly.js the figure reaches for a CDN: blocked, counted, not drawn."""
+    report = check_page(offline, broken_site.url + "no-plotly.html")
+    assert report.external and all(not u.startswith(broken_site.url) for u in report.external)
+    assert report.figures_drawn == 0 and report.figures == 1
+    assert any("left the machine" in p for p in report.problems())
+
+
+@pytest.mark.parametrize("name", ["cdn.html", "font.html"])
+def test_checks_catch_remote_assets(broken_site, offline, name):
+    report = check_page(offline, broken_site.url + name)
+    assert len(report.external) == 1
+    assert any("left the machine" in p for p in report.problems())
+
+
+def test_checks_catch_raw_tex(broken_site, offline):
+    report = check_page(offline, broken_site.url + "raw-tex.html")
+    assert "$$" in report.raw_tex and "$\\theta$" in report.raw_tex
+
+
+def test_vendored_mathjax_renders_offline(broken_site, offline):
+    report = check_page(offline, broken_site.url + "mathjax.html")
+    assert report.problems() == []
+    assert report.math_elements == report.math_rendered == 1
+
+
+def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
+    errors = check_page(offline, broken_site.url + "error.html")
+    assert any("undefinedFunction" in e for e in errors.errors)
+    widget = check_page(offline, broken_site.url + "widget.html")
+    assert widget.dead_widgets == 1 and widget.problems()
