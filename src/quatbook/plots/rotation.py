@@ -67,7 +67,7 @@ def half_angle_comparison(theta_degrees: float) -> dict:
     for name, product in (("qp", qp), ("sandwich", sandwich)):
         vector = product.vector
         result[name] = product
-        result[name + "_real"] = float(product.scalar)
+        result[name + "_real"] = float(np.round(product.scalar, 12)) + 0.0  # no "−0.000" in readouts
         result[name + "_length"] = float(np.linalg.norm(vector))
         result[name + "_norm"] = float(product.norm())
         result[name + "_along"] = float(np.dot(vector, ARTICLE_AXIS))
