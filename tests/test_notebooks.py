@@ -1,0 +1,252 @@
+"""Teacher and student notebooks: how they are made, and that every one of them runs.
+
+The notebooks are made from the chapters in ``_toc.yml`` with
+:mod:`quatbook.notebooks` (the code behind ``python -m quatbook.notebooks`` and
+the book's download links), then executed top to bottom with nbclient in a
+fresh kernel, in an empty folder, as a downloaded notebook would be.
+
+* A teacher notebook must run without error, and each of its ``check("id", ...)``
+  calls after a solution must say "Right": the solutions satisfy their checkers.
+* A student notebook must run without error although no exercise is answered:
+  each ``check`` then says "Not yet", and no solution is left in it.
+
+Running all of them takes a while (one kernel per notebook, 2 cores): set
+``QUATBOOK_NOTEBOOKS=05,slerp`` to execute only the chapters whose file names
+contain one of those words; ``pytest --durations=0`` shows the time of each.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+import jupytext
+import nbformat
+import pytest
+from nbclient import NotebookClient
+
+from quatbook import notebooks
+
+REPO = Path(__file__).resolve().parents[1]
+CHAPTERS = [p for p in notebooks.toc_sources(REPO) if notebooks.is_notebook_source(p)]
+ONLY = [w for w in os.environ.get("QUATBOOK_NOTEBOOKS", "").split(",") if w]
+
+SAMPLE = '''---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+
+(sec-sample)=
+# A sample chapter
+
+Equation {eq}`eq-88` and {ref}`the intro <sec-intro>`.
+
+$$ q = [\\cos\\tfrac{\\theta}{2}, \\sin\\tfrac{\\theta}{2} \\hat v] $$ (eq-88)
+
+```{code-cell} ipython3
+import numpy as np
+from quatbook import from_axis_angle
+```
+
+```{code-cell} ipython3
+:tags: [remove-input, html-slider]
+print("HTML ONLY")
+```
+
+````{exercise} A turn of 45°
+:label: ex-sample
+
+Build the quaternion that turns 45° about $z$.
+
+```{note}
+Remember the half angle.
+```
+````
+
+```{code-cell} ipython3
+answer = ...  # your answer here
+check("sample-rotation", answer)
+```
+
+```{solution} ex-sample
+:class: dropdown
+
+SOLUTION TEXT: $[\\cos 22.5°, \\sin 22.5° \\hat z]$.
+```
+
+Between.
+
+```{solution-start} ex-sample
+:class: dropdown
+```
+
+SOLUTION WORDS.
+
+```{code-cell} ipython3
+answer = from_axis_angle([0, 0, 1], np.pi / 4)  # SOLUTION CODE
+check("sample-rotation", answer)
+```
+
+```{solution-end}
+```
+
+```{code-cell} ipython3
+:tags: [solution]
+print("SOLUTION TAGGED")
+```
+
+After.
+'''
+
+
+@pytest.fixture(scope="module")
+def sample(tmp_path_factory):
+    path = tmp_path_factory.mktemp("book") / "09-sample.md"
+    path.write_text(SAMPLE, encoding="utf-8")
+    return path
+
+
+def _text(notebook) -> str:
+    return "\n".join(cell.source for cell in notebook.cells)
+
+
+# ------------------------------------------------------------------ conversion
+def test_student_edition_has_no_solutions_but_keeps_the_exercise(sample):
+    chapter = jupytext.read(sample)
+    student = notebooks.make_edition(chapter, "student", "https://github.com/o/r", "main")
+    text = _text(student)
+    for leftover in ("SOLUTION", "{solution", "HTML ONLY"):
+        assert leftover not in text
+    assert "**✏️ Exercise: A turn of 45°**" in text and "Remember the half angle." in text
+    exercise_cells = [c for c in student.cells if c.cell_type == "code" and "answer = ...  # your answer here" in c.source]
+    assert len(exercise_cells) == 1 and 'check("sample-rotation", answer)' in exercise_cells[0].source
+    assert text.index("Between.") < text.index("After.")
+
+
+def test_teacher_edition_has_everything_but_the_html_only_cells(sample):
+    teacher = notebooks.make_edition(jupytext.read(sample), "teacher", "https://github.com/o/r", "main")
+    text = _text(teacher)
+    for kept in ("SOLUTION TEXT", "SOLUTION WORDS", "SOLUTION CODE", "SOLUTION TAGGED", "<details>"):
+        assert kept in text
+    assert "HTML ONLY" not in text
+
+
+def test_myst_becomes_markdown_that_jupyter_renders(sample):
+    text = _text(notebooks.make_edition(jupytext.read(sample), "teacher"))
+    assert "Equation (88) and the intro." in text
+    assert "\\tag{88} $$" in text and "(eq-88)" not in text
+    assert "(sec-sample)=" not in text and "{eq}" not in text and "{ref}" not in text
+    assert "> **Note**" in text
+
+
+def test_both_editions_start_with_the_setup_cell(sample):
+    for edition in notebooks.EDITIONS:
+        notebook = notebooks.make_edition(jupytext.read(sample), edition, "https://github.com/o/r", "dev")
+        first = notebook.cells[0]
+        assert first.cell_type == "code" and notebooks.SETUP_TAG in first.metadata["tags"]
+        assert 'find_spec("quatbook") is None' in first.source
+        assert "quatbook @ git+https://github.com/o/r.git@dev" in first.source
+        assert "%matplotlib inline" in first.source and "from quatbook.exercises import check" in first.source
+        assert "ipympl" not in first.source.replace("no ipympl needed", "")
+        assert notebook.metadata["kernelspec"]["name"] == "python3" and "jupytext" not in notebook.metadata
+        nbformat.validate(notebook)
+        assert all(c.get("outputs", []) == [] for c in notebook.cells)
+
+
+def test_cli_writes_both_notebooks_for_the_chapters_asked_for(tmp_path, capsys):
+    assert notebooks.main(["--book", str(REPO), "--out", str(tmp_path), CHAPTERS[0].stem]) == 0
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == [notebooks.notebook_name(CHAPTERS[0], e) for e in ("student", "teacher")]
+    assert notebooks.main(["--book", "/"]) == 2 and "no _toc.yml" in capsys.readouterr().err
+
+
+def test_repository_and_toc_come_from_the_config():
+    url, branch = notebooks.repository(REPO)
+    assert url.startswith("https://") and branch
+    assert [p.name for p in notebooks.toc_sources(REPO)][0] == "intro.md"
+    with pytest.raises(ValueError, match="edition"):
+        notebooks.notebook_name("x.md", "parent")
+
+
+# ------------------------------------------------------------------- execution
+def _execute(notebook, folder: Path):
+    client = NotebookClient(
+        notebook, timeout=300, kernel_name="python3", allow_errors=False,
+        resources={"metadata": {"path": str(folder)}},
+    )
+    return client.execute()
+
+
+def _outputs(cell) -> str:
+    parts = []
+    for output in cell.get("outputs", []):
+        data = output.get("data", {})
+        parts.append(data.get("text/markdown", "") + data.get("text/plain", "") + output.get("text", ""))
+    return "\n".join(parts)
+
+
+CHECK = re.compile(r"""check\(\s*["']([^"']+)["']""")
+UNANSWERED = re.compile(r"=\s*\.\.\.")
+RUN = [(c, e) for c in CHAPTERS for e in notebooks.EDITIONS if not ONLY or any(w in c.stem for w in ONLY)]
+
+
+@pytest.mark.parametrize("chapter, edition", RUN, ids=[f"{c.stem}-{e}" for c, e in RUN])
+def test_notebook_runs_top_to_bottom(chapter, edition, tmp_path):
+    notebook = notebooks.make_edition(jupytext.read(chapter), edition, *notebooks.repository(REPO))
+    executed = _execute(notebook, tmp_path)  # an empty folder, like a downloaded notebook
+    checks = [c for c in executed.cells if c.cell_type == "code" and CHECK.search(c.source)]
+    unanswered = [c for c in checks if UNANSWERED.search(c.source)]
+    solutions = [c for c in checks if not UNANSWERED.search(c.source)]
+    for cell in unanswered:  # the exercise cells: feedback, not a traceback
+        assert "Not yet" in _outputs(cell) and "replace the ..." in _outputs(cell), cell.source
+    if edition == "student":
+        assert not [c.source for c in solutions if "✔" in _outputs(c)], "a solution is left in the student notebook"
+    else:  # every solution that calls check() passes its own checker
+        failing = [c.source for c in solutions if "✘" in _outputs(c) or "✔" not in _outputs(c)]
+        assert not failing, f"solutions that do not pass their checker: {failing}"
+
+
+def test_live_slider_redraws_with_inline_matplotlib_and_no_ipympl(tmp_path):
+    """In a real kernel: moving a live slider calls the core again and redraws its figure, inline."""
+    code = """
+%matplotlib inline
+import sys, matplotlib
+from quatbook.interactive import live_widget
+from quatbook.plots import plane, rotation, interpolation, algebra, euler
+images = []
+for module in (plane, rotation, interpolation, algebra, euler):
+    for name, slider in module.SLIDERS.items():
+        original = slider.draw
+        drawn = []
+        def spy(fig, _original=original, _drawn=drawn, **values):
+            _original(fig, **values)
+            fig.canvas.draw()
+            _drawn.append(bytes(fig.canvas.buffer_rgba()))
+        slider.draw = spy
+        try:
+            box = live_widget(slider)
+            first = box.children[0]
+            first.value = first.max if first.value != first.max else first.min
+        finally:
+            slider.draw = original
+        assert len(drawn) == 2, (name, len(drawn))
+        assert drawn[0] != drawn[1], f"{name}: the figure did not change when the slider moved"
+        images.append(name)
+assert "ipympl" not in sys.modules
+assert "inline" in matplotlib.get_backend(), matplotlib.get_backend()
+print("redrawn:", ", ".join(images))
+"""
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(code)])
+    notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    executed = _execute(notebook, tmp_path)
+    printed = _outputs(executed.cells[0])
+    assert "redrawn:" in printed and "rotor" in printed
+    widget_views = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
+    assert widget_views == []  # the boxes were built but not displayed; displaying is the notebook's job
