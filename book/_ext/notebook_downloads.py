@@ -70,7 +70,12 @@ def _box(links: dict[str, str]) -> str:
 def add_download_links(app: Sphinx, pagename: str, templatename: str, context: dict, doctree) -> None:
     """html-page-context: the box under the title, the download menu entries, and the Colab link."""
     source = _chapter_source(app, pagename)
-    if source is None or "body" not in context:
+    if source is None:  # no notebook for this page: nothing to launch either (Colab cannot open .md)
+        buttons = context.get("header_buttons")
+        if isinstance(buttons, list):
+            buttons[:] = [g for g in buttons if g.get("label") != "launch-buttons"]
+        return
+    if "body" not in context:
         return
     links = _links(context["pathto"], source)
     body = context["body"]

@@ -113,13 +113,26 @@ def notebook_name(source: Path | str, edition: str) -> str:
 
 def is_notebook_source(source: Path | str) -> bool:
     """True for a notebook worth downloading: a MyST Markdown notebook (it has a kernelspec in its
-    front matter) or an .ipynb, with at least one code cell."""
+    front matter) or an .ipynb, with at least one code cell, and no ``notebook_downloads: false``
+    in its front matter (the teacher's guide opts out that way)."""
     source = Path(source)
     if source.suffix != ".ipynb":
         text = source.read_text(encoding="utf-8")
         if not (text.startswith("---") and "kernelspec:" in text.split("\n---", 1)[0]):
             return False
-    return any(cell.cell_type == "code" for cell in jupytext.read(source).cells)
+    notebook = jupytext.read(source)
+    if notebook.metadata.get("notebook_downloads", True) is False:
+        return False
+    return any(cell.cell_type == "code" for cell in notebook.cells)
+
+
+_CHECK_CALL = re.compile(r"""\bcheck\(\s*["']([^"']+)["']""")
+
+
+def checked_exercises(source: Path | str) -> list[str]:
+    """The exercise ids a chapter calls ``check("id", ...)`` with, in order of first use."""
+    found = _CHECK_CALL.findall(Path(source).read_text(encoding="utf-8"))
+    return list(dict.fromkeys(found))
 
 
 # ============================================================ the setup cell
@@ -288,6 +301,7 @@ def _tags(cell) -> list[str]:
 
 def _clean_metadata(notebook) -> None:
     notebook.metadata.pop("jupytext", None)
+    notebook.metadata.pop("notebook_downloads", None)
     notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
     notebook.metadata["language_info"] = {"name": "python", "pygments_lexer": "ipython3"}
 
