@@ -5,7 +5,7 @@ PYTHON ?= python3
 PIP    ?= $(PYTHON) -m pip
 STAMP  := .make
 
-.PHONY: install browser book test clean
+.PHONY: install browser book test notebooks clean
 
 $(STAMP)/installed: requirements.txt pyproject.toml
 	$(PIP) install -q -r requirements.txt
@@ -19,6 +19,10 @@ browser:
 
 book: install
 	jupyter-book build . -W -n --keep-going
+
+# Teacher (with solutions) and student (without) .ipynb of every chapter, into _build/notebooks
+notebooks: install
+	$(PYTHON) -m quatbook.notebooks --out _build/notebooks
 
 test: install browser
 	$(PYTHON) -m pytest
