@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import os
 import re
+import sys
 from pathlib import Path
 
 import jupytext
@@ -250,3 +251,83 @@ print("redrawn:", ", ".join(images))
     assert "redrawn:" in printed and "rotor" in printed
     widget_views = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert widget_views == []  # the boxes were built but not displayed; displaying is the notebook's job
+
+
+# ------------------------------------------------------- the Sphinx extension
+def _extension():
+    sys.path.insert(0, str(REPO / "book" / "_ext"))
+    try:
+        import notebook_downloads
+    finally:
+        sys.path.pop(0)
+    return notebook_downloads
+
+
+def _fake_page(chapter: Path, hub: str):
+    """A sphinx app, page context and theme buttons just like sphinx-book-theme's, for one chapter."""
+    from types import SimpleNamespace
+
+    docname = f"book/{chapter.stem}"
+    env = SimpleNamespace(all_docs={docname: 0}, found_docs={docname}, metadata={docname: {"kernelspec": {}}},
+                          doc2path=lambda name: str(REPO / f"{name}.md"))
+    config = SimpleNamespace(notebook_downloads_launch="student", notebook_downloads_site_branch="gh-pages",
+                             html_theme_options={"launch_buttons": {"notebook_interface": "jupyterlab"}})
+    app = SimpleNamespace(env=env, config=config, srcdir=str(REPO))
+    buttons = [
+        {"type": "group", "label": "launch-buttons", "buttons": [
+            {"type": "link", "text": "Binder", "url": "https://mybinder.org/v2/gh/o/r/main?urlpath=lab/tree/x.md"},
+            {"type": "link", "text": "JupyterHub", "url": f"{hub}/hub/user-redirect/git-pull?repo=x&urlpath=lab/tree/r/x.md"},
+            {"type": "link", "text": "Colab", "url": "https://colab.research.google.com/github/o/r/blob/main/x.md"},
+        ]},
+        {"type": "group", "label": "download-buttons", "buttons": [
+            {"type": "link", "label": "download-notebook-button", "url": "../_sources/x.ipynb"},
+            {"type": "link", "label": "download-source-button", "url": "../_sources/x.md"},
+        ]},
+    ]
+    context = {"body": "<section><h1>Title</h1><p>text</p></section>", "header_buttons": buttons,
+               "pathto": lambda target, resource=0: f"../{target}"}
+    return app, docname, context
+
+
+def test_extension_adds_download_links_and_points_launch_buttons_at_the_notebook():
+    extension = _extension()
+    chapter = CHAPTERS[1]
+    app, docname, context = _fake_page(chapter, "https://hub.example.edu")
+    extension.add_download_links(app, docname, "page.html", context, None)
+    student, teacher = (notebooks.notebook_name(chapter, e) for e in ("student", "teacher"))
+    body = context["body"]
+    assert body.index("</h1>") < body.index('class="notebook-downloads')
+    assert f'href="../notebooks/{teacher}" download' in body and f'href="../notebooks/{student}" download' in body
+    launch, download = context["header_buttons"]
+    urls = {b["text"]: b["url"] for b in launch["buttons"]}
+    repo_url, _ = notebooks.repository(REPO)
+    owner_repo = repo_url.split("github.com/")[-1]
+    assert urls["Colab"] == f"https://colab.research.google.com/github/{owner_repo}/blob/gh-pages/notebooks/{student}"
+    assert urls["JupyterHub"].startswith("https://hub.example.edu/hub/user-redirect/git-pull?")
+    assert "branch=gh-pages" in urls["JupyterHub"] and f"notebooks/{student}" in urls["JupyterHub"]
+    assert urls["Binder"].startswith("https://mybinder.org/")  # Binder keeps the theme's link to the source
+    labels = [b["label"] for b in download["buttons"]]
+    assert labels == ["download-teacher-notebook-button", "download-student-notebook-button", "download-source-button"]
+
+
+def test_extension_writes_both_notebooks_and_removes_stale_ones(tmp_path):
+    extension = _extension()
+    app, docname, _context = _fake_page(CHAPTERS[1], "")
+    stale = tmp_path / "notebooks" / "gone-student.ipynb"
+    stale.parent.mkdir()
+    stale.write_text("{}")
+    app.outdir, app.builder = str(tmp_path), __import__("types").SimpleNamespace(format="html")
+    extension.write_notebooks(app, None)
+    names = sorted(p.name for p in (tmp_path / "notebooks").iterdir())
+    assert names == sorted(notebooks.notebook_name(CHAPTERS[1], e) for e in notebooks.EDITIONS)
+
+
+def test_pages_without_a_notebook_get_no_links_and_no_launch_buttons():
+    extension = _extension()
+    guide = REPO / "book" / "teachers-guide.md"
+    assert not notebooks.is_notebook_source(guide)  # it opts out with notebook_downloads: false
+    app, docname, context = _fake_page(guide, "https://hub.example.edu")
+    body = context["body"]
+    extension.add_download_links(app, docname, "page.html", context, None)
+    assert context["body"] == body
+    assert [g["label"] for g in context["header_buttons"]] == ["download-buttons"]
