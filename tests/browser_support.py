@@ -271,8 +271,10 @@ async () => {
   if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
   // Without plotly.js nothing will draw: do not wait for it (the figures are reported undrawn).
   const deadline = performance.now() + (window.Plotly ? 10000 : 0);
+  // Figures are drawn when they come near the screen: wait for those on the first screen.
+  const onScreen = d => { const r = d.getBoundingClientRect(); return r.bottom > 0 && r.top < innerHeight; };
   const drawn = () => Array.from(document.querySelectorAll('.quatbook-plotly, .plotly-graph-div'))
-      .every(d => d._fullLayout && d.querySelector('.main-svg'));
+      .filter(onScreen).every(d => d._fullLayout && d.querySelector('.main-svg'));
   while (!drawn() && performance.now() < deadline) { await new Promise(r => setTimeout(r, 20)); }
   await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
   return performance.now();
@@ -313,6 +315,19 @@ _SLIDERS_JS = """
   }));
 })
 """
+
+
+def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
+    """Bring every plotly figure on screen in turn, so that it draws (figures draw when near)."""
+    count = page.locator(".quatbook-plotly, .plotly-graph-div").count()
+    for i in range(count):
+        figure = page.locator(".quatbook-plotly, .plotly-graph-div").nth(i)
+        figure.scroll_into_view_if_needed()
+        try:
+            figure.locator(".main-svg").first.wait_for(state="attached", timeout=timeout_ms)
+        except Exception:  # noqa: BLE001 - an undrawn figure is reported by the inspection
+            pass
+    page.evaluate("window.scrollTo(0, 0)")
 
 
 def _screenshot_without_sliders(page, figure_index: int) -> bytes:
@@ -404,6 +419,7 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         report.status = response.status if response else None
         report.load_ms = page.evaluate("performance.getEntriesByType('navigation')[0].loadEventEnd")
         report.interactive_ms = page.evaluate(_READY_JS)
+        _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
         for key in ("math_elements", "math_rendered", "math_errors", "figures", "figures_drawn", "broken_images", "dead_widgets"):
             setattr(report, key, seen[key])

@@ -7,9 +7,8 @@ extension does the rest:
 
 * it copies plotly.js from the installed ``plotly`` package to
   ``_static/vendor/plotly/plotly.min.js`` (one shared copy for the whole book)
-  and adds it, in the page head, only to pages that draw a plotly figure
-  (the figures of :func:`quatbook.interactive.show` call ``Plotly.newPlot``
-  as soon as the page is parsed, so plotly.js must be there first);
+  and adds it (deferred) only to pages that draw a plotly figure; the figures of
+  :func:`quatbook.interactive.show` wait for it, then draw when they near the screen;
 * it drops duplicated inline scripts (sphinx-thebe adds its one twice, a page error)
   and the unused ipywidgets state that MyST-NB embeds;
 * it warns (so ``-W`` fails the build) about any page that would still load a
@@ -90,8 +89,8 @@ def page_assets(app: Sphinx, pagename: str, templatename: str, context: dict, do
         return
     body = context.get("body", "") or ""
     if "Plotly.newPlot" in body:
-        # Early priority: before the page body runs its Plotly.newPlot scripts (head, not deferred).
-        app.add_js_file(PLOTLY_JS, priority=100)
+        # Deferred, so the text and maths show first; each figure waits for this script's load event.
+        app.add_js_file(PLOTLY_JS, priority=100, defer="defer")
     _tidy_scripts(context)
     for kind in ("script_files", "css_files"):
         for asset in context.get(kind, []):

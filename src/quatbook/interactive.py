@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import re
 from typing import Callable, Iterable, Sequence
 
 import numpy as np
@@ -87,6 +88,34 @@ def _numeric(value) -> bool:
     return True
 
 
+#: The script that draws one figure of the HTML book. It waits for plotly.js (the book loads
+#: one shared local copy, deferred) and draws the figure only when it comes near the
+#: screen, so that a page with many 3D figures is quick to open.
+_DRAW_JS = """
+(function () {
+  var div = document.getElementById("__ID__");
+  function draw() {
+    Plotly.newPlot(div, __DATA__, __LAYOUT__, __CONFIG__)__FRAMES__;
+  }
+  function whenNear() {
+    if (!("IntersectionObserver" in window)) { draw(); return; }
+    var watch = new IntersectionObserver(function (entries) {
+      if (entries.some(function (e) { return e.isIntersecting; })) { watch.disconnect(); draw(); }
+    }, {rootMargin: "400px 0px"});
+    watch.observe(div);
+  }
+  if (window.Plotly) { whenNear(); return; }
+  var local = document.querySelector('script[src*="plotly.min.js"]');
+  if (local) { local.addEventListener("load", whenNear); return; }
+  // Outside the book only (e.g. a notebook front end that shows HTML but has no plotly.js).
+  var script = document.createElement("script");
+  script.src = "__FALLBACK__";
+  script.onload = whenNear;
+  document.head.appendChild(script);
+})();
+"""
+
+
 class PlotlyHTML:
     """A plotly figure for both kinds of reader, without plotly.js inside.
 
@@ -114,41 +143,38 @@ class PlotlyHTML:
 
     def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
         figure = self._figure_dict()
+        html = self._html(figure)
         figure["config"] = dict(PLOTLY_CONFIG)
-        return {"application/vnd.plotly.v1+json": figure, "text/html": self._repr_html_()}
+        return {"application/vnd.plotly.v1+json": figure, "text/html": html}
 
     def _repr_html_(self) -> str:
-        from plotly.offline import get_plotlyjs_version
+        return self._html(self._figure_dict())
 
-        div_id = f"quatbook-figure-{next(_figure_ids)}"
-        figure = self._figure_dict()
-        height = figure.get("layout", {}).get("height")
-        style = f"height:{height}px; width:100%;" if height else "width:100%;"
+    @staticmethod
+    def _html(figure: dict) -> str:
+        from plotly.offline import get_plotlyjs_version
 
         def as_json(value) -> str:
             # "</" would end the <script> element early inside an HTML page.
             return json.dumps(value, separators=(",", ":")).replace("</", "<\\/")
 
+        div_id = f"quatbook-figure-{next(_figure_ids)}"
+        # Reserve the figure's height (plotly's default is 450 px): the page does not jump when it draws.
+        height = figure.get("layout", {}).get("height") or 450
         frames = figure.get("frames")
-        add_frames = f".then(function () {{ return Plotly.addFrames(div, {as_json(frames)}); }})" if frames else ""
-        fallback = f"https://cdn.plot.ly/plotly-{get_plotlyjs_version()}.min.js"
+        values = {
+            "ID": div_id,
+            "DATA": as_json(figure.get("data", [])),
+            "LAYOUT": as_json(figure.get("layout", {})),
+            "CONFIG": as_json(PLOTLY_CONFIG),
+            "FRAMES": f".then(function () {{ return Plotly.addFrames(div, {as_json(frames)}); }})" if frames else "",
+            "FALLBACK": f"https://cdn.plot.ly/plotly-{get_plotlyjs_version()}.min.js",
+        }
+        # One pass, so that text inside the figure is never taken for a placeholder.
+        script = re.sub(r"__([A-Z]+)__", lambda m: values[m.group(1)], _DRAW_JS)
         return (
-            f'<div id="{div_id}" class="quatbook-plotly" style="{style}"></div>\n'
-            '<script type="text/javascript">\n'
-            "(function () {\n"
-            f'  var div = document.getElementById("{div_id}");\n'
-            "  function draw() {\n"
-            f"    Plotly.newPlot(div, {as_json(figure.get('data', []))}, {as_json(figure.get('layout', {}))}, "
-            f"{as_json(PLOTLY_CONFIG)}){add_frames};\n"
-            "  }\n"
-            "  if (window.Plotly) { draw(); return; }\n"
-            "  // Only outside the book (which always loads its local plotly.js first).\n"
-            '  var script = document.createElement("script");\n'
-            f'  script.src = "{fallback}";\n'
-            "  script.onload = draw;\n"
-            "  document.head.appendChild(script);\n"
-            "})();\n"
-            "</script>"
+            f'<div id="{div_id}" class="quatbook-plotly" style="height:{height}px; width:100%;"></div>\n'
+            f'<script type="text/javascript">{script}</script>'
         )
 
 

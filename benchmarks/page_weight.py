@@ -1,0 +1,168 @@
+"""Page weight and speed of the built HTML book, served from 127.0.0.1 with the network cut off.
+
+For every page in ``_toc.yml`` (and the search page) it prints:
+
+* ``html kB``    the page's HTML file;
+* ``own kB``     the HTML plus what only this page loads (images, ...), i.e. everything
+  apart from the shared assets under ``_static/`` and the search index;
+* ``shared kB``  the shared assets that this page loads (plotly.js, MathJax, the theme);
+* ``load ms``    the browser's load event, with an empty cache;
+* ``ready ms``   interactive: maths typeset, fonts loaded and every plotly figure drawn;
+* ``sliders``    plotly sliders found / moved and seen to change their figure;
+* ``ext``        requests that tried to leave the machine (all blocked).
+
+and then the size of the whole ``_build/html``. Goals: ``own kB`` under 1.5 MB for every
+chapter and ``ready ms`` under 2000 ms for every page.
+
+Usage::
+
+    python3 benchmarks/page_weight.py                     # the repository's _build/html (built if stale)
+    QUATBOOK_HTML=/tmp/build-html/_build/html python3 benchmarks/page_weight.py --runs 3
+    python3 benchmarks/page_weight.py --check             # exit 1 if a goal is missed
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+
+from browser_support import (  # noqa: E402
+    REPO,
+    LocalServer,
+    OfflineContext,
+    check_page,
+    check_search,
+    ensure_build,
+    launch_chromium,
+    page_url_path,
+    toc_pages,
+)
+
+OWN_LIMIT_BYTES = 1.5e6
+READY_LIMIT_MS = 2000.0
+
+
+def is_shared(path: str) -> bool:
+    """Assets every page may share (and the browser caches once): _static/ and the search index."""
+    return path.startswith("/_static/") or path == "/searchindex.js"
+
+
+def folder_size(folder: Path) -> int:
+    return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file())
+
+
+def file_size(html: Path, url_path: str) -> int:
+    path = html / url_path.lstrip("/")
+    if path.is_dir():
+        path = path / "index.html"
+    return path.stat().st_size if path.is_file() else 0
+
+
+def measure(html: Path, book: Path, runs: int) -> tuple[list[dict], int, list[str], int]:
+    from playwright.sync_api import sync_playwright
+
+    rows = []
+    with sync_playwright() as playwright, LocalServer(html) as server:
+        browser = launch_chromium(playwright)
+        for page in toc_pages(book):
+            reports = []
+            for run in range(runs):
+                offline = OfflineContext(browser)  # a fresh context: an empty cache every time
+                try:
+                    reports.append(check_page(offline, server.url + page_url_path(page), move_sliders=(run == 0)))
+                finally:
+                    offline.close()
+            first = reports[0]
+            own = sum(file_size(html, p) for p in first.local_paths if not is_shared(p))
+            shared = sum(file_size(html, p) for p in first.local_paths if is_shared(p))
+            rows.append(
+                {
+                    "page": page,
+                    "html": file_size(html, "/" + page_url_path(page)),
+                    "own": own,
+                    "shared": shared,
+                    "load": statistics.median(r.load_ms for r in reports),
+                    "ready": statistics.median(r.interactive_ms for r in reports),
+                    "sliders": len(first.sliders),
+                    "moved": first.sliders_moved,
+                    "external": len(set().union(*(r.external for r in reports))),
+                    "problems": first.problems(),
+                }
+            )
+        offline = OfflineContext(browser)
+        try:
+            results, errors = check_search(offline, server.url, "quaternion")
+            search_external = len(offline.external())
+        finally:
+            offline.close()
+        browser.close()
+    return rows, results, errors, search_external
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--book", type=Path, default=Path(os.environ.get("QUATBOOK_BOOK", REPO)), help="book root (its _toc.yml lists the pages)")
+    parser.add_argument("--runs", type=int, default=1, help="page loads per page; the median time is shown")
+    parser.add_argument("--check", action="store_true", help="exit 1 if a page misses a goal or has a problem")
+    args = parser.parse_args(argv)
+
+    build = ensure_build(args.book.resolve())
+    html = Path(build.html)
+    rows, results, search_errors, search_external = measure(html, args.book.resolve(), max(1, args.runs))
+
+    kb = lambda n: f"{n / 1000:,.0f}"  # noqa: E731
+    header = f"{'page':<44} {'html kB':>8} {'own kB':>8} {'shared kB':>10} {'load ms':>8} {'ready ms':>9} {'sliders':>8} {'ext':>4}"
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    print(f"Built HTML: {html}   (runs per page: {args.runs}, empty cache, served from 127.0.0.1; "
+          f"load average {load} on {os.cpu_count()} cores)")
+    print(header)
+    print("-" * len(header))
+    missed = []
+    for r in rows:
+        flags = []
+        if r["own"] > OWN_LIMIT_BYTES:
+            flags.append("OVER 1.5 MB")
+        if r["ready"] > READY_LIMIT_MS:
+            flags.append("SLOW")
+        if r["moved"] < r["sliders"] or r["external"] or r["problems"]:
+            flags.append("PROBLEM")
+        if flags:
+            missed.append((r["page"], flags, r["problems"]))
+        print(
+            f"{r['page']:<44} {kb(r['html']):>8} {kb(r['own']):>8} {kb(r['shared']):>10} "
+            f"{r['load']:>8.0f} {r['ready']:>9.0f} {str(r['moved']) + '/' + str(r['sliders']):>8} {r['external']:>4}"
+            + ("   " + ", ".join(flags) if flags else "")
+        )
+    print("-" * len(header))
+    print(f"search.html?q=quaternion: {results} results, {len(search_errors)} page errors, {search_external} external requests")
+
+    total = folder_size(html)
+    parts = {name: folder_size(html / name) for name in ("_static", "_images", "_sources", "_downloads") if (html / name).is_dir()}
+    pages = sum(p.stat().st_size for p in html.rglob("*.html"))
+    print(
+        f"whole {html}: {total / 1e6:.2f} MB  ("
+        + ", ".join(f"{name} {size / 1e6:.2f} MB" for name, size in parts.items())
+        + f", HTML pages {pages / 1e6:.2f} MB)"
+    )
+    plotly_js = html / "_static" / "vendor" / "plotly" / "plotly.min.js"
+    mathjax = html / "_static" / "vendor" / "mathjax"
+    if plotly_js.is_file():
+        print(f"shared plotly.js {plotly_js.stat().st_size / 1e6:.2f} MB, MathJax {folder_size(mathjax) / 1e6:.2f} MB (loaded once, cached)")
+    if missed:
+        print("\nGoals missed:")
+        for page, flags, problems in missed:
+            print(f"  {page}: {', '.join(flags)}")
+            for p in problems:
+                print(f"      {p}")
+    else:
+        print(f"\nAll goals met: every page under {OWN_LIMIT_BYTES / 1e6} MB of its own and ready in under {READY_LIMIT_MS:.0f} ms.")
+    return 1 if (args.check and (missed or search_errors or not results)) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
