@@ -11,15 +11,17 @@ from __future__ import annotations
 import numpy as np
 import sympy
 
-from ._backend import is_symbolic, require_finite, require_nonzero
-from .quaternion import Quaternion, as_quaternion
+from ._backend import functions_for, is_symbolic, require_finite, require_nonzero
+from .quaternion import Quaternion, as_quaternion, elementwise
 
 
 def _unit(q, what: str) -> Quaternion:
+    """q / |q| (eq. 58), after checking that q is finite and not zero."""
     q = as_quaternion(q)
     require_finite(*q.components, what=what)
-    require_nonzero(q.norm_squared(), f"{what} is the zero quaternion, which is no orientation.")
-    return q.normalized()
+    n2 = q.norm_squared()
+    require_nonzero(n2, f"{what} is the zero quaternion, which is no orientation.")
+    return q / functions_for(n2).sqrt(n2)  # what q.normalized() computes, without working out |q|² again
 
 
 def _like_input(result: Quaternion, *inputs):
@@ -95,13 +97,26 @@ def slerp(q1, q2, t, shortest: bool = True):
         theta = sympy.acos(a.dot(b) / (a.norm() * b.norm()))
         result = (sympy.sin((1 - t) * theta) * a + sympy.sin(t * theta) * b) / sympy.sin(theta)
         return _like_input(result, q1, q2)
-    a, b = _unit(q1, "q1"), _unit(q2, "q2")
+    a, b = as_quaternion(q1), as_quaternion(q2)
+
+    def on_block(s1, x1, y1, z1, s2, x2, y2, z2, t):
+        return _slerp_numeric(Quaternion(s1, x1, y1, z1), Quaternion(s2, x2, y2, z2), t, shortest).components
+
+    components = elementwise(
+        on_block, *a.components, *b.components, np.asarray(t, dtype=float),
+        validate=lambda: (_unit(q1, "q1"), _unit(q2, "q2")),
+    )
+    return _like_input(Quaternion(*components), q1, q2)
+
+
+def _slerp_numeric(a, b, t, shortest):
+    """Eq. 98 on numbers: the body of :func:`slerp`, run on a block of the batch at a time."""
+    a, b = _unit(a, "q1"), _unit(b, "q2")
     cos_theta = a.dot(b)
     if shortest:
         sign = np.where(cos_theta < 0, -1.0, 1.0)
         b, cos_theta = sign * b, sign * cos_theta
     theta = np.arccos(np.clip(cos_theta, -1.0, 1.0))
-    t = np.asarray(t, dtype=float)
     sinc_theta = np.sinc(theta / np.pi)  # sin θ / θ: 1 at θ = 0, 0 only at θ = π
     opposite = sinc_theta < 1e-12
     safe = np.where(opposite, 1.0, sinc_theta)
@@ -112,7 +127,7 @@ def slerp(q1, q2, t, shortest: bool = True):
         # θ = π on the long way: turn through the great circle from q₁ towards q₁ i (q₁ · q₁ i = 0).
         around = np.cos(np.pi * t) * a + np.sin(np.pi * t) * (a * Quaternion(0, 1, 0, 0))
         result = Quaternion(*(np.where(opposite, g, r) for r, g in zip(result.components, around.components)))
-    return _like_input(result, q1, q2)
+    return result
 
 
 def slerp_by_power(q1, q2, t):

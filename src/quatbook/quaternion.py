@@ -8,12 +8,80 @@ for a whole batch of shape ``(...)``) or a sympy expression.
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
 import sympy
 
 from ._backend import NUMERIC, as_components, functions_for, is_symbolic, require_nonzero
+
+#: Large batches are computed :data:`BLOCK` quaternions at a time (see :func:`elementwise`).
+BLOCK = 16384
+
+
+def elementwise(formula, *components, stacked: bool = False, validate=None):
+    """Evaluate ``formula(*components)``, one formula for every element, block by block.
+
+    ``formula`` takes components (numbers, arrays or sympy expressions) and
+    returns a tuple of results, e.g. the four components of a product. Written
+    on whole arrays, a formula with thirty operations makes thirty passes over
+    memory, each with a temporary array as large as the batch. For a large
+    batch this function instead runs the very same formula on consecutive
+    blocks of :data:`BLOCK` elements, whose temporaries stay in the processor's
+    cache; the numbers are exactly those of one call on the whole batch.
+    Sympy expressions, single numbers and small batches are passed straight to
+    ``formula``.
+
+    Parameters
+    ----------
+    formula : callable
+        ``formula(*components) -> tuple`` computing each element from the same
+        element of every input (no reductions across the batch).
+    components : numbers, arrays or sympy expressions
+        Broadcast together like numpy arrays.
+    stacked : bool
+        For numeric input: return one array with the results on a new last axis,
+        written block by block (so a 3×3 matrix needs no separate stacking pass).
+    validate : callable, optional
+        If ``formula`` raises ``ValueError`` on some block, ``validate()`` checks
+        the whole input in the documented order first, so the error raised is the
+        one a single call on the whole batch would raise.
+    """
+    if not is_symbolic(*components):
+        try:
+            shape = np.broadcast_shapes(*(np.shape(c) for c in components))
+            size = math.prod(shape)
+            if size > 2 * BLOCK:
+                return _in_blocks(formula, components, shape, size, stacked)
+        except ValueError:
+            if validate is not None:
+                validate()
+            raise
+    results = formula(*components)
+    if stacked:
+        return np.stack(np.broadcast_arrays(*results), axis=-1)
+    return results
+
+
+def _in_blocks(formula, components, shape, size, stacked):
+    """The loop of :func:`elementwise`: flatten the batch, run ``formula`` on each block, gather."""
+    flat = [c if np.ndim(c) == 0 else np.broadcast_to(c, shape).reshape(-1) for c in components]
+    out = None
+    for start in range(0, size, BLOCK):
+        block = slice(start, start + BLOCK)
+        results = formula(*(c if np.ndim(c) == 0 else c[block] for c in flat))
+        if out is None:
+            dtype = np.result_type(*results)
+            out = np.empty((size, len(results)), dtype) if stacked else [np.empty(size, dtype) for _ in results]
+        for k, result in enumerate(results):
+            if stacked:
+                out[block, k] = result
+            else:
+                out[k][block] = result
+    if stacked:
+        return out.reshape(shape + (out.shape[-1],))
+    return tuple(o.reshape(shape) for o in out)
 
 
 def _prepare(components):
@@ -64,7 +132,12 @@ class Quaternion:
         ValueError
             If the last axis does not have 4 entries.
         """
-        return cls(*as_components(array, 4, "a quaternion array"))
+        components = as_components(array, 4, "a quaternion array")
+        if not is_symbolic(*components):
+            # One contiguous array per component: the last axis of ``array`` is strided,
+            # and every later operation runs faster on contiguous components.
+            components = tuple(c if c.flags.c_contiguous else c.copy() for c in components)
+        return cls(*components)
 
     @classmethod
     def from_scalar_vector(cls, s, v) -> "Quaternion":
@@ -214,14 +287,7 @@ class Quaternion:
         which is the compact form [s_a s_b − a·b, s_a b + s_b a + a × b] (eq. 38).
         """
         if isinstance(other, Quaternion):
-            sa, xa, ya, za = self.components
-            sb, xb, yb, zb = other.components
-            return Quaternion(
-                sa * sb - xa * xb - ya * yb - za * zb,
-                sa * xb + sb * xa + ya * zb - yb * za,
-                sa * yb + sb * ya + za * xb - zb * xa,
-                sa * zb + sb * za + xa * yb - xb * ya,
-            )
+            return Quaternion(*elementwise(hamilton_product, *self.components, *other.components))
         if _is_scalar_like(other):
             return Quaternion(self.s * other, self.x * other, self.y * other, self.z * other)
         return NotImplemented
@@ -273,8 +339,7 @@ class Quaternion:
 
     def norm_squared(self):
         """|q|² = s² + x² + y² + z² = q q* (eq. 54 and eq. 57)."""
-        s, x, y, z = self.components
-        return s * s + x * x + y * y + z * z
+        return elementwise(_norm_squared, *self.components)[0]
 
     def norm(self):
         """The norm |q| = √(s² + v²) (eq. 56)."""
@@ -302,9 +367,7 @@ class Quaternion:
         ValueError
             If q is zero: the zero quaternion has no inverse.
         """
-        n2 = self.norm_squared()
-        require_nonzero(n2, "the zero quaternion has no inverse (|q|² = 0 in q* / |q|²).")
-        return self.conjugate() / n2
+        return Quaternion(*elementwise(_inverse, *self.components))
 
     def dot(self, other: "Quaternion"):
         """The dot product q₁·q₂ = s₁s₂ + x₁x₂ + y₁y₂ + z₁z₂ (eq. 67)."""
@@ -418,6 +481,32 @@ class Quaternion:
         from .rotation import to_euler
 
         return to_euler(self)
+
+
+# ------------------------------------------------ the formulas, one element at a time
+def hamilton_product(sa, xa, ya, za, sb, xb, yb, zb):
+    """The Hamilton product q_a q_b of eq. 31, on components (numbers, arrays or sympy).
+
+    Returns the components ``(s, x, y, z)`` of [s_a s_b − a·b, s_a b + s_b a + a × b] (eq. 38).
+    """
+    return (
+        sa * sb - xa * xb - ya * yb - za * zb,
+        sa * xb + sb * xa + ya * zb - yb * za,
+        sa * yb + sb * ya + za * xb - zb * xa,
+        sa * zb + sb * za + xa * yb - xb * ya,
+    )
+
+
+def _norm_squared(s, x, y, z):
+    """|q|² = s² + x² + y² + z² (eq. 57), as a 1-tuple for :func:`elementwise`."""
+    return (s * s + x * x + y * y + z * z,)
+
+
+def _inverse(s, x, y, z):
+    """q⁻¹ = q* / |q|² = [s, −v] / |q|² (eq. 62), refusing the zero quaternion."""
+    (n2,) = _norm_squared(s, x, y, z)
+    require_nonzero(n2, "the zero quaternion has no inverse (|q|² = 0 in q* / |q|²).")
+    return s / n2, -x / n2, -y / n2, -z / n2
 
 
 def _is_zero(value, atol):

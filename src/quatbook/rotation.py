@@ -12,10 +12,12 @@ import numpy as np
 import sympy
 
 from ._backend import as_components, functions_for, is_symbolic, require_finite, require_nonzero
-from .quaternion import Quaternion, as_quaternion
+from .quaternion import Quaternion, as_quaternion, elementwise
+
+_ZERO_ROTATION = "the zero quaternion is not a rotation: give a non-zero quaternion."
 
 
-def _stack(values, symbolic: bool):
+def _stack(values, symbolic: bool = False):
     """Put vector components back on a last axis (an object array for sympy)."""
     if symbolic:
         return np.array(values, dtype=object)
@@ -26,8 +28,16 @@ def _rotation_quaternion(q) -> Quaternion:
     """Validate a quaternion meant to rotate: finite and non-zero."""
     q = as_quaternion(q)
     require_finite(*q.components, what="the rotation quaternion")
-    require_nonzero(q.norm_squared(), "the zero quaternion is not a rotation: give a non-zero quaternion.")
+    require_nonzero(q.norm_squared(), _ZERO_ROTATION)
     return q
+
+
+def _rotation_norm_squared(s, x, y, z):
+    """|q|² of a quaternion meant to rotate, after checking it is finite and non-zero."""
+    require_finite(s, x, y, z, what="the rotation quaternion")
+    n2 = s * s + x * x + y * y + z * z
+    require_nonzero(n2, _ZERO_ROTATION)
+    return n2
 
 
 def from_axis_angle(axis, angle) -> Quaternion:
@@ -57,13 +67,18 @@ def from_axis_angle(axis, angle) -> Quaternion:
     sandwich q p q⁻¹ turns p by 2θ (eq. 86–87); halving the angle fixes it.
     """
     ax, ay, az = as_components(axis, 3, "the rotation axis")
+    return Quaternion(*elementwise(_axis_angle_quaternion, ax, ay, az, angle))
+
+
+def _axis_angle_quaternion(ax, ay, az, angle):
+    """The components of [cos θ/2, sin θ/2 v̂] (eq. 88), with v̂ = v/|v|."""
     require_finite(ax, ay, az, angle, what="the axis or the angle")
     f = functions_for(ax, ay, az, angle)
     length_squared = ax * ax + ay * ay + az * az
     require_nonzero(length_squared, "the rotation axis has length zero, so it has no direction: give a non-zero axis.")
     half = angle / 2
     scale = f.sin(half) / f.sqrt(length_squared)
-    return Quaternion(f.cos(half), scale * ax, scale * ay, scale * az)
+    return f.cos(half), scale * ax, scale * ay, scale * az
 
 
 def to_axis_angle(q):
@@ -122,22 +137,35 @@ def rotate(q, v):
     two full quaternion products of the sandwich; :func:`rotate_by_sandwich`
     computes the products literally and the tests check that both agree.
     """
-    q = _rotation_quaternion(q)
-    vx, vy, vz = as_components(v, 3, "the vector to rotate")
+    q = as_quaternion(q)
+    try:
+        vx, vy, vz = as_components(v, 3, "the vector to rotate")
+    except ValueError:
+        _rotation_quaternion(q)  # a bad quaternion is reported before a badly shaped vector
+        raise
+    components = (*q.components, vx, vy, vz)
+    if is_symbolic(*components):
+        return _stack(_rotated(*components), symbolic=True)
+
+    def validate():
+        _rotation_quaternion(q)
+        require_finite(vx, vy, vz, what="the vector to rotate")
+
+    return elementwise(_rotated, *components, stacked=True, validate=validate)
+
+
+def _rotated(s, ux, uy, uz, vx, vy, vz):
+    """The components of (s² − u·u) v + 2 (u·v) u + 2 s (u × v), divided by |q|² (see :func:`rotate`)."""
+    n2 = _rotation_norm_squared(s, ux, uy, uz)
     require_finite(vx, vy, vz, what="the vector to rotate")
-    s, ux, uy, uz = q.components
-    n2 = q.norm_squared()
     u_dot_v = ux * vx + uy * vy + uz * vz
     a = (s * s - (ux * ux + uy * uy + uz * uz)) / n2  # (s² − u·u)/|q|²
     b = 2 * u_dot_v / n2  # 2 (u·v)/|q|²
     c = 2 * s / n2  # 2 s/|q|²
-    return _stack(
-        [
-            a * vx + b * ux + c * (uy * vz - uz * vy),
-            a * vy + b * uy + c * (uz * vx - ux * vz),
-            a * vz + b * uz + c * (ux * vy - uy * vx),
-        ],
-        is_symbolic(s, ux, uy, uz, vx, vy, vz),
+    return (
+        a * vx + b * ux + c * (uy * vz - uz * vy),
+        a * vy + b * uy + c * (uz * vx - ux * vz),
+        a * vz + b * uz + c * (ux * vy - uy * vx),
     )
 
 
@@ -172,17 +200,22 @@ def to_matrix(q):
     ValueError
         If q is zero, NaN or infinite.
     """
-    q = _rotation_quaternion(q)
-    s, x, y, z = q.components
-    two = 2 / q.norm_squared()  # 2/|q|², so that a non-unit q needs no square root
-    rows = [
-        [1 - two * (y * y + z * z), two * (x * y - s * z), two * (x * z + s * y)],
-        [two * (x * y + s * z), 1 - two * (x * x + z * z), two * (y * z - s * x)],
-        [two * (x * z - s * y), two * (y * z + s * x), 1 - two * (x * x + y * y)],
-    ]
+    q = as_quaternion(q)
     if q.is_symbolic:
-        return sympy.Matrix(rows)
-    return np.stack([np.stack(np.broadcast_arrays(*row), axis=-1) for row in rows], axis=-2)
+        entries = _matrix_entries(*q.components)
+        return sympy.Matrix([entries[0:3], entries[3:6], entries[6:9]])
+    nine = elementwise(_matrix_entries, *q.components, stacked=True, validate=lambda: _rotation_quaternion(q))
+    return nine.reshape(nine.shape[:-1] + (3, 3))
+
+
+def _matrix_entries(s, x, y, z):
+    """The nine entries of R (see :func:`to_matrix`), row by row."""
+    two = 2 / _rotation_norm_squared(s, x, y, z)  # 2/|q|², so that a non-unit q needs no square root
+    return (
+        1 - two * (y * y + z * z), two * (x * y - s * z), two * (x * z + s * y),
+        two * (x * y + s * z), 1 - two * (x * x + z * z), two * (y * z - s * x),
+        two * (x * z - s * y), two * (y * z + s * x), 1 - two * (x * x + y * y),
+    )
 
 
 def from_matrix(matrix, atol: float = 1e-6) -> Quaternion:
