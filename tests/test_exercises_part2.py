@@ -1,0 +1,144 @@
+"""Tests for Part II's exercise checkers: right answers pass in every equivalent form, typical
+mistakes fail with a message that names the mistake, and the "..." placeholder never raises."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from quatbook import (Quaternion, from_axis_angle, from_euler, from_matrix, lerp, make_continuous, nlerp, slerp,
+                      squad_control_points, to_matrix)
+from quatbook.exercises import check, exercise_ids
+from quatbook.exercises import part2
+
+PART2_IDS = ["rotations-1", "rotations-2", "rotations-4", "slerp-1", "slerp-2", "slerp-3",
+             "squad-1", "squad-2", "comparison-1", "comparison-2", "comparison-3"]
+
+
+def test_all_part2_checkers_are_registered():
+    assert set(PART2_IDS) <= set(exercise_ids())
+
+
+@pytest.mark.parametrize("exercise", PART2_IDS)
+def test_ellipsis_gives_feedback(exercise):
+    feedback = check(exercise, ...)
+    assert not feedback.correct and "replace the ..." in feedback.message
+
+
+@pytest.mark.parametrize("exercise", PART2_IDS)
+def test_nonsense_does_not_raise(exercise):
+    for answer in ("a string", [1, 2], [[np.nan] * 4]):
+        assert not check(exercise, answer).correct
+
+
+# ---------------------------------------------------------------- rotations
+def test_rotations_1():
+    q = from_axis_angle([0, 1, 0], np.pi / 2)
+    r = sp.sqrt(2) / 2
+    for answer in (q, -q, q.as_array(), [r, 0, r, 0], Quaternion(r, 0, r, 0)):
+        assert check("rotations-1", answer).correct
+    assert "half angle" in check("rotations-1", [0, 0, 1, 0]).message
+    assert "other way" in check("rotations-1", q.conjugate()).message
+    assert "axis" in check("rotations-1", from_axis_angle([1, 0, 0], np.pi / 2)).message
+    assert "norm" in check("rotations-1", 2 * q).message  # accepted, with a note
+
+
+def test_rotations_2():
+    q = from_axis_angle([1, 1, 1], 2 * np.pi / 3)
+    assert check("rotations-2", q.rotate([1, 0, 0])).correct
+    assert check("rotations-2", Quaternion.pure(q.rotate([1, 0, 0]))).correct
+    assert check("rotations-2", [0, 1, 0]).correct
+    assert "sandwich" in check("rotations-2", q * Quaternion(0, 1, 0, 0)).message
+    assert "240" in check("rotations-2", q.inverse().rotate([1, 0, 0])).message
+    assert "length" in check("rotations-2", [0, 2, 0]).message
+
+
+def test_rotations_4():
+    qx, qy = from_axis_angle([1, 0, 0], np.pi / 2), from_axis_angle([0, 1, 0], np.pi / 2)
+    assert check("rotations-4", qy * qx).correct and check("rotations-4", -(qy * qx)).correct
+    assert "order" in check("rotations-4", qx * qy).message
+
+
+# ---------------------------------------------------------------- slerp
+def test_slerp_1():
+    q1, q2 = Quaternion(1.0, 0, 0, 0), from_axis_angle([0, 0, 1], np.pi / 2)
+    assert check("slerp-1", slerp(q1, q2, 1 / 3)).correct
+    assert check("slerp-1", -from_axis_angle([0, 0, 1], np.pi / 6)).correct
+    assert check("slerp-1", [sp.cos(sp.pi / 12), 0, 0, sp.sin(sp.pi / 12)]).correct
+    assert "nlerp" in check("slerp-1", nlerp(q1, q2, 1 / 3)).message
+    assert "lerp" in check("slerp-1", lerp(q1, q2, 1 / 3)).message
+    assert not check("slerp-1", from_axis_angle([0, 0, 1], np.pi / 3)).correct
+
+
+def test_slerp_2():
+    q1, q2 = part2.SLERP_2["q1"], part2.SLERP_2["q2"]
+    assert float(q1.dot(q2)) < 0
+    assert check("slerp-2", slerp(q1, q2, 0.5)).correct
+    assert check("slerp-2", -slerp(q1, q2, 0.5)).correct
+    assert "long way" in check("slerp-2", slerp(q1, q2, 0.5, shortest=False)).message
+
+
+def test_slerp_3():
+    assert check("slerp-3", [0, 0, 0, sp.pi / 3]).correct
+    assert check("slerp-3", from_axis_angle([0, 0, 1], 2 * np.pi / 3).log()).correct
+    assert "full rotation angle" in check("slerp-3", [0, 0, 0, 2 * np.pi / 3]).message
+    assert "radians" in check("slerp-3", [0, 0, 0, 60]).message
+    assert "pure" in check("slerp-3", [1, 0, 0, np.pi / 3]).message
+
+
+# ---------------------------------------------------------------- squad
+def test_squad_1():
+    keys = part2.SQUAD_KEYS
+    s1 = squad_control_points(keys)[1]
+    assert check("squad-1", s1).correct and check("squad-1", -s1).correct
+    q0, q1, q2 = keys[0], keys[1], keys[2]
+    inverse = q1.inverse()
+    bend = (q2 * inverse).log() + (q0 * inverse).log()
+    assert "minus" in check("squad-1", (bend * 0.25).exp() * q1).message
+    assert "by 4" in check("squad-1", (bend * -0.5).exp() * q1).message
+    assert "final factor" in check("squad-1", (bend * -0.25).exp()).message
+
+
+def test_squad_2():
+    keys = part2.SQUAD_2_KEYS
+    fixed = make_continuous(keys)
+    assert check("squad-2", fixed).correct and check("squad-2", -fixed).correct
+    assert check("squad-2", Quaternion.from_array(fixed)).correct
+    naive = keys.copy()
+    for i in range(1, len(keys)):
+        if np.dot(keys[i - 1], keys[i]) < 0:
+            naive[i] = -keys[i]
+    assert not np.allclose(naive, fixed)
+    assert "after its own flip" in check("squad-2", naive).message
+    assert "as given" in check("squad-2", keys).message
+    changed = fixed.copy()
+    changed[2] = [1, 0, 0, 0]
+    assert "only flip signs" in check("squad-2", changed).message
+    assert "shape" in check("squad-2", fixed[:3]).message
+
+
+# ---------------------------------------------------------------- comparison
+def test_comparison_1():
+    m = to_matrix(from_axis_angle([0, 0, 1], np.pi / 2))
+    assert check("comparison-1", m).correct and check("comparison-1", [[0, -1, 0], [1, 0, 0], [0, 0, 1]]).correct
+    assert "transpose" in check("comparison-1", m.T).message
+
+
+def test_comparison_2():
+    assert check("comparison-2", (50, 90, 30)).correct
+    assert check("comparison-2", np.degrees(from_euler_to_angles(np.radians([20.0, 90.0, 0.0])))).correct
+    assert "given" in check("comparison-2", (30, 90, 10)).message
+    assert "difference" in check("comparison-2", (20, 90, 20)).message
+    assert not check("comparison-2", (30, 80, 10)).correct
+
+
+def from_euler_to_angles(angles):
+    from quatbook import to_euler
+
+    return np.array(to_euler(from_euler(*angles), atol=1e-6))
+
+
+def test_comparison_3():
+    m = part2.COMPARISON_3["matrix"]
+    q = from_matrix(m)
+    assert check("comparison-3", q).correct and check("comparison-3", -q).correct
+    assert "inverse" in check("comparison-3", q.conjugate()).message

@@ -1,0 +1,213 @@
+"""Tests for Part II's figures and sliders: quatbook.plots.rotation, .interpolation and .euler.
+
+Every live slider is drawn at every combination of its extremes (no exception, nothing NaN), and
+every kernel-free plotly slider is checked step by step: finite data, the right number of steps,
+end values included, and a page weight well under 1 MB.
+"""
+
+import json
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from quatbook import Quaternion, from_axis_angle, from_euler, slerp  # noqa: E402
+from quatbook.plots import euler, interpolation, rotation  # noqa: E402
+
+ALL_SLIDERS = [(module.__name__.split(".")[-1], name, slider)
+               for module in (rotation, interpolation, euler) for name, slider in module.SLIDERS.items()]
+
+
+def plotted_numbers(fig):
+    """Every number a matplotlib figure draws: line data (2D and 3D), collections and texts with 'nan'."""
+    numbers, texts = [], []
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            data = line.get_data_3d() if hasattr(line, "get_data_3d") else line.get_data()
+            numbers.extend(np.asarray(d, dtype=float).ravel() for d in data)
+        for collection in ax.collections:
+            for attribute in ("_vec", "_offsets3d"):
+                if hasattr(collection, attribute):
+                    value = getattr(collection, attribute)
+                    numbers.extend(np.asarray(v, dtype=float).ravel() for v in (value if isinstance(value, tuple) else [value]))
+            if hasattr(collection, "get_offsets"):
+                numbers.append(np.asarray(collection.get_offsets(), dtype=float).ravel())
+        texts += [t.get_text() for t in ax.texts] + [ax.get_title()]
+    texts += [t.get_text() for t in fig.texts]
+    if fig._suptitle is not None:
+        texts.append(fig._suptitle.get_text())
+    return numbers, texts
+
+
+@pytest.mark.parametrize("module, name, slider", ALL_SLIDERS, ids=[f"{m}:{n}" for m, n, _ in ALL_SLIDERS])
+def test_every_live_slider_at_its_extremes(module, name, slider):
+    assert slider.name == name
+    for values in slider.extremes():
+        for arg, (lo, hi, step, initial) in slider.controls.items():
+            assert lo <= initial <= hi and step > 0
+        fig = plt.figure(figsize=(8, 5))
+        slider.draw(fig, **values)
+        numbers, texts = plotted_numbers(fig)
+        plt.close(fig)
+        assert numbers, f"{name} drew nothing at {values}"
+        for array in numbers:
+            assert np.all(np.isfinite(array)), f"{name} plotted NaN or inf at {values}"
+        assert not any("nan" in text.lower().split() for text in texts), f"{name} shows NaN at {values}"
+
+
+def test_angle_sliders_run_from_0_to_360_degrees():
+    assert rotation.SLIDERS["half-angle"].controls["theta"][:2] == (0.0, 360.0)
+    assert rotation.SLIDERS["axis-angle"].controls["angle"][:2] == (0.0, 360.0)
+    assert interpolation.SLIDERS["slerp"].controls["t"][:2] == (0.0, 1.0)
+    assert euler.SLIDERS["gimbal"].controls["pitch"][:2] == (-90.0, 90.0)
+
+
+def test_zero_axis_gives_a_message_not_a_crash():
+    fig = plt.figure()
+    rotation.draw_axis_angle(fig, angle=90.0, axis_x=0.0, axis_y=0.0, axis_z=0.0)
+    numbers, texts = plotted_numbers(fig)
+    plt.close(fig)
+    assert any("no direction" in text for text in texts)
+    assert all(np.all(np.isfinite(a)) for a in numbers)
+
+
+def test_half_angle_comparison_reproduces_the_article_at_45_degrees():
+    d = rotation.half_angle_comparison(45.0)
+    assert d["qp_real"] == pytest.approx(-1.0)            # eq. 83
+    assert d["qp_length"] == pytest.approx(np.sqrt(3))    # eq. 83
+    assert d["qp_norm"] == pytest.approx(2.0)             # |qp| = |q||p|
+    assert d["sandwich_real"] == pytest.approx(0.0, abs=1e-12)   # eq. 86
+    assert d["sandwich_length"] == pytest.approx(2.0)     # eq. 87
+    assert d["sandwich_turned"] == pytest.approx(90.0)    # twice 45°
+    assert d["qp_turned"] == pytest.approx(45.0)          # the perpendicular part turns by θ
+    assert d["sandwich_along"] == pytest.approx(np.sqrt(2))
+    assert d["qp_along"] == pytest.approx(1.0)            # cos 45° · √2
+
+
+@pytest.mark.parametrize("theta", [0.0, 30.0, 90.0, 180.0, 270.0, 360.0])
+def test_sandwich_always_turns_twice_the_angle(theta):
+    d = rotation.half_angle_comparison(theta)
+    assert d["sandwich_length"] == pytest.approx(2.0)
+    expected = (2 * theta) % 360.0
+    assert min(abs(d["sandwich_turned"] - expected), 360 - abs(d["sandwich_turned"] - expected)) < 1e-6
+
+
+def test_turned_about_range_and_degenerate_input():
+    assert rotation.turned_about([0, 0, 1], [1, 0, 0], [0, 1, 0]) == pytest.approx(90.0)
+    assert rotation.turned_about([0, 0, 1], [1, 0, 0], [0, -1, 0]) == pytest.approx(270.0)
+    assert rotation.turned_about([0, 0, 1], [0, 0, 1], [1, 0, 0]) == 0.0   # along the axis: no turn defined
+    for angle in np.linspace(0, 2 * np.pi, 13):
+        turned = rotation.turned_about([1, 1, 0], [1, 0, 0], from_axis_angle([1, 1, 0], angle).rotate([1, 0, 0]))
+        assert 0.0 <= turned < 360.0
+
+
+def steps_of(figure):
+    return figure.layout.sliders[0].steps
+
+
+def finite_restyles(figure):
+    for step in steps_of(figure):
+        restyle = step.args[0]
+        for key in ("x", "y", "z"):
+            for values in restyle.get(key, []):
+                if values is not None:
+                    assert np.all(np.isfinite(np.asarray(values, dtype=float))), (step.label, key)
+
+
+FIGURES = {
+    "half-angle": (rotation.half_angle_figure, 37, "0°", "360°"),
+    "axis-angle": (rotation.axis_angle_figure, 37, "0°", "360°"),
+    "slerp": (interpolation.slerp_figure, 41, "0", "1"),
+    "squad": (interpolation.squad_figure, 41, "0.00", "4.00"),
+    "gimbal": (euler.gimbal_figure, 37, "-90°", "90°"),
+    "same-motion": (euler.same_motion_figure, 19, "0°", "90°"),
+}
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_kernel_free_figures(name):
+    build, n_steps, first, last = FIGURES[name]
+    figure = build()
+    steps = steps_of(figure)
+    assert len(steps) == n_steps
+    assert steps[0].label == first and steps[-1].label == last
+    finite_restyles(figure)
+    html = figure.to_html(full_html=False, include_plotlyjs=False)
+    assert len(html) < 1_000_000
+    assert "NaN" not in json.dumps(figure.to_plotly_json()["layout"]["sliders"])
+
+
+def test_axis_angle_buttons_switch_whole_groups_of_traces():
+    figure = rotation.axis_angle_figure()
+    buttons = figure.layout.updatemenus[0].buttons
+    assert len(buttons) == len(rotation.PRESET_AXES)
+    for b in buttons:
+        visible = b.args[0]["visible"]
+        assert len(visible) == len(figure.data)
+        assert sum(visible) == len(figure.data) // len(buttons)
+
+
+def test_slerp_ways_short_and_long():
+    start, middle, end = (interpolation.slerp_ways(t) for t in (0.0, 0.5, 1.0))
+    assert start["short_turned"] == pytest.approx(0.0, abs=1e-6) and start["long_turned"] == pytest.approx(0.0, abs=1e-6)
+    assert middle["short_turned"] == pytest.approx(45.0) and middle["long_turned"] == pytest.approx(135.0)
+    assert end["short_turned"] == pytest.approx(90.0) and end["long_turned"] == pytest.approx(270.0)
+    assert start["dot"] < 0
+    # both ends are the same orientation, reached two ways
+    assert abs(float(end["short"].dot(end["long"]))) == pytest.approx(1.0)
+
+
+def test_speed_comparison_slerp_constant_nlerp_not():
+    data = interpolation.speed_comparison()
+    slerp_speed = data["speed"]["slerp"]
+    nlerp_speed = data["speed"]["nlerp"]
+    assert np.ptp(slerp_speed) < 1e-6 * slerp_speed.mean()
+    assert nlerp_speed.max() > 1.1 * nlerp_speed.min()
+    assert data["lerp_norm"].min() < 0.8 and data["lerp_norm"].max() == pytest.approx(1.0)
+
+
+def test_squad_comparison_velocity_continuous_at_keys_and_slerp_jumps():
+    data = interpolation.squad_comparison(samples=801)
+    u_mid = data["u_mid"]
+    for key in (1, 2, 3):
+        before, after = np.searchsorted(u_mid, key) - 1, np.searchsorted(u_mid, key)
+        squad_jump = np.linalg.norm(data["squad_omega"][after] - data["squad_omega"][before])
+        slerp_jump = np.linalg.norm(data["slerp_omega"][after] - data["slerp_omega"][before])
+        assert slerp_jump > 20 * squad_jump
+
+
+def test_squad_keys_are_sign_consistent():
+    keys = interpolation.squad_keys().as_array()
+    assert np.all(np.einsum("ij,ij->i", keys[:-1], keys[1:]) >= 0)
+
+
+@pytest.mark.parametrize("pitch", [-90.0, 90.0])
+def test_gimbal_lock_detected_and_angles_recovered(pitch):
+    d = euler.gimbal_axes(30.0, pitch, 40.0)
+    assert d["locked"] and d["axes_angle"] == pytest.approx(0.0, abs=1e-6)
+    recovered = from_euler(*np.radians(d["recovered"]))
+    assert abs(float(recovered.dot(d["q"]))) == pytest.approx(1.0)
+
+
+def test_gimbal_free_case():
+    d = euler.gimbal_axes(30.0, 0.0, 40.0)
+    assert not d["locked"] and d["axes_angle"] == pytest.approx(90.0)
+    assert d["recovered"] == pytest.approx((30.0, 0.0, 40.0))
+
+
+def test_ring_lies_around_its_axis():
+    circle = euler.ring([0.0, 0.0, 1.0], 1.5)
+    assert np.allclose(circle[:, 2], 0.0) and np.allclose(np.linalg.norm(circle, axis=1), 1.5)
+
+
+def test_object_traces_follow_the_quaternion():
+    q = from_axis_angle([0, 0, 1], np.pi / 2)
+    box, fin = rotation.object_vertices(q)
+    assert np.allclose(box, Quaternion.from_array(q.as_array()).rotate(rotation._BOX))
+    mesh, outline = rotation.object_traces(q)
+    assert np.allclose(mesh.x, box[:, 0]) and len(mesh.i) == 12
+    assert np.allclose(slerp(q, q, 0.5).as_array(), q.as_array())
