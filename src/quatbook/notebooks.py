@@ -373,6 +373,11 @@ def _title(notebook) -> str:
     return ""
 
 
+def chapter_title(source: Path | str) -> str:
+    """The first level-1 heading of a chapter (its title), or its file name if it has none."""
+    return _title(jupytext.read(Path(source))) or Path(source).stem
+
+
 def write_notebooks(source: Path | str, out_dir: Path | str, repo_url: str = DEFAULT_REPOSITORY, branch: str = "main") -> list[Path]:
     """Write ``<chapter>-teacher.ipynb`` and ``<chapter>-student.ipynb`` for one chapter; return their paths."""
     source, out_dir = Path(source), Path(out_dir)
