@@ -331,3 +331,22 @@ def test_pages_without_a_notebook_get_no_links_and_no_launch_buttons():
     extension.add_download_links(app, docname, "page.html", context, None)
     assert context["body"] == body
     assert [g["label"] for g in context["header_buttons"]] == ["download-buttons"]
+
+
+def test_setup_cell_installs_quatbook_from_the_repository_when_it_is_missing(monkeypatch):
+    import importlib.util
+    import subprocess
+
+    calls = []
+    real_find_spec = importlib.util.find_spec
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "quatbook" else real_find_spec(name, *a))
+    monkeypatch.setattr(subprocess, "run", lambda args, check: calls.append(args))
+    url, branch = notebooks.repository(REPO)
+    source = notebooks.setup_source(url, branch)
+    python = "\n".join(line for line in source.splitlines() if not line.startswith("%"))  # IPython magics
+    exec(compile(python, "setup-cell", "exec"), {})
+    assert calls == [[sys.executable, "-m", "pip", "install", "--quiet", f"quatbook @ git+{url}.git@{branch}"]]
+    calls.clear()
+    monkeypatch.setattr(importlib.util, "find_spec", real_find_spec)
+    exec(compile(python, "setup-cell", "exec"), {})
+    assert calls == []  # already installed: nothing to do

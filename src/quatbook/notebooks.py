@@ -138,7 +138,8 @@ def checked_exercises(source: Path | str) -> list[str]:
 # ============================================================ the setup cell
 def setup_source(repo_url: str, branch: str = "main") -> str:
     """The first cell of every notebook: install quatbook if missing, inline plots, import the checker."""
-    requirement = f"quatbook @ git+{repo_url.rstrip('/')}.git@{branch}"
+    base = repo_url.rstrip("/").removesuffix(".git")
+    requirement = f"quatbook @ git+{base}.git@{branch}"
     return f'''# Run this cell first. It installs quatbook when it is missing (on Colab, Binder or a new JupyterHub).
 import importlib, importlib.util, subprocess, sys
 
