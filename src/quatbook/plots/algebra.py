@@ -189,9 +189,9 @@ SLIDERS = {
 
 #: The choices of p in the kernel-free figure: (button label, α in degrees, γ in degrees).
 P_PRESETS = [
-    ("axes at 90°", 60.0, 90.0),
-    ("axes at 45°", 60.0, 45.0),
-    ("same axis", 60.0, 0.0),
+    ("γ = 90°: perpendicular axes", 60.0, 90.0),
+    ("γ = 45°", 60.0, 45.0),
+    ("γ = 0°: the same axis", 60.0, 0.0),
 ]
 
 
@@ -205,7 +205,7 @@ def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.F
     if not step_degrees > 0:
         raise ValueError(f"the step must be a positive number of degrees; got {step_degrees!r}.")
     betas = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
-    x = COMPONENTS
+    x = np.arange(4)  # numeric positions (labelled s, x, y, z), so that the readout text can sit at x = −0.45
 
     def traces_at(beta):
         traces = []
@@ -236,12 +236,13 @@ def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.F
         layout={
             "barmode": "group",
             "yaxis": {"range": [-2.25, 1.15], "tickvals": [-1, -0.5, 0, 0.5, 1], "title": "component"},
-            "xaxis": {"range": [-0.5, 3.5]},
-            "height": 560,
-            "legend": {"orientation": "h", "x": 0.75, "y": 1.08},
+            "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS},
+            "height": 600,
+            "legend": {"orientation": "h", "x": 1.0, "xanchor": "right", "y": 1.02, "yanchor": "bottom"},
             "updatemenus": [{"type": "buttons", "direction": "right", "buttons": buttons, "x": 0.0, "y": 1.12,
                              "xanchor": "left", "yanchor": "bottom", "showactive": True}],
         },
     )
     figure.add_shape(type="line", x0=-0.5, x1=3.5, y0=-1.17, y1=-1.17, line={"color": "#bbbbbb", "width": 1})
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 70, "b": 10})
     return figure

@@ -308,10 +308,10 @@ def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
         ]
 
     def readout(deg):
-        return [{"text": rotor_readout(rotor_state(deg)), "x": 0.5, "y": 1.0, "xref": "paper", "yref": "paper",
+        return [{"text": rotor_readout(rotor_state(deg)), "x": 0.5, "y": 1.02, "xref": "paper", "yref": "paper",
                  "xanchor": "center", "yanchor": "bottom", "showarrow": False, "font": {"family": "monospace", "size": 12}}]
 
-    return slider_figure(
+    figure = slider_figure(
         traces_at,
         degrees,
         label=lambda d: f"{d:.0f}°",
@@ -326,3 +326,5 @@ def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
             "legend": {"orientation": "h", "y": -0.32},
         },
     )
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 70, "b": 10})
+    return figure
