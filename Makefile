@@ -5,7 +5,7 @@ PYTHON ?= python3
 PIP    ?= $(PYTHON) -m pip
 STAMP  := .make
 
-.PHONY: install browser book test notebooks clean
+.PHONY: install browser book test notebooks browser-test page-weight clean
 
 $(STAMP)/installed: requirements.txt pyproject.toml
 	$(PIP) install -q -r requirements.txt
@@ -26,6 +26,14 @@ notebooks: install
 
 test: install browser
 	$(PYTHON) -m pytest
+
+# Only the offline browser tests (they build the book first if _build/html is stale;
+# QUATBOOK_HTML=<dir>/_build/html tests another build), and the page weight/speed table.
+browser-test: install browser
+	$(PYTHON) -m pytest -q tests/test_browser.py
+
+page-weight: install browser
+	$(PYTHON) benchmarks/page_weight.py --runs 3
 
 clean:
 	rm -rf _build $(STAMP)

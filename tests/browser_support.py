@@ -319,6 +319,8 @@ _SLIDERS_JS = """
 
 def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
     """Bring every plotly figure on screen in turn, so that it draws (figures draw when near)."""
+    if not page.evaluate("!!window.Plotly"):
+        return  # nothing can draw: the inspection reports the figures undrawn
     count = page.locator(".quatbook-plotly, .plotly-graph-div").count()
     for i in range(count):
         figure = page.locator(".quatbook-plotly, .plotly-graph-div").nth(i)

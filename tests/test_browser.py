@@ -185,3 +185,40 @@ def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
     assert any("undefinedFunction" in e for e in errors.errors)
     widget = check_page(offline, broken_site.url + "widget.html")
     assert widget.dead_widgets == 1 and widget.problems()
+
+
+# ------------------------------------------------------- show(fig) for both readers
+def _turning_figure():
+    from quatbook.interactive import slider_figure
+
+    return slider_figure(
+        lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
+        np.radians(np.arange(0, 361, 90)),
+        label=lambda t: f"{np.degrees(t):.0f}°",
+    )
+
+
+def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
+    import plotly.io as pio
+
+    from quatbook.interactive import FIGURE_FORMAT, show
+
+    figure = _turning_figure()
+    bundle = show(figure)._repr_mimebundle_()
+    assert set(bundle) == {"application/vnd.plotly.v1+json", "text/html"}
+    # What JupyterLab's plotly renderer gets is what plotly's own notebook renderer would send.
+    reference = pio.renderers["plotly_mimetype"].to_mimebundle(figure)["application/vnd.plotly.v1+json"]
+    ours = bundle["application/vnd.plotly.v1+json"]
+    assert ours["data"] == reference["data"] and ours["layout"] == reference["layout"]
+    html = bundle["text/html"]
+    assert f'data-quatbook-figure="{FIGURE_FORMAT}"' in html
+    assert "* plotly.js v" not in html and "<script src" not in html  # plotly.js is never inside
+    assert html.count("</script>") == 1  # the figure's text cannot end the script early
+    assert '"__DATA__"' in html  # text that looks like a placeholder stays text
+
+
+def test_show_rejects_what_is_not_a_plotly_figure():
+    from quatbook.interactive import show
+
+    with pytest.raises(ValueError, match="plotly Figure"):
+        show({"data": []})

@@ -83,11 +83,32 @@ def _tidy_scripts(context: dict) -> None:
     scripts[:] = unique
 
 
+def _warn_stale_figures(body: str, pagename: str) -> None:
+    """Figures from an older quatbook.interactive (kept by the execution cache) would not draw."""
+    from quatbook.interactive import FIGURE_FORMAT
+
+    if "* plotly.js v" in body:
+        logger.warning(
+            "page inlines plotly.js (several MB): display plotly figures with quatbook.interactive.show(fig).",
+            location=pagename, type="offline", subtype="inline-plotly",
+        )
+    current = f'data-quatbook-figure="{FIGURE_FORMAT}"'
+    drawn = body.count("Plotly.newPlot(")
+    if drawn > body.count(current):
+        logger.warning(
+            f"{drawn - body.count(current)} plotly figure(s) not made by the current quatbook.interactive.show "
+            "(stale outputs in the execution cache? delete _build/.jupyter_cache, or `jupyter-book clean --all .`; "
+            "a bare plotly figure? end the cell with show(fig)).",
+            location=pagename, type="offline", subtype="stale-figure",
+        )
+
+
 def page_assets(app: Sphinx, pagename: str, templatename: str, context: dict, doctree) -> None:
     """Add plotly.js to pages with figures; warn about anything fetched from elsewhere."""
     if app.builder is None or app.builder.format != "html":
         return
     body = context.get("body", "") or ""
+    _warn_stale_figures(body, pagename)
     if "Plotly.newPlot" in body:
         # Deferred, so the text and maths show first; each figure waits for this script's load event.
         app.add_js_file(PLOTLY_JS, priority=100, defer="defer")

@@ -173,10 +173,15 @@ class PlotlyHTML:
         # One pass, so that text inside the figure is never taken for a placeholder.
         script = re.sub(r"__([A-Z]+)__", lambda m: values[m.group(1)], _DRAW_JS)
         return (
-            f'<div id="{div_id}" class="quatbook-plotly" style="height:{height}px; width:100%;"></div>\n'
+            f'<div id="{div_id}" class="quatbook-plotly" data-quatbook-figure="{FIGURE_FORMAT}" '
+            f'style="height:{height}px; width:100%;"></div>\n'
             f'<script type="text/javascript">{script}</script>'
         )
 
+
+#: Version of the figure HTML above. The book's Sphinx extension warns about pages whose
+#: figures carry another version: their outputs come from a stale execution cache.
+FIGURE_FORMAT = 2
 
 #: The plotly config of every book figure: no plotly logo, no link to plotly's cloud.
 PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False}
