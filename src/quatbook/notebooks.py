@@ -204,6 +204,7 @@ def _roles(text: str) -> str:
             return shown
         return shown.lstrip("~")
 
+    text = re.sub(r"\(\{eq\}`eq-(\d+)`\)", r"(\1)", text)  # "({eq}`eq-21`)" is "(21)", not "((21))"
     return _ROLE.sub(replace, text)
 
 
