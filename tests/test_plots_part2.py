@@ -119,7 +119,7 @@ def finite_restyles(figure):
 
 
 FIGURES = {
-    "half-angle": (rotation.half_angle_figure, 37, "0°", "360°"),
+    "half-angle": (rotation.half_angle_figure, 41, "0°", "360°"),
     "axis-angle": (rotation.axis_angle_figure, 37, "0°", "360°"),
     "slerp": (interpolation.slerp_figure, 41, "0", "1"),
     "squad": (interpolation.squad_figure, 41, "0.00", "4.00"),

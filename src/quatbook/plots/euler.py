@@ -110,14 +110,15 @@ def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 5.0) -> g
         data = gimbal_axes(yaw, pitch, roll)
         psi, theta, phi = data["recovered"]
         return [{"x": 0.0, "y": 1.08, "xref": "paper", "yref": "paper", "showarrow": False, "align": "left",
-                 "font": {"family": "monospace", "size": 12, "color": "#d62728" if data["locked"] else "black"},
+                 "font": {"family": "monospace", "size": 11, "color": "#d62728" if data["locked"] else "black"},
                  "text": (f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {quaternion_readout(data['q'])}<br>"
                           f"{_status(data)}<br>to_euler gives back ({psi:.0f}°, {theta:.0f}°, {phi:.0f}°)")}]
 
     figure = slider_figure(
         lambda pitch: _gimbal_traces(yaw, pitch, roll)[0], pitches, label=lambda p: f"{p:.0f}°", prefix="pitch = ",
         annotations_at=annotations, active=len(pitches) // 2 + 8,
-        layout={"scene": dict(_scene([0.0, 1.0], limit=1.9), domain={"x": [0.0, 1.0], "y": [0.0, 0.9]}), "height": 600},
+        layout={"scene": _scene([0.0, 1.0], limit=1.9, domain_y=(0.0, 0.92)), "height": 600,
+                "legend": {"x": 1.0, "xanchor": "right", "y": 0.9}},
     )
     figure.update_layout(margin={"t": 110})
     return figure
@@ -138,14 +139,15 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 5.0) -> go.Figure
         notes = []
         for x, pitch in ((0.25, pitch_free), (0.75, 90.0)):
             q = from_euler(*np.radians([a, pitch, a]))
-            notes.append({"x": x, "y": 1.06, "xref": "paper", "yref": "paper", "showarrow": False,
-                          "font": {"family": "monospace", "size": 12},
+            notes.append({"x": x, "y": 0.16, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
+                          "font": {"family": "monospace", "size": 11},
                           "text": f"<b>pitch {pitch:.0f}°</b>, yaw = roll = {a:.0f}°<br>{quaternion_readout(q)}"})
         return notes
 
     return slider_figure(
         traces, values, label=lambda a: f"{a:.0f}°", prefix="yaw = roll = ", annotations_at=annotations,
-        layout={"scene": _scene([0.0, 0.5], limit=1.9), "scene2": _scene([0.5, 1.0], limit=1.9), "height": 520,
+        layout={"scene": _scene([0.0, 0.5], limit=1.9, domain_y=(0.18, 1.0), ticks=False),
+                "scene2": _scene([0.5, 1.0], limit=1.9, domain_y=(0.18, 1.0), ticks=False), "height": 540,
                 "showlegend": False},
     )
 

@@ -81,7 +81,8 @@ def draw_slerp(fig, t: float = 0.5):
         ax.plot(*trail.T, color="0.5", lw=1)
         tip = data[name].rotate(NOSE)
         ax.scatter(*tip, color="k", s=15)
-        draw_object(ax, data[name])
+        draw_object(ax, data[name], scale=0.6)
+        ax.plot(*np.array([np.zeros(3), tip]).T, color="k", lw=1.5)
         fig.text(0.08 + 0.5 * n, 0.03, f"{quaternion_readout(data[name])}\nturned so far {data[name + '_turned']:.0f}°",
                  fontsize=8, family="monospace")
     fig.suptitle(f"t = {t:.2f}    q₁·q₂ = {data['dot']:+.3f} < 0", fontsize=10)
@@ -100,28 +101,32 @@ def slerp_figure(steps: int = 41) -> go.Figure:
         for scene, name in (("scene", "short"), ("scene2", "long")):
             trail = trails[name]
             tip = data[name].rotate(NOSE)
-            out += object_traces(data[name], scene=scene)
+            out += object_traces(data[name], scene=scene, scale=0.55)
             out.append(go.Scatter3d(x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
                                     line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers", marker={"size": 4, "color": "black"},
+            out.append(go.Scatter3d(x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines+markers",
+                                    line={"color": "black", "width": 3}, marker={"size": [0, 4], "color": "black"},
                                     scene=scene, showlegend=False, hoverinfo="skip"))
         return out
 
     def annotations(t):
         data = slerp_ways(t)
-        notes = [{"x": 0.5, "y": 1.07, "xref": "paper", "yref": "paper", "showarrow": False,
+        notes = [{"x": 0.0, "xanchor": "left", "y": 1.1, "xref": "paper", "yref": "paper", "showarrow": False,
                   "text": f"q₁·q₂ = {data['dot']:+.3f} < 0: the same two orientations, two ways round"}]
         for x, name, title in ((0.25, "short", "short way (q₂ → −q₂)"), (0.75, "long", "long way (eq. 98 as written)")):
-            notes.append({"x": x, "y": 0.0, "xref": "paper", "yref": "paper", "showarrow": False,
-                          "font": {"family": "monospace", "size": 12},
+            notes.append({"x": x, "y": 0.2, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
+                          "font": {"family": "monospace", "size": 11},
                           "text": f"<b>{title}</b><br>{quaternion_readout(data[name])}<br>turned so far {data[name + '_turned']:.0f}°"})
         return notes
 
-    return slider_figure(
+    figure = slider_figure(
         traces, np.linspace(0, 1, steps), label=lambda t: f"{t:.3f}".rstrip("0").rstrip(".") if t else "0", prefix="t = ",
         annotations_at=annotations, active=steps // 2,
-        layout={"scene": _scene([0.0, 0.5], limit=1.3), "scene2": _scene([0.5, 1.0], limit=1.3), "height": 540, "showlegend": False},
+        layout={"scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.22, 1.0), ticks=False),
+                "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.22, 1.0), ticks=False), "height": 560, "showlegend": False},
     )
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 60, "b": 10})
+    return figure
 
 
 def speed_comparison(q1=None, q2=None, samples: int = 201) -> dict:
@@ -220,7 +225,7 @@ def draw_squad(fig, u: float = 1.5):
         ax.plot(*_trail(data[name]).T, color="tab:blue" if name == "squad" else "tab:orange", lw=1.5)
         ax.scatter(*key_tips.T, color="k", s=12)
         q = (squad_path if name == "squad" else slerp_path)(keys, u)
-        draw_object(ax, q, alpha=0.6)
+        draw_object(ax, q, alpha=0.6, scale=0.5)
         ax.text2D(0.0, 0.95, quaternion_readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
     ax = fig.add_subplot(2, 1, 2)
     ax.plot(data["u_mid"], data["squad_speed"], color="tab:blue", lw=2, label="SQUAD")
@@ -247,7 +252,9 @@ def squad_figure(steps: int = 41) -> go.Figure:
         for scene, name in (("scene", "squad"), ("scene2", "slerp")):
             q = (squad_path if name == "squad" else slerp_path)(keys, u)
             tip = q.rotate(NOSE)
-            out += object_traces(q, scene=scene, opacity=0.7)
+            out += object_traces(q, scene=scene, opacity=0.7, scale=0.45)
+            out.append(go.Scatter3d(x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
+                                    line={"color": "black", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
             out.append(go.Scatter3d(x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2], mode="lines",
                                     line={"color": colours[name], "width": 4}, scene=scene, showlegend=False, hoverinfo="skip"))
             out.append(go.Scatter3d(x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
@@ -265,19 +272,19 @@ def squad_figure(steps: int = 41) -> go.Figure:
         notes = []
         for x, name, title in ((0.25, "squad", "SQUAD (eq. 103)"), (0.75, "slerp", "piecewise slerp")):
             q = (squad_path if name == "squad" else slerp_path)(keys, u)
-            notes.append({"x": x, "y": 1.06, "xref": "paper", "yref": "paper", "showarrow": False,
-                          "font": {"family": "monospace", "size": 12}, "text": f"<b>{title}</b><br>{quaternion_readout(q)}"})
+            notes.append({"x": x, "y": 0.4, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
+                          "font": {"family": "monospace", "size": 11}, "text": f"<b>{title}</b><br>{quaternion_readout(q)}"})
         return notes
 
     return slider_figure(
         traces, np.linspace(0, len(keys) - 1, steps), label=lambda u: f"{u:.2f}", prefix="u = ",
         annotations_at=annotations, active=steps // 3,
         layout={
-            "scene": dict(_scene([0.0, 0.5], limit=1.2), domain={"x": [0.0, 0.5], "y": [0.42, 1.0]}),
-            "scene2": dict(_scene([0.5, 1.0], limit=1.2), domain={"x": [0.5, 1.0], "y": [0.42, 1.0]}),
-            "xaxis": {"domain": [0.06, 0.98], "anchor": "y", "title": "u (key i at u = i)"},
-            "yaxis": {"domain": [0.0, 0.3], "anchor": "x", "title": "|ω| (°/unit u)", "range": [0, max_speed * 1.05]},
-            "height": 700, "legend": {"x": 0.75, "y": 0.3},
+            "scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.46, 1.0), ticks=False),
+            "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.46, 1.0), ticks=False),
+            "xaxis": {"domain": [0.08, 0.98], "anchor": "y", "title": {"text": "u (key i at u = i)"}},
+            "yaxis": {"domain": [0.0, 0.28], "anchor": "x", "title": {"text": "|ω| (°/unit u)"}, "range": [0, max_speed * 1.05]},
+            "height": 760, "legend": {"orientation": "h", "x": 0.0, "y": 0.31, "font": {"size": 10}},
         },
     )
 

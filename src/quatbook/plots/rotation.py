@@ -144,10 +144,10 @@ _BOX_FACES = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 
 _FACE_COLOURS = ["#4c72b0", "#4c72b0", "#dd8452", "#dd8452", "#55a868", "#c44e52"]
 
 
-def object_vertices(q) -> tuple[np.ndarray, np.ndarray]:
-    """The box's and the fin's vertices turned by the quaternion q (via ``q.rotate``)."""
+def object_vertices(q, scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """The box's and the fin's vertices, scaled, then turned by the quaternion q (via ``q.rotate``)."""
     q = q if isinstance(q, Quaternion) else Quaternion.from_array(q)
-    return q.rotate(_BOX), q.rotate(_FIN)
+    return q.rotate(scale * _BOX), q.rotate(scale * _FIN)
 
 
 def _triangles():
@@ -162,9 +162,9 @@ def _triangles():
     return i, j, k, colours
 
 
-def object_traces(q, scene="scene", offset=(0.0, 0.0, 0.0), opacity=1.0, name="object"):
+def object_traces(q, scene="scene", offset=(0.0, 0.0, 0.0), opacity=1.0, name="object", scale=1.0):
     """Plotly traces of the object turned by q: a box (mesh3d) and its fin."""
-    box, fin = object_vertices(q)
+    box, fin = object_vertices(q, scale)
     box = box + np.asarray(offset)
     fin = fin + np.asarray(offset)
     i, j, k, colours = _triangles()
@@ -180,11 +180,11 @@ def object_traces(q, scene="scene", offset=(0.0, 0.0, 0.0), opacity=1.0, name="o
     ]
 
 
-def draw_object(ax, q, alpha=0.85):
+def draw_object(ax, q, alpha=0.85, scale=1.0):
     """Draw the object turned by q into a matplotlib 3D axes."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    box, fin = object_vertices(q)
+    box, fin = object_vertices(q, scale)
     polygons = [box[list(face)] for face in _BOX_FACES]
     ax.add_collection3d(Poly3DCollection(polygons, facecolors=_FACE_COLOURS, edgecolors="k", linewidths=0.5, alpha=alpha))
     ax.add_collection3d(Poly3DCollection([fin], facecolors="0.2", edgecolors="k", alpha=alpha))
@@ -221,21 +221,26 @@ def _arrow_trace(vector, color, name, scene, width=6):
     )
 
 
-def _scene(domain_x, limit=2.2, title=""):
-    axis = {"range": [-limit, limit], "autorange": False}
+def _scene(domain_x, limit=2.2, domain_y=(0.12, 1.0), ticks=True):
+    """A 3D scene with fixed, equal axes (so that nothing rescales as the slider moves)."""
+    axis = {"range": [-limit, limit], "autorange": False, "showticklabels": ticks, "tickfont": {"size": 9},
+            }
     return {
-        "domain": {"x": domain_x, "y": [0.12, 1.0]},
-        "xaxis": dict(axis, title="x"),
-        "yaxis": dict(axis, title="y"),
-        "zaxis": dict(axis, title="z"),
+        "domain": {"x": list(domain_x), "y": list(domain_y)},
+        "xaxis": dict(axis, title={"text": "x"}),
+        "yaxis": dict(axis, title={"text": "y"}),
+        "zaxis": dict(axis, title={"text": "z"}),
         "aspectmode": "cube",
         "camera": {"eye": {"x": 1.4, "y": -1.6, "z": 0.8}},
         "annotations": [],
     }
 
 
-def half_angle_figure(step_degrees: float = 10.0) -> go.Figure:
-    """The kernel-free half-angle slider: qp (left) next to q p q⁻¹ (right), θ from 0° to 360°."""
+def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
+    """The kernel-free half-angle slider: qp (left) next to q p q⁻¹ (right), θ from 0° to 360°.
+
+    The default step of 9° gives 41 steps and includes the article's 45°, where the slider starts.
+    """
     circle = _cone_circle(ARTICLE_AXIS, ARTICLE_P)
     angles = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
 
@@ -258,26 +263,29 @@ def half_angle_figure(step_degrees: float = 10.0) -> go.Figure:
     def annotations(theta):
         data = half_angle_comparison(theta)
         notes = []
-        for x, name, title in ((0.22, "qp", "qp"), (0.78, "sandwich", "q p q⁻¹")):
+        for x, name, title in ((0.25, "qp", "qp"), (0.75, "sandwich", "q p q⁻¹")):
             notes.append({
-                "x": x, "y": 0.02, "xref": "paper", "yref": "paper", "showarrow": False, "align": "left",
-                "font": {"family": "monospace", "size": 12},
+                "x": x, "y": 0.27, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
+                "align": "left", "font": {"family": "monospace", "size": 11},
                 "text": (f"<b>{title}</b><br>real part {data[name + '_real']:+.3f}<br>"
                          f"|vector part| {data[name + '_length']:.3f}<br>"
                          f"along v̂ {data[name + '_along']:+.3f}<br>"
                          f"turned about v̂ {data[name + '_turned']:.0f}°"),
             })
-        notes.append({"x": 0.5, "y": 1.08, "xref": "paper", "yref": "paper", "showarrow": False,
-                      "font": {"family": "monospace", "size": 12},
+        notes.append({"x": 0.0, "xanchor": "left", "y": 1.13, "xref": "paper", "yref": "paper", "showarrow": False,
+                      "font": {"family": "monospace", "size": 11},
                       "text": f"q = [cos θ, sin θ v̂] = {quaternion_readout(data['q'])[4:]}"})
         return notes
 
-    return slider_figure(
+    figure = slider_figure(
         traces, angles, label=lambda a: f"{a:.0f}°", prefix="θ = ", annotations_at=annotations,
         active=int(round(45 / step_degrees)),
-        layout={"scene": _scene([0.0, 0.5]), "scene2": _scene([0.5, 1.0]), "height": 560,
-                "legend": {"orientation": "h", "y": 1.0, "x": 0.0}},
+        layout={"scene": _scene([0.0, 0.5], domain_y=(0.3, 1.0), ticks=False),
+                "scene2": _scene([0.5, 1.0], domain_y=(0.3, 1.0), ticks=False), "height": 620,
+                "legend": {"orientation": "h", "y": 1.06, "x": 0.0, "font": {"size": 10}}},
     )
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 70, "b": 10})
+    return figure
 
 
 #: Axes offered by the kernel-free axis-angle figure's buttons.
