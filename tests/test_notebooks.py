@@ -350,3 +350,42 @@ def test_setup_cell_installs_quatbook_from_the_repository_when_it_is_missing(mon
     monkeypatch.setattr(importlib.util, "find_spec", real_find_spec)
     exec(compile(python, "setup-cell", "exec"), {})
     assert calls == []  # already installed: nothing to do
+
+
+# ------------------------------------------------------------- in the browser
+def test_built_pages_link_both_notebooks_and_launch_buttons_fetch_nothing():
+    """Every chapter page of the built book: two download links that serve valid notebooks, and
+    launch buttons (Binder, Colab) that are plain links, so nothing goes to their hosts on page load.
+    (Uses the browser tests' build: ``_build/html``, or ``$QUATBOOK_HTML``.)"""
+    playwright_api = pytest.importorskip("playwright.sync_api")
+    sys.path.insert(0, str(REPO / "tests"))
+    try:
+        from browser_support import LocalServer, OfflineContext, ensure_build, launch_chromium
+    finally:
+        sys.path.pop(0)
+    build = ensure_build(REPO)
+    launch_hosts = ("mybinder.org", "colab.research.google.com")
+    with LocalServer(build.html) as server, playwright_api.sync_playwright() as playwright:
+        browser = launch_chromium(playwright)
+        offline = OfflineContext(browser)
+        try:
+            for chapter in CHAPTERS:
+                page = offline.context.new_page()
+                page.goto(f"{server.url}book/{chapter.stem}.html", wait_until="load")
+                links = page.eval_on_selector_all(".notebook-downloads a[download]", "els => els.map(e => e.href)")
+                assert [link.rsplit("/", 1)[-1] for link in links] == [
+                    notebooks.notebook_name(chapter, e) for e in ("teacher", "student")
+                ], chapter.stem
+                for link in links:
+                    response = page.request.get(link)
+                    assert response.status == 200
+                    nbformat.validate(nbformat.reads(response.text(), as_version=4))
+                launch = page.eval_on_selector_all(".dropdown-launch-buttons a", "els => els.map(e => [e.textContent.trim(), e.href])")
+                texts = dict(launch)
+                assert {"Binder", "Colab"} <= set(texts), chapter.stem
+                assert texts["Colab"].endswith(f"/notebooks/{notebooks.notebook_name(chapter, 'student')}")
+                page.close()
+            assert not [u for u in offline.external() if any(h in u for h in launch_hosts)]
+        finally:
+            offline.close()
+            browser.close()
