@@ -143,7 +143,7 @@ def check(exercise_id: str, answer) -> Feedback:
         return Feedback(exercise_id, False, _NOT_ANSWERED)
     try:
         verdict = _CHECKERS[exercise_id](answer)
-    except AnswerError as error:
+    except ValueError as error:  # AnswerError, or a checker's own "this is not a quaternion" message
         return Feedback(exercise_id, False, str(error))
     except Exception as error:  # noqa: BLE001 - a student's odd answer must not stop the notebook
         return Feedback(
