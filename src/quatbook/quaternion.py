@@ -17,7 +17,9 @@ import sympy
 from ._backend import NUMERIC, as_components, functions_for, is_symbolic, require_nonzero
 
 #: Large batches are computed :data:`BLOCK` quaternions at a time (see :func:`elementwise`).
-BLOCK = 16384
+#: 32768 float64 numbers are 256 KiB: a few such temporaries fit in the processor's
+#: cache, and numpy reuses temporaries of that size in place instead of allocating.
+BLOCK = 32768
 
 
 def elementwise(formula, *components, stacked: bool = False, validate=None):
