@@ -236,8 +236,10 @@ def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.F
         layout={
             "barmode": "group",
             "yaxis": {"range": [-2.25, 1.15], "tickvals": [-1, -0.5, 0, 0.5, 1], "title": "component"},
-            "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS},
-            "height": 600,
+            "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS,
+                      "title": "blue: pq      orange: qp"},
+            "height": 620,
+            "showlegend": True,
             "legend": {"orientation": "h", "x": 1.0, "xanchor": "right", "y": 1.02, "yanchor": "bottom"},
             "updatemenus": [{"type": "buttons", "direction": "right", "buttons": buttons, "x": 0.0, "y": 1.12,
                              "xanchor": "left", "yanchor": "bottom", "showactive": True}],
