@@ -61,6 +61,11 @@ from quatbook import from_axis_angle
 print("HTML ONLY")
 ```
 
+```{code-cell} ipython3
+:tags: [remove-cell, book-only]
+print("BOOK ONLY")
+```
+
 ````{exercise} A turn of 45°
 :label: ex-sample
 
@@ -123,7 +128,7 @@ def test_student_edition_has_no_solutions_but_keeps_the_exercise(sample):
     chapter = jupytext.read(sample)
     student = notebooks.make_edition(chapter, "student", "https://github.com/o/r", "main")
     text = _text(student)
-    for leftover in ("SOLUTION", "{solution", "HTML ONLY"):
+    for leftover in ("SOLUTION", "{solution", "HTML ONLY", "BOOK ONLY"):
         assert leftover not in text
     assert "**✏️ Exercise: A turn of 45°**" in text and "Remember the half angle." in text
     exercise_cells = [c for c in student.cells if c.cell_type == "code" and "answer = ...  # your answer here" in c.source]
@@ -136,7 +141,7 @@ def test_teacher_edition_has_everything_but_the_html_only_cells(sample):
     text = _text(teacher)
     for kept in ("SOLUTION TEXT", "SOLUTION WORDS", "SOLUTION CODE", "SOLUTION TAGGED", "<details>"):
         assert kept in text
-    assert "HTML ONLY" not in text
+    assert "HTML ONLY" not in text and "BOOK ONLY" not in text
 
 
 def test_myst_becomes_markdown_that_jupyter_renders(sample):

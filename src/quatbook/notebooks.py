@@ -16,8 +16,11 @@ become plain Markdown: an ``{exercise}`` becomes a bold heading, a
 ``{solution}`` a ``<details>`` block, ``{eq}`eq-38``` the text (38).
 
 Cells tagged ``html-slider`` are left out: they are the HTML book's kernel-free
-copies of the live sliders, which the notebook has. Cells tagged ``solution``
-are teacher-only, like the ``{solution-start}`` … ``{solution-end}`` blocks.
+copies of the live sliders, which the notebook has. Cells tagged ``book-only``
+are left out too (e.g. a check that reads the book's own source files, which a
+downloaded notebook does not have). Cells tagged ``solution`` are teacher-only,
+like the ``{solution-start}`` … ``{solution-end}`` blocks. A page whose front
+matter says ``notebook_downloads: false`` gets no notebooks at all.
 
 The conversion uses jupytext (MyST → notebook) and nbformat (writing .ipynb).
 """
@@ -332,6 +335,8 @@ def make_edition(notebook, edition: str, repo_url: str = DEFAULT_REPOSITORY, bra
     state = {"in_solution": False}
     for cell in source.cells:
         tags = _tags(cell)
+        if "book-only" in tags:
+            continue
         if cell.cell_type == "markdown":
             cell.source = myst_to_markdown(cell.source, edition, state)
             if cell.source.strip():
