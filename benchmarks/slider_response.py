@@ -1,0 +1,204 @@
+"""Time every live notebook slider: the work done per slider move, figure redrawn.
+
+Run:   python3 benchmarks/slider_response.py            (all sliders, 25 positions per control)
+       python3 benchmarks/slider_response.py --profile  (also profile the slowest slider)
+
+The sliders are the :class:`quatbook.interactive.LiveSlider` objects in the
+``SLIDERS`` dicts of the ``quatbook.plots.*`` modules; this script imports every
+module of ``quatbook.plots`` and finds them all. One move does what
+:func:`quatbook.interactive.live_widget` does when a slider's value changes:
+
+1. ``fig.clear()``;
+2. ``slider.draw(fig, **values)`` — the core's maths and the matplotlib drawing;
+3. render the figure to PNG with ``quatbook.interactive.render_png`` (one plain
+   ``savefig``), the bytes that live_widget puts in its ``ipywidgets.Image``.
+
+For comparison the script also times step 3 done the way ``display(fig)`` does it
+under the inline backend (``print_figure(fig, "png", bbox_inches="tight")``, which
+lays the figure out twice): that is what live_widget did before it used render_png.
+
+The figure has the size the book's notebook cell gives it (read from the
+``live_widget(..., figsize=...)`` calls in ``book/*.md``; (6, 4) otherwise). Each
+control is swept over its range with the others at their initial values, and every
+combination of extremes (``slider.extremes()``) is added. The first move of each
+slider is a warm-up (font and artist caches) and is not counted. What the browser
+and the widget protocol add on top (sending ~50 kB of PNG to the page) is not
+measured here. Goal: under 50 ms per move.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import importlib
+import io
+import os
+import pkgutil
+import pstats
+import re
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from _machine import header  # noqa: E402
+
+import quatbook.plots  # noqa: E402
+from IPython.core.pylabtools import print_figure  # noqa: E402
+from quatbook.interactive import LiveSlider  # noqa: E402
+
+try:
+    from quatbook.interactive import render_png  # noqa: E402
+except ImportError:  # an older quatbook: live_widget displayed the figure inline
+    render_png = None
+
+
+def inline_png(fig):
+    """What ``display(fig)`` renders under the inline backend."""
+    return print_figure(fig, "png", bbox_inches="tight")
+
+GOAL_MS = 50.0
+BOOK = Path(__file__).resolve().parent.parent / "book"
+
+
+def discover_sliders():
+    """Every LiveSlider registered in a SLIDERS dict of a quatbook.plots module: {name: (module, slider)}."""
+    found = {}
+    for info in pkgutil.iter_modules(quatbook.plots.__path__):
+        module = importlib.import_module(f"quatbook.plots.{info.name}")
+        for name, slider in getattr(module, "SLIDERS", {}).items():
+            if isinstance(slider, LiveSlider):
+                found[name] = (module.__name__, slider)
+    return found
+
+
+def book_figsizes():
+    """{slider name: figsize} from the ``live_widget(...SLIDERS["name"], figsize=(w, h))`` cells of the book."""
+    sizes = {}
+    pattern = re.compile(r'live_widget\(\s*[\w.]*SLIDERS\[["\']([\w-]+)["\']\]\s*(?:,\s*figsize\s*=\s*\(([^)]*)\))?')
+    for chapter in sorted(BOOK.glob("*.md")):
+        for name, size in pattern.findall(chapter.read_text(encoding="utf-8")):
+            if size:
+                sizes[name] = tuple(float(v) for v in size.split(","))
+    return sizes
+
+
+def positions(slider: LiveSlider, per_control: int):
+    """Slider values to visit: each control swept over its range (others at rest), then every extreme."""
+    rest = {arg: initial for arg, (_lo, _hi, _step, initial) in slider.controls.items()}
+    moves = [dict(rest)]  # the warm-up draw
+    for arg, (lo, hi, step, _initial) in slider.controls.items():
+        for value in np.linspace(lo, hi, per_control):
+            value = lo + round((value - lo) / step) * step  # a value the slider can take
+            moves.append(dict(rest, **{arg: float(min(max(value, lo), hi))}))
+    moves += slider.extremes()
+    return moves
+
+
+def one_move(fig, slider, values, render):
+    """fig.clear(); draw; render PNG. Returns (draw seconds, render seconds, PNG bytes)."""
+    start = time.perf_counter()
+    fig.clear()
+    slider.draw(fig, **values)
+    drawn = time.perf_counter()
+    png = render(fig)
+    done = time.perf_counter()
+    return drawn - start, done - drawn, len(png or b"")
+
+
+def time_slider(slider, figsize, per_control):
+    fig = plt.figure(figsize=figsize)
+    moves = positions(slider, per_control)
+    one_move(fig, slider, moves[0], RENDER)  # warm-up
+    draw, render, size, inline = [], [], [], []
+    for values in moves[1:]:
+        d, r, n = one_move(fig, slider, values, RENDER)
+        draw.append(d)
+        render.append(r)
+        size.append(n)
+        if RENDER is not inline_png:
+            start = time.perf_counter()
+            inline_png(fig)  # the same picture, rendered as display(fig) would
+            inline.append(time.perf_counter() - start)
+    plt.close(fig)
+    total = np.array(draw) + np.array(render)
+    return {
+        "moves": len(total),
+        "median": np.median(total) * 1e3,
+        "max": total.max() * 1e3,
+        "draw": np.median(draw) * 1e3,
+        "render": np.median(render) * 1e3,
+        "inline": (np.median(np.array(draw) + np.array(inline)) * 1e3) if inline else float("nan"),
+        "png_kb": np.median(size) / 1024,
+        "worst": moves[1:][int(total.argmax())],
+    }
+
+
+RENDER = render_png or inline_png
+
+
+def profile_slider(slider, figsize, moves=10, top=18):
+    """cProfile of a few moves of one slider, sorted by cumulative time."""
+    fig = plt.figure(figsize=figsize)
+    values = positions(slider, moves)
+    one_move(fig, slider, values[0], RENDER)
+    profiler = cProfile.Profile()
+    profiler.enable()
+    for v in values[1 : moves + 1]:
+        one_move(fig, slider, v, RENDER)
+    profiler.disable()
+    plt.close(fig)
+    out = io.StringIO()
+    stats = pstats.Stats(profiler, stream=out)
+    stats.sort_stats("cumulative").print_stats(top)
+    stats.sort_stats("tottime").print_stats(12)
+    return out.getvalue()
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--per-control", type=int, default=15, help="positions per control in the sweep")
+    parser.add_argument("--profile", action="store_true", help="profile the slowest slider (and any over the goal)")
+    parser.add_argument("--only", nargs="*", help="slider names to time (default: all)")
+    args = parser.parse_args(argv)
+
+    print(header("Live notebook sliders: time per move (clear, draw, render PNG)",
+                 {"matplotlib": f"{matplotlib.__version__} (Agg, as the inline backend; figure.dpi "
+                                f"{plt.rcParams['figure.dpi']:g})"}))
+    sliders = discover_sliders()
+    sizes = book_figsizes()
+    if args.only:
+        sliders = {k: v for k, v in sliders.items() if k in args.only}
+    print(f"\nFound {len(sliders)} sliders in quatbook.plots: {', '.join(sliders)}")
+    print(f"PNG rendered by {RENDER.__module__}.{RENDER.__name__}; 'inline' = the same move with "
+          "display(fig)'s tight-bbox PNG instead.\n")
+    print(f"{'slider':<15} {'module':<29} {'figsize':<11} {'moves':>5} {'median ms':>10} {'max ms':>8} "
+          f"{'draw ms':>8} {'PNG ms':>7} {'PNG kB':>7} {'inline ms':>10}  goal (median and max < 50 ms)")
+    results = {}
+    for name, (module, slider) in sliders.items():
+        figsize = sizes.get(name, (6, 4))
+        r = results[name] = time_slider(slider, figsize, args.per_control)
+        verdict = "met" if r["max"] < GOAL_MS else ("median met, max MISSES" if r["median"] < GOAL_MS else "MISS")
+        print(f"{name:<15} {module:<29} {str(figsize):<11} {r['moves']:>5} {r['median']:>10.1f} {r['max']:>8.1f} "
+              f"{r['draw']:>8.1f} {r['render']:>7.1f} {r['png_kb']:>7.0f} {r['inline']:>10.1f}  {verdict}")
+    misses = [n for n, r in results.items() if r["median"] >= GOAL_MS]
+    print(f"\n{len(results) - len(misses)} of {len(results)} sliders have a median move under {GOAL_MS:g} ms; "
+          f"{sum(r['max'] < GOAL_MS for r in results.values())} have every move under it.")
+    for name, r in results.items():
+        if r["max"] >= GOAL_MS:
+            print(f"  slowest move of {name}: {r['max']:.1f} ms at {r['worst']}")
+    if args.profile and results:
+        targets = misses or [max(results, key=lambda n: results[n]["median"])]
+        for name in targets:
+            print(f"\n## Profile of '{name}' (10 moves)\n")
+            print(profile_slider(sliders[name][1], sizes.get(name, (6, 4))))
+
+
+if __name__ == "__main__":
+    main()
