@@ -115,7 +115,8 @@ def ensure_build(book_root: Path = REPO) -> Build:
     html = Path(book_root) / "_build" / "html"
     if is_fresh(html, book_root):
         return Build(html, built_now=False)
-    command = ["jupyter-book", "build", str(book_root), "-W", "-n", "--keep-going"]
+    # --all: re-read every chapter, since a change in src/quatbook does not mark chapters outdated.
+    command = ["jupyter-book", "build", str(book_root), "--all", "-W", "-n", "--keep-going"]
     result = subprocess.run(command, cwd=book_root, capture_output=True, text=True)
     log = result.stdout + result.stderr
     tail = "\n".join(line for line in log.splitlines()[-60:])
@@ -269,12 +270,12 @@ _READY_JS = """
 async () => {
   await document.fonts.ready;
   if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
-  // Without plotly.js nothing will draw: do not wait for it (the figures are reported undrawn).
-  const deadline = performance.now() + (window.Plotly ? 10000 : 0);
-  // Figures are drawn when they come near the screen: wait for those on the first screen.
+  const deadline = performance.now() + 10000;
+  // Figures are drawn when they come near the screen: wait for those on the first screen
+  // (a figure whose plotly.js failed to load is settled too: it is reported undrawn).
   const onScreen = d => { const r = d.getBoundingClientRect(); return r.bottom > 0 && r.top < innerHeight; };
   const drawn = () => Array.from(document.querySelectorAll('.quatbook-plotly, .plotly-graph-div'))
-      .filter(onScreen).every(d => d._fullLayout && d.querySelector('.main-svg'));
+      .filter(onScreen).every(d => (d._fullLayout && d.querySelector('.main-svg')) || d.hasAttribute('data-quatbook-error'));
   while (!drawn() && performance.now() < deadline) { await new Promise(r => setTimeout(r, 20)); }
   await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
   return performance.now();
@@ -319,14 +320,16 @@ _SLIDERS_JS = """
 
 def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
     """Bring every plotly figure on screen in turn, so that it draws (figures draw when near)."""
-    if not page.evaluate("!!window.Plotly"):
-        return  # nothing can draw: the inspection reports the figures undrawn
-    count = page.locator(".quatbook-plotly, .plotly-graph-div").count()
-    for i in range(count):
-        figure = page.locator(".quatbook-plotly, .plotly-graph-div").nth(i)
-        figure.scroll_into_view_if_needed()
+    figures = page.locator(".quatbook-plotly, .plotly-graph-div")
+    for i in range(figures.count()):
+        figures.nth(i).scroll_into_view_if_needed()
         try:
-            figure.locator(".main-svg").first.wait_for(state="attached", timeout=timeout_ms)
+            page.wait_for_function(
+                """(i) => { const d = document.querySelectorAll('.quatbook-plotly, .plotly-graph-div')[i];
+                           return (d._fullLayout && d.querySelector('.main-svg')) || d.hasAttribute('data-quatbook-error'); }""",
+                arg=i,
+                timeout=timeout_ms,
+            )
         except Exception:  # noqa: BLE001 - an undrawn figure is reported by the inspection
             pass
     page.evaluate("window.scrollTo(0, 0)")

@@ -96,7 +96,9 @@ def test_plotly_js_is_shared(book_build):
         text = (html / page_url_path(page)).read_text(encoding="utf-8")
         assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.interactive.show"
         if "Plotly.newPlot" in text:
-            assert "_static/vendor/plotly/plotly.min.js" in text, f"{page} draws plotly figures without plotly.js"
+            assert "window.quatbookPlotlyJs" in text and "_static/vendor/plotly/plotly.min.js" in text, (
+                f"{page} draws plotly figures without pointing them at the shared plotly.js"
+            )
 
 
 # ------------------------------------------------------------- the checks can fail

@@ -7,8 +7,9 @@ extension does the rest:
 
 * it copies plotly.js from the installed ``plotly`` package to
   ``_static/vendor/plotly/plotly.min.js`` (one shared copy for the whole book)
-  and adds it (deferred) only to pages that draw a plotly figure; the figures of
-  :func:`quatbook.interactive.show` wait for it, then draw when they near the screen;
+  and tells the pages that draw a plotly figure where it is (``window.quatbookPlotlyJs``);
+  the figures of :func:`quatbook.interactive.show` load it and draw when they near the
+  screen, so pages show their text and maths first;
 * it drops duplicated inline scripts (sphinx-thebe adds its one twice, a page error)
   and the unused ipywidgets state that MyST-NB embeds;
 * it warns (so ``-W`` fails the build) about any page that would still load a
@@ -18,6 +19,7 @@ extension does the rest:
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 from pathlib import Path
@@ -110,8 +112,9 @@ def page_assets(app: Sphinx, pagename: str, templatename: str, context: dict, do
     body = context.get("body", "") or ""
     _warn_stale_figures(body, pagename)
     if "Plotly.newPlot" in body:
-        # Deferred, so the text and maths show first; each figure waits for this script's load event.
-        app.add_js_file(PLOTLY_JS, priority=100, defer="defer")
+        # The figures load it themselves, when one nears the screen or the page is idle.
+        url = context["pathto"]("_static/" + PLOTLY_JS, 1)
+        app.add_js_file(None, priority=100, body=f"window.quatbookPlotlyJs = {json.dumps(url)};")
     _tidy_scripts(context)
     for kind in ("script_files", "css_files"):
         for asset in context.get(kind, []):
