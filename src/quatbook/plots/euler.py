@@ -14,9 +14,9 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, quaternion_readout, slider_figure
+from ..interactive import LiveSlider, slider_figure
 from ..rotation import from_axis_angle, from_euler, is_gimbal_locked, to_euler
-from .rotation import _scene, _setup_axes3d, draw_object, object_traces
+from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
 
 COLOURS = {"yaw": "#1f77b4", "pitch": "#2ca02c", "roll": "#d62728"}
 RADII = {"yaw": 1.7, "pitch": 1.5, "roll": 1.3}
@@ -81,7 +81,7 @@ def draw_gimbal(fig, yaw: float = 30.0, pitch: float = 40.0, roll: float = 20.0)
     ax.legend(loc="upper left", fontsize=8)
     psi, theta, phi = data["recovered"]
     ax.set_title(
-        f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {quaternion_readout(data['q'])}\n"
+        f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {readout(data['q'])}\n"
         f"{_status(data)}\nto_euler gives back ({psi:.0f}°, {theta:.0f}°, {phi:.0f}°)",
         fontsize=9,
         color="tab:red" if data["locked"] else "black",
@@ -111,7 +111,7 @@ def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 5.0) -> g
         psi, theta, phi = data["recovered"]
         return [{"x": 0.0, "y": 1.08, "xref": "paper", "yref": "paper", "showarrow": False, "align": "left",
                  "font": {"family": "monospace", "size": 11, "color": "#d62728" if data["locked"] else "black"},
-                 "text": (f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {quaternion_readout(data['q'])}<br>"
+                 "text": (f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {readout(data['q'])}<br>"
                           f"{_status(data)}<br>to_euler gives back ({psi:.0f}°, {theta:.0f}°, {phi:.0f}°)")}]
 
     figure = slider_figure(
@@ -141,7 +141,7 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 5.0) -> go.Figure
             q = from_euler(*np.radians([a, pitch, a]))
             notes.append({"x": x, "y": 0.16, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
                           "font": {"family": "monospace", "size": 11},
-                          "text": f"<b>pitch {pitch:.0f}°</b>, yaw = roll = {a:.0f}°<br>{quaternion_readout(q)}"})
+                          "text": f"<b>pitch {pitch:.0f}°</b>, yaw = roll = {a:.0f}°<br>{readout(q)}"})
         return notes
 
     return slider_figure(

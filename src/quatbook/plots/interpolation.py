@@ -17,11 +17,11 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, quaternion_readout, slider_figure
+from ..interactive import LiveSlider, slider_figure
 from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
-from .rotation import _scene, _setup_axes3d, draw_object, object_traces
+from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
 
 #: The slerp example: q₂ is q₁ followed by 270° about a tilted axis, so q₁·q₂ = cos 135° < 0.
 SLERP_Q1 = from_axis_angle([1.0, 0.0, 0.0], np.radians(20.0))
@@ -83,7 +83,7 @@ def draw_slerp(fig, t: float = 0.5):
         ax.scatter(*tip, color="k", s=15)
         draw_object(ax, data[name], scale=0.6)
         ax.plot(*np.array([np.zeros(3), tip]).T, color="k", lw=1.5)
-        fig.text(0.08 + 0.5 * n, 0.03, f"{quaternion_readout(data[name])}\nturned so far {data[name + '_turned']:.0f}°",
+        fig.text(0.08 + 0.5 * n, 0.03, f"{readout(data[name])}\nturned so far {data[name + '_turned']:.0f}°",
                  fontsize=8, family="monospace")
     fig.suptitle(f"t = {t:.2f}    q₁·q₂ = {data['dot']:+.3f} < 0", fontsize=10)
     fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
@@ -116,7 +116,7 @@ def slerp_figure(steps: int = 41) -> go.Figure:
         for x, name, title in ((0.25, "short", "short way (q₂ → −q₂)"), (0.75, "long", "long way (eq. 98 as written)")):
             notes.append({"x": x, "y": 0.2, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
                           "font": {"family": "monospace", "size": 11},
-                          "text": f"<b>{title}</b><br>{quaternion_readout(data[name])}<br>turned so far {data[name + '_turned']:.0f}°"})
+                          "text": f"<b>{title}</b><br>{readout(data[name])}<br>turned so far {data[name + '_turned']:.0f}°"})
         return notes
 
     figure = slider_figure(
@@ -226,7 +226,7 @@ def draw_squad(fig, u: float = 1.5):
         ax.scatter(*key_tips.T, color="k", s=12)
         q = (squad_path if name == "squad" else slerp_path)(keys, u)
         draw_object(ax, q, alpha=0.6, scale=0.5)
-        ax.text2D(0.0, 0.95, quaternion_readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
+        ax.text2D(0.0, 0.95, readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
     ax = fig.add_subplot(2, 1, 2)
     ax.plot(data["u_mid"], data["squad_speed"], color="tab:blue", lw=2, label="SQUAD")
     ax.plot(data["u_mid"], data["slerp_speed"], color="tab:orange", lw=2, label="piecewise slerp")
@@ -273,7 +273,7 @@ def squad_figure(steps: int = 41) -> go.Figure:
         for x, name, title in ((0.25, "squad", "SQUAD (eq. 103)"), (0.75, "slerp", "piecewise slerp")):
             q = (squad_path if name == "squad" else slerp_path)(keys, u)
             notes.append({"x": x, "y": 0.4, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
-                          "font": {"family": "monospace", "size": 11}, "text": f"<b>{title}</b><br>{quaternion_readout(q)}"})
+                          "font": {"family": "monospace", "size": 11}, "text": f"<b>{title}</b><br>{readout(q)}"})
         return notes
 
     return slider_figure(

@@ -25,6 +25,11 @@ from ..rotation import from_axis_angle
 ARTICLE_AXIS = np.array([np.sqrt(2) / 2, 0.0, np.sqrt(2) / 2])
 ARTICLE_P = np.array([2.0, 0.0, 0.0])
 
+def readout(q) -> str:
+    """The quaternion readout of :func:`quatbook.interactive.quaternion_readout`, without "−0.000"."""
+    return quaternion_readout(Quaternion(*(np.round(np.asarray(c, dtype=float), 9) + 0.0 for c in q.components)))
+
+
 # ------------------------------------------------------------------ measuring
 def turned_about(axis, before, after) -> float:
     """The angle in degrees, in [0, 360), by which ``after`` is turned from ``before`` about ``axis``.
@@ -130,7 +135,7 @@ def draw_half_angle(fig, theta: float = 45.0):
         )
         if n == 0:
             ax.legend(loc="upper left", fontsize=7)
-    fig.suptitle(f"θ = {theta:.0f}°   q = [cos θ, sin θ v̂]:  {quaternion_readout(data['q'])}", fontsize=9)
+    fig.suptitle(f"θ = {theta:.0f}°   q = [cos θ, sin θ v̂]:  {readout(data['q'])}", fontsize=9)
     fig.subplots_adjust(bottom=0.28, top=0.88, left=0.0, right=0.95, wspace=0.05)
 
 
@@ -209,7 +214,7 @@ def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float
     unit = axis / np.linalg.norm(axis)
     ax.plot(*np.array([-1.5 * unit, 1.5 * unit]).T, color="k", lw=1.5, ls="--")
     draw_object(ax, q)
-    ax.set_title(f"θ = {angle:.0f}° about v̂ = ({unit[0]:.2f}, {unit[1]:.2f}, {unit[2]:.2f})\n{quaternion_readout(q)}", fontsize=9)
+    ax.set_title(f"θ = {angle:.0f}° about v̂ = ({unit[0]:.2f}, {unit[1]:.2f}, {unit[2]:.2f})\n{readout(q)}", fontsize=9)
 
 
 # ------------------------------------------------------------ plotly (kernel-free)
@@ -274,7 +279,7 @@ def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
             })
         notes.append({"x": 0.0, "xanchor": "left", "y": 1.13, "xref": "paper", "yref": "paper", "showarrow": False,
                       "font": {"family": "monospace", "size": 11},
-                      "text": f"q = [cos θ, sin θ v̂] = {quaternion_readout(data['q'])[4:]}"})
+                      "text": f"q = [cos θ, sin θ v̂] = {readout(data['q'])[4:]}"})
         return notes
 
     figure = slider_figure(
@@ -308,7 +313,7 @@ def axis_angle_figure(step_degrees: float = 10.0, axes: dict | None = None) -> g
             out += object_traces(q)
             out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
                                     line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:  {quaternion_readout(q)}"],
+            out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:  {readout(q)}"],
                                   textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y",
                                   showlegend=False, hoverinfo="skip"))
         return out
