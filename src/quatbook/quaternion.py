@@ -17,9 +17,10 @@ import sympy
 from ._backend import NUMERIC, as_components, functions_for, is_symbolic, require_nonzero
 
 #: Large batches are computed :data:`BLOCK` quaternions at a time (see :func:`elementwise`).
-#: 32768 float64 numbers are 256 KiB: a few such temporaries fit in the processor's
-#: cache, and numpy reuses temporaries of that size in place instead of allocating.
-BLOCK = 32768
+#: 16000 float64 numbers are 125 KiB: the formula's temporaries stay in the processor's
+#: cache, and they are just under the 128 KiB above which the C library's malloc may
+#: hand out fresh pages from the operating system (slow) instead of reusing its own.
+BLOCK = 16000
 
 
 def elementwise(formula, *components, stacked: bool = False, validate=None):
