@@ -62,7 +62,7 @@ def operations_figure(z1=cp.ComplexNumber(3, 1), z2=cp.ComplexNumber(1, 2)) -> F
         The two numbers drawn (a ComplexNumber, a Python complex or a pair).
     """
     z1, z2 = cp.as_complex_number(z1), cp.as_complex_number(z2)
-    fig = Figure(figsize=(9, 8.6), layout="constrained")
+    fig = Figure(figsize=(8, 7.7), layout="constrained")
     axes = fig.subplots(2, 2)
     limit = 1.1 * max(float(cp.absolute(cp.add(z1, z2))), 1.5 * float(cp.absolute(z1)), 2.5)
 
@@ -238,11 +238,14 @@ def rotor_state(theta_degrees: float) -> dict:
     }
 
 
-def rotor_readout(state: dict) -> str:
-    """'q = cos θ + i sin θ = … ;  p q = …' with three decimals (−0 shown as 0)."""
+def rotor_readout(state: dict, separator: str = "     ") -> str:
+    """'q = cos θ + i sin θ = …, p q = …' with three decimals (−0 shown as 0).
+
+    ``separator`` goes between the two parts, e.g. ``"<br>"`` for two lines in plotly.
+    """
     qa, qb = (float(c) + 0.0 for c in state["q"])
     pa, pb = (float(c) + 0.0 for c in state["p_rotated"])
-    return f"q = cos θ + i sin θ = {qa:+.3f} {qb:+.3f}i     p q = {pa:+.3f} {pb:+.3f}i"
+    return f"q = cos θ + i sin θ = {qa:+.3f} {qb:+.3f}i{separator}p q = {pa:+.3f} {pb:+.3f}i"
 
 
 def draw_rotor(fig: Figure, theta: float = 30.0) -> None:
@@ -308,7 +311,7 @@ def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
         ]
 
     def readout(deg):
-        return [{"text": rotor_readout(rotor_state(deg)), "x": 0.5, "y": 1.02, "xref": "paper", "yref": "paper",
+        return [{"text": rotor_readout(rotor_state(deg), "<br>"), "x": 0.5, "y": 1.02, "xref": "paper", "yref": "paper",
                  "xanchor": "center", "yanchor": "bottom", "showarrow": False, "font": {"family": "monospace", "size": 12}}]
 
     figure = slider_figure(
@@ -326,5 +329,5 @@ def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
             "legend": {"orientation": "h", "y": -0.32},
         },
     )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 70, "b": 10})
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 80, "b": 10})
     return figure
