@@ -23,6 +23,7 @@ import re
 import subprocess
 import sys
 import threading
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -231,6 +232,7 @@ class PageReport:
     figures_drawn: int = 0
     broken_images: list[str] = field(default_factory=list)
     dead_widgets: int = 0
+    hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
     sliders: list[SliderResult] = field(default_factory=list)
     local_paths: set[str] = field(default_factory=set)  # URL paths the page loaded from the book
 
@@ -254,6 +256,8 @@ class PageReport:
         if self.figures_drawn < self.figures:
             out.append(f"only {self.figures_drawn} of {self.figures} plotly figures drawn")
         out += [f"image not shown: {src}" for src in self.broken_images]
+        if self.hidden_left:
+            out.append(f"{self.hidden_left} collapsed block(s) did not open when clicked")
         if self.dead_widgets:
             out.append(f"{self.dead_widgets} ipywidgets output(s) shown (dead without a kernel)")
         for s in self.sliders:
@@ -264,6 +268,10 @@ class PageReport:
                     + (f" ({s.note})" if s.note else "")
                 )
         return out
+
+
+#: The part of a page that holds the chapter (the theme's article).
+_ARTICLE = "(document.querySelector('article.bd-article') || document.querySelector('main') || document.body)"
 
 
 _READY_JS = """
@@ -284,7 +292,7 @@ async () => {
 
 _INSPECT_JS = r"""
 () => {
-  const article = document.querySelector('article.bd-article') || document.querySelector('main') || document.body;
+  const article = ARTICLE;
   const maths = Array.from(article.querySelectorAll('.math'));
   const clone = article.cloneNode(true);
   clone.querySelectorAll('pre, code, script, style, mjx-container, .highlight, textarea').forEach(e => e.remove());
@@ -304,6 +312,8 @@ _INSPECT_JS = r"""
 }
 """
 
+_INSPECT_JS = _INSPECT_JS.replace("ARTICLE", _ARTICLE)
+
 _SLIDERS_JS = """
 () => Array.from(document.querySelectorAll('.js-plotly-plot')).map((div, f) => {
   div.setAttribute('data-quatbook-index', f);
@@ -316,6 +326,35 @@ _SLIDERS_JS = """
   }));
 })
 """
+
+
+def _reveal_hidden_content(page) -> int:
+    """Open every collapsed solution and dropdown, as a reader clicking each; return how many stay shut."""
+    page.evaluate(
+        """() => {
+          document.querySelectorAll('.admonition.toggle-hidden > .admonition-title').forEach(t => t.click());
+          document.querySelectorAll('details:not([open]) > summary').forEach(s => s.click());
+        }"""
+    )
+    return page.evaluate("document.querySelectorAll('.toggle-hidden, details:not([open])').length")
+
+
+def _typeset_all_maths(page, timeout_ms: int = 20_000) -> None:
+    """Scroll through the page until MathJax (which typesets maths as it nears the screen) has done it all."""
+    deadline = time.monotonic() + timeout_ms / 1000
+    while time.monotonic() < deadline:
+        left = page.evaluate(
+            f"""() => {{
+              const todo = Array.from({_ARTICLE}.querySelectorAll('.math'))
+                  .filter(m => !m.querySelector('mjx-container') && m.offsetParent !== null);
+              if (todo.length) todo[0].scrollIntoView({{block: 'start'}});
+              return todo.length;
+            }}"""
+        )
+        if not left:
+            break
+        page.wait_for_timeout(80)
+    page.evaluate("window.scrollTo(0, 0)")
 
 
 def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
@@ -424,6 +463,8 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         report.status = response.status if response else None
         report.load_ms = page.evaluate("performance.getEntriesByType('navigation')[0].loadEventEnd")
         report.interactive_ms = page.evaluate(_READY_JS)
+        report.hidden_left = _reveal_hidden_content(page)
+        _typeset_all_maths(page)
         _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
         for key in ("math_elements", "math_rendered", "math_errors", "figures", "figures_drawn", "broken_images", "dead_widgets"):
@@ -448,8 +489,11 @@ def check_search(offline: OfflineContext, base_url: str, query: str = "quaternio
     page.on("console", lambda msg: errors.append(f"console {msg.type}: {msg.text}") if msg.type == "error" else None)
     try:
         page.goto(f"{base_url}search.html?q={query}", wait_until="load")
-        try:
-            page.wait_for_function("document.querySelectorAll('#search-results li').length > 0", timeout=15_000)
+        try:  # Sphinx lists the results one by one, then writes its summary line
+            page.wait_for_function(
+                "/finished|did not match/.test((document.querySelector('#search-results .search-summary') || {}).innerText)",
+                timeout=20_000,
+            )
         except Exception:  # noqa: BLE001 - zero results is reported, not raised
             pass
         count = page.evaluate("document.querySelectorAll('#search-results li').length")

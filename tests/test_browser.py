@@ -87,6 +87,11 @@ def test_search_page_finds_quaternion(site, offline):
     assert not offline.external(), offline.external()
 
 
+def test_search_page_finds_nothing_for_a_word_not_in_the_book(site, offline):
+    results, errors = check_search(offline, site.url, "zyzzyvaquux")
+    assert (results, errors) == (0, [])
+
+
 def test_plotly_js_is_shared(book_build):
     """One copy of plotly.js for the whole book, and none inside a page."""
     html = Path(book_build.html)
