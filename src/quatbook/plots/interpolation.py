@@ -14,6 +14,8 @@ Sliders registered in :data:`SLIDERS`:
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import plotly.graph_objects as go
 
@@ -70,14 +72,19 @@ def _trail(path_quaternions, point=NOSE):
 
 
 # ------------------------------------------------------------ slerp: matplotlib (live)
+@lru_cache(maxsize=2)
+def _slerp_trail(shortest: bool) -> np.ndarray:
+    """Where the nose goes along the whole slerp path (computed once; it does not depend on t)."""
+    return _trail(slerp(SLERP_Q1, SLERP_Q2, np.linspace(0, 1, 61), shortest=shortest))
+
+
 def draw_slerp(fig, t: float = 0.5):
     """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t."""
-    ts = np.linspace(0, 1, 61)
     data = slerp_ways(t)
     for n, (name, title) in enumerate((("short", "short way (q₂ → −q₂)"), ("long", "long way (eq. 98 as written)"))):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d")
         _setup_axes3d(ax, title, limit=1.3)
-        trail = _trail(slerp(SLERP_Q1, SLERP_Q2, ts, shortest=(name == "short")))
+        trail = _slerp_trail(name == "short")
         ax.plot(*trail.T, color="0.5", lw=1)
         tip = data[name].rotate(NOSE)
         ax.scatter(*tip, color="k", s=15)
@@ -176,10 +183,12 @@ def plot_speed_comparison(fig=None):
 
 
 # ------------------------------------------------------------ squad
+@lru_cache(maxsize=4)
 def squad_comparison(samples: int = 401) -> dict:
     """SQUAD and piecewise slerp through :func:`squad_keys`, sampled, with their angular velocities.
 
     The angular velocity (in the world frame) is ω ≈ 2 log(q_{n+1} q_n⁻¹) / Δu, by the core's log (eq. 93).
+    The result is cached (it does not depend on the slider), so treat it as read-only.
     """
     keys = squad_keys()
     u = np.linspace(0, len(keys) - 1, samples)
@@ -235,7 +244,7 @@ def draw_squad(fig, u: float = 1.5):
     ax.set_ylabel("|ω| (°/unit u)")
     ax.legend(fontsize=8, loc="upper right")
     fig.suptitle(f"u = {u:.2f}", fontsize=10)
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.08, right=0.97, bottom=0.09, top=0.93, hspace=0.25)
 
 
 def squad_figure(steps: int = 41) -> go.Figure:

@@ -14,6 +14,8 @@ Two sliders are registered in :data:`SLIDERS`:
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import plotly.graph_objects as go
 
@@ -87,6 +89,12 @@ def _cone_circle(axis, p, n=73):
     return q.rotate(np.broadcast_to(p, (n, 3)))
 
 
+@lru_cache(maxsize=1)
+def _article_circle() -> np.ndarray:
+    """The cone circle of the article's p about its axis, computed once for the live slider."""
+    return _cone_circle(ARTICLE_AXIS, ARTICLE_P)
+
+
 # ------------------------------------------------------------ matplotlib (live)
 def _arrow3d(ax, vector, color, label=None, lw=2.5):
     x, y, z = vector
@@ -98,6 +106,10 @@ def _setup_axes3d(ax, title, limit=2.2):
     ax.set_xlim(-limit, limit)
     ax.set_ylim(-limit, limit)
     ax.set_zlim(-limit, limit)
+    ticks = [-int(limit), 0, int(limit)]  # few ticks: 3D tick layout is most of a redraw's cost
+    ax.set_xticks(ticks)
+    ax.set_yticks(ticks)
+    ax.set_zticks(ticks)
     ax.set_xlabel("x (i)")
     ax.set_ylabel("y (j)")
     ax.set_zlabel("z (k)")
@@ -111,7 +123,7 @@ def draw_half_angle(fig, theta: float = 45.0):
     ``theta`` is in degrees. The grey circle is where p goes under true rotations about v̂.
     """
     data = half_angle_comparison(theta)
-    circle = _cone_circle(ARTICLE_AXIS, ARTICLE_P)
+    circle = _article_circle()
     panels = (
         ("qp", "qp  (eq. 82)", "tab:red"),
         ("sandwich", "q p q⁻¹  (eq. 86)", "tab:green"),
