@@ -15,7 +15,10 @@ module of ``quatbook.plots`` and finds them all. One move does what
 
 For comparison the script also times step 3 done the way ``display(fig)`` does it
 under the inline backend (``print_figure(fig, "png", bbox_inches="tight")``, which
-lays the figure out twice): that is what live_widget did before it used render_png.
+lays the figure out twice): that is what live_widget did before it used render_png
+(column ``inline ms``: draw + that PNG). Column ``re-PNG ms`` renders the same figure
+a second time, when its axes and ticks already exist: roughly what a move would cost
+if a draw function updated its artists instead of building new axes every time.
 
 The figure has the size the book's notebook cell gives it (read from the
 ``live_widget(..., figsize=...)`` calls in ``book/*.md``; (6, 4) otherwise). Each
@@ -116,12 +119,15 @@ def time_slider(slider, figsize, per_control):
     fig = plt.figure(figsize=figsize)
     moves = positions(slider, per_control)
     one_move(fig, slider, moves[0], RENDER)  # warm-up
-    draw, render, size, inline = [], [], [], []
+    draw, render, size, inline, again = [], [], [], [], []
     for values in moves[1:]:
         d, r, n = one_move(fig, slider, values, RENDER)
         draw.append(d)
         render.append(r)
         size.append(n)
+        start = time.perf_counter()
+        RENDER(fig)  # the same figure once more: its axes and ticks already exist
+        again.append(time.perf_counter() - start)
         if RENDER is not inline_png:
             start = time.perf_counter()
             inline_png(fig)  # the same picture, rendered as display(fig) would
@@ -136,6 +142,7 @@ def time_slider(slider, figsize, per_control):
         "render": np.median(render) * 1e3,
         "inline": (np.median(np.array(draw) + np.array(inline)) * 1e3) if inline else float("nan"),
         "png_kb": np.median(size) / 1024,
+        "again": np.median(again) * 1e3,
         "worst": moves[1:][int(total.argmax())],
     }
 
@@ -143,8 +150,22 @@ def time_slider(slider, figsize, per_control):
 RENDER = render_png or inline_png
 
 
-def profile_slider(slider, figsize, moves=10, top=18):
-    """cProfile of a few moves of one slider, sorted by cumulative time."""
+CATEGORIES = (  # (name, test on a cProfile entry's file and function); the first match counts
+    ("core maths", lambda f, n: "/quatbook/" in f and "/plots/" not in f and "interactive" not in f),
+    ("plots module", lambda f, n: "/quatbook/plots/" in f),
+    ("text and fonts", lambda f, n: "ft2font" in n or any(k in f for k in ("/matplotlib/text", "font_manager",
+                                                                          "mathtext", "textpath"))
+                                    or "draw_text" in n),
+    ("PNG encoding", lambda f, n: "ImagingEncoder" in n or "/PIL/" in f),
+    ("3D axes", lambda f, n: "mplot3d" in f),
+    ("ticks and axes", lambda f, n: any(k in f for k in ("/matplotlib/axis.py", "/matplotlib/ticker", "/axes/_base",
+                                                         "/matplotlib/spines"))),
+    ("other matplotlib", lambda f, n: "/matplotlib/" in f or "matplotlib" in n),
+)
+
+
+def profile_slider(slider, figsize, moves=10):
+    """cProfile of a few moves of one slider: (share of own time per category, pstats.Stats)."""
     fig = plt.figure(figsize=figsize)
     values = positions(slider, moves)
     one_move(fig, slider, values[0], RENDER)
@@ -154,11 +175,18 @@ def profile_slider(slider, figsize, moves=10, top=18):
         one_move(fig, slider, v, RENDER)
     profiler.disable()
     plt.close(fig)
-    out = io.StringIO()
-    stats = pstats.Stats(profiler, stream=out)
-    stats.sort_stats("cumulative").print_stats(top)
-    stats.sort_stats("tottime").print_stats(12)
-    return out.getvalue()
+    stats = pstats.Stats(profiler, stream=io.StringIO())
+    shares = {name: 0.0 for name, _ in CATEGORIES}
+    shares["numpy, python, other"] = 0.0
+    for (filename, _line, function), (_cc, _nc, own, _cum, _callers) in stats.stats.items():
+        for name, test in CATEGORIES:
+            if test(filename, function):
+                shares[name] += own
+                break
+        else:
+            shares["numpy, python, other"] += own
+    total = sum(shares.values()) or 1.0
+    return {name: value / total for name, value in shares.items()}, stats
 
 
 def main(argv=None):
@@ -179,14 +207,14 @@ def main(argv=None):
     print(f"PNG rendered by {RENDER.__module__}.{RENDER.__name__}; 'inline' = the same move with "
           "display(fig)'s tight-bbox PNG instead.\n")
     print(f"{'slider':<15} {'module':<29} {'figsize':<11} {'moves':>5} {'median ms':>10} {'max ms':>8} "
-          f"{'draw ms':>8} {'PNG ms':>7} {'PNG kB':>7} {'inline ms':>10}  goal (median and max < 50 ms)")
+          f"{'draw ms':>8} {'PNG ms':>7} {'PNG kB':>7} {'inline ms':>10} {'re-PNG ms':>10}  goal (median and max < 50 ms)")
     results = {}
     for name, (module, slider) in sliders.items():
         figsize = sizes.get(name, (6, 4))
         r = results[name] = time_slider(slider, figsize, args.per_control)
         verdict = "met" if r["max"] < GOAL_MS else ("median met, max MISSES" if r["median"] < GOAL_MS else "MISS")
         print(f"{name:<15} {module:<29} {str(figsize):<11} {r['moves']:>5} {r['median']:>10.1f} {r['max']:>8.1f} "
-              f"{r['draw']:>8.1f} {r['render']:>7.1f} {r['png_kb']:>7.0f} {r['inline']:>10.1f}  {verdict}")
+              f"{r['draw']:>8.1f} {r['render']:>7.1f} {r['png_kb']:>7.0f} {r['inline']:>10.1f} {r['again']:>10.1f}  {verdict}")
     misses = [n for n, r in results.items() if r["median"] >= GOAL_MS]
     print(f"\n{len(results) - len(misses)} of {len(results)} sliders have a median move under {GOAL_MS:g} ms; "
           f"{sum(r['max'] < GOAL_MS for r in results.values())} have every move under it.")
@@ -195,9 +223,19 @@ def main(argv=None):
             print(f"  slowest move of {name}: {r['max']:.1f} ms at {r['worst']}")
     if args.profile and results:
         targets = misses or [max(results, key=lambda n: results[n]["median"])]
+        print("\n## What bounds each move: share of the profiled time (cProfile, own time, 10 moves)\n")
+        names = [name for name, _ in CATEGORIES] + ["numpy, python, other"]
+        print(f"{'slider':<15} " + " ".join(f"{n:>14}" for n in names))
+        profiles = {}
         for name in targets:
-            print(f"\n## Profile of '{name}' (10 moves)\n")
-            print(profile_slider(sliders[name][1], sizes.get(name, (6, 4))))
+            shares, profiles[name] = profile_slider(sliders[name][1], sizes.get(name, (6, 4)))
+            print(f"{name:<15} " + " ".join(f"{shares[n]:>13.0%} " for n in names))
+        slowest = max(targets, key=lambda n: results[n]["median"])
+        out = io.StringIO()
+        profiles[slowest].stream = out
+        profiles[slowest].sort_stats("cumulative").print_stats(22)
+        print(f"\n## Profile of the slowest, '{slowest}', by cumulative time\n")
+        print("\n".join(line for line in out.getvalue().splitlines() if line.strip())[:6000])
 
 
 if __name__ == "__main__":
