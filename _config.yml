@@ -52,6 +52,7 @@ sphinx:
     nb_execution_show_tb: true
     math_numfig: true
     numfig: true
+    numfig_secnum_depth: 0   # equations keep the article's numbers, (1) … (103), book-wide
     # The book works offline: every script, font and style sheet is served by the book itself.
     html_static_path: [book/_static]
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
