@@ -307,6 +307,21 @@ def main(argv=None):
         print(f"{'met ' if ratio <= limit else 'MISS'}  {text:<48} ratio {ratio:6.3f} (goal ≤ {limit:g})")
     print(f"\n{sum(r <= l for _, r, l in goals)} of {len(goals)} goals met.")
 
+    # Context, not goals: what the containers cost, and the inverse of a unit quaternion.
+    q1 = data["q1"]
+    core_q1 = Quaternion.from_array(q1)
+    extras = {
+        "quatbook Quaternion.from_array(a)  (4 contiguous components)": lambda: Quaternion.from_array(q1),
+        "quatbook q.as_array()": lambda: core_q1.as_array(),
+        "numpy-quaternion as_quat_array(a)  (a view)": lambda: npq.as_quat_array(q1),
+        "scipy Rotation.from_quat(a[:, [1, 2, 3, 0]])  (copies, normalises)": lambda: to_scipy(q1),
+        "quatbook q.conjugate()  (= q⁻¹ for a unit q, eq. 66)": lambda: core_q1.conjugate(),
+        "scipy r.inv()  (a conjugate: a Rotation is always unit)": cases["inverse"]["scipy"],
+    }
+    print(f"\n## For context (ms, best of {args.repeat}): building the containers, and q* against scipy's inverse")
+    for text, function in extras.items():
+        print(f"{best_time(function, args.repeat) * 1e3:9.1f}  {text}")
+
 
 if __name__ == "__main__":
     main()
