@@ -149,6 +149,23 @@ def test_euler_against_scipy():
     assert np.allclose(back, angles)
 
 
+@pytest.mark.parametrize("pitch", [np.pi / 2, -np.pi / 2])
+def test_exact_gimbal_lock_is_detected_and_round_trips(pitch):
+    """arcsin(−R₂₀) is only good to ~1e-8 rad near ±90°; the lock must still be found."""
+    rng = np.random.default_rng(12)
+    for yaw, roll in rng.uniform(-np.pi, np.pi, size=(50, 2)):
+        q = from_euler(yaw, pitch, roll)
+        back = from_euler(*to_euler(q))
+        assert np.allclose(back.to_matrix(), q.to_matrix(), atol=1e-9)
+        assert to_euler(q)[2] == 0
+
+
+def test_near_gimbal_lock_round_trips():
+    for offset in (1e-4, 1e-6, 1e-8):
+        q = from_euler(0.5, np.pi / 2 - offset, 0.2)
+        assert np.allclose(from_euler(*to_euler(q)).to_matrix(), q.to_matrix(), atol=1e-7)
+
+
 def test_gimbal_lock_loses_a_degree_of_freedom():
     """At pitch 90°, yaw and roll turn about the same axis: only yaw − roll matters."""
     pitch = np.pi / 2

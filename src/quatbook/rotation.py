@@ -345,7 +345,8 @@ def euler_to_matrix(yaw, pitch, roll):
 def to_euler(q, atol: float = 1e-9):
     """The intrinsic z-y′-x″ Euler angles (yaw ψ, pitch θ, roll φ) of a rotation quaternion.
 
-    Read off the matrix of :func:`to_matrix`: sin θ = −R₂₀, tan ψ = R₁₀/R₀₀, tan φ = R₂₁/R₂₂.
+    Read off the matrix of :func:`to_matrix`: sin θ = −R₂₀, cos θ = √(R₀₀² + R₁₀²),
+    tan ψ = R₁₀/R₀₀, tan φ = R₂₁/R₂₂.
 
     **Gimbal lock.** At θ = ±90° the first and last rotation axes line up and
     only ψ ∓ φ is determined: a whole line of angle triples gives the same
@@ -365,8 +366,11 @@ def to_euler(q, atol: float = 1e-9):
     q = _rotation_quaternion(q).normalized()
     s, x, y, z = q.components
     r20 = 2 * (x * z - s * y)
-    pitch = np.asarray(np.arcsin(np.clip(-r20, -1.0, 1.0)))
-    locked = is_gimbal_locked(pitch, atol)
+    # |cos θ| = hypot(R₀₀, R₁₀). Reading θ with atan2 rather than arcsin(−R₂₀) keeps it accurate
+    # near ±90°, where arcsin loses half the digits and would hide an exact gimbal lock.
+    cos_pitch = np.hypot(1 - 2 * (y * y + z * z), 2 * (x * y + s * z))
+    pitch = np.asarray(np.arctan2(-r20, cos_pitch))
+    locked = cos_pitch <= atol
     yaw = np.where(
         locked,
         np.arctan2(-2 * (x * y - s * z), 1 - 2 * (x * x + z * z)),  # ψ ∓ φ from R₀₁ and R₁₁, with φ = 0
