@@ -185,10 +185,11 @@ class OfflineContext:
             route.abort("blockedbyclient")
 
     def _route_websocket(self, ws):
-        # Not connected to any server: the socket never leaves the browser.
-        if not is_local(ws.url):
+        if is_local(ws.url):
+            ws.connect_to_server()
+        else:  # never connected to its server: the socket does not leave the browser
             self.blocked.append(ws.url)
-        ws.close()
+            ws.close()
 
     def _on_request(self, request):
         if not is_local(request.url):
