@@ -214,6 +214,7 @@ class SliderResult:
     moved: bool = False
     changed: bool = False
     note: str = ""
+    kind: str = "slider"  # or "buttons": a row of plotly buttons (e.g. the choice of axis)
 
 
 @dataclass
@@ -235,6 +236,7 @@ class PageReport:
     dead_widgets: int = 0
     hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
     sliders: list[SliderResult] = field(default_factory=list)
+    buttons: list[SliderResult] = field(default_factory=list)
     local_paths: set[str] = field(default_factory=set)  # URL paths the page loaded from the book
 
     @property
@@ -261,10 +263,10 @@ class PageReport:
             out.append(f"{self.hidden_left} collapsed block(s) did not open when clicked")
         if self.dead_widgets:
             out.append(f"{self.dead_widgets} ipywidgets output(s) shown (dead without a kernel)")
-        for s in self.sliders:
+        for s in self.sliders + self.buttons:
             if not (s.moved and s.changed):
                 out.append(
-                    f"figure {s.figure} slider {s.slider} ({s.prefix}{s.labels[:1]}…): "
+                    f"figure {s.figure} {s.kind} {s.slider} ({s.prefix}{s.labels[:1]}…): "
                     f"{'moved' if s.moved else 'did not move'}, figure {'changed' if s.changed else 'unchanged'}"
                     + (f" ({s.note})" if s.note else "")
                 )
@@ -443,6 +445,37 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict) -> Slide
     return result
 
 
+def press_other_button(page, figure_index: int) -> SliderResult | None:
+    """Click a not-yet-active button of the figure's first row of plotly buttons, and compare."""
+    div = page.locator(f'[data-quatbook-index="{figure_index}"]')
+    menu = page.evaluate(
+        """(f) => { const d = document.querySelector(`[data-quatbook-index="${f}"]`);
+                    const m = ((d._fullLayout || {}).updatemenus || []).find(u => u.visible !== false && u.type === 'buttons');
+                    return m ? {active: m.active, labels: m.buttons.map(b => b.label)} : null; }""",
+        figure_index,
+    )
+    buttons = div.locator(".updatemenu-container .updatemenu-button")
+    if not menu or buttons.count() != len(menu["labels"]) or len(menu["labels"]) < 2:
+        return None
+    result = SliderResult(figure_index, 0, len(menu["labels"]), menu["labels"], "buttons: ", kind="buttons")
+    target = (menu["active"] + 1) % len(menu["labels"]) if menu["active"] is not None and menu["active"] >= 0 else 1
+    div.scroll_into_view_if_needed()
+    page.mouse.move(0, 0)
+    before = _screenshot_without_sliders(page, figure_index)
+    buttons.nth(target).click()
+    page.mouse.move(0, 0)
+    result.moved = True
+    for _ in range(8):
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        if _screenshot_without_sliders(page, figure_index) != before:
+            result.changed = True
+            break
+        page.wait_for_timeout(100)
+    if not result.changed:
+        result.note = f"button {menu['labels'][target]!r} drew the same picture"
+    return result
+
+
 def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> PageReport:
     """Open one page offline and report what renders and what moves."""
     report = PageReport(url)
@@ -475,6 +508,9 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
             for f, sliders in enumerate(page.evaluate(_SLIDERS_JS)):
                 for s, info in enumerate(sliders):
                     report.sliders.append(move_slider(page, f, s, info))
+                pressed = press_other_button(page, f)
+                if pressed is not None:
+                    report.buttons.append(pressed)
             page.wait_for_timeout(50)  # let errors from the redraws arrive
     finally:
         page.close()
