@@ -88,30 +88,39 @@ def _numeric(value) -> bool:
     return True
 
 
-#: The script that draws one figure of the HTML book. It waits for plotly.js (the book loads
-#: one shared local copy, deferred) and draws the figure only when it comes near the
-#: screen, so that a page with many 3D figures is quick to open.
+#: The script that draws one figure of the HTML book. The figure is drawn when it comes
+#: near the screen, and plotly.js is loaded only then (or once the page is idle), so that
+#: the text and maths of a page show at once however many figures it has. The book sets
+#: ``window.quatbookPlotlyJs`` to its one shared local copy of plotly.js.
 _DRAW_JS = """
 (function () {
   var div = document.getElementById("__ID__");
   function draw() {
     Plotly.newPlot(div, __DATA__, __LAYOUT__, __CONFIG__)__FRAMES__;
   }
-  function whenNear() {
-    if (!("IntersectionObserver" in window)) { draw(); return; }
-    var watch = new IntersectionObserver(function (entries) {
-      if (entries.some(function (e) { return e.isIntersecting; })) { watch.disconnect(); draw(); }
-    }, {rootMargin: "400px 0px"});
-    watch.observe(div);
+  function withPlotly(then) {
+    if (window.Plotly) { then(); return; }
+    var script = document.querySelector("script[data-quatbook-plotly]");
+    if (!script) {
+      script = document.createElement("script");
+      // Outside the book (e.g. a notebook front end with HTML only) plotly's CDN is the last resort.
+      script.src = window.quatbookPlotlyJs || "__FALLBACK__";
+      script.setAttribute("data-quatbook-plotly", "");
+      document.head.appendChild(script);
+    }
+    script.addEventListener("load", then);
+    script.addEventListener("error", function () { div.setAttribute("data-quatbook-error", "plotly.js did not load"); });
   }
-  if (window.Plotly) { whenNear(); return; }
-  var local = document.querySelector('script[src*="plotly.min.js"]');
-  if (local) { local.addEventListener("load", whenNear); return; }
-  // Outside the book only (e.g. a notebook front end that shows HTML but has no plotly.js).
-  var script = document.createElement("script");
-  script.src = "__FALLBACK__";
-  script.onload = whenNear;
-  document.head.appendChild(script);
+  if (!("IntersectionObserver" in window)) { withPlotly(draw); return; }
+  var watch = new IntersectionObserver(function (entries) {
+    if (entries.some(function (e) { return e.isIntersecting; })) { watch.disconnect(); withPlotly(draw); }
+  }, {rootMargin: "400px 0px"});
+  watch.observe(div);
+  if (window.quatbookPlotlyJs) {  // in the book: fetch plotly.js when the page is idle
+    window.addEventListener("load", function () {
+      (window.requestIdleCallback || setTimeout)(function () { withPlotly(function () {}); });
+    });
+  }
 })();
 """
 
@@ -125,9 +134,9 @@ class PlotlyHTML:
       Notebook 7 and VS Code draw with their own plotly renderer;
     * ``text/html``: a ``<div>`` and a short script calling ``Plotly.newPlot``.
       The HTML book picks this one (MyST-NB renders ``text/html`` before
-      unknown types) and loads one shared local copy of plotly.js on each page
-      that has a figure (``book/_ext/offline_assets.py``), so the page works
-      with no network. A front end that shows only HTML and has no plotly.js
+      unknown types) and loads one shared local copy of plotly.js on the pages
+      that have a figure (``book/_ext/offline_assets.py``) when a figure nears
+      the screen, so the page works with no network. A front end that shows only HTML and has no plotly.js
       (e.g. Colab) gets plotly.js from its CDN as a last resort; in the book
       that branch never runs, and the browser tests check that no request
       leaves the machine.
@@ -181,7 +190,7 @@ class PlotlyHTML:
 
 #: Version of the figure HTML above. The book's Sphinx extension warns about pages whose
 #: figures carry another version: their outputs come from a stale execution cache.
-FIGURE_FORMAT = 2
+FIGURE_FORMAT = 3
 
 #: The plotly config of every book figure: no plotly logo, no link to plotly's cloud.
 PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False}
