@@ -77,6 +77,8 @@ def _plain(value):
     """Plotly data as plain lists, so that restyle arguments serialise compactly."""
     if value is None:
         return None
+    if isinstance(value, str):
+        return value  # one label for the whole trace, not a list of its characters
     return np.round(np.asarray(value, dtype=float), 5).tolist() if _numeric(value) else list(value)
 
 
@@ -208,7 +210,8 @@ def show(figure: go.Figure) -> PlotlyHTML:
 
 def quaternion_readout(q, digits: int = 3) -> str:
     """A one-line readout 'q = [s, (x, y, z)]' of a single quaternion, for slider labels."""
-    s, x, y, z = (float(c) + 0.0 for c in q.components)  # + 0.0 turns −0.0 into 0.0
+    # Round first, then + 0.0: a component of −1e-17 would otherwise print as "−0.000".
+    s, x, y, z = (round(float(c), digits) + 0.0 for c in q.components)
     f = f"{{:+.{digits}f}}"
     return f"q = [{f.format(s)}, ({f.format(x)}, {f.format(y)}, {f.format(z)})]"
 

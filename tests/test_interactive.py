@@ -1,0 +1,40 @@
+"""interactive: the plotly slider builder, the readout and the live-slider contract."""
+
+import numpy as np
+import plotly.graph_objects as go
+import pytest
+
+from quatbook import Quaternion
+from quatbook.interactive import LiveSlider, quaternion_readout, slider_figure
+
+
+def test_readout_shows_components_without_negative_zero():
+    q = Quaternion(-1e-17, 0.5, -0.0, np.sqrt(0.75))
+    assert quaternion_readout(q) == "q = [+0.000, (+0.500, +0.000, +0.866)]"
+    assert quaternion_readout(q, digits=1) == "q = [+0.0, (+0.5, +0.0, +0.9)]"
+
+
+def test_slider_figure_has_one_step_per_value_with_computed_data():
+    angles = np.radians([0, 90, 180, 270, 360])
+    fig = slider_figure(
+        lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)], text="arm")],
+        angles,
+        label=lambda t: f"{np.degrees(t):.0f}°",
+        prefix="θ = ",
+    )
+    steps = fig.layout.sliders[0].steps
+    assert [s.label for s in steps] == ["0°", "90°", "180°", "270°", "360°"]
+    assert steps[1].args[0]["x"] == [[0.0, 0.0]] and steps[1].args[0]["y"] == [[0.0, 1.0]]
+    assert steps[0].args[0]["text"] == ["arm"]  # a string label stays one label
+
+
+def test_slider_figure_needs_values():
+    with pytest.raises(ValueError, match="at least one value"):
+        slider_figure(lambda t: [], [])
+
+
+def test_live_slider_extremes_cover_every_control():
+    slider = LiveSlider("demo", lambda fig, a, b: None, {"a": (0, 360, 1, 45), "b": (-1, 1, 0.1, 0)})
+    combos = slider.extremes()
+    assert len(combos) == 9
+    assert {c["a"] for c in combos} == {0, 360, 45} and {c["b"] for c in combos} == {-1, 1, 0}
