@@ -17,8 +17,16 @@ install: $(STAMP)/installed
 browser:
 	@test -x /usr/bin/chromium || (apt-get update -qq && apt-get install -y -qq chromium)
 
+# The execution cache is keyed on the cells' code only, so a change to src/quatbook would leave
+# stale outputs behind: when the core's source changes, the cache and doctrees are dropped first.
+CORE_HASH = $(shell cat $$(find src/quatbook -name '*.py' | sort) | sha256sum | cut -c1-16)
+
 book: install
+	@if [ "$$(cat $(STAMP)/core-hash 2>/dev/null)" != "$(CORE_HASH)" ]; then \
+		echo "src/quatbook changed since the last build: re-executing every chapter"; \
+		rm -rf _build/.jupyter_cache _build/.doctrees; fi
 	jupyter-book build . -W -n --keep-going
+	@echo $(CORE_HASH) > $(STAMP)/core-hash
 
 # Teacher (with solutions) and student (without) .ipynb of every chapter, into _build/notebooks
 notebooks: install
