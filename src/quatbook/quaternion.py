@@ -74,17 +74,17 @@ def _in_blocks(formula, components, shape, size, stacked):
     for start in range(0, size, BLOCK):
         block = slice(start, start + BLOCK)
         results = formula(*(c if np.ndim(c) == 0 else c[block] for c in flat))
-        if out is None:
+        if out is None:  # one buffer for all the results: (size, k) when stacked, else k contiguous rows
             dtype = np.result_type(*results)
-            out = np.empty((size, len(results)), dtype) if stacked else [np.empty(size, dtype) for _ in results]
+            out = np.empty((size, len(results)) if stacked else (len(results), size), dtype)
         for k, result in enumerate(results):
             if stacked:
                 out[block, k] = result
             else:
-                out[k][block] = result
+                out[k, block] = result
     if stacked:
         return out.reshape(shape + (out.shape[-1],))
-    return tuple(o.reshape(shape) for o in out)
+    return tuple(row.reshape(shape) for row in out)
 
 
 def _prepare(components):
