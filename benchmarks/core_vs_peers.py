@@ -43,8 +43,8 @@ three slerps has a negative dot product (there quatbook's squad keeps the long w
 by design, and the peers' slerps do not). The script checks that all libraries agree (up to q ↔ −q) on
 those inputs before it reports any time.
 
-Each figure is the best of ``--repeat`` runs; the ratio is quatbook's time divided
-by the peer's (below 1: quatbook is faster).
+Each figure is the best of ``--repeat`` runs, the four libraries taking turns run by
+run; the ratio is quatbook's time divided by the peer's (below 1: quatbook is faster).
 """
 
 from __future__ import annotations
@@ -221,19 +221,31 @@ def check_agreement(cases, m):
 
 
 # ------------------------------------------------------------------ timing
+def one_time(function):
+    """One wall-clock time of function(), in seconds, with the garbage collector off."""
+    gc.collect()
+    gc.disable()
+    try:
+        start = time.perf_counter()
+        function()
+        return time.perf_counter() - start
+    finally:
+        gc.enable()
+
+
 def best_time(function, repeat):
-    """The best of ``repeat`` wall-clock times of function(), in seconds, with the garbage collector off."""
-    times = []
+    """The best of ``repeat`` times of function(), in seconds."""
+    return min(one_time(function) for _ in range(repeat))
+
+
+def best_times(functions: dict, repeat):
+    """{name: best of ``repeat`` times}, the functions taking turns, so that a change in the
+    machine's load during the runs affects all of them alike."""
+    times = {name: [] for name in functions}
     for _ in range(repeat):
-        gc.collect()
-        gc.disable()
-        try:
-            start = time.perf_counter()
-            function()
-            times.append(time.perf_counter() - start)
-        finally:
-            gc.enable()
-    return min(times)
+        for name, function in functions.items():
+            times[name].append(one_time(function))
+    return {name: min(t) for name, t in times.items()}
 
 
 def main(argv=None):
@@ -288,9 +300,9 @@ def main(argv=None):
     ))
     times = {}
     for op in OPERATIONS:
+        best = best_times({lib: cases[op][lib] for lib in libraries}, args.repeat)
         for lib in libraries:
-            scale = n / m if lib == "pyquaternion" else 1.0
-            times[op, lib] = best_time(cases[op][lib], args.repeat) * scale
+            times[op, lib] = best[lib] * (n / m if lib == "pyquaternion" else 1.0)
         row = " ".join(f"{times[op, lib] * 1e3:>16.1f}" for lib in libraries)
         ratios = " ".join(f"{times[op, 'quatbook'] / times[op, p]:>18.3f}" for p in PEERS)
         print(f"{op:<10} {row}   {ratios}")
