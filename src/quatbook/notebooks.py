@@ -385,11 +385,19 @@ def chapter_title(source: Path | str) -> str:
     return _title(jupytext.read(Path(source))) or Path(source).stem
 
 
+_INCLUDE = re.compile(r"^```\{include\}\s*(?P<path>\S+)\s*\n```\s*$", re.MULTILINE)
+
+
+def expand_includes(text: str, folder: Path) -> str:
+    """Replace each MyST ``{include}`` directive by the file it names, as the HTML book does."""
+    return _INCLUDE.sub(lambda m: (folder / m["path"]).read_text(encoding="utf-8").strip("\n"), text)
+
+
 def write_notebooks(source: Path | str, out_dir: Path | str, repo_url: str = DEFAULT_REPOSITORY, branch: str = "main") -> list[Path]:
     """Write ``<chapter>-teacher.ipynb`` and ``<chapter>-student.ipynb`` for one chapter; return their paths."""
     source, out_dir = Path(source), Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    chapter = jupytext.read(source)
+    chapter = jupytext.reads(expand_includes(source.read_text(encoding="utf-8"), source.parent), fmt="md:myst")
     title = _title(chapter)
     written = []
     for edition in EDITIONS:
