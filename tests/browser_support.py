@@ -433,16 +433,23 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict) -> Slide
     if not result.moved:
         result.note = f"a click on step {target} left the slider at step {active}"
         return result
-    # Plotly redraws (WebGL scenes too) on the next frames: look a few times before giving up.
-    for _ in range(8):
-        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-        if _screenshot_without_sliders(page, figure_index) != before:
-            result.changed = True
-            break
-        page.wait_for_timeout(100)
+    result.changed = _redrawn(page, figure_index, before)
     if not result.changed:
         result.note = f"step {info['labels'][info['active']]!r} → {info['labels'][active]!r} drew the same picture"
     return result
+
+
+def _redrawn(page, figure_index: int, before: bytes) -> bool:
+    """Whether the figure's picture differs from ``before``.
+
+    Plotly redraws (WebGL scenes too) on the next frames: look a few times before giving up.
+    """
+    for _ in range(8):
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        if _screenshot_without_sliders(page, figure_index) != before:
+            return True
+        page.wait_for_timeout(100)
+    return False
 
 
 def press_other_button(page, figure_index: int) -> SliderResult | None:
@@ -465,12 +472,7 @@ def press_other_button(page, figure_index: int) -> SliderResult | None:
     buttons.nth(target).click()
     page.mouse.move(0, 0)
     result.moved = True
-    for _ in range(8):
-        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-        if _screenshot_without_sliders(page, figure_index) != before:
-            result.changed = True
-            break
-        page.wait_for_timeout(100)
+    result.changed = _redrawn(page, figure_index, before)
     if not result.changed:
         result.note = f"button {menu['labels'][target]!r} drew the same picture"
     return result

@@ -17,6 +17,7 @@ contain one of those words; ``pytest --durations=0`` shows the time of each.
 
 from __future__ import annotations
 
+import concurrent.futures
 import os
 import re
 import sys
@@ -368,29 +369,35 @@ def test_built_pages_link_both_notebooks_and_launch_buttons_fetch_nothing():
         from browser_support import LocalServer, OfflineContext, ensure_build, launch_chromium
     finally:
         sys.path.pop(0)
-    build = ensure_build(REPO)
-    launch_hosts = ("mybinder.org", "colab.research.google.com")
-    with LocalServer(build.html) as server, playwright_api.sync_playwright() as playwright:
-        browser = launch_chromium(playwright)
-        offline = OfflineContext(browser)
-        try:
-            for chapter in CHAPTERS:
-                page = offline.context.new_page()
-                page.goto(f"{server.url}book/{chapter.stem}.html", wait_until="load")
-                links = page.eval_on_selector_all(".notebook-downloads a[download]", "els => els.map(e => e.href)")
-                assert [link.rsplit("/", 1)[-1] for link in links] == [
-                    notebooks.notebook_name(chapter, e) for e in ("teacher", "student")
-                ], chapter.stem
-                for link in links:
-                    response = page.request.get(link)
-                    assert response.status == 200
-                    nbformat.validate(nbformat.reads(response.text(), as_version=4))
-                launch = page.eval_on_selector_all(".dropdown-launch-buttons a", "els => els.map(e => [e.textContent.trim(), e.href])")
-                texts = dict(launch)
-                assert {"Binder", "Colab"} <= set(texts), chapter.stem
-                assert texts["Colab"].endswith(f"/notebooks/{notebooks.notebook_name(chapter, 'student')}")
-                page.close()
-            assert not [u for u in offline.external() if any(h in u for h in launch_hosts)]
-        finally:
-            offline.close()
-            browser.close()
+    # nbclient, run by the tests above, can leave an asyncio loop behind in this thread, and
+    # Playwright's sync API refuses to run inside one: browse from a fresh thread instead.
+    def browse():
+        build = ensure_build(REPO)
+        launch_hosts = ("mybinder.org", "colab.research.google.com")
+        with LocalServer(build.html) as server, playwright_api.sync_playwright() as playwright:
+            browser = launch_chromium(playwright)
+            offline = OfflineContext(browser)
+            try:
+                for chapter in CHAPTERS:
+                    page = offline.context.new_page()
+                    page.goto(f"{server.url}book/{chapter.stem}.html", wait_until="load")
+                    links = page.eval_on_selector_all(".notebook-downloads a[download]", "els => els.map(e => e.href)")
+                    assert [link.rsplit("/", 1)[-1] for link in links] == [
+                        notebooks.notebook_name(chapter, e) for e in ("teacher", "student")
+                    ], chapter.stem
+                    for link in links:
+                        response = page.request.get(link)
+                        assert response.status == 200
+                        nbformat.validate(nbformat.reads(response.text(), as_version=4))
+                    launch = page.eval_on_selector_all(".dropdown-launch-buttons a", "els => els.map(e => [e.textContent.trim(), e.href])")
+                    texts = dict(launch)
+                    assert {"Binder", "Colab"} <= set(texts), chapter.stem
+                    assert texts["Colab"].endswith(f"/notebooks/{notebooks.notebook_name(chapter, 'student')}")
+                    page.close()
+                assert not [u for u in offline.external() if any(h in u for h in launch_hosts)]
+            finally:
+                offline.close()
+                browser.close()
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        pool.submit(browse).result()
