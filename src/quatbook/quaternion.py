@@ -51,7 +51,7 @@ def elementwise(formula, *components, stacked: bool = False, validate=None):
         the whole input in the documented order first, so the error raised is the
         one a single call on the whole batch would raise.
     """
-    if not is_symbolic(*components):
+    if any(isinstance(c, np.ndarray) and c.ndim for c in components) and not is_symbolic(*components):
         try:
             shape = np.broadcast_shapes(*(np.shape(c) for c in components))
             size = math.prod(shape)
