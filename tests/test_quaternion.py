@@ -203,3 +203,11 @@ def test_nan_and_inf_propagate_only_into_algebra_not_rotations():
     for bad in (NAN, INF):
         with pytest.raises(ValueError, match="NaN or infinity"):
             rotate(bad, [1, 0, 0])
+
+
+@pytest.mark.parametrize("s", [-3.0, -1.0, 0.5, 1.0])
+def test_log_exp_with_a_vector_part_whose_squares_are_denormal(s):
+    """Found by hypothesis: with v = 1.6e-158, √(x²) lost digits and q**1 drifted by 5e-9."""
+    q = Quaternion(s, 1.6e-158, 0, 0)
+    assert allclose(q**1, q, rtol=1e-12, atol=1e-15)
+    assert allclose(q.log().exp(), q, rtol=1e-12, atol=1e-15)

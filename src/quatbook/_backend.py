@@ -81,6 +81,6 @@ def require_nonzero(norm_squared, message: str) -> None:
     if is_symbolic(norm_squared):
         zero = sympy.simplify(norm_squared) == 0
     else:
-        zero = np.any(np.asarray(norm_squared) == 0)
+        zero = not np.all(norm_squared)  # one pass: is any entry zero?
     if zero:
         raise ValueError(message)

@@ -448,6 +448,9 @@ class Quaternion:
         vlen = f.sqrt(v2)
         log_norm = f.log(n2) / 2
         if f is NUMERIC:
+            # |v| by hypot, not √(x² + y² + z²): the squares of a tiny vector part (1e-158, say)
+            # fall into the denormals and lose digits, and v̂ = v/|v| would then not be a unit vector.
+            vlen = np.hypot(np.hypot(self.x, self.y), self.z)
             angle = np.arctan2(vlen, self.s)  # acos(s/|q|), accurately
             safe = np.where(vlen > 0, vlen, 1.0)
             ux, uy, uz = self.x / safe, self.y / safe, self.z / safe  # v̂, or 0 where v = 0
