@@ -28,7 +28,7 @@ class ComplexNumber(NamedTuple):
 
 
 def as_complex_number(z) -> ComplexNumber:
-    """Accept a ComplexNumber, a Python complex, a real number or a pair (a, b)."""
+    """Accept a ComplexNumber, a Python complex, a real number or a pair (a, b): z = a + bi (eq. 4)."""
     if isinstance(z, ComplexNumber):
         return z
     if isinstance(z, complex):
@@ -41,7 +41,7 @@ def as_complex_number(z) -> ComplexNumber:
 
 
 def to_python_complex(z) -> complex:
-    """The Python ``complex`` a + bj of a single numeric complex number."""
+    """The Python ``complex`` a + bj of a single numeric complex number z = a + bi (eq. 4)."""
     z = as_complex_number(z)
     return complex(float(z.re), float(z.im))
 

@@ -142,7 +142,7 @@ def slerp_by_power(q1, q2, t):
 
 
 def make_continuous(keys):
-    """Flip signs along a sequence of keys so that consecutive keys have q_i · q_{i+1} ≥ 0.
+    """Flip signs along a sequence of keys so that consecutive keys have q_i · q_{i+1} ≥ 0 (§7.1.4, eq. 67).
 
     q and −q are the same rotation, but slerp and squad between q_i and q_{i+1}
     take the long way when their dot product is negative. Run this first.
@@ -245,7 +245,7 @@ def squad_path(keys, u):
 
 
 def slerp_path(keys, u):
-    """Piecewise slerp through n keys at the global parameter u ∈ [0, n − 1].
+    """Piecewise slerp (eq. 98) through n keys at the global parameter u ∈ [0, n − 1].
 
     Continuous, but its angular velocity jumps at every key: the kink that SQUAD removes.
     """
@@ -254,7 +254,7 @@ def slerp_path(keys, u):
 
 
 def angular_speed(orientations, dt):
-    """The angular speed |ω| along a sampled path of unit quaternions, by finite differences.
+    """The angular speed |ω| along a sampled path of unit quaternions, by finite differences of eq. 90.
 
     Between neighbours q_n and q_{n+1} the rotation q_n⁻¹ q_{n+1} turns by
     2 atan2(|v|, |s|); dividing by dt gives the speed. Returns an array one shorter than the path.

@@ -128,7 +128,7 @@ class Quaternion:
     # ----------------------------------------------------------------- building
     @classmethod
     def from_array(cls, array) -> "Quaternion":
-        """Build from ``array[..., 4]`` holding ``[s, x, y, z]`` on its last axis.
+        """Build from ``array[..., 4]`` holding ``[s, x, y, z]`` on its last axis (the ordered pair [s, v] of eq. 28, scalar first).
 
         Raises
         ------
@@ -162,21 +162,21 @@ class Quaternion:
 
     @classmethod
     def from_matrix(cls, matrix) -> "Quaternion":
-        """The unit quaternion of a 3×3 rotation matrix. See :func:`quatbook.rotation.from_matrix`."""
+        """The unit quaternion of a 3×3 rotation matrix (§8, the inverse of the matrix form of eq. 86–88). See :func:`quatbook.rotation.from_matrix`."""
         from .rotation import from_matrix
 
         return from_matrix(matrix)
 
     @classmethod
     def from_euler(cls, yaw, pitch, roll) -> "Quaternion":
-        """The quaternion of intrinsic z-y′-x″ Euler angles. See :func:`quatbook.rotation.from_euler`."""
+        """The quaternion of intrinsic z-y′-x″ Euler angles: three half-angle quaternions (eq. 88) multiplied (§8). See :func:`quatbook.rotation.from_euler`."""
         from .rotation import from_euler
 
         return from_euler(yaw, pitch, roll)
 
     @classmethod
     def identity(cls) -> "Quaternion":
-        """The identity [1, 0], which rotates nothing."""
+        """The identity [1, 0] = 1 of eq. 63, which rotates nothing."""
         return cls(1, 0, 0, 0)
 
     # -------------------------------------------------------------- looking in
@@ -208,7 +208,7 @@ class Quaternion:
         return is_symbolic(*self.components)
 
     def as_array(self) -> np.ndarray:
-        """The components as an array ``[..., 4]``, scalar first (an object array for sympy)."""
+        """The components as an array ``[..., 4]``, scalar first as in eq. 28 (an object array for sympy)."""
         if self.is_symbolic:
             return np.array(self.components, dtype=object)
         return np.stack(self.components, axis=-1)
@@ -403,7 +403,7 @@ class Quaternion:
         return _is_zero(self.s, atol)
 
     def is_unit(self, atol: float = 1e-12):
-        """True where |q| = 1 (a unit quaternion; every rotation quaternion is one)."""
+        """True where |q| = 1 (a unit quaternion, §5.8 and eq. 58; every rotation quaternion is one)."""
         return _is_zero(self.norm_squared() - 1, atol)
 
     # ---------------------------------------------------------- exp, log, power
@@ -471,19 +471,19 @@ class Quaternion:
         return rotate(self, v)
 
     def to_matrix(self):
-        """The 3×3 rotation matrix of q, shape ``(..., 3, 3)``. See :func:`quatbook.rotation.to_matrix`."""
+        """The 3×3 rotation matrix of q (the matrix form of eq. 86–88), shape ``(..., 3, 3)``. See :func:`quatbook.rotation.to_matrix`."""
         from .rotation import to_matrix
 
         return to_matrix(self)
 
     def to_axis_angle(self):
-        """The axis v̂ and angle θ with q = ±[cos θ/2, sin θ/2 v̂]. See :func:`quatbook.rotation.to_axis_angle`."""
+        """The axis v̂ and angle θ with q = ±[cos θ/2, sin θ/2 v̂] (eq. 88 read backwards). See :func:`quatbook.rotation.to_axis_angle`."""
         from .rotation import to_axis_angle
 
         return to_axis_angle(self)
 
     def to_euler(self):
-        """The intrinsic z-y′-x″ angles (yaw, pitch, roll). See :func:`quatbook.rotation.to_euler`."""
+        """The intrinsic z-y′-x″ angles (yaw, pitch, roll) of §8, where gimbal lock lives. See :func:`quatbook.rotation.to_euler`."""
         from .rotation import to_euler
 
         return to_euler(self)
@@ -522,7 +522,7 @@ def _is_zero(value, atol):
 
 
 def as_quaternion(value) -> Quaternion:
-    """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` and return a Quaternion."""
+    """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion."""
     if isinstance(value, Quaternion):
         return value
     return Quaternion.from_array(value)

@@ -219,7 +219,7 @@ def _matrix_entries(s, x, y, z):
 
 
 def from_matrix(matrix, atol: float = 1e-6) -> Quaternion:
-    """The unit quaternion (with s ≥ 0) of a 3×3 rotation matrix: the inverse of :func:`to_matrix`.
+    """The unit quaternion (with s ≥ 0) of a 3×3 rotation matrix: the inverse of :func:`to_matrix` (§8).
 
     Uses Shepperd's method: the symmetric matrix 4 q qᵀ can be read off R, and
     its row with the largest diagonal entry is the best-conditioned multiple of q.
@@ -329,7 +329,10 @@ def from_euler(yaw, pitch, roll) -> Quaternion:
 
 
 def euler_to_matrix(yaw, pitch, roll):
-    """The matrix R = R_z(ψ) R_y(θ) R_x(φ) of intrinsic z-y′-x″ Euler angles, shape (..., 3, 3)."""
+    """The matrix R = R_z(ψ) R_y(θ) R_x(φ) of intrinsic z-y′-x″ Euler angles (§8), shape (..., 3, 3).
+
+    Each factor is the 3D form of the rotor matrix of eq. 23 about one coordinate axis.
+    """
     require_finite(yaw, pitch, roll, what="the Euler angles")
     cy, sy = np.cos(yaw), np.sin(yaw)
     cp, sp = np.cos(pitch), np.sin(pitch)
@@ -343,7 +346,7 @@ def euler_to_matrix(yaw, pitch, roll):
 
 
 def to_euler(q, atol: float = 1e-9):
-    """The intrinsic z-y′-x″ Euler angles (yaw ψ, pitch θ, roll φ) of a rotation quaternion.
+    """The intrinsic z-y′-x″ Euler angles (yaw ψ, pitch θ, roll φ) of a rotation quaternion (§8).
 
     Read off the matrix of :func:`to_matrix`: sin θ = −R₂₀, cos θ = √(R₀₀² + R₁₀²),
     tan ψ = R₁₀/R₀₀, tan φ = R₂₁/R₂₂.
@@ -381,5 +384,5 @@ def to_euler(q, atol: float = 1e-9):
 
 
 def is_gimbal_locked(pitch, atol: float = 1e-9):
-    """True where the pitch θ is ±90° (within ``atol`` radians of cos θ = 0): gimbal lock."""
+    """True where the pitch θ is ±90° (|cos θ| ≤ ``atol``): gimbal lock, the flaw of Euler angles named in §7 and §8."""
     return np.abs(np.cos(pitch)) <= atol
