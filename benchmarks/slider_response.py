@@ -8,17 +8,20 @@ The sliders are the :class:`quatbook.interactive.LiveSlider` objects in the
 module of ``quatbook.plots`` and finds them all. One move does what
 :func:`quatbook.interactive.live_widget` does when a slider's value changes:
 
-1. ``fig.clear()``;
-2. ``slider.draw(fig, **values)`` — the core's maths and the matplotlib drawing;
-3. render the figure to PNG with ``quatbook.interactive.render_png`` (one plain
+1. ``slider.draw(fig, **values)`` on the same figure as the move before — the core's
+   maths and the matplotlib drawing. live_widget does not clear the figure: each draw
+   function builds its axes on the first call and afterwards only redraws what moves
+   (``quatbook.interactive.reuse_figure``);
+2. render the figure to PNG with ``quatbook.interactive.render_png`` (one plain
    ``savefig``), the bytes that live_widget puts in its ``ipywidgets.Image``.
 
 For comparison the script also times step 3 done the way ``display(fig)`` does it
 under the inline backend (``print_figure(fig, "png", bbox_inches="tight")``, which
 lays the figure out twice): that is what live_widget did before it used render_png
 (column ``inline ms``: draw + that PNG). Column ``re-PNG ms`` renders the same figure
-a second time, when its axes and ticks already exist: roughly what a move would cost
-if a draw function updated its artists instead of building new axes every time.
+a second time, nothing changed: the floor of a move at this figure size and dpi.
+Column ``fresh ms`` is the move as it was before the figure was reused: ``fig.clear()``,
+draw (building every axes again), PNG.
 
 The figure has the size the book's notebook cell gives it (read from the
 ``live_widget(..., figsize=...)`` calls in ``book/*.md``; (6, 4) otherwise). Each
@@ -104,10 +107,11 @@ def positions(slider: LiveSlider, per_control: int):
     return moves
 
 
-def one_move(fig, slider, values, render):
-    """fig.clear(); draw; render PNG. Returns (draw seconds, render seconds, PNG bytes)."""
+def one_move(fig, slider, values, render, clear=False):
+    """Draw (on the figure as the last move left it, or cleared); render PNG. Returns (draw s, render s, PNG bytes)."""
     start = time.perf_counter()
-    fig.clear()
+    if clear:
+        fig.clear()
     slider.draw(fig, **values)
     drawn = time.perf_counter()
     png = render(fig)
@@ -119,7 +123,7 @@ def time_slider(slider, figsize, per_control):
     fig = plt.figure(figsize=figsize)
     moves = positions(slider, per_control)
     one_move(fig, slider, moves[0], RENDER)  # warm-up
-    draw, render, size, inline, again = [], [], [], [], []
+    draw, render, size, inline, again, fresh = [], [], [], [], [], []
     for values in moves[1:]:
         d, r, n = one_move(fig, slider, values, RENDER)
         draw.append(d)
@@ -132,6 +136,9 @@ def time_slider(slider, figsize, per_control):
             start = time.perf_counter()
             inline_png(fig)  # the same picture, rendered as display(fig) would
             inline.append(time.perf_counter() - start)
+    for values in moves[1:]:  # the same moves with the figure cleared every time (the axes built again)
+        d, r, _n = one_move(fig, slider, values, RENDER, clear=True)
+        fresh.append(d + r)
     plt.close(fig)
     total = np.array(draw) + np.array(render)
     return {
@@ -143,6 +150,7 @@ def time_slider(slider, figsize, per_control):
         "inline": (np.median(np.array(draw) + np.array(inline)) * 1e3) if inline else float("nan"),
         "png_kb": np.median(size) / 1024,
         "again": np.median(again) * 1e3,
+        "fresh": np.median(fresh) * 1e3,
         "worst": moves[1:][int(total.argmax())],
     }
 
@@ -196,7 +204,7 @@ def main(argv=None):
     parser.add_argument("--only", nargs="*", help="slider names to time (default: all)")
     args = parser.parse_args(argv)
 
-    print(header("Live notebook sliders: time per move (clear, draw, render PNG)",
+    print(header("Live notebook sliders: time per move (draw on the reused figure, render PNG)",
                  {"matplotlib": f"{matplotlib.__version__} (Agg, as the inline backend; figure.dpi "
                                 f"{plt.rcParams['figure.dpi']:g})"}))
     sliders = discover_sliders()
@@ -207,14 +215,14 @@ def main(argv=None):
     print(f"PNG rendered by {RENDER.__module__}.{RENDER.__name__}; 'inline' = the same move with "
           "display(fig)'s tight-bbox PNG instead.\n")
     print(f"{'slider':<15} {'module':<29} {'figsize':<11} {'moves':>5} {'median ms':>10} {'max ms':>8} "
-          f"{'draw ms':>8} {'PNG ms':>7} {'PNG kB':>7} {'inline ms':>10} {'re-PNG ms':>10}  goal (median and max < 50 ms)")
+          f"{'draw ms':>8} {'PNG ms':>7} {'PNG kB':>7} {'inline ms':>10} {'re-PNG ms':>10} {'fresh ms':>9}  goal (median and max < 50 ms)")
     results = {}
     for name, (module, slider) in sliders.items():
         figsize = sizes.get(name, (6, 4))
         r = results[name] = time_slider(slider, figsize, args.per_control)
         verdict = "met" if r["max"] < GOAL_MS else ("median met, max MISSES" if r["median"] < GOAL_MS else "MISS")
         print(f"{name:<15} {module:<29} {str(figsize):<11} {r['moves']:>5} {r['median']:>10.1f} {r['max']:>8.1f} "
-              f"{r['draw']:>8.1f} {r['render']:>7.1f} {r['png_kb']:>7.0f} {r['inline']:>10.1f} {r['again']:>10.1f}  {verdict}")
+              f"{r['draw']:>8.1f} {r['render']:>7.1f} {r['png_kb']:>7.0f} {r['inline']:>10.1f} {r['again']:>10.1f} {r['fresh']:>9.1f}  {verdict}")
     misses = [n for n, r in results.items() if r["median"] >= GOAL_MS]
     print(f"\n{len(results) - len(misses)} of {len(results)} sliders have a median move under {GOAL_MS:g} ms; "
           f"{sum(r['max'] < GOAL_MS for r in results.values())} have every move under it.")

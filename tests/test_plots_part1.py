@@ -169,3 +169,29 @@ def test_static_figures_build_and_validate():
             assert np.all(np.isfinite(array))
     with pytest.raises(ValueError):
         plane.powers_of_i_figure(3, 1)
+
+
+def _pixels(fig):
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba(), dtype=int)
+
+
+@pytest.mark.parametrize("module, name", ALL_SLIDERS)
+def test_a_reused_figure_shows_what_a_fresh_one_shows(module, name):
+    """live_widget draws every move into the same figure: the picture must not depend on the moves before."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    slider = module.SLIDERS[name]
+    reused = Figure(figsize=(7, 5.5))
+    FigureCanvasAgg(reused)
+    reused.add_subplot().plot([0, 1])  # something else in the figure first: the draw function must replace it
+    axes = None
+    for values in slider.extremes()[:10]:
+        slider.draw(reused, **values)
+        fresh = Figure(figsize=(7, 5.5))
+        FigureCanvasAgg(fresh)
+        slider.draw(fresh, **values)
+        differing = (np.abs(_pixels(reused) - _pixels(fresh)).max(axis=-1) > 40).mean()
+        assert differing < 1e-3, f"{name} at {values}: {differing:.2%} of the pixels differ from a fresh figure"
+        axes = axes or list(reused.axes)
+        assert reused.axes == axes, f"{name} built new axes instead of reusing them"

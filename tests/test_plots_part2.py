@@ -211,3 +211,36 @@ def test_object_traces_follow_the_quaternion():
     mesh, outline = rotation.object_traces(q)
     assert np.allclose(mesh.x, box[:, 0]) and len(mesh.i) == 12
     assert np.allclose(slerp(q, q, 0.5).as_array(), q.as_array())
+
+
+def _pixels(fig):
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba(), dtype=int)
+
+
+def _moves(slider):
+    rest = {arg: initial for arg, (_lo, _hi, _step, initial) in slider.controls.items()}
+    moves = slider.extremes()[:8] + [rest]
+    if "axis_x" in slider.controls:  # the zero axis (a message), then a real axis again
+        moves += [dict(rest, axis_x=0.0, axis_y=0.0, axis_z=0.0), rest]
+    return moves
+
+
+@pytest.mark.parametrize("module, name, slider", ALL_SLIDERS, ids=[f"{m}:{n}" for m, n, _ in ALL_SLIDERS])
+def test_a_reused_figure_shows_what_a_fresh_one_shows(module, name, slider):
+    """live_widget draws every move into the same figure: the picture must not depend on the moves before."""
+    reused = plt.figure(figsize=(8, 5))
+    reused.add_subplot().plot([0, 1])  # something else in the figure first: the draw function must replace it
+    axes = None
+    for values in _moves(slider):
+        slider.draw(reused, **values)
+        fresh = plt.figure(figsize=(8, 5))
+        slider.draw(fresh, **values)
+        a, b = _pixels(reused), _pixels(fresh)
+        plt.close(fresh)
+        differing = (np.abs(a - b).max(axis=-1) > 40).mean()
+        assert differing < 1e-3, f"{name} at {values}: {differing:.2%} of the pixels differ from a fresh figure"
+        if axes is None:
+            axes = list(reused.axes)
+        assert reused.axes == axes, f"{name} built new axes instead of reusing them"
+    plt.close(reused)

@@ -248,18 +248,55 @@ class LiveSlider:
         return combos
 
 
+def reuse_figure(fig, name: str, build: Callable) -> dict:
+    """The state a live slider's draw function keeps on ``fig`` between moves.
+
+    On the first call for ``name`` (or when the figure holds anything else) the
+    figure is cleared and ``build(fig, state)`` makes the parts that never move:
+    axes, limits, ticks, fixed curves. Everything it made is remembered. On
+    later calls the artists added after the build (by the previous move) are
+    removed, so the draw function only adds what moves: the axes and their ticks,
+    the costly part of a redraw, are built once (see benchmarks/slider_response.py).
+
+    Returns
+    -------
+    dict
+        The state: ``build`` may store artists in it (``state["line"] = ...``) for
+        the draw function to update with ``set_data``, ``set_text`` and the like.
+    """
+    state = getattr(fig, "_quatbook_state", None)
+    if state is None or state["name"] != name or state["axes"] != fig.axes:
+        fig.clear()
+        state = {"name": name}
+        build(fig, state)
+        state["axes"] = list(fig.axes)
+        state["static"] = {a for ax in fig.axes for a in ax.get_children()} | set(fig.texts)
+        fig._quatbook_state = state
+        return state
+    keep = state["static"]
+    for ax in fig.axes:
+        for artist in ax.get_children():
+            if artist not in keep:
+                artist.remove()
+    for text in list(fig.texts):
+        if text not in keep and text is not getattr(fig, "_suptitle", None):
+            text.remove()
+    return state
+
+
 def render_png(fig) -> bytes:
     """The figure as PNG bytes, drawn once: what a live slider sends to the notebook on each move.
 
     ``display(fig)`` under the inline backend renders with ``bbox_inches="tight"``,
     which lays the whole figure out twice to trim its margins. The draw functions
     set their own margins, so one plain render shows the same picture, faster
-    (see benchmarks/slider_response.py).
+    (see benchmarks/slider_response.py). The PNG is compressed at zlib level 1, not
+    6: a few kB more to send to the notebook, several ms less per move.
     """
     import io
 
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
+    fig.savefig(buffer, format="png", pil_kwargs={"compress_level": 1})
     return buffer.getvalue()
 
 
@@ -267,7 +304,8 @@ def live_widget(slider: LiveSlider, figsize=(6, 4)):
     """The ipywidgets UI of a :class:`LiveSlider`: sliders, and a figure redrawn on each move.
 
     Works with the plain inline backend (no ipympl): each move redraws one
-    persistent figure and shows it as a PNG in an ``ipywidgets.Image``
+    persistent figure (not cleared: the draw function keeps its axes, see
+    :func:`reuse_figure`) and shows it as a PNG in an ``ipywidgets.Image``
     (:func:`render_png`), which replaces the picture in place without flicker.
     """
     import ipywidgets as widgets
@@ -284,8 +322,7 @@ def live_widget(slider: LiveSlider, figsize=(6, 4)):
         for arg, (lo, hi, step, initial) in slider.controls.items()
     }
 
-    def redraw(_change=None):
-        fig.clear()
+    def redraw(_change=None):  # the draw function reuses the figure's axes (reuse_figure)
         slider.draw(fig, **{arg: w.value for arg, w in sliders.items()})
         image.value = render_png(fig)
 

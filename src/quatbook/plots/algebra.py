@@ -16,7 +16,7 @@ import plotly.graph_objects as go
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from ..interactive import LiveSlider, quaternion_readout, slider_figure
+from ..interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from ..quaternion import ONE, I, J, K, Quaternion
 
 BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
@@ -159,24 +159,34 @@ def _readouts(state: dict) -> list[str]:
     return lines
 
 
-def draw_product_order(fig: Figure, alpha: float = 60.0, beta: float = 45.0, gamma: float = 90.0) -> None:
-    """Bars of the four components of pq next to those of qp (angles in degrees; see :func:`product_order_state`)."""
-    state = product_order_state(alpha, beta, gamma)
-    fig.clear()
-    ax = fig.add_subplot()
+def _build_product_order(fig: Figure, state: dict) -> None:
+    """The axes of the pq-and-qp bars, with the bars themselves (their heights change on each move)."""
+    ax = state["ax"] = fig.add_subplot()
     x = np.arange(4)
-    pq = np.asarray(state["pq"].as_array(), dtype=float)
-    qp = np.asarray(state["qp"].as_array(), dtype=float)
-    ax.bar(x - 0.2, pq, width=0.4, color=BLUE, label="pq")
-    ax.bar(x + 0.2, qp, width=0.4, color=ORANGE, label="qp")
+    state["pq"] = ax.bar(x - 0.2, np.zeros(4), width=0.4, color=BLUE, label="pq")
+    state["qp"] = ax.bar(x + 0.2, np.zeros(4), width=0.4, color=ORANGE, label="qp")
     ax.axhline(0, color="black", lw=0.8)
     ax.set_xticks(x, COMPONENTS)
     ax.set_ylim(-1.1, 1.1)
+    ax.set_yticks([-1, -0.5, 0, 0.5, 1])  # five numbers, not eleven: less text to render on each move
     ax.set_ylabel("component")
     ax.legend(loc="upper right", fontsize=9)
-    ax.set_title(f"α = {float(alpha):.0f}°, β = {float(beta):.0f}°, γ = {float(gamma):.0f}°", fontsize=10)
-    fig.text(0.02, 0.01, "\n".join(_readouts(state)), family="monospace", fontsize=8, va="bottom")
     fig.subplots_adjust(bottom=0.36)
+
+
+def draw_product_order(fig: Figure, alpha: float = 60.0, beta: float = 45.0, gamma: float = 90.0) -> None:
+    """Bars of the four components of pq next to those of qp (angles in degrees; see :func:`product_order_state`).
+
+    The axes and bars are built on the first call; later calls on the same figure set the
+    bar heights and the texts (:func:`quatbook.interactive.reuse_figure`).
+    """
+    state = product_order_state(alpha, beta, gamma)
+    bars = reuse_figure(fig, "product-order", _build_product_order)
+    for key in ("pq", "qp"):
+        for rectangle, height in zip(bars[key], np.asarray(state[key].as_array(), dtype=float)):
+            rectangle.set_height(height)
+    bars["ax"].set_title(f"α = {float(alpha):.0f}°, β = {float(beta):.0f}°, γ = {float(gamma):.0f}°", fontsize=10)
+    fig.text(0.02, 0.01, "\n".join(_readouts(state)), family="monospace", fontsize=8, va="bottom")
 
 
 SLIDERS = {

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, slider_figure
+from ..interactive import LiveSlider, reuse_figure, slider_figure
 from ..rotation import from_axis_angle, from_euler, is_gimbal_locked, to_euler
 from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
 
@@ -68,17 +68,32 @@ def _status(data) -> str:
     return f"angle between yaw axis and roll axis: {data['axes_angle']:.0f}°"
 
 
-def draw_gimbal(fig, yaw: float = 30.0, pitch: float = 40.0, roll: float = 20.0):
-    """Draw the object, the three rotation axes and their circles for yaw, pitch, roll in degrees."""
-    data = gimbal_axes(yaw, pitch, roll)
+def _build_gimbal(fig, state):
+    """The scene of the gimbal slider with one circle and one dashed line per rotation axis (moved on each call)."""
     ax = fig.add_subplot(1, 1, 1, projection="3d")
-    _setup_axes3d(ax, "", limit=1.8)
+    _setup_axes3d(ax, "", limit=1.8, tick_labels=False)  # the rings and axes matter here, not the numbers
+    state["rings"], state["lines"] = {}, {}
+    for name in ("yaw", "pitch", "roll"):
+        state["rings"][name] = ax.plot([0, 0], [0, 0], [0, 0], color=COLOURS[name], lw=2)[0]
+        state["lines"][name] = ax.plot([0, 0], [0, 0], [0, 0], color=COLOURS[name], lw=1.5, ls="--",
+                                       label=f"{name} axis")[0]
+    ax.legend(loc="upper left", fontsize=8)
+
+
+def draw_gimbal(fig, yaw: float = 30.0, pitch: float = 40.0, roll: float = 20.0):
+    """Draw the object, the three rotation axes and their circles for yaw, pitch, roll in degrees.
+
+    The scene is built on the first call; later calls on the same figure move the circles
+    and axes, redraw the object and rewrite the title (:func:`quatbook.interactive.reuse_figure`).
+    """
+    data = gimbal_axes(yaw, pitch, roll)
+    state = reuse_figure(fig, "gimbal", _build_gimbal)
+    ax = state["axes"][0]
     for name in ("yaw", "pitch", "roll"):
         axis = data[name]
-        ax.plot(*ring(axis, RADII[name]).T, color=COLOURS[name], lw=2)
-        ax.plot(*np.array([-1.9 * axis, 1.9 * axis]).T, color=COLOURS[name], lw=1.5, ls="--", label=f"{name} axis")
+        state["rings"][name].set_data_3d(*ring(axis, RADII[name]).T)
+        state["lines"][name].set_data_3d(*np.array([-1.9 * axis, 1.9 * axis]).T)
     draw_object(ax, data["q"], alpha=0.7)
-    ax.legend(loc="upper left", fontsize=8)
     psi, theta, phi = data["recovered"]
     ax.set_title(
         f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {readout(data['q'])}\n"

@@ -19,7 +19,7 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, slider_figure
+from ..interactive import LiveSlider, reuse_figure, slider_figure
 from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
@@ -78,14 +78,27 @@ def _slerp_trail(shortest: bool) -> np.ndarray:
     return _trail(slerp(SLERP_Q1, SLERP_Q2, np.linspace(0, 1, 61), shortest=shortest))
 
 
-def draw_slerp(fig, t: float = 0.5):
-    """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t."""
-    data = slerp_ways(t)
-    for n, (name, title) in enumerate((("short", "short way (q₂ → −q₂)"), ("long", "long way (eq. 98 as written)"))):
+_SLERP_PANELS = (("short", "short way (q₂ → −q₂)"), ("long", "long way (eq. 98 as written)"))
+
+
+def _build_slerp(fig, state):
+    """The two scenes of the slerp slider with the nose's whole trail (it does not depend on t)."""
+    for n, (name, title) in enumerate(_SLERP_PANELS):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, title, limit=1.3)
-        trail = _slerp_trail(name == "short")
-        ax.plot(*trail.T, color="0.5", lw=1)
+        _setup_axes3d(ax, title, limit=1.3, tick_labels=False)
+        ax.plot(*_slerp_trail(name == "short").T, color="0.5", lw=1)
+    fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
+
+
+def draw_slerp(fig, t: float = 0.5):
+    """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t.
+
+    The scenes are built on the first call; later calls on the same figure redraw the
+    object, its nose and the texts (:func:`quatbook.interactive.reuse_figure`).
+    """
+    data = slerp_ways(t)
+    axes = reuse_figure(fig, "slerp", _build_slerp)["axes"]
+    for n, (ax, (name, _title)) in enumerate(zip(axes, _SLERP_PANELS)):
         tip = data[name].rotate(NOSE)
         ax.scatter(*tip, color="k", s=15)
         draw_object(ax, data[name], scale=0.6)
@@ -93,7 +106,6 @@ def draw_slerp(fig, t: float = 0.5):
         fig.text(0.08 + 0.5 * n, 0.03, f"{readout(data[name])}\nturned so far {data[name + '_turned']:.0f}°",
                  fontsize=8, family="monospace")
     fig.suptitle(f"t = {t:.2f}    q₁·q₂ = {data['dot']:+.3f} < 0", fontsize=10)
-    fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
 
 
 # ------------------------------------------------------------ slerp: plotly (kernel-free)
@@ -223,28 +235,41 @@ def plot_angular_velocity(fig=None):
     return fig
 
 
-def draw_squad(fig, u: float = 1.5):
-    """Draw the object at u on SQUAD (left) and on piecewise slerp (right), with the nose trails and keys."""
+def _build_squad(fig, state):
+    """The squad slider's two scenes (trails and keys) and its speed plot: everything but the object and u."""
     data = squad_comparison(samples=161)
-    keys = data["keys"]
-    key_tips = _trail(keys)
+    key_tips = _trail(data["keys"])
     for n, name in enumerate(("squad", "slerp")):
         ax = fig.add_subplot(2, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2)
+        _setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2,
+                      tick_labels=False)
         ax.plot(*_trail(data[name]).T, color="tab:blue" if name == "squad" else "tab:orange", lw=1.5)
         ax.scatter(*key_tips.T, color="k", s=12)
-        q = (squad_path if name == "squad" else slerp_path)(keys, u)
-        draw_object(ax, q, alpha=0.6, scale=0.5)
-        ax.text2D(0.0, 0.95, readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
     ax = fig.add_subplot(2, 1, 2)
     ax.plot(data["u_mid"], data["squad_speed"], color="tab:blue", lw=2, label="SQUAD")
     ax.plot(data["u_mid"], data["slerp_speed"], color="tab:orange", lw=2, label="piecewise slerp")
-    ax.axvline(u, color="k", lw=1)
     ax.set_xlabel("u")
     ax.set_ylabel("|ω| (°/unit u)")
     ax.legend(fontsize=8, loc="upper right")
-    fig.suptitle(f"u = {u:.2f}", fontsize=10)
+    state["u_line"] = ax.axvline(1.0, color="k", lw=1)
     fig.subplots_adjust(left=0.08, right=0.97, bottom=0.09, top=0.93, hspace=0.25)
+
+
+def draw_squad(fig, u: float = 1.5):
+    """Draw the object at u on SQUAD (left) and on piecewise slerp (right), with the nose trails and keys.
+
+    The scenes and the speed plot are built on the first call; later calls on the same
+    figure redraw the objects, move the u line and rewrite the texts
+    (:func:`quatbook.interactive.reuse_figure`).
+    """
+    keys = squad_comparison(samples=161)["keys"]
+    state = reuse_figure(fig, "squad", _build_squad)
+    for ax, name in zip(state["axes"], ("squad", "slerp")):
+        q = (squad_path if name == "squad" else slerp_path)(keys, u)
+        draw_object(ax, q, alpha=0.6, scale=0.5)
+        ax.text2D(0.0, 0.95, readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
+    state["u_line"].set_xdata([u, u])
+    fig.suptitle(f"u = {u:.2f}", fontsize=10)
 
 
 def squad_figure(steps: int = 41) -> go.Figure:

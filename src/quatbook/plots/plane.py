@@ -16,7 +16,7 @@ import plotly.graph_objects as go
 from matplotlib.figure import Figure
 
 from .. import complex_plane as cp
-from ..interactive import LiveSlider, slider_figure
+from ..interactive import LiveSlider, reuse_figure, slider_figure
 
 #: Colours used consistently in Part I.
 BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
@@ -248,24 +248,32 @@ def rotor_readout(state: dict, separator: str = "     ") -> str:
     return f"q = cos θ + i sin θ = {qa:+.3f} {qb:+.3f}i{separator}p q = {pa:+.3f} {pb:+.3f}i"
 
 
-def draw_rotor(fig: Figure, theta: float = 30.0) -> None:
-    """Draw the rotor q = cos θ + i sin θ turning p = 2 + i and a flag (θ in degrees, eq. 21–22)."""
-    state = rotor_state(theta)
-    fig.clear()
-    ax = fig.add_subplot()
+def _build_rotor(fig: Figure, state: dict) -> None:
+    """The parts of the rotor slider that never move: the plane, the two circles, the flag at θ = 0, p."""
+    ax = state["ax"] = fig.add_subplot()
     setup_plane(ax, 3.2)
     t = np.linspace(0, 2 * np.pi, 120)
     ax.plot(np.cos(t), np.sin(t), color=GREY, lw=0.8, ls="--")
     r = float(cp.absolute(P))
     ax.plot(r * np.cos(t), r * np.sin(t), color="#cccccc", lw=0.6)
-    arc = np.linspace(0, state["theta"], 60)
-    ax.plot(0.45 * np.cos(arc), 0.45 * np.sin(arc), color=ORANGE, lw=1.5)
     ax.fill(FLAG.re, FLAG.im, color=BLUE, alpha=0.15, lw=0)
     ax.plot(FLAG.re, FLAG.im, color=BLUE, lw=0.8, alpha=0.5)
+    arrow(ax, P, color=BLUE, label="p = 2 + i", offset=(6, -14))
+
+
+def draw_rotor(fig: Figure, theta: float = 30.0) -> None:
+    """Draw the rotor q = cos θ + i sin θ turning p = 2 + i and a flag (θ in degrees, eq. 21–22).
+
+    The axes and what does not move are built on the first call; later calls on the
+    same figure only redraw what θ changes (:func:`quatbook.interactive.reuse_figure`).
+    """
+    state = rotor_state(theta)
+    ax = reuse_figure(fig, "rotor", _build_rotor)["ax"]
+    arc = np.linspace(0, state["theta"], 60)
+    ax.plot(0.45 * np.cos(arc), 0.45 * np.sin(arc), color=ORANGE, lw=1.5)
     fx, fy = (np.asarray(c, dtype=float) for c in state["flag"])
     ax.fill(fx, fy, color=GREEN, alpha=0.35, lw=0)
     ax.plot(fx, fy, color=GREEN, lw=1.5)
-    arrow(ax, P, color=BLUE, label="p = 2 + i", offset=(6, -14))
     arrow(ax, state["p_rotated"], color=GREEN, label="p q", offset=(6, -14))
     arrow(ax, state["q"], color=ORANGE, label="q", offset=(5, 3))
     ax.set_title(f"θ = {float(theta):.0f}°", fontsize=11)

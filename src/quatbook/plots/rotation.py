@@ -19,7 +19,7 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, quaternion_readout, slider_figure
+from ..interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
 
@@ -102,14 +102,20 @@ def _arrow3d(ax, vector, color, label=None, lw=2.5):
     ax.scatter([x], [y], [z], color=color, s=18)
 
 
-def _setup_axes3d(ax, title, limit=2.2):
+def _setup_axes3d(ax, title, limit=2.2, tick_labels=True):
+    """Fixed, equal limits, three ticks per axis; ``tick_labels=False`` leaves the numbers off.
+
+    Text is most of what a render costs (every glyph is rasterised again on each move),
+    so scenes shown side by side go without tick numbers, like their plotly twins.
+    """
     ax.set_xlim(-limit, limit)
     ax.set_ylim(-limit, limit)
     ax.set_zlim(-limit, limit)
     ticks = [-int(limit), 0, int(limit)]  # few ticks: 3D tick layout is most of a redraw's cost
-    ax.set_xticks(ticks)
-    ax.set_yticks(ticks)
-    ax.set_zticks(ticks)
+    labels = None if tick_labels else []
+    ax.set_xticks(ticks, labels)
+    ax.set_yticks(ticks, labels)
+    ax.set_zticks(ticks, labels)
     ax.set_xlabel("x (i)")
     ax.set_ylabel("y (j)")
     ax.set_zlabel("z (k)")
@@ -117,24 +123,41 @@ def _setup_axes3d(ax, title, limit=2.2):
     ax.view_init(elev=22, azim=-60)
 
 
+_HALF_ANGLE_PANELS = (
+    ("qp", "qp  (eq. 82)", "tab:red"),
+    ("sandwich", "q p q⁻¹  (eq. 86)", "tab:green"),
+)
+
+
+def _build_half_angle(fig, state):
+    """The two scenes of the half-angle slider with what does not move: the circle, v̂ and p."""
+    circle = _article_circle()
+    state["vectors"] = []
+    for n, (_name, title, color) in enumerate(_HALF_ANGLE_PANELS):
+        ax = fig.add_subplot(1, 2, n + 1, projection="3d")
+        _setup_axes3d(ax, title, tick_labels=False)
+        ax.plot(*circle.T, color="0.75", lw=1)
+        _arrow3d(ax, 2 * ARTICLE_AXIS, "0.3", "axis v̂", lw=1.5)
+        _arrow3d(ax, ARTICLE_P, "tab:blue", "p = 2i")
+        state["vectors"].append(ax.plot([0, 0], [0, 0], [0, 0], color=color, lw=2.5, label="vector part")[0])
+        if n == 0:
+            ax.legend(loc="upper left", fontsize=7)
+    fig.subplots_adjust(bottom=0.28, top=0.88, left=0.0, right=0.95, wspace=0.05)
+
+
 def draw_half_angle(fig, theta: float = 45.0):
     """Draw qp (left) and q p q⁻¹ (right) for q = [cos θ, sin θ v̂] with the article's p and v̂.
 
     ``theta`` is in degrees. The grey circle is where p goes under true rotations about v̂.
+    The scenes are built on the first call; later calls on the same figure move the
+    vector parts and rewrite the texts (:func:`quatbook.interactive.reuse_figure`).
     """
     data = half_angle_comparison(theta)
-    circle = _article_circle()
-    panels = (
-        ("qp", "qp  (eq. 82)", "tab:red"),
-        ("sandwich", "q p q⁻¹  (eq. 86)", "tab:green"),
-    )
-    for n, (name, title, color) in enumerate(panels):
-        ax = fig.add_subplot(1, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, title)
-        ax.plot(*circle.T, color="0.75", lw=1)
-        _arrow3d(ax, 2 * ARTICLE_AXIS, "0.3", "axis v̂", lw=1.5)
-        _arrow3d(ax, ARTICLE_P, "tab:blue", "p = 2i")
-        _arrow3d(ax, data[name].vector, color, "vector part")
+    state = reuse_figure(fig, "half-angle", _build_half_angle)
+    for n, (name, _title, color) in enumerate(_HALF_ANGLE_PANELS):
+        x, y, z = data[name].vector
+        state["vectors"][n].set_data_3d([0, x], [0, y], [0, z])
+        state["axes"][n].scatter([x], [y], [z], color=color, s=18)
         fig.text(
             0.12 + 0.5 * n,
             0.02,
@@ -145,10 +168,7 @@ def draw_half_angle(fig, theta: float = 45.0):
             fontsize=9,
             family="monospace",
         )
-        if n == 0:
-            ax.legend(loc="upper left", fontsize=7)
     fig.suptitle(f"θ = {theta:.0f}°   q = [cos θ, sin θ v̂]:  {readout(data['q'])}", fontsize=9)
-    fig.subplots_adjust(bottom=0.28, top=0.88, left=0.0, right=0.95, wspace=0.05)
 
 
 # ------------------------------------------------------------ the object to turn
@@ -208,13 +228,19 @@ def draw_object(ax, q, alpha=0.85, scale=1.0):
 
 
 # ------------------------------------------------------------ axis-angle (live)
+def _build_axis_angle(fig, state):
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    _setup_axes3d(ax, "", limit=1.5)
+
+
 def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float = 1.0, axis_z: float = 1.0):
     """Draw the object turned by θ = ``angle`` degrees about (axis_x, axis_y, axis_z), with its quaternion.
 
     An axis of length zero has no direction: the figure says so instead of failing.
+    The scene is built on the first call; later calls on the same figure redraw the
+    object, the axis line and the title (:func:`quatbook.interactive.reuse_figure`).
     """
-    ax = fig.add_subplot(1, 1, 1, projection="3d")
-    _setup_axes3d(ax, "", limit=1.5)
+    ax = reuse_figure(fig, "axis-angle", _build_axis_angle)["axes"][0]
     axis = np.array([axis_x, axis_y, axis_z], dtype=float)
     try:
         q = from_axis_angle(axis, np.radians(angle))  # eq. 88
@@ -226,7 +252,8 @@ def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float
     unit = axis / np.linalg.norm(axis)
     ax.plot(*np.array([-1.5 * unit, 1.5 * unit]).T, color="k", lw=1.5, ls="--")
     draw_object(ax, q)
-    ax.set_title(f"θ = {angle:.0f}° about v̂ = ({unit[0]:.2f}, {unit[1]:.2f}, {unit[2]:.2f})\n{readout(q)}", fontsize=9)
+    ax.set_title(f"θ = {angle:.0f}° about v̂ = ({unit[0]:.2f}, {unit[1]:.2f}, {unit[2]:.2f})\n{readout(q)}", fontsize=9,
+                 color="black")
 
 
 # ------------------------------------------------------------ plotly (kernel-free)
