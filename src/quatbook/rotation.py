@@ -12,7 +12,7 @@ import numpy as np
 import sympy
 
 from ._backend import as_components, functions_for, is_symbolic, require_finite, require_nonzero
-from .quaternion import Quaternion, as_quaternion, elementwise
+from .quaternion import Quaternion, _norm_squared, as_quaternion, elementwise
 
 _ZERO_ROTATION = "the zero quaternion is not a rotation: give a non-zero quaternion."
 
@@ -27,15 +27,14 @@ def _stack(values, symbolic: bool = False):
 def _rotation_quaternion(q) -> Quaternion:
     """Validate a quaternion meant to rotate: finite and non-zero."""
     q = as_quaternion(q)
-    require_finite(*q.components, what="the rotation quaternion")
-    require_nonzero(q.norm_squared(), _ZERO_ROTATION)
+    _rotation_norm_squared(*q.components)
     return q
 
 
 def _rotation_norm_squared(s, x, y, z):
     """|q|² of a quaternion meant to rotate, after checking it is finite and non-zero."""
     require_finite(s, x, y, z, what="the rotation quaternion")
-    n2 = s * s + x * x + y * y + z * z
+    (n2,) = _norm_squared(s, x, y, z)
     require_nonzero(n2, _ZERO_ROTATION)
     return n2
 
@@ -366,20 +365,15 @@ def to_euler(q, atol: float = 1e-9):
     ValueError
         If q is zero, NaN or infinite.
     """
-    q = _rotation_quaternion(q).normalized()
-    s, x, y, z = q.components
-    r20 = 2 * (x * z - s * y)
+    q = as_quaternion(q)
+    r00, r01, _, r10, r11, _, r20, r21, r22 = _matrix_entries(*q.components)  # validates q too
     # |cos θ| = hypot(R₀₀, R₁₀). Reading θ with atan2 rather than arcsin(−R₂₀) keeps it accurate
     # near ±90°, where arcsin loses half the digits and would hide an exact gimbal lock.
-    cos_pitch = np.hypot(1 - 2 * (y * y + z * z), 2 * (x * y + s * z))
+    cos_pitch = np.hypot(r00, r10)
     pitch = np.asarray(np.arctan2(-r20, cos_pitch))
     locked = cos_pitch <= atol
-    yaw = np.where(
-        locked,
-        np.arctan2(-2 * (x * y - s * z), 1 - 2 * (x * x + z * z)),  # ψ ∓ φ from R₀₁ and R₁₁, with φ = 0
-        np.arctan2(2 * (x * y + s * z), 1 - 2 * (y * y + z * z)),
-    )
-    roll = np.where(locked, 0.0, np.arctan2(2 * (y * z + s * x), 1 - 2 * (x * x + y * y)))
+    yaw = np.where(locked, np.arctan2(-r01, r11), np.arctan2(r10, r00))  # at the lock: ψ ∓ φ, with φ = 0
+    roll = np.where(locked, 0.0, np.arctan2(r21, r22))
     return yaw[()], pitch[()], roll[()]  # [()] turns 0-d arrays into plain numbers
 
 
