@@ -12,8 +12,9 @@ SHAPES = [(), (1,), (3, 4), (12, 7, 3)]
 
 ZERO = Quaternion(0, 0, 0, 0)
 BASIS = {"1": Quaternion(1, 0, 0, 0), "i": Quaternion(0, 1, 0, 0), "j": Quaternion(0, 0, 1, 0), "k": Quaternion(0, 0, 0, 1)}
-NAN = Quaternion(np.nan, 0, 0, 0)
-INF = Quaternion(np.inf, 0, 0, 0)
+#: Components that no Quaternion accepts: each is refused, by name, where it enters.
+NAN = [np.nan, 0.0, 0.0, 0.0]
+INF = [np.inf, 0.0, 0.0, 0.0]
 
 
 def random_unit(shape=(), seed=0):

@@ -120,7 +120,7 @@ def test_arrays_in_arrays_out_and_batches():
 def test_slerp_rejects_zero_and_nan():
     with pytest.raises(ValueError, match="zero quaternion"):
         slerp(Quaternion(0, 0, 0, 0), Quaternion(1, 0, 0, 0), 0.5)
-    with pytest.raises(ValueError, match="NaN or infinity"):
+    with pytest.raises(ValueError, match="must be a finite number"):
         slerp(Quaternion(np.nan, 0, 0, 0), Quaternion(1, 0, 0, 0), 0.5)
 
 

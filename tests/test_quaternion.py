@@ -201,7 +201,7 @@ def test_nan_and_inf_propagate_only_into_algebra_not_rotations():
     from quatbook import rotate
 
     for bad in (NAN, INF):
-        with pytest.raises(ValueError, match="NaN or infinity"):
+        with pytest.raises(ValueError, match="must be a finite number"):
             rotate(bad, [1, 0, 0])
 
 

@@ -216,7 +216,7 @@ def test_zero_axis_is_a_clear_error(axis):
     ],
 )
 def test_nan_and_inf_are_refused(call):
-    with pytest.raises(ValueError, match="NaN or infinity"):
+    with pytest.raises(ValueError, match="must be a finite number"):
         call()
 
 

@@ -12,12 +12,30 @@ Conventions, used everywhere in the package and the book:
 * **Generic over number types**: floats, numpy arrays and sympy expressions go through the
   same code, so sympy can prove identities about the code being taught.
 
+**The contract.** A value is *numeric* (float64 by default; float32 kept when every array
+argument is float32; ints and bools become floats first) or *exact* (sympy expressions).
+Anything else (complex, str, None, other objects) raises ``TypeError`` naming the argument;
+NaN or infinity raises ``ValueError`` naming it (and the first bad index of a batch), and so
+does a zero quaternion or axis where a direction is needed. Whole numbers join exact work
+as sympy Integers; any other float meeting an exact value raises ``TypeError``. A function
+that cannot work exactly (``to_euler``, ``from_matrix``, ``mean_rotation`` …) says so with a
+``TypeError``. A numeric result too large for a float raises ``OverflowError``.
+
+**Return types.** A quaternion-valued function returns a :class:`Quaternion`, except that a
+function given its quaternions only as plain arrays returns an array ``[..., 4]``. Vectors
+come back as ndarrays ``(..., 3)`` (object arrays for exact input), matrices as ndarrays
+``(..., 3, 3)`` (a ``sympy.Matrix`` for a single exact quaternion), scalars as Python floats
+for one float64 quaternion, ndarrays for a batch or float32, sympy expressions for exact input.
+Quaternions are immutable: their components are copied when built and are read-only.
+
 Modules: :mod:`~quatbook.complex_plane` (§2–4), :mod:`~quatbook.quaternion` (§5),
-:mod:`~quatbook.rotation` (§6, §8), :mod:`~quatbook.interpolation` (§7) and
-:mod:`~quatbook.symbolic` (sympy helpers).
+:mod:`~quatbook.rotation` (§6, §8), :mod:`~quatbook.euler` (§8),
+:mod:`~quatbook.interpolation` (§7) and :mod:`~quatbook.symbolic` (sympy helpers);
+:mod:`~quatbook._kinds` holds the two kinds and the rule for mixing them.
 """
 
-from . import complex_plane, interpolation, rotation, symbolic
+from . import complex_plane, euler, interpolation, rotation, symbolic
+from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler
 from .interpolation import (
     angular_speed,
     lerp,
@@ -32,26 +50,29 @@ from .interpolation import (
 )
 from .quaternion import ONE, I, J, K, Quaternion, as_quaternion
 from .rotation import (
-    euler_to_matrix,
+    allclose,
     from_axis_angle,
-    from_euler,
     from_matrix,
-    is_gimbal_locked,
+    isclose,
+    mean_rotation,
+    random_rotations,
     rotate,
     rotate_by_sandwich,
+    rotation_angle,
     rotation_between,
+    rotation_distance,
     to_axis_angle,
-    to_euler,
     to_matrix,
 )
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "Quaternion", "as_quaternion", "ONE", "I", "J", "K",
     "from_axis_angle", "to_axis_angle", "rotate", "rotate_by_sandwich", "to_matrix", "from_matrix",
     "from_euler", "to_euler", "euler_to_matrix", "is_gimbal_locked", "rotation_between",
+    "rotation_angle", "rotation_distance", "isclose", "allclose", "random_rotations", "mean_rotation",
     "lerp", "nlerp", "slerp", "slerp_by_power", "squad", "squad_control_points", "squad_path",
     "slerp_path", "make_continuous", "angular_speed",
-    "complex_plane", "interpolation", "rotation", "symbolic",
+    "complex_plane", "euler", "interpolation", "rotation", "symbolic",
 ]

@@ -1,9 +1,9 @@
 """Interpolating orientations: lerp, nlerp, SLERP and SQUAD (article §7).
 
 Each function takes :class:`~quatbook.Quaternion` objects or arrays ``[..., 4]``
-and returns the same kind it was given (a Quaternion if any input was one).
-The parameter ``t`` is a number or an array, and broadcasts against the
-quaternions' batch shape like numpy.
+and returns the same kind it was given (a Quaternion if any quaternion argument
+was one, else an array). The parameter ``t`` is a number, an array or a sympy
+expression, and broadcasts against the quaternions' batch shape like numpy.
 """
 
 from __future__ import annotations
@@ -11,17 +11,9 @@ from __future__ import annotations
 import numpy as np
 import sympy
 
-from ._backend import functions_for, is_symbolic, require_finite, require_nonzero
-from .quaternion import Quaternion, as_quaternion, elementwise
-
-
-def _unit(q, what: str) -> Quaternion:
-    """q / |q| (eq. 58), after checking that q is finite and not zero."""
-    q = as_quaternion(q)
-    require_finite(*q.components, what=what)
-    n2 = q.norm_squared()
-    require_nonzero(n2, f"{what} is the zero quaternion, which is no orientation.")
-    return q / functions_for(n2).sqrt(n2)  # what q.normalized() computes, without working out |q|² again
+from . import _kinds
+from ._kinds import ARRAY, EXACT, FLOAT
+from .quaternion import Quaternion, _direction, _to_exact, as_quaternion, elementwise, sphere_angle
 
 
 def _like_input(result: Quaternion, *inputs):
@@ -31,14 +23,51 @@ def _like_input(result: Quaternion, *inputs):
     return result.as_array()
 
 
+def _units_and_t(q1, q2, t, what=("q1", "q2")):
+    """q̂₁, q̂₂ (checked non-zero, normalised) and t, all of one kind: (kind, a, b, t)."""
+    a, b = as_quaternion(q1, what[0]), as_quaternion(q2, what[1])
+    if t is None:
+        raise TypeError("t is missing (None): give the interpolation parameter, a number or an array.")
+    t_kind, (t,) = _kinds.arguments((t, "t"))
+    a = _unit(a, what[0])
+    b = _unit(b, what[1])
+    kinds = {a._kind, b._kind, t_kind}
+    if EXACT in kinds:
+        a_c = _to_exact(a._c, a._kind, what[0])
+        b_c = _to_exact(b._c, b._kind, what[1])
+        t = t if t_kind is EXACT else _kinds.exact(np.asarray(t) if t_kind is ARRAY else t, "t")
+        return EXACT, a_c, b_c, t
+    kind = FLOAT if kinds == {FLOAT} else ARRAY
+    return kind, a._c, b._c, t
+
+
+def _unit(q: Quaternion, what: str) -> Quaternion:
+    """q / |q| (eq. 58), with the zero quaternion refused by name."""
+    c, n2 = _direction(q, f"{what} is the zero quaternion, which is no orientation")
+    return Quaternion._make(q._kind, _normalize(q._kind, c, n2))
+
+
+def _normalize(f, c, n2):
+    r = 1 / f.sqrt(n2)
+    return tuple(v * r for v in c)
+
+
 def lerp(q1, q2, t):
     """Plain linear interpolation (1 − t) q₁ + t q₂ (eq. 89 applied to quaternions).
 
     The result leaves the unit sphere (its norm dips below 1 between the ends),
     which is why it is not a rotation without normalising; see :func:`nlerp`.
     """
-    a, b = as_quaternion(q1), as_quaternion(q2)
-    return _like_input((1 - np.asarray(t)) * a + np.asarray(t) * b, q1, q2)
+    a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
+    t = _parameter(t)
+    return _like_input((1 - t) * a + t * b, q1, q2)
+
+
+def _parameter(t, name="t"):
+    """The interpolation parameter as a float, an array or a sympy expression; refused if missing or not a number."""
+    if t is None:
+        raise TypeError(f"{name} is missing (None): give the interpolation parameter, a number or an array.")
+    return _kinds.arguments((t, name))[1][0]
 
 
 def nlerp(q1, q2, t, shortest: bool = True):
@@ -47,28 +76,48 @@ def nlerp(q1, q2, t, shortest: bool = True):
     Cheap and on the right great circle, but it does not move at constant
     angular speed (it is fastest in the middle). With ``shortest`` it first
     replaces q₂ by −q₂ when q₁·q₂ < 0, as slerp does (§7.1.4).
+
+    Raises
+    ------
+    ValueError
+        If an input is zero, or (with ``shortest=False``) the path passes through
+        zero: q₂ = −q₁ at t = ½.
+    TypeError
+        If exact input leaves the sign of q₁·q₂ open (pass ``shortest=False``).
     """
-    a, b = _unit(q1, "q1"), _unit(q2, "q2")
+    kind, a, b, t = _units_and_t(q1, q2, t)
     if shortest:
-        b = np.where(a.dot(b) < 0, -1.0, 1.0) * b
-    t = np.asarray(t, dtype=float)
-    return _like_input(((1 - t) * a + t * b).normalized(), q1, q2)
+        dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+        sign = kind.where(kind.decide(dot < 0, _UNDECIDED.format("nlerp")), -1, 1)
+        b = tuple(sign * c for c in b)
+    mixed = Quaternion._make(kind, tuple((1 - t) * p + t * q for p, q in zip(a, b)))
+    try:
+        result = mixed.normalized()
+    except ValueError as error:
+        raise ValueError(f"nlerp passes through the zero quaternion here (q₂ = −q₁ at t = ½): {error}") from None
+    return _like_input(result, q1, q2)
+
+
+_UNDECIDED = (
+    "{} needs the sign of q1·q2 to choose the short way; pass shortest=False to interpolate "
+    "between q1 and q2 exactly as given"
+)
 
 
 def slerp(q1, q2, t, shortest: bool = True):
     """Spherical linear interpolation (eq. 98 with θ from eq. 99).
 
-    q_t = sin((1 − t)θ)/sin θ · q₁ + sin(tθ)/sin θ · q₂,  cos θ = q₁·q₂ / (|q₁||q₂|)
+    q_t = sin((1 − t)θ)/sin θ · q₁ + sin(tθ)/sin θ · q₂,  cos θ = q̂₁·q̂₂
 
     Parameters
     ----------
     q1, q2 : Quaternion or array_like (..., 4)
         The orientations at t = 0 and t = 1. They are normalised first.
-    t : float or array_like
+    t : float, array_like or sympy expression
         The interpolation parameter, usually in [0, 1]. Broadcasts against the batch shape.
     shortest : bool
         If True (the default) and q₁·q₂ < 0, use −q₂ instead, which is the same
-        rotation, so that the path takes the short way round (§7.1.4).
+        rotation, so that the path takes the short way round in rotation space (§7.1.4).
         With False the path may take the long way: useful for showing the pitfall.
 
     Returns
@@ -79,55 +128,66 @@ def slerp(q1, q2, t, shortest: bool = True):
     Raises
     ------
     ValueError
-        If q₁ or q₂ is zero, or holds NaN or infinity.
+        If q₁ or q₂ is zero, or a value is NaN or infinite.
+    TypeError
+        If t is missing, or exact input leaves the sign of q₁·q₂ open (pass ``shortest=False``).
 
     Notes
     -----
-    The weights are evaluated as ``(1 − t) · sinc((1 − t)θ) / sinc(θ)`` with
-    sinc x = sin x / x, which is the same number as sin((1 − t)θ)/sin θ but
-    tends to the linear weights 1 − t and t as θ → 0. That is the article's
-    fall-back to linear interpolation for tiny angles (§7.1.4), with no
-    threshold and no division by zero. When the long way is asked for between
-    exactly opposite quaternions (θ = π), every great circle is a shortest
-    path; the one through q₁ i is used. Symbolic input uses eq. 98 as written.
+    Eq. 98 is evaluated in the equivalent form q_t = cos(tθ) q̂₁ + sin(tθ) ê, where
+    ê = (q̂₂ − cos θ q̂₁)/sin θ is the unit quaternion perpendicular to q̂₁ in the plane
+    of q̂₁ and q̂₂ (substituting ê gives eq. 98 back; the book proves it with sympy).
+    This form never divides by sin θ, so it has no 0/0 for equal inputs and no
+    cancellation for nearly opposite ones, where eq. 98 written out adds two huge,
+    nearly opposite terms. For numbers, θ = 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|), which is accurate
+    at every angle, and ê is built from q̂₂ ∓ q̂₁ (the smaller one), which is exact in
+    floating point where the two nearly cancel. When the long way is asked for between
+    exactly opposite quaternions (θ = π), every great circle is a shortest path;
+    the one through q̂₁ i is used, and likewise ê = q̂₁ i where q̂₁ = q̂₂ (any ê works there).
     See :func:`slerp_by_power` for the equivalent form q₁ (q₁⁻¹ q₂)ᵗ of eq. 96.
+
+    Examples
+    --------
+    >>> from quatbook import from_axis_angle
+    >>> slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1]
+    0.5
     """
-    if is_symbolic(t, *as_quaternion(q1).components, *as_quaternion(q2).components):
-        a, b = as_quaternion(q1), as_quaternion(q2)
-        theta = sympy.acos(a.dot(b) / (a.norm() * b.norm()))
-        result = (sympy.sin((1 - t) * theta) * a + sympy.sin(t * theta) * b) / sympy.sin(theta)
-        return _like_input(result, q1, q2)
-    a, b = as_quaternion(q1), as_quaternion(q2)
-
-    def on_block(s1, x1, y1, z1, s2, x2, y2, z2, t):
-        return _slerp_numeric(Quaternion(s1, x1, y1, z1), Quaternion(s2, x2, y2, z2), t, shortest).components
-
-    components = elementwise(
-        on_block, *a.components, *b.components, np.asarray(t, dtype=float),
-        validate=lambda: (_unit(q1, "q1"), _unit(q2, "q2")),
-    )
-    return _like_input(Quaternion(*components), q1, q2)
+    kind, a, b, t = _units_and_t(q1, q2, t)
+    formula = _slerp_formula(kind, shortest)
+    if kind is FLOAT:
+        return _like_input(Quaternion._make(FLOAT, formula(*a, *b, t)), q1, q2)
+    if kind is EXACT:
+        return _like_input(Quaternion._make(EXACT, formula(*a, *b, t)), q1, q2)
+    return _like_input(Quaternion._make(ARRAY, elementwise(formula, *a, *b, t)), q1, q2)
 
 
-def _slerp_numeric(a, b, t, shortest):
-    """Eq. 98 on numbers: the body of :func:`slerp`, run on a block of the batch at a time."""
-    a, b = _unit(a, "q1"), _unit(b, "q2")
-    cos_theta = a.dot(b)
-    if shortest:
-        sign = np.where(cos_theta < 0, -1.0, 1.0)
-        b, cos_theta = sign * b, sign * cos_theta
-    theta = np.arccos(np.clip(cos_theta, -1.0, 1.0))
-    sinc_theta = np.sinc(theta / np.pi)  # sin θ / θ: 1 at θ = 0, 0 only at θ = π
-    opposite = sinc_theta < 1e-12
-    safe = np.where(opposite, 1.0, sinc_theta)
-    w1 = (1 - t) * np.sinc((1 - t) * theta / np.pi) / safe
-    w2 = t * np.sinc(t * theta / np.pi) / safe
-    result = w1 * a + w2 * b
-    if np.any(opposite):
-        # θ = π on the long way: turn through the great circle from q₁ towards q₁ i (q₁ · q₁ i = 0).
-        around = np.cos(np.pi * t) * a + np.sin(np.pi * t) * (a * Quaternion(0, 1, 0, 0))
-        result = Quaternion(*(np.where(opposite, g, r) for r, g in zip(result.components, around.components)))
-    return result
+def _slerp_formula(f, shortest):
+    """The body of :func:`slerp` on unit components, for the kind ``f`` (see its Notes)."""
+
+    def formula(s1, x1, y1, z1, s2, x2, y2, z2, t):
+        a, b = (s1, x1, y1, z1), (s2, x2, y2, z2)
+        dot = s1 * s2 + x1 * x2 + y1 * y2 + z1 * z2
+        if shortest:
+            sign = f.where(f.decide(dot < 0, _UNDECIDED.format("slerp")), -1, 1)
+            b, dot = tuple(sign * c for c in b), sign * dot
+        theta = sphere_angle(f, a, b)
+        if f is EXACT:
+            d = b  # exactly, q̂₂ − (q̂₁·q̂₂) q̂₁ needs no care
+            a_dot_d = dot
+        else:
+            toward = f.where(dot < 0, 1, -1)  # q̂₂ + q̂₁ if they nearly cancel, else q̂₂ − q̂₁
+            d = tuple(q + toward * p for p, q in zip(a, b))
+            a_dot_d = sum(p * q for p, q in zip(a, d))
+        e = tuple(q - a_dot_d * p for p, q in zip(a, d))  # ∝ q̂₂ − cos θ q̂₁, perpendicular to q̂₁
+        length = f.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3])
+        degenerate = f.is_zero(length)
+        safe = f.where(degenerate, 1, length)
+        around = (-x1, s1, z1, -y1)  # q̂₁ i, perpendicular to q̂₁
+        e = tuple(f.where(degenerate, g, c / safe) for c, g in zip(e, around))
+        c, s = f.cos(t * theta), f.sin(t * theta)
+        return tuple(c * p + s * q for p, q in zip(a, e))
+
+    return formula
 
 
 def slerp_by_power(q1, q2, t):
@@ -137,8 +197,8 @@ def slerp_by_power(q1, q2, t):
     q₁⁻¹q₂ points, with no sign flip, and is equal to :func:`slerp` with
     ``shortest=False``. It also works on sympy quaternions.
     """
-    a, b = as_quaternion(q1), as_quaternion(q2)
-    return _like_input(a * (a.inverse() * b) ** t, q1, q2)
+    a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
+    return _like_input(a * (a.inverse() * b) ** _parameter(t), q1, q2)
 
 
 def make_continuous(keys):
@@ -150,15 +210,22 @@ def make_continuous(keys):
     Parameters
     ----------
     keys : Quaternion of shape (n,) or array_like (n, 4)
+
+    Raises
+    ------
+    ValueError
+        If the keys are not a sequence of shape (n, 4).
+    TypeError
+        If exact keys leave the sign of a dot product open.
     """
-    q = as_quaternion(keys)
-    array = q.as_array().astype(float).copy()
-    if array.ndim != 2:
-        raise ValueError(f"keys must be a sequence of quaternions with shape (n, 4); got {array.shape}.")
-    for i in range(1, len(array)):
-        if np.dot(array[i - 1], array[i]) < 0:
-            array[i] = -array[i]
-    return _like_input(Quaternion.from_array(array), keys)
+    q = as_quaternion(keys, "the keys")
+    if len(q.shape) != 1:
+        raise ValueError(f"keys must be a sequence of quaternions with shape (n, 4); got batch shape {q.shape}.")
+    rows = list(q.as_array())
+    for n in range(1, len(rows)):
+        if q._kind.decide(np.dot(rows[n - 1], rows[n]) < 0, "make_continuous needs the sign of q_i · q_(i+1)"):
+            rows[n] = -rows[n]
+    return _like_input(Quaternion.from_array(np.array(rows)), keys)
 
 
 def squad_control_points(keys):
@@ -183,19 +250,20 @@ def squad_control_points(keys):
     Raises
     ------
     ValueError
-        If the keys are not a sequence of shape (n, 4), or are zero, NaN or infinite.
+        If the keys are not a sequence of shape (n, 4), or a key is zero.
     """
-    q = as_quaternion(keys)
+    q = as_quaternion(keys, "the keys")
     if len(q.shape) != 1:
         raise ValueError(f"keys must be a sequence of quaternions with shape (n, 4); got batch shape {q.shape}.")
-    require_finite(*q.components, what="the keys")
-    array = q.as_array().astype(float)
-    controls = array.copy()
-    if len(array) > 2:
-        previous, current, following = (Quaternion.from_array(array[sl]) for sl in (slice(0, -2), slice(1, -1), slice(2, None)))
-        inverse = current.inverse()
-        tangent = ((following * inverse).log() + (previous * inverse).log()) * (-0.25)
-        controls[1:-1] = (tangent.exp() * current).as_array()
+    _direction(q, "a key is the zero quaternion, which is no orientation")
+    if len(q) <= 2:
+        return _like_input(q, keys)
+    previous, current, following = q[:-2], q[1:-1], q[2:]
+    inverse = current.inverse()
+    minus_quarter = sympy.Rational(-1, 4) if q.is_symbolic else -0.25
+    tangent = ((following * inverse).log() + (previous * inverse).log()) * minus_quarter
+    controls = q.as_array()
+    controls[1:-1] = (tangent.exp() * current).as_array()
     return _like_input(Quaternion.from_array(controls), keys)
 
 
@@ -208,22 +276,37 @@ def squad(q1, q2, s1, s2, t):
     the one that the control points s_i (eq. 101) were built for: give keys
     with consistent signs (see :func:`make_continuous`). At t = 0 and t = 1
     the weight 2t(1 − t) is 0, so the curve passes through q_i and q_{i+1}.
+
+    Raises
+    ------
+    ValueError
+        If a quaternion is zero, or a value is NaN or infinite.
+    TypeError
+        If t is missing.
     """
-    t = np.asarray(t, dtype=float)
-    along_keys = slerp(q1, q2, t, shortest=False)
-    along_controls = slerp(s1, s2, t, shortest=False)
+    for q, name in ((q1, "q1"), (q2, "q2"), (s1, "s1"), (s2, "s2")):
+        _unit(as_quaternion(q, name), name)  # every argument is checked, by its own name, first
+    t = _parameter(t)
+    along_keys = slerp(as_quaternion(q1, "q1"), as_quaternion(q2, "q2"), t, shortest=False)
+    along_controls = slerp(as_quaternion(s1, "s1"), as_quaternion(s2, "s2"), t, shortest=False)
     result = slerp(along_keys, along_controls, 2 * t * (1 - t), shortest=False)
-    return _like_input(as_quaternion(result), q1, q2, s1, s2)
+    return _like_input(result, q1, q2, s1, s2)
 
 
 def _segments(keys, u):
     """Split a global parameter u ∈ [0, n − 1] into a segment index i and a local t ∈ [0, 1]."""
-    q = make_continuous(as_quaternion(keys))
+    q = make_continuous(as_quaternion(keys, "the keys"))
+    if q.is_symbolic:
+        raise TypeError("a path through keys needs numbers: the segment index floor(u) is not defined for symbols.")
     n = q.shape[0]
     if n < 2:
         raise ValueError("a path needs at least two keys.")
+    if u is None:
+        raise TypeError("u is missing (None): give the path parameter, a number or an array.")
+    kind, (u,) = _kinds.arguments((u, "the path parameter u"), dtype=np.float64)
+    if kind is EXACT:
+        raise TypeError("a path through keys needs a numeric u: the segment index floor(u) is not defined for symbols.")
     u = np.asarray(u, dtype=float)
-    require_finite(u, what="the path parameter")
     if np.any(u < 0) or np.any(u > n - 1):
         raise ValueError(f"the path parameter must lie in [0, {n - 1}] for {n} keys.")
     i = np.minimum(np.floor(u).astype(int), n - 2)
@@ -258,8 +341,20 @@ def angular_speed(orientations, dt):
 
     Between neighbours q_n and q_{n+1} the rotation q_n⁻¹ q_{n+1} turns by
     2 atan2(|v|, |s|); dividing by dt gives the speed. Returns an array one shorter than the path.
+
+    Raises
+    ------
+    ValueError
+        If dt is not a positive number.
+    TypeError
+        For exact input (finite differences are a numeric tool).
     """
-    q = as_quaternion(orientations)
+    q = as_quaternion(orientations, "the orientations")
+    if q.is_symbolic:
+        raise TypeError("angular_speed needs numbers: it takes finite differences of a sampled path.")
+    kind, (dt,) = _kinds.arguments((dt, "dt"))
+    if kind is EXACT or np.any(np.asarray(dt) <= 0):
+        raise ValueError("dt must be a positive number (the time between samples).")
     step = q[:-1].conjugate() * q[1:]
-    vlen = np.sqrt(step.x ** 2 + step.y ** 2 + step.z ** 2)
+    vlen = np.hypot(np.hypot(step.x, step.y), step.z)
     return 2 * np.arctan2(vlen, np.abs(step.s)) / dt

@@ -1,9 +1,15 @@
 """The quaternion q = s + xi + yj + zk = [s, v] and its algebra (article §5).
 
 Conventions: Hamilton's i² = j² = k² = ijk = −1 with ij = k; scalar first,
-``[s, x, y, z]``. A :class:`Quaternion` holds four components. Each is a
-number, a numpy array (all four broadcast together, so one object can stand
-for a whole batch of shape ``(...)``) or a sympy expression.
+``[s, x, y, z]``. A :class:`Quaternion` holds four components of one kind (see
+:mod:`quatbook._kinds`): plain floats for a single float64 quaternion, numpy
+arrays for a batch of shape ``(...)`` or for float32, sympy expressions for
+exact work. The components are copied when the quaternion is built and can
+never change afterwards.
+
+The formulas at the bottom of this module (:func:`hamilton_product` and its
+neighbours) are written once, with ``+ − × ÷`` and the functions of the kind
+they are given, and serve all three kinds.
 """
 
 from __future__ import annotations
@@ -14,7 +20,8 @@ import numbers
 import numpy as np
 import sympy
 
-from ._backend import NUMERIC, as_components, functions_for, is_symbolic, require_nonzero
+from . import _kinds
+from ._kinds import ARRAY, EXACT, FLOAT, in_safe_range
 
 #: Large batches are computed :data:`BLOCK` quaternions at a time (see :func:`elementwise`).
 #: 16000 float64 numbers are 125 KiB: the formula's temporaries stay in the processor's
@@ -22,8 +29,10 @@ from ._backend import NUMERIC, as_components, functions_for, is_symbolic, requir
 #: hand out fresh pages from the operating system (slow) instead of reusing its own.
 BLOCK = 16000
 
+_NAMES = ("the scalar part s", "the component x", "the component y", "the component z")
 
-def elementwise(formula, *components, stacked: bool = False, validate=None):
+
+def elementwise(formula, *components, stacked: bool = False):
     """Evaluate ``formula(*components)``, one formula for every element, block by block.
 
     ``formula`` takes components (numbers, arrays or sympy expressions) and
@@ -34,33 +43,24 @@ def elementwise(formula, *components, stacked: bool = False, validate=None):
     blocks of :data:`BLOCK` elements, whose temporaries stay in the processor's
     cache; the numbers are exactly those of one call on the whole batch.
     Sympy expressions, single numbers and small batches are passed straight to
-    ``formula``.
+    ``formula``. The inputs are checked before this is called: formulas do not raise.
 
     Parameters
     ----------
     formula : callable
         ``formula(*components) -> tuple`` computing each element from the same
         element of every input (no reductions across the batch).
-    components : numbers, arrays or sympy expressions
+    components : numbers or arrays
         Broadcast together like numpy arrays.
     stacked : bool
-        For numeric input: return one array with the results on a new last axis,
-        written block by block (so a 3×3 matrix needs no separate stacking pass).
-    validate : callable, optional
-        If ``formula`` raises ``ValueError`` on some block, ``validate()`` checks
-        the whole input in the documented order first, so the error raised is the
-        one a single call on the whole batch would raise.
+        Return one array with the results on a new last axis, written block by
+        block (so a 3×3 matrix needs no separate stacking pass).
     """
-    if any(isinstance(c, np.ndarray) and c.ndim for c in components) and not is_symbolic(*components):
-        try:
-            shape = np.broadcast_shapes(*(np.shape(c) for c in components))
-            size = math.prod(shape)
-            if size > 2 * BLOCK:
-                return _in_blocks(formula, components, shape, size, stacked)
-        except ValueError:
-            if validate is not None:
-                validate()
-            raise
+    if any(isinstance(c, np.ndarray) and c.ndim and c.dtype != object for c in components):
+        shape = np.broadcast_shapes(*(np.shape(c) for c in components))
+        size = math.prod(shape)
+        if size > 2 * BLOCK:
+            return _in_blocks(formula, components, shape, size, stacked)
     results = formula(*components)
     if stacked:
         return np.stack(np.broadcast_arrays(*results), axis=-1)
@@ -87,19 +87,55 @@ def _in_blocks(formula, components, shape, size, stacked):
     return tuple(row.reshape(shape) for row in out)
 
 
-def _prepare(components):
-    """Broadcast numeric components together; sympify symbolic ones."""
-    if is_symbolic(*components):
-        return tuple(sympy.sympify(c) for c in components)
-    arrays = np.broadcast_arrays(*(np.asarray(c) for c in components))
-    if arrays[0].ndim == 0:
-        return tuple(a[()] for a in arrays)
-    return tuple(arrays)
+def _frozen(kind, components):
+    """Components of one kind, broadcast to one shape and read-only (arrays) or left as they are."""
+    if kind is FLOAT:
+        return tuple(components)
+    if kind is EXACT:
+        if not any(isinstance(c, np.ndarray) for c in components):
+            return tuple(components)
+        shape = np.broadcast_shapes(*(np.shape(c) for c in components))
+        out = []
+        for c in components:
+            a = np.empty(shape, dtype=object)
+            a[...] = c
+            a.flags.writeable = False
+            out.append(a)
+        return tuple(out)
+    shapes = [np.shape(c) for c in components]
+    if not shapes[0] and all(s == () for s in shapes):
+        dtype = np.result_type(*components)
+        return tuple(dtype.type(c) for c in components)  # numpy scalars (float32) are immutable
+    shape = np.broadcast_shapes(*shapes)
+    out = []
+    for c in components:
+        if np.shape(c) != shape:
+            c = np.broadcast_to(c, shape)  # a read-only view
+        elif c.flags.writeable:
+            c.flags.writeable = False
+        out.append(c)
+    return tuple(out)
 
 
-def _is_scalar_like(value) -> bool:
-    """True for a number, a numpy array of numbers or a sympy expression (not a Quaternion)."""
-    return isinstance(value, (numbers.Number, np.ndarray, np.generic, sympy.Basic))
+def _kind_of_pair(a, b):
+    """The kind of a result made from two kinds (numbers mix freely; exact absorbs whole numbers)."""
+    if a is b:
+        return a
+    if EXACT in (a, b):
+        return EXACT
+    return ARRAY
+
+
+def _to_exact(components, kind, what):
+    """Components of another kind, made exact under the mixing rule of :mod:`quatbook._kinds`."""
+    if kind is EXACT:
+        return components
+    return tuple(_kinds.exact(np.asarray(c) if kind is ARRAY else c, f"{what}, {name}") for c, name in zip(components, _NAMES))
+
+
+def _scalar_argument(value, what="the scalar"):
+    """Read a scalar factor λ (a number, an array of numbers or a sympy expression)."""
+    return _kinds.arguments((value, what))
 
 
 class Quaternion:
@@ -108,22 +144,45 @@ class Quaternion:
     Parameters
     ----------
     s, x, y, z : number, array_like or sympy expression
-        The scalar part ``s`` and the vector part ``v = (x, y, z)``.
-        Arrays broadcast against each other like numpy arrays, so one
-        ``Quaternion`` can hold a batch of shape ``(...)``.
+        The scalar part ``s`` and the vector part ``v = (x, y, z)``. Arrays
+        broadcast against each other like numpy arrays, so one ``Quaternion``
+        can hold a batch of shape ``(...)``. Ints and bools become floats;
+        float32 arrays stay float32; sympy expressions make an exact quaternion.
+
+    Raises
+    ------
+    TypeError
+        If a component is not a real number or sympy expression (complex, str, None …),
+        or mixes a float with an exact value.
+    ValueError
+        If a component is NaN or infinite.
 
     Examples
     --------
     >>> i, j, k = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0), Quaternion(0, 0, 0, 1)
     >>> i * j * k
     Quaternion(-1, 0, 0, 0)
+    >>> Quaternion(1, 2, 3, "4")
+    Traceback (most recent call last):
+    ...
+    TypeError: the component z must be a real number, an array of real numbers or a sympy expression; got str '4'.
     """
 
-    __slots__ = ("s", "x", "y", "z")
+    __slots__ = ("_c", "_kind")
     __array_ufunc__ = None  # so that ``ndarray * Quaternion`` calls Quaternion.__rmul__
 
     def __init__(self, s, x=0, y=0, z=0):
-        self.s, self.x, self.y, self.z = _prepare((s, x, y, z))
+        kind, values = _kinds.arguments((s, _NAMES[0]), (x, _NAMES[1]), (y, _NAMES[2]), (z, _NAMES[3]))
+        self._c = _frozen(kind, values)
+        self._kind = kind
+
+    @classmethod
+    def _make(cls, kind, components) -> "Quaternion":
+        """A quaternion from trusted components (results of the core's own formulas)."""
+        q = object.__new__(cls)
+        q._c = _frozen(kind, components) if kind is not FLOAT else tuple(components)
+        q._kind = kind
+        return q
 
     # ----------------------------------------------------------------- building
     @classmethod
@@ -133,20 +192,16 @@ class Quaternion:
         Raises
         ------
         ValueError
-            If the last axis does not have 4 entries.
+            If the last axis does not have 4 entries, or an entry is NaN or infinite.
+        TypeError
+            If the entries are not real numbers or sympy expressions.
         """
-        components = as_components(array, 4, "a quaternion array")
-        if not is_symbolic(*components):
-            # One contiguous array per component: the last axis of ``array`` is strided,
-            # and every later operation runs faster on contiguous components.
-            components = tuple(c if c.flags.c_contiguous else c.copy() for c in components)
-        return cls(*components)
+        return cls(*_kinds.last_axis(array, 4, "a quaternion array"))
 
     @classmethod
     def from_scalar_vector(cls, s, v) -> "Quaternion":
         """Build the ordered pair [s, v] of eq. 28 from a scalar and ``v[..., 3]``."""
-        x, y, z = as_components(v, 3, "the vector part")
-        return cls(s, x, y, z)
+        return cls(s, *_kinds.last_axis(v, 3, "the vector part"))
 
     @classmethod
     def pure(cls, v) -> "Quaternion":
@@ -162,14 +217,14 @@ class Quaternion:
 
     @classmethod
     def from_matrix(cls, matrix) -> "Quaternion":
-        """The unit quaternion of a 3×3 rotation matrix (§8, the inverse of the matrix form of eq. 86–88). See :func:`quatbook.rotation.from_matrix`."""
+        """The unit quaternion of a 3×3 rotation matrix (§8). See :func:`quatbook.rotation.from_matrix`."""
         from .rotation import from_matrix
 
         return from_matrix(matrix)
 
     @classmethod
     def from_euler(cls, yaw, pitch, roll) -> "Quaternion":
-        """The quaternion of intrinsic z-y′-x″ Euler angles: three half-angle quaternions (eq. 88) multiplied (§8). See :func:`quatbook.rotation.from_euler`."""
+        """The quaternion of intrinsic z-y′-x″ Euler angles (§8). See :func:`quatbook.rotation.from_euler`."""
         from .rotation import from_euler
 
         return from_euler(yaw, pitch, roll)
@@ -177,41 +232,51 @@ class Quaternion:
     @classmethod
     def identity(cls) -> "Quaternion":
         """The identity [1, 0] = 1 of eq. 63, which rotates nothing."""
-        return cls(1, 0, 0, 0)
+        return cls._make(FLOAT, (1.0, 0.0, 0.0, 0.0))
 
     # -------------------------------------------------------------- looking in
+    s = property(lambda self: self._c[0], doc="The scalar part s (read-only).")
+    x = property(lambda self: self._c[1], doc="The i component (read-only).")
+    y = property(lambda self: self._c[2], doc="The j component (read-only).")
+    z = property(lambda self: self._c[3], doc="The k component (read-only).")
+
     @property
     def components(self) -> tuple:
         """The tuple ``(s, x, y, z)``."""
-        return (self.s, self.x, self.y, self.z)
+        return self._c
 
     @property
     def scalar(self):
         """The scalar part ``s``, with shape ``(...)``."""
-        return self.s
+        return self._c[0]
 
     @property
     def vector(self):
         """The vector part ``v = (x, y, z)`` with shape ``(..., 3)`` (an object array for sympy)."""
-        if self.is_symbolic:
-            return np.array([self.x, self.y, self.z], dtype=object)
-        return np.stack([self.x, self.y, self.z], axis=-1)
+        return _stack(self._kind, self._c[1:])
 
     @property
     def shape(self) -> tuple:
         """The batch shape ``(...)``; ``()`` for a single quaternion."""
-        return () if self.is_symbolic else np.shape(self.s)
+        return () if self._kind is FLOAT else np.shape(self._c[0])
+
+    @property
+    def dtype(self):
+        """``numpy.float64``, ``numpy.float32``, or ``object`` for an exact quaternion."""
+        if self._kind is FLOAT:
+            return np.dtype(np.float64)
+        if self._kind is EXACT:
+            return np.dtype(object)
+        return np.result_type(self._c[0])
 
     @property
     def is_symbolic(self) -> bool:
-        """True when the components are sympy expressions."""
-        return is_symbolic(*self.components)
+        """True when the components are sympy expressions (the exact kind)."""
+        return self._kind is EXACT
 
     def as_array(self) -> np.ndarray:
-        """The components as an array ``[..., 4]``, scalar first as in eq. 28 (an object array for sympy)."""
-        if self.is_symbolic:
-            return np.array(self.components, dtype=object)
-        return np.stack(self.components, axis=-1)
+        """The components as a new array ``[..., 4]``, scalar first as in eq. 28 (an object array for sympy)."""
+        return _stack(self._kind, self._c)
 
     def __len__(self) -> int:
         if not self.shape:
@@ -222,7 +287,12 @@ class Quaternion:
         """Index the batch, e.g. ``q[0]`` or ``q[2:5]``."""
         if not self.shape:
             raise TypeError("a single quaternion cannot be indexed; use q.components or q.as_array()")
-        return Quaternion(*(np.asarray(c)[index] for c in self.components))
+        parts = [c[index] for c in self._c]
+        if self._kind is EXACT:
+            return Quaternion._make(EXACT, parts)
+        if all(np.ndim(p) == 0 for p in parts) and self.dtype == np.float64:
+            return Quaternion._make(FLOAT, [float(p) for p in parts])
+        return Quaternion._make(ARRAY, [np.array(p) if np.ndim(p) else p for p in parts])
 
     def __iter__(self):
         for n in range(len(self)):
@@ -237,22 +307,44 @@ class Quaternion:
                 return repr(int(c)) if abs(c) < 1e15 else repr(float(c))
             return repr(c.item()) if isinstance(c, np.generic) else repr(c)
 
-        return "Quaternion(" + ", ".join(show(c) for c in self.components) + ")"
+        return "Quaternion(" + ", ".join(show(c) for c in self._c) + ")"
 
     def _repr_latex_(self):
-        """Show a symbolic quaternion as s + xi + yj + zk in notebooks."""
-        if not self.is_symbolic:
+        """Show an exact quaternion as s + xi + yj + zk in notebooks."""
+        if self._kind is not EXACT or self.shape:
             return None
         i, j, k = sympy.symbols("i j k", commutative=False)
-        return "$" + sympy.latex(self.s + self.x * i + self.y * j + self.z * k, order="none") + "$"
+        s, x, y, z = self._c
+        return "$" + sympy.latex(s + x * i + y * j + z * k, order="none") + "$"
 
     # ---------------------------------------------------------- the operations
+    def _pair(self, other):
+        """The kind and the components of self and another quaternion, made compatible."""
+        a, b = self._c, other._c
+        kind = _kind_of_pair(self._kind, other._kind)
+        if kind is EXACT:
+            a = _to_exact(a, self._kind, "the left quaternion")
+            b = _to_exact(b, other._kind, "the right quaternion")
+        return kind, a, b
+
+    def _with_scalar(self, value):
+        """The kind, own components and a scalar λ converted to a common kind."""
+        kind, (lam,) = _scalar_argument(value)
+        kind = _kind_of_pair(self._kind, kind)
+        c = self._c
+        if kind is EXACT:
+            c = _to_exact(c, self._kind, "the quaternion")
+            lam = _kinds.exact(np.asarray(lam) if isinstance(lam, np.ndarray) else lam, "the scalar")
+        return kind, c, lam
+
     def __add__(self, other):
-        """q_a + q_b = [s_a + s_b, a + b] (eq. 30)."""
+        """q_a + q_b = [s_a + s_b, a + b] (eq. 30); q + λ adds λ to the scalar part (eq. 43)."""
         if isinstance(other, Quaternion):
-            return Quaternion(self.s + other.s, self.x + other.x, self.y + other.y, self.z + other.z)
+            kind, a, b = self._pair(other)
+            return _checked(kind, (a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]), "q + p")
         if _is_scalar_like(other):
-            return Quaternion(self.s + other, self.x, self.y, self.z)
+            kind, (s, x, y, z), lam = self._with_scalar(other)
+            return _checked(kind, (s + lam, x, y, z), "q + λ")
         return NotImplemented
 
     __radd__ = __add__
@@ -260,19 +352,23 @@ class Quaternion:
     def __sub__(self, other):
         """q_a − q_b = [s_a − s_b, a − b] (eq. 30)."""
         if isinstance(other, Quaternion):
-            return Quaternion(self.s - other.s, self.x - other.x, self.y - other.y, self.z - other.z)
+            kind, a, b = self._pair(other)
+            return _checked(kind, (a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]), "q − p")
         if _is_scalar_like(other):
-            return Quaternion(self.s - other, self.x, self.y, self.z)
+            kind, (s, x, y, z), lam = self._with_scalar(other)
+            return _checked(kind, (s - lam, x, y, z), "q − λ")
         return NotImplemented
 
     def __rsub__(self, other):
         if _is_scalar_like(other):
-            return Quaternion(other - self.s, -self.x, -self.y, -self.z)
+            kind, (s, x, y, z), lam = self._with_scalar(other)
+            return _checked(kind, (lam - s, -x, -y, -z), "λ − q")
         return NotImplemented
 
     def __neg__(self):
         """−q = [−s, −v]: for a unit quaternion, the same rotation as q."""
-        return Quaternion(-self.s, -self.x, -self.y, -self.z)
+        s, x, y, z = self._c
+        return Quaternion._make(self._kind, (-s, -x, -y, -z))
 
     def __pos__(self):
         return self
@@ -290,28 +386,39 @@ class Quaternion:
         which is the compact form [s_a s_b − a·b, s_a b + s_b a + a × b] (eq. 38).
         """
         if isinstance(other, Quaternion):
-            return Quaternion(*elementwise(hamilton_product, *self.components, *other.components))
+            if self._kind is FLOAT and other._kind is FLOAT:  # the fast path: plain floats
+                return _checked(FLOAT, hamilton_product(*self._c, *other._c), "q p")
+            kind, a, b = self._pair(other)
+            return _checked(kind, elementwise(hamilton_product, *a, *b), "q p")
         if _is_scalar_like(other):
-            return Quaternion(self.s * other, self.x * other, self.y * other, self.z * other)
+            kind, (s, x, y, z), lam = self._with_scalar(other)
+            return _checked(kind, (s * lam, x * lam, y * lam, z * lam), "λ q")
         return NotImplemented
 
     def __rmul__(self, other):
         """λq = [λs, λv] (eq. 42) for a scalar or an array of scalars λ."""
         if _is_scalar_like(other):
-            return Quaternion(other * self.s, other * self.x, other * self.y, other * self.z)
+            kind, (s, x, y, z), lam = self._with_scalar(other)
+            return _checked(kind, (lam * s, lam * x, lam * y, lam * z), "λ q")
         return NotImplemented
 
     def __truediv__(self, other):
-        """q / λ = [s/λ, v/λ] for a scalar λ (the division of eq. 58)."""
+        """q / λ = [s/λ, v/λ] for a scalar λ (the division of eq. 58).
+
+        Raises
+        ------
+        ValueError
+            If λ is zero (anywhere in an array of λ).
+        """
         if isinstance(other, Quaternion):
             raise TypeError(
                 "q / p is ambiguous for quaternions because the product does not commute: "
                 "write q * p.inverse() or p.inverse() * q."
             )
         if _is_scalar_like(other):
-            if not is_symbolic(other) and np.any(np.asarray(other) == 0):
-                raise ValueError("cannot divide a quaternion by zero.")
-            return Quaternion(self.s / other, self.x / other, self.y / other, self.z / other)
+            kind, (s, x, y, z), lam = self._with_scalar(other)
+            _require_nonzero_scalar(kind, lam)
+            return _checked(kind, (s / lam, x / lam, y / lam, z / lam), "q / λ")
         return NotImplemented
 
     def __rtruediv__(self, other):
@@ -320,17 +427,37 @@ class Quaternion:
         )
 
     def __pow__(self, t):
-        """The real power q^t = exp(t log q) (eq. 91), for any non-zero q and real t."""
+        """The real power q^t = exp(t log q) (eq. 91), for any non-zero q and real t.
+
+        For the zero quaternion, 0^t = 0 when t > 0 (so ``Quaternion(0, 0, 0, 0) ** 2`` is zero);
+        0^t for t ≤ 0 is undefined and raises ``ValueError``.
+        """
         if isinstance(t, Quaternion):
             raise TypeError("a quaternion can only be raised to a real power t.")
-        return (t * self.log()).exp()
+        kind, (t_value,) = _scalar_argument(t, "the exponent t")
+        zero = self._zero_mask()
+        if not np.any(zero):
+            return (t * self.log()).exp()
+        if kind is EXACT or self._kind is EXACT:
+            positive = EXACT.decide(t_value > 0, "0 ** t is defined only for t > 0")
+        else:
+            positive = np.asarray(t_value) > 0
+        if not np.all(positive | ~np.asarray(zero)):
+            raise ValueError("0 ** t is undefined for t ≤ 0: 0⁰ and negative powers of the zero quaternion do not exist.")
+        f = self._kind
+        s, x, y, z = self._c
+        safe = Quaternion._make(f, (f.where(zero, 1, s), x, y, z))  # any non-zero value will do where q = 0
+        power = (t * safe.log()).exp()
+        return Quaternion._make(power._kind, tuple(power._kind.where(zero, 0 * c, c) for c in power._c))
 
     def __eq__(self, other):
-        """Exact equality of all components (use :func:`numpy.allclose` on arrays for floats)."""
+        """Exact equality of all components (use :meth:`isclose` for floats)."""
         if not isinstance(other, Quaternion):
             return NotImplemented
-        if self.is_symbolic or other.is_symbolic:
-            return all(sympy.simplify(a - b) == 0 for a, b in zip(self.components, other.components))
+        if EXACT in (self._kind, other._kind):
+            _, a, b = self._pair(other)
+            same = np.vectorize(lambda d: sympy.simplify(d) == 0, otypes=[bool])
+            return all(bool(np.all(same(np.asarray(p - q, dtype=object)))) for p, q in zip(a, b))
         return bool(np.array_equal(self.as_array(), other.as_array()))
 
     __hash__ = None
@@ -338,15 +465,21 @@ class Quaternion:
     # ------------------------------------------------------------ §5.4 – §5.14
     def conjugate(self) -> "Quaternion":
         """The conjugate q* = [s, −v] (eq. 53)."""
-        return Quaternion(self.s, -self.x, -self.y, -self.z)
+        s, x, y, z = self._c
+        return Quaternion._make(self._kind, (s, -x, -y, -z))
 
     def norm_squared(self):
-        """|q|² = s² + x² + y² + z² = q q* (eq. 54 and eq. 57)."""
-        return elementwise(_norm_squared, *self.components)[0]
+        """|q|² = s² + x² + y² + z² = q q* (eq. 54 and eq. 57).
+
+        Raises ``OverflowError`` where |q|² exceeds the largest float (|q| > 1.3e154): use :meth:`norm`.
+        """
+        (n2,) = elementwise(_norm_squared, *self._c)
+        _check_result(self._kind, (n2,), "|q|²")
+        return n2
 
     def norm(self):
-        """The norm |q| = √(s² + v²) (eq. 56)."""
-        return functions_for(self.s).sqrt(self.norm_squared())
+        """The norm |q| = √(s² + v²) (eq. 56), scaled so that no finite q overflows or underflows."""
+        return _norm(self._kind, self._c)
 
     def normalized(self) -> "Quaternion":
         """The unit quaternion q / |q| (eq. 58).
@@ -356,9 +489,9 @@ class Quaternion:
         ValueError
             If q (or any quaternion of a batch) is zero: it has no direction.
         """
-        norm = self.norm()
-        require_nonzero(norm, "cannot normalise the zero quaternion: it has no direction.")
-        return self / norm
+        c, n2 = _direction(self, "cannot normalise the zero quaternion: it has no direction")
+        f = self._kind
+        return Quaternion._make(f, elementwise(_normalized(f), *c, n2))
 
     def inverse(self) -> "Quaternion":
         """The inverse q⁻¹ = q* / |q|² (eq. 62), so that q q⁻¹ = 1 (eq. 63).
@@ -369,30 +502,36 @@ class Quaternion:
         ------
         ValueError
             If q is zero: the zero quaternion has no inverse.
+        OverflowError
+            If |q| is so small (below about 1e-308) that 1/|q| is not a float.
         """
-        return Quaternion(*elementwise(_inverse, *self.components))
+        c, n2, scale = _direction(self, "the zero quaternion has no inverse (|q|² = 0 in q* / |q|²)", with_scale=True)
+        if scale is None:  # a batch in the safe range: 1/|q|² cannot overflow
+            return Quaternion._make(self._kind, elementwise(_inverse, *c, n2))
+        return _checked(self._kind, elementwise(_inverse, *c, n2 * scale), "q⁻¹")  # q = scale·c: q⁻¹ = c*/(scale |c|²)
 
     def dot(self, other: "Quaternion"):
         """The dot product q₁·q₂ = s₁s₂ + x₁x₂ + y₁y₂ + z₁z₂ (eq. 67)."""
-        other = as_quaternion(other)
-        return self.s * other.s + self.x * other.x + self.y * other.y + self.z * other.z
+        kind, a, b = self._pair(as_quaternion(other, "the other quaternion"))
+        value = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+        _check_result(kind, (value,), "q₁·q₂")
+        return value
 
     def angle_to(self, other: "Quaternion"):
         """The angle θ between two quaternions as 4-vectors: cos θ = q₁·q₂ / (|q₁||q₂|) (eq. 68).
+
+        Computed as 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|) for numbers (accurate near 0 and π,
+        where acos loses half the digits); as acos(q̂₁·q̂₂) for exact input.
 
         Raises
         ------
         ValueError
             If either quaternion is zero.
         """
-        other = as_quaternion(other)
-        n2 = self.norm_squared() * other.norm_squared()
-        require_nonzero(n2, "the angle to or from the zero quaternion is undefined.")
-        f = functions_for(n2)
-        cosine = self.dot(other) / f.sqrt(n2)
-        if f is NUMERIC:
-            return np.arccos(np.clip(cosine, -1.0, 1.0))  # clip: round-off can give 1 + 1e-16
-        return f.acos(cosine)
+        a = self.normalized()
+        b = as_quaternion(other, "the other quaternion").normalized()
+        kind, a, b = a._pair(b)
+        return sphere_angle(kind, a, b)
 
     def is_real(self, atol: float = 1e-12):
         """True where q = [s, 0] (eq. 39)."""
@@ -404,7 +543,27 @@ class Quaternion:
 
     def is_unit(self, atol: float = 1e-12):
         """True where |q| = 1 (a unit quaternion, §5.8 and eq. 58; every rotation quaternion is one)."""
-        return _is_zero(self.norm_squared() - 1, atol)
+        n = self.norm()
+        return _is_zero(n * n - 1 if self._kind is EXACT else n - 1, atol)
+
+    def isclose(self, other, atol: float = 1e-9, rotation: bool = False):
+        """True where the two quaternions are within ``atol`` of each other (as 4-vectors).
+
+        With ``rotation=True``, q and −q count as equal, as they stand for the same rotation.
+        """
+        from .rotation import isclose
+
+        return isclose(self, other, atol=atol, rotation=rotation)
+
+    def _zero_mask(self):
+        """True where q is the zero quaternion (a bool, or a bool array for a batch)."""
+        if self._kind is FLOAT:
+            return not any(self._c)
+        if self._kind is EXACT:
+            (n2,) = _norm_squared(*self._c)
+            return np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(np.asarray(n2, dtype=object))[()]
+        s, x, y, z = self._c
+        return (s == 0) & (x == 0) & (y == 0) & (z == 0)
 
     # ---------------------------------------------------------- exp, log, power
     def exp(self) -> "Quaternion":
@@ -412,56 +571,35 @@ class Quaternion:
 
         The article states the pure case exp([0, θv̂]) = [cos θ, sin θ v̂]; the
         factor e^s handles a non-zero scalar part. ``sin|v| v̂`` is computed as
-        ``(sin|v| / |v|) v``, which tends to ``v`` as |v| → 0, so exp(0) = 1 with no NaN.
+        ``sinc|v| · v`` with sinc x = sin x / x, which is 1 at 0, so exp(0) = 1 with no NaN.
+
+        Raises
+        ------
+        OverflowError
+            If e^s is larger than the largest float (s > 709.78).
         """
-        f = functions_for(*self.components)
-        angle = f.sqrt(self.x * self.x + self.y * self.y + self.z * self.z)
-        scale = f.exp(self.s)
-        if f is NUMERIC:
-            sin_over_angle = np.sinc(angle / np.pi)  # sin(|v|)/|v|, equal to 1 at |v| = 0
-        else:
-            sin_over_angle = sympy.Integer(1) if sympy.simplify(angle) == 0 else sympy.sin(angle) / angle
-        return Quaternion(
-            scale * f.cos(angle),
-            scale * sin_over_angle * self.x,
-            scale * sin_over_angle * self.y,
-            scale * sin_over_angle * self.z,
-        )
+        kind = self._kind
+        if kind is not EXACT:
+            s = self._c[0]
+            if np.any(np.asarray(s) > 709.78):
+                raise OverflowError(f"exp(q) overflows: the scalar part s = {np.max(s)} makes e^s larger than any float.")
+        return _checked(kind, _exponential(kind, *self._c), "exp q")
 
     def log(self) -> "Quaternion":
         """The logarithm log q = [ln|q|, v̂ acos(s/|q|)] (eq. 93, for any non-zero quaternion).
 
         For a unit quaternion [cos θ, sin θ v̂] this is the article's [0, θ v̂].
-        The angle acos(s/|q|) is computed as atan2(|v|, s), the same number but
-        accurate near 0 and π. A negative real quaternion [s, 0] has many
-        logarithms; this one returns [ln|s|, π i].
+        For numbers the angle acos(s/|q|) is computed as atan2(|v|, s), the same
+        number but accurate near 0 and π; exact input uses acos as written. A
+        negative real quaternion [s, 0] has many logarithms; this one returns [ln|s|, π i].
 
         Raises
         ------
         ValueError
             If q is zero: log 0 is undefined.
         """
-        n2 = self.norm_squared()
-        require_nonzero(n2, "the logarithm of the zero quaternion is undefined.")
-        f = functions_for(*self.components)
-        v2 = self.x * self.x + self.y * self.y + self.z * self.z
-        vlen = f.sqrt(v2)
-        log_norm = f.log(n2) / 2
-        if f is NUMERIC:
-            # |v| by hypot, not √(x² + y² + z²): the squares of a tiny vector part (1e-158, say)
-            # fall into the denormals and lose digits, and v̂ = v/|v| would then not be a unit vector.
-            vlen = np.hypot(np.hypot(self.x, self.y), self.z)
-            angle = np.arctan2(vlen, self.s)  # acos(s/|q|), accurately
-            safe = np.where(vlen > 0, vlen, 1.0)
-            ux, uy, uz = self.x / safe, self.y / safe, self.z / safe  # v̂, or 0 where v = 0
-            negative_real = (vlen == 0) & (self.s < 0)
-            return Quaternion(log_norm, np.where(negative_real, np.pi, angle * ux), angle * uy, angle * uz)
-        if sympy.simplify(v2) == 0:
-            if sympy.ask(sympy.Q.negative(self.s)):
-                return Quaternion(log_norm, sympy.pi, 0, 0)
-            return Quaternion(log_norm, 0, 0, 0)
-        factor = sympy.acos(self.s / f.sqrt(n2)) / vlen
-        return Quaternion(log_norm, factor * self.x, factor * self.y, factor * self.z)
+        c, n2, scale = _direction(self, "the logarithm of the zero quaternion is undefined", with_scale=True)
+        return Quaternion._make(self._kind, _logarithm(self._kind, c, n2, scale))
 
     # ----------------------------------------------------------- rotation (§6)
     def rotate(self, v):
@@ -471,7 +609,7 @@ class Quaternion:
         return rotate(self, v)
 
     def to_matrix(self):
-        """The 3×3 rotation matrix of q (the matrix form of eq. 86–88), shape ``(..., 3, 3)``. See :func:`quatbook.rotation.to_matrix`."""
+        """The 3×3 rotation matrix of q (the matrix form of eq. 86–88). See :func:`quatbook.rotation.to_matrix`."""
         from .rotation import to_matrix
 
         return to_matrix(self)
@@ -482,11 +620,142 @@ class Quaternion:
 
         return to_axis_angle(self)
 
-    def to_euler(self):
-        """The intrinsic z-y′-x″ angles (yaw, pitch, roll) of §8, where gimbal lock lives. See :func:`quatbook.rotation.to_euler`."""
+    def to_euler(self, seq: str = "ZYX"):
+        """Euler angles of q (§8); by default the intrinsic z-y′-x″ (yaw, pitch, roll). See :func:`quatbook.rotation.to_euler`."""
         from .rotation import to_euler
 
-        return to_euler(self)
+        return to_euler(self, seq=seq)
+
+
+# ------------------------------------------------------------------ helpers of the class
+def _is_scalar_like(value) -> bool:
+    """True for what may be a scalar factor λ (a number, array or sympy value); the kinds decide the rest."""
+    return not isinstance(value, Quaternion) and (
+        isinstance(value, (numbers.Number, np.ndarray, np.generic, sympy.Basic, list, tuple)) or value is None
+    )
+
+
+def _stack(kind, components):
+    """Put components on a new last axis: a float array, or an object array for exact ones."""
+    if kind is FLOAT:
+        return np.array(components)
+    if kind is EXACT:
+        shape = np.shape(components[0])
+        out = np.empty(shape + (len(components),), dtype=object)
+        for n, c in enumerate(components):
+            out[..., n] = c
+        return out
+    return np.stack(np.broadcast_arrays(*components), axis=-1)
+
+
+def _check_result(kind, values, what):
+    """Raise ``OverflowError`` if a numeric result overflowed (finite input, infinite output)."""
+    if kind is FLOAT:
+        if not all(math.isfinite(v) for v in values):
+            raise OverflowError(f"{what} overflows: the result is larger than the largest float (1.8e308).")
+    elif kind is ARRAY:
+        for v in values:
+            index = _kinds.first_bad(np.asarray(v))
+            if index is not None:
+                where = f" at index {index}" if np.ndim(v) else ""
+                raise OverflowError(f"{what} overflows{where}: the result is larger than the largest float.")
+
+
+def _checked(kind, components, what) -> Quaternion:
+    """A quaternion of results, after checking that none overflowed."""
+    _check_result(kind, components, what)
+    return Quaternion._make(kind, components)
+
+
+def _require_nonzero_scalar(kind, lam):
+    if kind is EXACT:
+        if np.any(np.vectorize(lambda v: v.is_zero is True)(np.asarray(lam, dtype=object))):
+            raise ValueError("cannot divide a quaternion by zero.")
+    elif np.any(np.asarray(lam) == 0):
+        raise ValueError("cannot divide a quaternion by zero.")
+
+
+def _norm(kind, c):
+    """|q| (eq. 56) without overflow or underflow: plain for exact input, scaled for numbers."""
+    if kind is FLOAT:
+        return math.hypot(*c)
+    (n2,) = elementwise(_norm_squared, *c)
+    if kind is EXACT:
+        return EXACT.sqrt(n2)
+    if in_safe_range(n2):
+        return np.sqrt(n2)
+    m = ARRAY.largest(*c)
+    safe = np.where(m > 0, m, 1.0)
+    return m * np.sqrt(_norm_squared(*(x / safe for x in c))[0])
+
+
+def _direction(q, zero_message, with_scale=False):
+    """Components of q (rescaled if |q|² would overflow or underflow) and their |q|², checked non-zero.
+
+    Returns ``(components, n2)``, or ``(components, n2, scale)`` with q = scale · components;
+    ``scale`` is 1.0 for numbers left as they were (None for an unscaled batch, 1 for exact input).
+    Raises ``ValueError(zero_message)``, with the first index for a batch, if q is zero.
+    """
+    kind, c = q._kind, q._c
+    if kind is FLOAT:
+        n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]
+        scale = 1.0
+        if not in_safe_range(n2):
+            scale = max(abs(v) for v in c)
+            if scale == 0:
+                raise ValueError(zero_message + ".")
+            c = tuple(v / scale for v in c)
+            n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]
+        return (c, n2, scale) if with_scale else (c, n2)
+    (n2,) = elementwise(_norm_squared, *c)
+    if kind is EXACT:
+        zero = np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(np.asarray(n2, dtype=object))
+        if np.any(zero):
+            raise ValueError(zero_message + _at_first(zero) + ".")
+        return (c, n2, sympy.Integer(1)) if with_scale else (c, n2)
+    scale = None
+    if not in_safe_range(n2):
+        scale = ARRAY.largest(*c)
+        zero = scale == 0
+        if np.any(zero):
+            raise ValueError(zero_message + _at_first(zero) + ".")
+        c = tuple(v / scale for v in c)
+        (n2,) = elementwise(_norm_squared, *c)
+    return (c, n2, scale) if with_scale else (c, n2)
+
+
+def _at_first(flags) -> str:
+    if np.ndim(flags) == 0:
+        return ""
+    return f" (at index {tuple(int(i) for i in np.argwhere(flags)[0])})"
+
+
+def sphere_angle(kind, a, b):
+    """The angle between unit quaternions a, b on the 4-sphere (eq. 68–69 for |a| = |b| = 1).
+
+    For numbers: θ = 2 atan2(|a − b|, |a + b|), accurate for every angle (acos(a·b)
+    loses half its digits near 0 and π). For exact input: θ = acos(a·b), as written.
+    """
+    if kind is EXACT:
+        return EXACT.acos(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
+    d = [p - q for p, q in zip(a, b)]
+    h = [p + q for p, q in zip(a, b)]
+    diff = kind.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3])  # unit inputs: no scaling needed
+    total = kind.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2] + h[3] * h[3])
+    return 2 * kind.atan2(diff, total)
+
+
+def as_quaternion(value, what: str = "the quaternion") -> Quaternion:
+    """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion."""
+    if isinstance(value, Quaternion):
+        return value
+    return Quaternion(*_kinds.last_axis(value, 4, what))
+
+
+def _is_zero(value, atol):
+    if isinstance(value, sympy.Basic) or (isinstance(value, np.ndarray) and value.dtype == object):
+        return np.vectorize(lambda v: sympy.simplify(v) == 0, otypes=[bool])(np.asarray(value, dtype=object))[()]
+    return np.abs(value) <= atol
 
 
 # ------------------------------------------------ the formulas, one element at a time
@@ -508,27 +777,69 @@ def _norm_squared(s, x, y, z):
     return (s * s + x * x + y * y + z * z,)
 
 
-def _inverse(s, x, y, z):
-    """q⁻¹ = q* / |q|² = [s, −v] / |q|² (eq. 62), refusing the zero quaternion."""
-    (n2,) = _norm_squared(s, x, y, z)
-    require_nonzero(n2, "the zero quaternion has no inverse (|q|² = 0 in q* / |q|²).")
-    return s / n2, -x / n2, -y / n2, -z / n2
+def _inverse(s, x, y, z, n2):
+    """q⁻¹ = q* / |q|² = [s, −v] / |q|² (eq. 62), given |q|²."""
+    r = 1 / n2
+    minus_r = -r
+    return s * r, x * minus_r, y * minus_r, z * minus_r
 
 
-def _is_zero(value, atol):
-    if is_symbolic(value):
-        return sympy.simplify(value) == 0
-    return np.abs(value) <= atol
+def _normalized(kind):
+    """q / |q| (eq. 58) given |q|², with the square root of the kind."""
+    sqrt = kind.sqrt
+
+    def formula(s, x, y, z, n2):
+        r = 1 / sqrt(n2)
+        return s * r, x * r, y * r, z * r
+
+    return formula
 
 
-def as_quaternion(value) -> Quaternion:
-    """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion."""
-    if isinstance(value, Quaternion):
-        return value
-    return Quaternion.from_array(value)
+def _exponential(f, s, x, y, z):
+    """e^s [cos|v|, sinc|v| v] (eq. 92), with |v| by the kind's hypot (no overflow)."""
+    angle = f.hypot(x, y, z)
+    scale = f.exp(s)
+    weight = scale * f.sinc(angle)
+    return scale * f.cos(angle), weight * x, weight * y, weight * z
 
 
-#: The quaternion units of eq. 32, i = [0, i], j = [0, j], k = [0, k], and 1 = [1, 0].
+def _logarithm(f, c, n2, scale):
+    """[ln|q|, v̂ θ] with θ = acos(s/|q|) (eq. 93); the components c = q / scale have |c|² = n2."""
+    s, x, y, z = c
+    log_norm = f.log(n2) / 2
+    if scale is not None and (f is not FLOAT or scale != 1.0):
+        log_norm = log_norm + f.log(scale)
+    if f is EXACT:
+        return _exact_logarithm(s, x, y, z, n2, log_norm)
+    vlen = f.hypot(x, y, z)
+    angle = f.atan2(vlen, s)  # acos(s/|q|), accurately
+    if f is FLOAT:
+        if vlen == 0:
+            return log_norm, (math.pi if s < 0 else 0.0), 0.0, 0.0
+        w = angle / vlen
+        return log_norm, w * x, w * y, w * z
+    safe = np.where(vlen > 0, vlen, 1.0)
+    w = angle / safe
+    negative_real = (vlen == 0) & (s < 0)
+    return log_norm, np.where(negative_real, math.pi, w * x), w * y, w * z
+
+
+def _exact_logarithm(s, x, y, z, n2, log_norm):
+    def one(s, x, y, z, n2, log_norm):
+        v2 = x * x + y * y + z * z
+        if v2.is_zero is True or sympy.simplify(v2) == 0:
+            negative = sympy.ask(sympy.Q.negative(s))
+            return (log_norm, sympy.pi if negative else sympy.Integer(0), sympy.Integer(0), sympy.Integer(0))
+        w = sympy.acos(s / sympy.sqrt(n2)) / sympy.sqrt(v2)
+        return (log_norm, w * x, w * y, w * z)
+
+    if any(isinstance(v, np.ndarray) for v in (s, x, y, z)):
+        parts = np.vectorize(one, otypes=[object] * 4)(s, x, y, z, n2, log_norm)
+        return tuple(parts)
+    return one(s, x, y, z, n2, log_norm)
+
+
+#: The quaternion units of eq. 32, i = [0, i], j = [0, j], k = [0, k], and 1 = [1, 0]. They cannot be changed.
 ONE = Quaternion(1, 0, 0, 0)
 I = Quaternion(0, 1, 0, 0)
 J = Quaternion(0, 0, 1, 0)

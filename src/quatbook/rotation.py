@@ -1,51 +1,53 @@
-"""Rotations: axis-angle, the sandwich q p q⁻¹, matrices and Euler angles (article §6 and §8).
+"""Rotations: axis-angle, the sandwich q p q⁻¹, matrices, comparing and sampling rotations (article §6 and §8).
 
 Rotations are active: a vector p turns into p′ = q p q⁻¹, with the rotation
 quaternion q = [cos θ/2, sin θ/2 v̂] of eq. 88. Angles are in radians.
-Euler angles use the intrinsic z-y′-x″ sequence (yaw ψ about z, then pitch θ
-about the new y, then roll φ about the newest x), so that R = R_z(ψ) R_y(θ) R_x(φ).
+Euler angles live in :mod:`quatbook.euler` (and are re-exported here).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import sympy
 
-from ._backend import as_components, functions_for, is_symbolic, require_finite, require_nonzero
-from .quaternion import Quaternion, _norm_squared, as_quaternion, elementwise
+from . import _kinds
+from ._kinds import ARRAY, EXACT, FLOAT
+from .quaternion import (
+    Quaternion,
+    _check_result,
+    _direction,
+    _kind_of_pair,
+    _stack,
+    _to_exact,
+    as_quaternion,
+    elementwise,
+    sphere_angle,
+)
 
-_ZERO_ROTATION = "the zero quaternion is not a rotation: give a non-zero quaternion."
-
-
-def _stack(values, symbolic: bool = False):
-    """Put vector components back on a last axis (an object array for sympy)."""
-    if symbolic:
-        return np.array(values, dtype=object)
-    return np.stack(np.broadcast_arrays(*values), axis=-1)
-
-
-def _rotation_quaternion(q) -> Quaternion:
-    """Validate a quaternion meant to rotate: finite and non-zero."""
-    q = as_quaternion(q)
-    _rotation_norm_squared(*q.components)
-    return q
+_ZERO_ROTATION = "the zero quaternion is not a rotation: give a non-zero quaternion"
 
 
-def _rotation_norm_squared(s, x, y, z):
-    """|q|² of a quaternion meant to rotate, after checking it is finite and non-zero."""
-    require_finite(s, x, y, z, what="the rotation quaternion")
-    (n2,) = _norm_squared(s, x, y, z)
-    require_nonzero(n2, _ZERO_ROTATION)
-    return n2
+def _common(q: Quaternion, kind, values, what):
+    """q's components and other values, brought to one kind (see the mixing rule of :mod:`quatbook._kinds`)."""
+    common = _kind_of_pair(q._kind, kind)
+    c = q._c
+    if common is EXACT:
+        c = _to_exact(c, q._kind, "the rotation quaternion")
+        values = [_kinds.exact(np.asarray(v) if kind is ARRAY else v, what) for v in values]
+    return common, c, values
 
 
+# ------------------------------------------------------------------ axis and angle
 def from_axis_angle(axis, angle) -> Quaternion:
     """The rotation quaternion q = [cos θ/2, sin θ/2 v̂] (eq. 88).
 
     Parameters
     ----------
     axis : array_like, shape (..., 3)
-        The axis of rotation v. It need not have unit length: it is normalised to v̂ here.
+        The axis of rotation v. It need not have unit length: it is normalised to v̂ here
+        (with a scaled length, so 1e-200 and 1e200 are fine).
     angle : float, array_like or sympy expression
         The angle θ in radians, counter-clockwise when looking down the axis
         towards the origin (the right-hand rule).
@@ -58,26 +60,49 @@ def from_axis_angle(axis, angle) -> Quaternion:
     Raises
     ------
     ValueError
-        If the axis does not have 3 components, has zero length, or holds NaN or infinity.
+        If the axis does not have 3 components or has length zero, or a value is NaN or infinite.
+    TypeError
+        If a value is not a real number or sympy expression.
 
     Notes
     -----
     The article first tries q = [cos θ, sin θ v̂] (eq. 71) and finds that the
     sandwich q p q⁻¹ turns p by 2θ (eq. 86–87); halving the angle fixes it.
+
+    Examples
+    --------
+    >>> from_axis_angle([0, 0, 2], math.pi / 2)
+    Quaternion(0.7071067811865476, 0, 0, 0.7071067811865475)
     """
-    ax, ay, az = as_components(axis, 3, "the rotation axis")
-    return Quaternion(*elementwise(_axis_angle_quaternion, ax, ay, az, angle))
+    ax, ay, az = _kinds.last_axis(axis, 3, "the rotation axis")
+    kind, (ax, ay, az, angle) = _kinds.arguments((ax, "the rotation axis"), (ay, "the rotation axis"),
+                                                 (az, "the rotation axis"), (angle, "the angle"))
+    length = kind.hypot(ax, ay, az)
+    _require_nonzero(kind, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
+    return Quaternion._make(kind, elementwise(_axis_angle_formula(kind), ax, ay, az, length, angle))
 
 
-def _axis_angle_quaternion(ax, ay, az, angle):
-    """The components of [cos θ/2, sin θ/2 v̂] (eq. 88), with v̂ = v/|v|."""
-    require_finite(ax, ay, az, angle, what="the axis or the angle")
-    f = functions_for(ax, ay, az, angle)
-    length_squared = ax * ax + ay * ay + az * az
-    require_nonzero(length_squared, "the rotation axis has length zero, so it has no direction: give a non-zero axis.")
-    half = angle / 2
-    scale = f.sin(half) / f.sqrt(length_squared)
-    return f.cos(half), scale * ax, scale * ay, scale * az
+def _axis_angle_formula(f):
+    def formula(ax, ay, az, length, angle):
+        """The components of [cos θ/2, sin θ/2 v̂] (eq. 88), with v̂ = v/|v|."""
+        half = angle / 2
+        weight = f.sin(half) / length
+        return f.cos(half), weight * ax, weight * ay, weight * az
+
+    return formula
+
+
+def _require_nonzero(kind, value, message):
+    """Raise ``ValueError(message)``, naming the first index of a batch, where ``value`` is zero."""
+    if kind is FLOAT:
+        zero = value == 0
+    elif kind is EXACT:
+        zero = np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(np.asarray(value, dtype=object))
+    else:
+        zero = np.asarray(value) == 0
+    if np.any(zero):
+        where = "" if np.ndim(zero) == 0 else f" (at index {tuple(int(i) for i in np.argwhere(zero)[0])})"
+        raise ValueError(message + where + ".")
 
 
 def to_axis_angle(q):
@@ -86,26 +111,32 @@ def to_axis_angle(q):
     Returns
     -------
     axis : ndarray, shape (..., 3)
-        The unit axis; ``[1, 0, 0]`` where the rotation is the identity (any axis would do).
-    angle : ndarray, shape (...)
+        The unit axis (an object array for exact input); ``[1, 0, 0]`` where the
+        rotation is the identity (any axis would do).
+    angle : float, ndarray of shape (...) or sympy expression
         θ = 2 atan2(|v|, s). Since q and −q rotate alike, θ and 2π − θ about −v̂ describe the same turn.
 
     Raises
     ------
     ValueError
-        If q is zero, NaN or infinite.
+        If q is zero.
+    TypeError
+        If q is exact and its symbols leave open whether it is the identity.
     """
-    q = _rotation_quaternion(q).normalized()
-    vlen = np.sqrt(q.x * q.x + q.y * q.y + q.z * q.z)
-    angle = 2 * np.arctan2(vlen, q.s)
-    safe = np.where(vlen > 0, vlen, 1.0)
-    axis = np.stack(
-        [np.where(vlen > 0, q.x / safe, 1.0), np.where(vlen > 0, q.y / safe, 0.0), np.where(vlen > 0, q.z / safe, 0.0)],
-        axis=-1,
-    )
-    return axis, angle
+    q = as_quaternion(q, "the rotation quaternion")
+    (s, x, y, z), _ = _direction(q, _ZERO_ROTATION)
+    f = q._kind
+    vlen = f.hypot(x, y, z)
+    angle = 2 * f.atan2(vlen, s)
+    turning = f.decide(vlen > 0, "to_axis_angle needs to know whether q is the identity")
+    safe = f.where(turning, vlen, 1)
+    axis = (f.where(turning, x / safe, 1), f.where(turning, y / safe, 0), f.where(turning, z / safe, 0))
+    if f is FLOAT:
+        axis = tuple(float(a) for a in axis)
+    return _stack(f, axis), angle
 
 
+# ------------------------------------------------------------------ the sandwich
 def rotate(q, v):
     """Rotate vectors: the vector part of q [0, v] q⁻¹ (eq. 86–88).
 
@@ -119,12 +150,12 @@ def rotate(q, v):
     Returns
     -------
     ndarray, shape (..., 3)
-        The rotated vectors (an object array for sympy input).
+        The rotated vectors (an object array for exact input).
 
     Raises
     ------
     ValueError
-        If v does not have 3 components, or q is zero, or either holds NaN or infinity.
+        If v does not have 3 components, q is zero, or a value is NaN or infinite.
 
     Notes
     -----
@@ -135,28 +166,36 @@ def rotate(q, v):
     and q⁻¹ = q*/|q|² (eq. 62) divides that by |q|². Writing it out saves the
     two full quaternion products of the sandwich; :func:`rotate_by_sandwich`
     computes the products literally and the tests check that both agree.
+
+    Examples
+    --------
+    >>> rotate(from_axis_angle([0, 0, 1], math.pi / 2), [1, 0, 0]).round(12)
+    array([0., 1., 0.])
     """
-    q = as_quaternion(q)
-    try:
-        vx, vy, vz = as_components(v, 3, "the vector to rotate")
-    except ValueError:
-        _rotation_quaternion(q)  # a bad quaternion is reported before a badly shaped vector
-        raise
-    components = (*q.components, vx, vy, vz)
-    if is_symbolic(*components):
-        return _stack(_rotated(*components), symbolic=True)
+    q = as_quaternion(q, "the rotation quaternion")
+    if q._kind is FLOAT and type(v) in (list, tuple) and len(v) == 3 and all(type(e) in (float, int) for e in v):
+        vx, vy, vz = float(v[0]), float(v[1]), float(v[2])  # the fast path: one quaternion, one plain vector
+        if not (math.isfinite(vx) and math.isfinite(vy) and math.isfinite(vz)):
+            _kinds.require_finite_array(np.array([vx, vy, vz]), "the vector to rotate")
+        (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
+        return np.array(_rotated(s, x, y, z, n2, vx, vy, vz))
+    (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
+    vx, vy, vz = _kinds.last_axis(v, 3, "the vector to rotate")
+    kind, (vx, vy, vz) = _kinds.arguments((vx, "the vector to rotate"), (vy, "the vector to rotate"), (vz, "the vector to rotate"))
+    common = _kind_of_pair(q._kind, kind)
+    if common is EXACT and q._kind is not EXACT:
+        (s, x, y, z), n2 = _direction(Quaternion._make(EXACT, _to_exact(q._c, q._kind, "the rotation quaternion")), _ZERO_ROTATION)
+    elif common is EXACT:
+        vx, vy, vz = (_kinds.exact(np.asarray(c) if kind is ARRAY else c, "the vector to rotate") for c in (vx, vy, vz))
+    if common is EXACT:
+        return _stack(EXACT, _rotated(s, x, y, z, n2, vx, vy, vz))
+    out = elementwise(_rotated, s, x, y, z, n2, vx, vy, vz, stacked=True)
+    _check_result(ARRAY, (out,), "the rotated vector")
+    return out
 
-    def validate():
-        _rotation_quaternion(q)
-        require_finite(vx, vy, vz, what="the vector to rotate")
 
-    return elementwise(_rotated, *components, stacked=True, validate=validate)
-
-
-def _rotated(s, ux, uy, uz, vx, vy, vz):
+def _rotated(s, ux, uy, uz, n2, vx, vy, vz):
     """The components of (s² − u·u) v + 2 (u·v) u + 2 s (u × v), divided by |q|² (see :func:`rotate`)."""
-    n2 = _rotation_norm_squared(s, ux, uy, uz)
-    require_finite(vx, vy, vz, what="the vector to rotate")
     u_dot_v = ux * vx + uy * vy + uz * vz
     a = (s * s - (ux * ux + uy * uy + uz * uz)) / n2  # (s² − u·u)/|q|²
     b = 2 * u_dot_v / n2  # 2 (u·v)/|q|²
@@ -173,12 +212,17 @@ def rotate_by_sandwich(q, v):
 
     Slower than :func:`rotate`, but it is the article's formula as written.
     Returns the vector part of the result, shape ``(..., 3)``.
+
+    Raises
+    ------
+    ValueError
+        If q is zero or v has the wrong shape; NaN and infinity are refused where the quaternions are built.
     """
-    q = _rotation_quaternion(q)
-    p = Quaternion.pure(v)
-    return (q * p * q.inverse()).vector
+    q = as_quaternion(q, "the rotation quaternion")
+    return (q * Quaternion.pure(v) * q.inverse()).vector
 
 
+# ------------------------------------------------------------------ matrices
 def to_matrix(q):
     """The 3×3 rotation matrix R with R v = q [0, v] q⁻¹ (the matrix form of eq. 86–88).
 
@@ -188,28 +232,34 @@ def to_matrix(q):
              [2(xy + sz),      1 − 2(x² + z²),  2(yz − sx)    ],
              [2(xz − sy),      2(yz + sx),      1 − 2(x² + y²)]]
 
-    A non-unit q is normalised first (it gives the same rotation).
+    A non-unit q gives the same rotation: each 2 is read as 2/|q|².
 
     Returns
     -------
-    ndarray, shape (..., 3, 3), or sympy.Matrix for symbolic q
+    ndarray, shape (..., 3, 3); a sympy.Matrix for a single exact q (an object array for an exact batch)
 
     Raises
     ------
     ValueError
-        If q is zero, NaN or infinite.
+        If q is zero.
     """
-    q = as_quaternion(q)
-    if q.is_symbolic:
-        entries = _matrix_entries(*q.components)
-        return sympy.Matrix([entries[0:3], entries[3:6], entries[6:9]])
-    nine = elementwise(_matrix_entries, *q.components, stacked=True, validate=lambda: _rotation_quaternion(q))
+    q = as_quaternion(q, "the rotation quaternion")
+    c, n2 = _direction(q, _ZERO_ROTATION)
+    if q._kind is FLOAT:
+        return np.array(_matrix_entries(*c, n2)).reshape(3, 3)
+    if q._kind is EXACT:
+        entries = _matrix_entries(*c, n2)
+        if not q.shape:
+            return sympy.Matrix([entries[0:3], entries[3:6], entries[6:9]])
+        nine = _stack(EXACT, entries)
+    else:
+        nine = elementwise(_matrix_entries, *c, n2, stacked=True)
     return nine.reshape(nine.shape[:-1] + (3, 3))
 
 
-def _matrix_entries(s, x, y, z):
-    """The nine entries of R (see :func:`to_matrix`), row by row."""
-    two = 2 / _rotation_norm_squared(s, x, y, z)  # 2/|q|², so that a non-unit q needs no square root
+def _matrix_entries(s, x, y, z, n2):
+    """The nine entries of R (see :func:`to_matrix`), row by row, given |q|²."""
+    two = 2 / n2  # 2/|q|², so that a non-unit q needs no square root
     return (
         1 - two * (y * y + z * z), two * (x * y - s * z), two * (x * z + s * y),
         two * (x * y + s * z), 1 - two * (x * x + z * z), two * (y * z - s * x),
@@ -218,32 +268,47 @@ def _matrix_entries(s, x, y, z):
 
 
 def from_matrix(matrix, atol: float = 1e-6) -> Quaternion:
-    """The unit quaternion (with s ≥ 0) of a 3×3 rotation matrix: the inverse of :func:`to_matrix` (§8).
+    """The unit quaternion (with s ≥ 0) of the rotation nearest to a 3×3 matrix: the inverse of :func:`to_matrix` (§8).
 
-    Uses Shepperd's method: the symmetric matrix 4 q qᵀ can be read off R, and
-    its row with the largest diagonal entry is the best-conditioned multiple of q.
+    For a matrix that is a rotation to rounding error, Shepperd's method: the
+    symmetric matrix 4 q qᵀ can be read off R, and its row with the largest
+    diagonal entry is the best-conditioned multiple of q. For a matrix that is
+    only nearly orthogonal (drift, rounded entries), Bar-Itzhack's method: the
+    eigenvector of the largest eigenvalue of a symmetric 4×4 matrix built from
+    R, which is the quaternion of the rotation nearest to R (in the Frobenius norm).
 
     Parameters
     ----------
     matrix : array_like, shape (..., 3, 3)
-        Proper rotation matrices (orthonormal, determinant +1).
+        Rotation matrices (orthonormal, determinant +1), to within ``atol``.
     atol : float
         How far R Rᵀ may be from the identity, and det R from 1.
 
     Raises
     ------
     ValueError
-        If the shape is not (..., 3, 3), the entries are not finite, or a matrix is not a rotation.
+        If the shape is not (..., 3, 3), an entry is NaN or infinite, or a matrix
+        is not within ``atol`` of a rotation (the first such index is named).
+    TypeError
+        For exact (sympy) matrices: choosing the branch and the nearest rotation needs numbers.
     """
-    m = np.asarray(matrix, dtype=float)
+    if isinstance(matrix, sympy.MatrixBase) or (isinstance(matrix, np.ndarray) and matrix.dtype == object):
+        raise TypeError(
+            "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
+            "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
+        )
+    m = _kinds._array(matrix, "the rotation matrix")
     if m.ndim < 2 or m.shape[-2:] != (3, 3):
         raise ValueError(f"a rotation matrix must have shape (..., 3, 3); got shape {m.shape}.")
-    require_finite(m, what="the rotation matrix")
+    m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
+    _kinds.require_finite_array(m, "the rotation matrix")
     gram_error = np.abs(m @ np.swapaxes(m, -1, -2) - np.eye(3)).max(axis=(-2, -1))
-    if np.any(gram_error > atol) or np.any(np.abs(np.linalg.det(m) - 1) > atol):
+    not_rotation = (gram_error > atol) | (np.abs(np.linalg.det(m) - 1) > atol)
+    if np.any(not_rotation):
+        where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
         raise ValueError(
-            "the matrix is not a rotation: it must be orthonormal (R Rᵀ = I) with determinant +1. "
-            "Re-orthonormalise it first, or pass a larger atol."
+            f"the matrix is not a rotation{where}: it must be orthonormal (R Rᵀ = I) with determinant +1, "
+            f"to within atol = {atol}. Re-orthonormalise it first, or pass a larger atol."
         )
     m00, m01, m02 = m[..., 0, 0], m[..., 0, 1], m[..., 0, 2]
     m10, m11, m12 = m[..., 1, 0], m[..., 1, 1], m[..., 1, 2]
@@ -260,123 +325,208 @@ def from_matrix(matrix, atol: float = 1e-6) -> Quaternion:
     diagonal = np.diagonal(four_q_qT, axis1=-2, axis2=-1)
     best = np.argmax(diagonal, axis=-1)[..., None, None]
     row = np.take_along_axis(four_q_qT, best, axis=-2)[..., 0, :]
+    drifted = gram_error > 8 * np.finfo(m.dtype).eps
+    if np.any(drifted):
+        # Bar-Itzhack: 4 q qᵀ above is 4 q qᵀ only for an exact rotation; for any R the eigenvector
+        # of its largest eigenvalue (of the symmetric matrix K = 4 q qᵀ − 1 + trace terms) is the
+        # quaternion of the nearest rotation. numpy's eigh sorts eigenvalues in ascending order.
+        _, vectors = np.linalg.eigh(four_q_qT[drifted])
+        row[drifted] = vectors[..., :, -1]
     row = row / np.linalg.norm(row, axis=-1, keepdims=True)
     row = np.where(row[..., :1] < 0, -row, row)  # q and −q are the same rotation: choose s ≥ 0
     return Quaternion.from_array(row)
 
 
+# ------------------------------------------------------------------ two directions
 def rotation_between(a, b) -> Quaternion:
-    """The shortest-arc unit quaternion that turns direction a onto direction b.
+    """The shortest-arc unit quaternion that turns direction a onto direction b (eq. 88).
 
-    With â, b̂ unit, q = normalise([1 + â·b̂, â × b̂]): the half-angle quaternion
-    of eq. 88 for the angle between them, about the axis â × b̂. For opposite
-    directions any perpendicular axis works; one is chosen.
+    With â, b̂ unit, the angle between them is θ = 2 atan2(|â − b̂|, |â + b̂|) and
+    the axis is â × b̂ = â × (â + b̂), so eq. 88 gives
+
+        q = [cos θ/2, sin θ/2 n̂] = [|â + b̂|/2, |â − b̂|/2 · n̂],  n̂ = â × (â + b̂) / |â × (â + b̂)|.
+
+    Every piece is computed without cancellation, so the result is accurate right up to
+    opposite directions. For exactly opposite directions any perpendicular axis works; one is chosen.
 
     Raises
     ------
     ValueError
         If a or b has zero length, the wrong shape, or non-finite entries.
+    TypeError
+        If exact input leaves open whether the directions are opposite.
     """
-    ax, ay, az = as_components(a, 3, "the first direction")
-    bx, by, bz = as_components(b, 3, "the second direction")
-    require_finite(ax, ay, az, bx, by, bz, what="the directions")
-    na = np.sqrt(ax * ax + ay * ay + az * az)
-    nb = np.sqrt(bx * bx + by * by + bz * bz)
-    if np.any(na == 0) or np.any(nb == 0):
-        raise ValueError("a direction of length zero has no direction: give non-zero vectors.")
+    ax, ay, az = _kinds.last_axis(a, 3, "the first direction")
+    bx, by, bz = _kinds.last_axis(b, 3, "the second direction")
+    kind, (ax, ay, az, bx, by, bz) = _kinds.arguments(
+        (ax, "the first direction"), (ay, "the first direction"), (az, "the first direction"),
+        (bx, "the second direction"), (by, "the second direction"), (bz, "the second direction"))
+    f = kind
+    na, nb = f.hypot(ax, ay, az), f.hypot(bx, by, bz)
+    _require_nonzero(kind, na, "the first direction has length zero, so it has no direction")
+    _require_nonzero(kind, nb, "the second direction has length zero, so it has no direction")
     ax, ay, az, bx, by, bz = ax / na, ay / na, az / na, bx / nb, by / nb, bz / nb
-    s = 1 + ax * bx + ay * by + az * bz
-    cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    opposite = s < 1e-12
-    # For opposite directions, turn by π about a perpendicular axis: â × x̂, or â × ŷ if â ∥ x̂.
-    use_y = np.abs(ax) > 0.9
-    px = np.where(use_y, -az, 0.0)
-    py = np.where(use_y, 0.0, az)
-    pz = np.where(use_y, ax, -ay)
-    q = Quaternion(
-        np.where(opposite, 0.0, s),
-        np.where(opposite, px, cx),
-        np.where(opposite, py, cy),
-        np.where(opposite, pz, cz),
-    )
-    return q.normalized()
+    hx, hy, hz = ax + bx, ay + by, az + bz  # â + b̂
+    cx, cy, cz = ay * hz - az * hy, az * hx - ax * hz, ax * hy - ay * hx  # â × (â + b̂) = â × b̂
+    clen = f.hypot(cx, cy, cz)
+    half_sum, half_diff = f.hypot(hx, hy, hz) / 2, f.hypot(ax - bx, ay - by, az - bz) / 2
+    # For opposite directions (â × b̂ = 0 and â ≠ b̂), turn by π about â × x̂, or â × ŷ if â ∥ x̂.
+    use_y = f.decide((np.abs(ax) if f is ARRAY else abs(ax)) > 0.9, "rotation_between")
+    px, py, pz = f.where(use_y, -az, 0), f.where(use_y, 0, az), f.where(use_y, ax, -ay)
+    plen = f.hypot(px, py, pz)
+    has_axis = f.decide(clen > 0, "rotation_between needs to know whether the directions are opposite")
+    safe = f.where(has_axis, clen, 1)
+    w = half_diff / safe
+    wp = half_diff / plen
+    components = (half_sum, f.where(has_axis, w * cx, wp * px), f.where(has_axis, w * cy, wp * py),
+                  f.where(has_axis, w * cz, wp * pz))
+    if f is FLOAT:
+        components = tuple(float(c) for c in components)
+    return Quaternion._make(kind, components)
 
 
-# ------------------------------------------------------------------- Euler angles
-def from_euler(yaw, pitch, roll) -> Quaternion:
-    """The quaternion of intrinsic z-y′-x″ Euler angles: q = q_z(ψ) q_y(θ) q_x(φ).
+# ------------------------------------------------------------------ comparing rotations
+def rotation_angle(q1, q2):
+    """The angle of the rotation that takes orientation q₁ to orientation q₂: their distance in rotation space.
 
-    Each factor is a half-angle quaternion (eq. 88) about a coordinate axis, so
-    composing rotations is two Hamilton products (eq. 31).
+    q and −q are the same rotation, so this is 2 · min(θ, π − θ)·… written accurately: with
+    unit q̂₁, q̂₂ put on the same side (q̂₁·q̂₂ ≥ 0), ω = 4 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|) ∈ [0, π].
+    It equals the angle of q₂ q₁⁻¹ (eq. 88 read backwards): twice the angle θ of eq. 68–69
+    on the 4-sphere, after choosing the nearer of q₂ and −q₂. Exact input uses 2 acos(|q̂₁·q̂₂|).
+
+    Raises
+    ------
+    ValueError
+        If either quaternion is zero.
+
+    Examples
+    --------
+    >>> q = from_axis_angle([0, 0, 1], 0.5)
+    >>> round(rotation_angle(q, -from_axis_angle([0, 0, 1], 0.8)), 12)
+    0.3
+    """
+    a = as_quaternion(q1, "q1").normalized()
+    b = as_quaternion(q2, "q2").normalized()
+    kind, a, b = a._pair(b)
+    dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+    if kind is EXACT:
+        return 2 * EXACT.acos(_kinds._each(sympy.Abs)(dot))
+    sign = kind.where(dot < 0, -1.0, 1.0)
+    return 2 * sphere_angle(kind, a, tuple(sign * c for c in b))
+
+
+def rotation_distance(q1, q2):
+    """The chordal distance between two rotations: min(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|) for the unit quaternions.
+
+    It is 0 for the same rotation (q̂₂ = ±q̂₁) and at most √2; it grows like half of
+    :func:`rotation_angle` for nearby rotations (2 sin(ω/4) exactly).
+    """
+    a = as_quaternion(q1, "q1").normalized()
+    b = as_quaternion(q2, "q2").normalized()
+    kind, a, b = a._pair(b)
+    diff = kind.hypot(*(p - q for p, q in zip(a, b)))
+    total = kind.hypot(*(p + q for p, q in zip(a, b)))
+    if kind is EXACT:
+        return _kinds._each(sympy.Min)(diff, total)
+    return np.minimum(diff, total)[()] if kind is ARRAY else min(diff, total)
+
+
+def isclose(q1, q2, atol: float = 1e-9, rotation: bool = False):
+    """True where |q₁ − q₂| ≤ atol (as 4-vectors); with ``rotation=True``, also where |q₁ + q₂| ≤ atol.
+
+    ``rotation=True`` treats q and −q as equal, as rotations they are. For exact
+    input, closeness is equality: the difference must simplify to zero.
+    """
+    a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
+    kind, a, b = a._pair(b)
+    if kind is EXACT:
+        same = np.vectorize(lambda d: sympy.simplify(d) == 0, otypes=[bool])
+        result = np.all([same(np.asarray(p - q, dtype=object)) for p, q in zip(a, b)], axis=0)
+        if rotation:
+            result = result | np.all([same(np.asarray(p + q, dtype=object)) for p, q in zip(a, b)], axis=0)
+        return result[()] if np.ndim(result) else bool(result)
+    close = kind.hypot(*(p - q for p, q in zip(a, b))) <= atol
+    if rotation:
+        close = close | (kind.hypot(*(p + q for p, q in zip(a, b))) <= atol)
+    return bool(close) if kind is FLOAT else close[()]
+
+
+def allclose(q1, q2, atol: float = 1e-9, rotation: bool = False) -> bool:
+    """True when :func:`isclose` holds for every quaternion of the two batches."""
+    return bool(np.all(isclose(q1, q2, atol=atol, rotation=rotation)))
+
+
+# ------------------------------------------------------------------ many rotations
+def random_rotations(size=None, seed=None) -> Quaternion:
+    """Uniformly distributed random rotations, by Shoemake's method (Graphics Gems III, 1992).
+
+    With u₁, u₂, u₃ uniform in [0, 1):
+    q = [√(1−u₁) sin 2πu₂, √(1−u₁) cos 2πu₂, √u₁ sin 2πu₃, √u₁ cos 2πu₃],
+    which is uniform on the unit 3-sphere, so the rotations are uniform (Haar measure).
 
     Parameters
     ----------
-    yaw, pitch, roll : float, array_like or sympy expression
-        ψ about z, θ about the new y, φ about the newest x, in radians.
-
-    Raises
-    ------
-    ValueError
-        If an angle is NaN or infinite.
+    size : int or tuple of ints, optional
+        The batch shape; ``None`` for a single quaternion.
+    seed : int or numpy.random.Generator, optional
+        Same seed, same rotations.
     """
-    require_finite(yaw, pitch, roll, what="the Euler angles")
-    f = functions_for(yaw, pitch, roll)
-    qz = Quaternion(f.cos(yaw / 2), 0, 0, f.sin(yaw / 2))
-    qy = Quaternion(f.cos(pitch / 2), 0, f.sin(pitch / 2), 0)
-    qx = Quaternion(f.cos(roll / 2), f.sin(roll / 2), 0, 0)
-    return qz * qy * qx
+    rng = np.random.default_rng(seed)
+    shape = () if size is None else tuple(int(n) for n in np.atleast_1d(size))
+    u1, u2, u3 = rng.random((3,) + shape)
+    a, b = np.sqrt(1 - u1), np.sqrt(u1)
+    components = (a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2), b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3))
+    if size is None:
+        return Quaternion._make(FLOAT, tuple(float(c) for c in components))
+    return Quaternion._make(ARRAY, components)
 
 
-def euler_to_matrix(yaw, pitch, roll):
-    """The matrix R = R_z(ψ) R_y(θ) R_x(φ) of intrinsic z-y′-x″ Euler angles (§8), shape (..., 3, 3).
+def mean_rotation(q, weights=None) -> Quaternion:
+    """The average of several rotations, by Markley's method (Markley et al. 2007).
 
-    Each factor is the 3D form of the rotor matrix of eq. 23 about one coordinate axis.
-    """
-    require_finite(yaw, pitch, roll, what="the Euler angles")
-    cy, sy = np.cos(yaw), np.sin(yaw)
-    cp, sp = np.cos(pitch), np.sin(pitch)
-    cr, sr = np.cos(roll), np.sin(roll)
-    rows = [
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ]
-    return np.stack([np.stack(np.broadcast_arrays(*row), axis=-1) for row in rows], axis=-2)
+    With M = Σ wᵢ q̂ᵢ q̂ᵢᵀ (4×4, unchanged when any q̂ᵢ is replaced by −q̂ᵢ), the mean is
+    the unit eigenvector of M's largest eigenvalue: the rotation that minimises the
+    weighted sum of squared chordal distances (:func:`rotation_distance`) to the qᵢ.
 
-
-def to_euler(q, atol: float = 1e-9):
-    """The intrinsic z-y′-x″ Euler angles (yaw ψ, pitch θ, roll φ) of a rotation quaternion (§8).
-
-    Read off the matrix of :func:`to_matrix`: sin θ = −R₂₀, cos θ = √(R₀₀² + R₁₀²),
-    tan ψ = R₁₀/R₀₀, tan φ = R₂₁/R₂₂.
-
-    **Gimbal lock.** At θ = ±90° the first and last rotation axes line up and
-    only ψ ∓ φ is determined: a whole line of angle triples gives the same
-    rotation, and one degree of freedom is lost. There this function sets φ = 0
-    and puts the whole turn into ψ. See :func:`is_gimbal_locked`.
+    Parameters
+    ----------
+    q : Quaternion or array_like, shape (n, 4)
+        The rotations (non-zero; they are normalised).
+    weights : array_like, shape (n,), optional
+        Non-negative weights, not all zero; equal weights by default.
 
     Returns
     -------
-    yaw, pitch, roll : ndarrays of shape (...)
-        ψ ∈ (−π, π], θ ∈ [−π/2, π/2], φ ∈ (−π, π].
+    Quaternion
+        A single unit quaternion, with s ≥ 0.
 
     Raises
     ------
     ValueError
-        If q is zero, NaN or infinite.
+        If there are no rotations, a weight is negative, or all weights are zero.
+    TypeError
+        For exact input: an eigenvector of a symbolic matrix is not what this needs.
     """
-    q = as_quaternion(q)
-    r00, r01, _, r10, r11, _, r20, r21, r22 = _matrix_entries(*q.components)  # validates q too
-    # |cos θ| = hypot(R₀₀, R₁₀). Reading θ with atan2 rather than arcsin(−R₂₀) keeps it accurate
-    # near ±90°, where arcsin loses half the digits and would hide an exact gimbal lock.
-    cos_pitch = np.hypot(r00, r10)
-    pitch = np.asarray(np.arctan2(-r20, cos_pitch))
-    locked = cos_pitch <= atol
-    yaw = np.where(locked, np.arctan2(-r01, r11), np.arctan2(r10, r00))  # at the lock: ψ ∓ φ, with φ = 0
-    roll = np.where(locked, 0.0, np.arctan2(r21, r22))
-    return yaw[()], pitch[()], roll[()]  # [()] turns 0-d arrays into plain numbers
+    q = as_quaternion(q, "the rotations")
+    if q._kind is EXACT:
+        raise TypeError("mean_rotation needs numbers: it takes an eigenvector, which is not exact for symbols.")
+    q = q.normalized()
+    array = np.atleast_2d(q.as_array()).reshape(-1, 4).astype(np.float64)
+    if len(array) == 0:
+        raise ValueError("mean_rotation needs at least one rotation.")
+    if weights is None:
+        w = np.ones(len(array))
+    else:
+        _, (w,) = _kinds.arguments((weights, "the weights"))
+        w = np.broadcast_to(np.asarray(w, dtype=np.float64).reshape(-1), (len(array),))
+        if np.any(w < 0) or not np.any(w > 0):
+            raise ValueError("the weights must be non-negative and not all zero.")
+    m = (array * w[:, None]).T @ array
+    _, vectors = np.linalg.eigh(m)
+    mean = vectors[:, -1]
+    if mean[0] < 0:
+        mean = -mean
+    return Quaternion(*mean.tolist())
 
 
-def is_gimbal_locked(pitch, atol: float = 1e-9):
-    """True where the pitch θ is ±90° (|cos θ| ≤ ``atol``): gimbal lock, the flaw of Euler angles named in §7 and §8."""
-    return np.abs(np.cos(pitch)) <= atol
+from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler  # noqa: E402  (re-exported)

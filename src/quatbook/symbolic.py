@@ -65,7 +65,12 @@ def difference(lhs, rhs) -> list:
 
 def is_identity(lhs, rhs) -> bool:
     """True when every component of lhs − rhs simplifies to 0."""
-    return all(d == 0 for d in difference(lhs, rhs))
+    return all(_is_zero(d) for d in difference(lhs, rhs))
+
+
+def _is_zero(value) -> bool:
+    """True for 0, and for a float 0.0 (which sympy ≥ 1.13 no longer calls equal to 0)."""
+    return value == 0 or value.is_zero is True
 
 
 class Verified:
@@ -88,7 +93,7 @@ def verify(lhs, rhs, label: str = "identity") -> Verified:
     the core code. Use it in chapters so that a false identity breaks the build.
     """
     leftover = difference(lhs, rhs)
-    if any(d != 0 for d in leftover):
+    if not all(_is_zero(d) for d in leftover):
         raise AssertionError(f"{label} does not hold: lhs − rhs simplifies to {leftover}")
     return Verified(label)
 
