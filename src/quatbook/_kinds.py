@@ -310,6 +310,18 @@ def arguments(*named, dtype=None):
     return ARRAY, values
 
 
+def plain_floats(value, size: int):
+    """``value`` as a list of ``size`` Python floats when it is a plain list or tuple of numbers, or a
+    float64 array of shape (size,); None otherwise (then the general path decides)."""
+    if type(value) in (list, tuple):
+        if len(value) == size and all(type(v) in (float, int) for v in value):
+            return [float(v) for v in value]
+        return None
+    if type(value) is np.ndarray and value.shape == (size,) and value.dtype == np.float64:
+        return value.tolist()
+    return None
+
+
 def last_axis(value, size: int, what: str):
     """Split an array_like whose last axis has ``size`` entries into ``size`` components.
 

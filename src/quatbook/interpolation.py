@@ -8,6 +8,8 @@ expression, and broadcasts against the quaternions' batch shape like numpy.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import sympy
 
@@ -152,8 +154,12 @@ def slerp(q1, q2, t, shortest: bool = True):
     >>> slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1]
     0.5
     """
+    if type(q1) is Quaternion and type(q2) is Quaternion and q1._kind is FLOAT and q2._kind is FLOAT \
+            and type(t) is float and math.isfinite(t):  # the fast path: two plain-float quaternions
+        a, b = _unit_floats(q1, "q1"), _unit_floats(q2, "q2")
+        return Quaternion._make(FLOAT, _SLERP[FLOAT, shortest](*a, *b, t))
     kind, a, b, t = _units_and_t(q1, q2, t)
-    formula = _slerp_formula(kind, shortest)
+    formula = _SLERP[kind, shortest]
     if kind is FLOAT:
         return _like_input(Quaternion._make(FLOAT, formula(*a, *b, t)), q1, q2)
     if kind is EXACT:
@@ -165,29 +171,42 @@ def _slerp_formula(f, shortest):
     """The body of :func:`slerp` on unit components, for the kind ``f`` (see its Notes)."""
 
     def formula(s1, x1, y1, z1, s2, x2, y2, z2, t):
-        a, b = (s1, x1, y1, z1), (s2, x2, y2, z2)
+        a = (s1, x1, y1, z1)
         dot = s1 * s2 + x1 * x2 + y1 * y2 + z1 * z2
         if shortest:
-            sign = f.where(f.decide(dot < 0, _UNDECIDED.format("slerp")), -1, 1)
-            b, dot = tuple(sign * c for c in b), sign * dot
+            sign = 1 - 2 * f.decide(dot < 0, _UNDECIDED.format("slerp"))  # −1 where q̂₁·q̂₂ < 0, else 1
+            s2, x2, y2, z2, dot = sign * s2, sign * x2, sign * y2, sign * z2, sign * dot
+        b = (s2, x2, y2, z2)
         theta = sphere_angle(f, a, b)
         if f is EXACT:
-            d = b  # exactly, q̂₂ − (q̂₁·q̂₂) q̂₁ needs no care
-            a_dot_d = dot
+            d, a_dot_d = b, dot  # exactly, q̂₂ − (q̂₁·q̂₂) q̂₁ needs no care
         else:
-            toward = f.where(dot < 0, 1, -1)  # q̂₂ + q̂₁ if they nearly cancel, else q̂₂ − q̂₁
-            d = tuple(q + toward * p for p, q in zip(a, b))
-            a_dot_d = sum(p * q for p, q in zip(a, d))
-        e = tuple(q - a_dot_d * p for p, q in zip(a, d))  # ∝ q̂₂ − cos θ q̂₁, perpendicular to q̂₁
+            toward = 2 * (dot < 0) - 1  # q̂₂ + q̂₁ where they nearly cancel, else q̂₂ − q̂₁: exact in floating point
+            d = (s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1)
+            a_dot_d = s1 * d[0] + x1 * d[1] + y1 * d[2] + z1 * d[3]
+        e = (d[0] - a_dot_d * s1, d[1] - a_dot_d * x1, d[2] - a_dot_d * y1, d[3] - a_dot_d * z1)  # ⟂ q̂₁
         length = f.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3])
-        degenerate = f.is_zero(length)
-        safe = f.where(degenerate, 1, length)
-        around = (-x1, s1, z1, -y1)  # q̂₁ i, perpendicular to q̂₁
-        e = tuple(f.where(degenerate, g, c / safe) for c, g in zip(e, around))
+        degenerate = f.is_zero(length)  # q̂₂ = ±q̂₁: take ê = q̂₁ i, perpendicular to q̂₁
+        r = 1 / (length + degenerate)
+        e = (e[0] * r - degenerate * x1, e[1] * r + degenerate * s1, e[2] * r + degenerate * z1, e[3] * r - degenerate * y1)
         c, s = f.cos(t * theta), f.sin(t * theta)
-        return tuple(c * p + s * q for p, q in zip(a, e))
+        return c * s1 + s * e[0], c * x1 + s * e[1], c * y1 + s * e[2], c * z1 + s * e[3]
 
     return formula
+
+
+#: The slerp formula for each kind, with and without the short-way flip.
+_SLERP = {(kind, shortest): _slerp_formula(kind, shortest) for kind in (FLOAT, ARRAY, EXACT) for shortest in (True, False)}
+
+
+def _unit_floats(q: Quaternion, what: str) -> tuple:
+    """The components of q / |q| for a plain-float q (the fast path of :func:`_unit`)."""
+    s, x, y, z = q._c
+    n2 = s * s + x * x + y * y + z * z
+    if not _kinds.in_safe_range(n2):
+        return _unit(q, what)._c
+    r = 1 / math.sqrt(n2)
+    return s * r, x * r, y * r, z * r
 
 
 def slerp_by_power(q1, q2, t):

@@ -74,6 +74,16 @@ def from_axis_angle(axis, angle) -> Quaternion:
     >>> from_axis_angle([0, 0, 2], math.pi / 2)
     Quaternion(0.7071067811865476, 0, 0, 0.7071067811865475)
     """
+    plain = _kinds.plain_floats(axis, 3)
+    if plain is not None and type(angle) in (float, int):  # the fast path: plain numbers, no numpy
+        length = math.hypot(*plain)
+        if length == 0 or not (math.isfinite(length) and math.isfinite(angle)):
+            _kinds.arguments((angle, "the angle"))  # names a NaN or infinite angle
+            _kinds.require_finite_array(np.array(plain), "the rotation axis")
+            _require_nonzero(FLOAT, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
+        half = angle / 2
+        weight = math.sin(half) / length
+        return Quaternion._make(FLOAT, (math.cos(half), weight * plain[0], weight * plain[1], weight * plain[2]))
     ax, ay, az = _kinds.last_axis(axis, 3, "the rotation axis")
     kind, (ax, ay, az, angle) = _kinds.arguments((ax, "the rotation axis"), (ay, "the rotation axis"),
                                                  (az, "the rotation axis"), (angle, "the angle"))
@@ -173,8 +183,9 @@ def rotate(q, v):
     array([0., 1., 0.])
     """
     q = as_quaternion(q, "the rotation quaternion")
-    if q._kind is FLOAT and type(v) in (list, tuple) and len(v) == 3 and all(type(e) in (float, int) for e in v):
-        vx, vy, vz = float(v[0]), float(v[1]), float(v[2])  # the fast path: one quaternion, one plain vector
+    plain = _kinds.plain_floats(v, 3) if q._kind is FLOAT else None
+    if plain is not None:  # the fast path: one quaternion, one vector of plain numbers
+        vx, vy, vz = plain
         if not (math.isfinite(vx) and math.isfinite(vy) and math.isfinite(vz)):
             _kinds.require_finite_array(np.array([vx, vy, vz]), "the vector to rotate")
         (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
