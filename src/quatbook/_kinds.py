@@ -89,6 +89,16 @@ class _Float:
     def is_zero(value):
         return value == 0
 
+    @staticmethod
+    def indicator(condition):
+        """1 where the condition holds, else 0 (a bool array: numpy computes with it without changing the float type)."""
+        return condition
+
+    @staticmethod
+    def indicator(condition):
+        """1.0 where the condition holds, else 0.0: a number to compute with."""
+        return 1.0 if condition else 0.0
+
 
 class _Array:
     """Numbers in numpy arrays (float64 or float32): batches, and float32 single values."""
@@ -107,6 +117,11 @@ class _Array:
     @staticmethod
     def is_zero(value):
         return value == 0
+
+    @staticmethod
+    def indicator(condition):
+        """1 where the condition holds, else 0 (a bool array: numpy computes with it without changing the float type)."""
+        return condition
 
     @staticmethod
     def sinc(x):
@@ -167,6 +182,13 @@ class _Exact:
         if isinstance(value, np.ndarray):
             return np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(value)
         return value.is_zero is True
+
+    @staticmethod
+    def indicator(condition):
+        """sympy 1 where the condition holds, else 0 (sympy does not compute with Python bools)."""
+        if isinstance(condition, np.ndarray):
+            return np.vectorize(lambda c: sympy.Integer(int(c)), otypes=[object])(condition)
+        return sympy.Integer(int(condition))
 
     @staticmethod
     def largest(*values):
@@ -249,6 +271,16 @@ def _array(value, what: str) -> np.ndarray:
 
 def _has_exact(array) -> bool:
     return array.dtype == object and any(isinstance(e, sympy.Basic) for e in array.flat)
+
+
+def is_exact(*values) -> bool:
+    """True when any value is a sympy expression (or an object array holding one)."""
+    return any(isinstance(v, sympy.Basic) or (isinstance(v, np.ndarray) and _has_exact(v)) for v in values)
+
+
+def kind_of(*values):
+    """EXACT if any value is exact, else ARRAY (whose numpy functions take plain numbers too)."""
+    return EXACT if is_exact(*values) else ARRAY
 
 
 def first_bad(array) -> tuple | None:

@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._backend import functions_for, is_symbolic
+from ._kinds import is_exact, kind_of
 
 
 class ComplexNumber(NamedTuple):
@@ -91,7 +91,7 @@ def absolute_squared(z):
 def absolute(z):
     """The absolute value |z| = √(z z*) = √(a² + b²) (eq. 12)."""
     a, b = as_complex_number(z)
-    return functions_for(a, b).sqrt(absolute_squared(z))
+    return kind_of(a, b).sqrt(absolute_squared(z))
 
 
 def divide(z1, z2) -> ComplexNumber:
@@ -106,7 +106,7 @@ def divide(z1, z2) -> ComplexNumber:
     """
     (a1, b1), (a2, b2) = as_complex_number(z1), as_complex_number(z2)
     denominator = a2 * a2 + b2 * b2
-    if not is_symbolic(denominator) and np.any(np.asarray(denominator) == 0):
+    if not is_exact(denominator) and np.any(np.asarray(denominator) == 0):
         raise ValueError("cannot divide by the complex number 0 (a₂² + b₂² = 0 in eq. 13).")
     return ComplexNumber((a1 * a2 + b1 * b2) / denominator, (b1 * a2 - a1 * b2) / denominator)
 
@@ -137,7 +137,7 @@ def power_of_i(n: int) -> ComplexNumber:
 
 def rotor(theta) -> ComplexNumber:
     """The rotor q = cos θ + i sin θ (eq. 21): a unit complex number."""
-    f = functions_for(theta)
+    f = kind_of(theta)
     return ComplexNumber(f.cos(theta), f.sin(theta))
 
 
@@ -157,7 +157,7 @@ def as_matrix(z):
     Returns an object array for sympy input.
     """
     a, b = as_complex_number(z)
-    if is_symbolic(a, b):
+    if is_exact(a, b):
         import sympy
 
         return sympy.Matrix([[a, -b], [b, a]])

@@ -90,7 +90,8 @@ def nlerp(q1, q2, t, shortest: bool = True):
     kind, a, b, t = _units_and_t(q1, q2, t)
     if shortest:
         dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
-        sign = kind.where(kind.decide(dot < 0, _UNDECIDED.format("nlerp")), -1, 1)
+        one = dot * 0 + 1  # of the components' type (float32 stays float32)
+        sign = one - kind.indicator(kind.decide(dot < 0, _UNDECIDED.format("nlerp"))) * one * 2
         b = tuple(sign * c for c in b)
     mixed = Quaternion._make(kind, tuple((1 - t) * p + t * q for p, q in zip(a, b)))
     try:
@@ -173,20 +174,21 @@ def _slerp_formula(f, shortest):
     def formula(s1, x1, y1, z1, s2, x2, y2, z2, t):
         a = (s1, x1, y1, z1)
         dot = s1 * s2 + x1 * x2 + y1 * y2 + z1 * z2
+        one = dot * 0 + 1  # 1 of the components' own type: integer arithmetic would turn float32 into float64
         if shortest:
-            sign = 1 - 2 * f.decide(dot < 0, _UNDECIDED.format("slerp"))  # −1 where q̂₁·q̂₂ < 0, else 1
+            sign = one - f.indicator(f.decide(dot < 0, _UNDECIDED.format("slerp"))) * one * 2  # −1 where q̂₁·q̂₂ < 0, else 1
             s2, x2, y2, z2, dot = sign * s2, sign * x2, sign * y2, sign * z2, sign * dot
         b = (s2, x2, y2, z2)
         theta = sphere_angle(f, a, b)
         if f is EXACT:
             d, a_dot_d = b, dot  # exactly, q̂₂ − (q̂₁·q̂₂) q̂₁ needs no care
         else:
-            toward = 2 * (dot < 0) - 1  # q̂₂ + q̂₁ where they nearly cancel, else q̂₂ − q̂₁: exact in floating point
+            toward = f.indicator(dot < 0) * one * 2 - one  # q̂₂ + q̂₁ where they nearly cancel, else q̂₂ − q̂₁: exact in floating point
             d = (s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1)
             a_dot_d = s1 * d[0] + x1 * d[1] + y1 * d[2] + z1 * d[3]
         e = (d[0] - a_dot_d * s1, d[1] - a_dot_d * x1, d[2] - a_dot_d * y1, d[3] - a_dot_d * z1)  # ⟂ q̂₁
         length = f.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3])
-        degenerate = f.is_zero(length)  # q̂₂ = ±q̂₁: take ê = q̂₁ i, perpendicular to q̂₁
+        degenerate = f.indicator(f.is_zero(length))  # q̂₂ = ±q̂₁: take ê = q̂₁ i, perpendicular to q̂₁
         r = 1 / (length + degenerate)
         e = (e[0] * r - degenerate * x1, e[1] * r + degenerate * s1, e[2] * r + degenerate * z1, e[3] * r - degenerate * y1)
         c, s = f.cos(t * theta), f.sin(t * theta)
