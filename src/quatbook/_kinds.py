@@ -91,11 +91,6 @@ class _Float:
 
     @staticmethod
     def indicator(condition):
-        """1 where the condition holds, else 0 (a bool array: numpy computes with it without changing the float type)."""
-        return condition
-
-    @staticmethod
-    def indicator(condition):
         """1.0 where the condition holds, else 0.0: a number to compute with."""
         return 1.0 if condition else 0.0
 
@@ -300,7 +295,7 @@ def require_finite_array(array, what: str) -> None:
         raise ValueError(f"{what} is {array[index]}{where}: it must be a finite number.")
 
 
-def arguments(*named, dtype=None):
+def arguments(*named, dtype=None, copy=False):
     """Read several arguments at once, decide their common kind, and convert them to it.
 
     Parameters
@@ -313,7 +308,9 @@ def arguments(*named, dtype=None):
     kind, values
         The kind (:data:`FLOAT`, :data:`ARRAY` or :data:`EXACT`) and the converted values:
         Python floats for FLOAT, float arrays for ARRAY, sympy expressions (or object arrays)
-        for EXACT. The values are not broadcast against each other.
+        for EXACT. The values are not broadcast against each other. With ``copy``, float
+        arrays are always new arrays (for values that will be kept, like a quaternion's
+        components); otherwise an array that already has the right dtype is used as it is.
     """
     if all(type(v) in (float, int) for v, _ in named):  # the fast path: plain numbers
         values = []
@@ -334,7 +331,7 @@ def arguments(*named, dtype=None):
         dtype = np.float32 if floats and all(d == np.float32 for d in floats) else np.float64
     values = []
     for a, (_, what) in zip(arrays, named):
-        a = a.astype(dtype)  # a copy: the caller's array is never kept, nor changed
+        a = a.astype(dtype, copy=copy)
         require_finite_array(a, what)
         values.append(a)
     if dtype == np.float64 and all(a.ndim == 0 for a in values):
@@ -343,13 +340,23 @@ def arguments(*named, dtype=None):
 
 
 def plain_floats(value, size: int):
-    """``value`` as a list of ``size`` Python floats when it is a plain list or tuple of numbers, or a
-    float64 array of shape (size,); None otherwise (then the general path decides)."""
-    if type(value) in (list, tuple):
-        if len(value) == size and all(type(v) in (float, int) for v in value):
-            return [float(v) for v in value]
-        return None
-    if type(value) is np.ndarray and value.shape == (size,) and value.dtype == np.float64:
+    """``value`` as a list of ``size`` Python floats when it is a plain list or tuple of numbers
+    (np.float64 counts: it is a float), or a float64 array of shape (size,); None otherwise
+    (then the general path decides). NaN and infinity are left for the caller to check."""
+    kind = type(value)
+    if kind is list or kind is tuple:
+        if len(value) != size:
+            return None
+        out = []
+        for v in value:
+            if isinstance(v, float):
+                out.append(float(v))
+            elif type(v) is int:
+                out.append(float(v))
+            else:
+                return None
+        return out
+    if kind is np.ndarray and value.shape == (size,) and value.dtype == np.float64:
         return value.tolist()
     return None
 

@@ -15,7 +15,17 @@ import sympy
 
 from . import _kinds
 from ._kinds import ARRAY, EXACT, FLOAT
-from .quaternion import Quaternion, _direction, _to_exact, as_quaternion, elementwise, sphere_angle
+from .quaternion import (
+    Quaternion,
+    UnsafeBlock,
+    _direction,
+    _to_exact,
+    _normalized,
+    as_quaternion,
+    elementwise,
+    norm_squared_in_range,
+    sphere_angle,
+)
 
 
 def _like_input(result: Quaternion, *inputs):
@@ -67,9 +77,14 @@ def lerp(q1, q2, t):
 
 def _parameter(t, name="t"):
     """The interpolation parameter as a float, an array or a sympy expression; refused if missing or not a number."""
+    return _parameter_and_kind(t, name)[1]
+
+
+def _parameter_and_kind(t, name="t"):
     if t is None:
         raise TypeError(f"{name} is missing (None): give the interpolation parameter, a number or an array.")
-    return _kinds.arguments((t, name))[1][0]
+    kind, (value,) = _kinds.arguments((t, name))
+    return kind, value
 
 
 def nlerp(q1, q2, t, shortest: bool = True):
@@ -105,6 +120,7 @@ _UNDECIDED = (
     "{} needs the sign of q1·q2 to choose the short way; pass shortest=False to interpolate "
     "between q1 and q2 exactly as given"
 )
+_UNDECIDED_SLERP = _UNDECIDED.format("slerp")
 
 
 def slerp(q1, q2, t, shortest: bool = True):
@@ -155,50 +171,81 @@ def slerp(q1, q2, t, shortest: bool = True):
     >>> slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1]
     0.5
     """
+    return _like_input(_slerp(q1, q2, t, shortest, ("q1", "q2")), q1, q2)
+
+
+def _slerp(q1, q2, t, shortest, names):
+    """:func:`slerp` returning a Quaternion; ``names`` name q1 and q2 in error messages."""
     if type(q1) is Quaternion and type(q2) is Quaternion and q1._kind is FLOAT and q2._kind is FLOAT \
-            and type(t) is float and math.isfinite(t):  # the fast path: two plain-float quaternions
-        a, b = _unit_floats(q1, "q1"), _unit_floats(q2, "q2")
-        return Quaternion._make(FLOAT, _SLERP[FLOAT, shortest](*a, *b, t))
-    kind, a, b, t = _units_and_t(q1, q2, t)
-    formula = _SLERP[kind, shortest]
-    if kind is FLOAT:
-        return _like_input(Quaternion._make(FLOAT, formula(*a, *b, t)), q1, q2)
-    if kind is EXACT:
-        return _like_input(Quaternion._make(EXACT, formula(*a, *b, t)), q1, q2)
-    return _like_input(Quaternion._make(ARRAY, elementwise(formula, *a, *b, t)), q1, q2)
+            and type(t) in (float, int) and math.isfinite(t):  # the fast path: two plain-float quaternions
+        a, b = _unit_floats(q1, names[0]), _unit_floats(q2, names[1])
+        return Quaternion._make(FLOAT, _SLERP[FLOAT, shortest](*a, *b, float(t)))
+    a, b = as_quaternion(q1, names[0]), as_quaternion(q2, names[1])
+    t_kind, t = _parameter_and_kind(t)
+    kinds = {a._kind, b._kind, t_kind}
+    if kinds == {FLOAT} or EXACT in kinds:
+        kind, a, b, t = _units_and_t(a, b, t, names)
+        return Quaternion._make(kind, _SLERP[kind, shortest](*a, *b, t))
+    try:  # one pass over the batch, normalising q1 and q2 block by block
+        return Quaternion._make(ARRAY, elementwise(_SLERP_ANY_NORM[shortest], *a._c, *b._c, t, prepare=_both_norms_squared))
+    except UnsafeBlock:  # a zero, or a norm that needs scaling: normalise carefully first
+        a, b = _unit(a, names[0]), _unit(b, names[1])
+        return Quaternion._make(ARRAY, elementwise(_SLERP[ARRAY, shortest], *a._c, *b._c, t))
+
+
+def _both_norms_squared(s1, x1, y1, z1, s2, x2, y2, z2, t):
+    """The ``prepare`` of the one-pass slerp: (|q₁|², |q₂|²), or None if either needs the careful path."""
+    first, second = norm_squared_in_range(s1, x1, y1, z1), norm_squared_in_range(s2, x2, y2, z2)
+    return None if first is None or second is None else first + second
 
 
 def _slerp_formula(f, shortest):
     """The body of :func:`slerp` on unit components, for the kind ``f`` (see its Notes)."""
+    sqrt, cos, sin, indicator, decide, is_zero = f.sqrt, f.cos, f.sin, f.indicator, f.decide, f.is_zero
+    exact = f is EXACT
 
     def formula(s1, x1, y1, z1, s2, x2, y2, z2, t):
-        a = (s1, x1, y1, z1)
         dot = s1 * s2 + x1 * x2 + y1 * y2 + z1 * z2
         one = dot * 0 + 1  # 1 of the components' own type: integer arithmetic would turn float32 into float64
         if shortest:
-            sign = one - f.indicator(f.decide(dot < 0, _UNDECIDED.format("slerp"))) * one * 2  # −1 where q̂₁·q̂₂ < 0, else 1
+            sign = one - indicator(decide(dot < 0, _UNDECIDED_SLERP)) * one * 2  # −1 where q̂₁·q̂₂ < 0, else 1
             s2, x2, y2, z2, dot = sign * s2, sign * x2, sign * y2, sign * z2, sign * dot
-        b = (s2, x2, y2, z2)
-        theta = sphere_angle(f, a, b)
-        if f is EXACT:
-            d, a_dot_d = b, dot  # exactly, q̂₂ − (q̂₁·q̂₂) q̂₁ needs no care
+        theta = sphere_angle(f, (s1, x1, y1, z1), (s2, x2, y2, z2))
+        # ê ∝ d − (q̂₁·d) q̂₁ for d = q̂₂ (exactly), or for numbers the smaller of q̂₂ ∓ q̂₁, which
+        # floating point computes exactly where the two nearly cancel (after the flip: q̂₂ − q̂₁).
+        if exact:
+            d0, d1, d2, d3, a_dot_d = s2, x2, y2, z2, dot
         else:
-            toward = f.indicator(dot < 0) * one * 2 - one  # q̂₂ + q̂₁ where they nearly cancel, else q̂₂ − q̂₁: exact in floating point
-            d = (s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1)
-            a_dot_d = s1 * d[0] + x1 * d[1] + y1 * d[2] + z1 * d[3]
-        e = (d[0] - a_dot_d * s1, d[1] - a_dot_d * x1, d[2] - a_dot_d * y1, d[3] - a_dot_d * z1)  # ⟂ q̂₁
-        length = f.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3])
-        degenerate = f.indicator(f.is_zero(length))  # q̂₂ = ±q̂₁: take ê = q̂₁ i, perpendicular to q̂₁
-        r = 1 / (length + degenerate)
-        e = (e[0] * r - degenerate * x1, e[1] * r + degenerate * s1, e[2] * r + degenerate * z1, e[3] * r - degenerate * y1)
-        c, s = f.cos(t * theta), f.sin(t * theta)
-        return c * s1 + s * e[0], c * x1 + s * e[1], c * y1 + s * e[2], c * z1 + s * e[3]
+            toward = -one if shortest else indicator(dot < 0) * one * 2 - one
+            d0, d1, d2, d3 = s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1
+            a_dot_d = s1 * d0 + x1 * d1 + y1 * d2 + z1 * d3
+        e0, e1, e2, e3 = d0 - a_dot_d * s1, d1 - a_dot_d * x1, d2 - a_dot_d * y1, d3 - a_dot_d * z1  # ⟂ q̂₁
+        length = sqrt(e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3)
+        degenerate = indicator(is_zero(length))  # q̂₂ = ±q̂₁: take ê = q̂₁ i = [−x₁, s₁, z₁, −y₁] ⟂ q̂₁
+        c, s = cos(t * theta), sin(t * theta)
+        w = s / (length + degenerate)  # sin tθ / |e|, so that s ê = w e
+        sd = s * degenerate
+        return (c * s1 + w * e0 - sd * x1, c * x1 + w * e1 + sd * s1,
+                c * y1 + w * e2 + sd * z1, c * z1 + w * e3 - sd * y1)
 
     return formula
 
 
 #: The slerp formula for each kind, with and without the short-way flip.
 _SLERP = {(kind, shortest): _slerp_formula(kind, shortest) for kind in (FLOAT, ARRAY, EXACT) for shortest in (True, False)}
+
+
+def _normalising_first(formula):
+    """``formula`` on q̂₁ and q̂₂, normalised on the way from their checked |q₁|², |q₂|² (a batch is read once)."""
+    unit = _normalized(ARRAY)
+
+    def normalising(s1, x1, y1, z1, s2, x2, y2, z2, t, n2_1, n2_2):
+        return formula(*unit(s1, x1, y1, z1, n2_1), *unit(s2, x2, y2, z2, n2_2), t)
+
+    return normalising
+
+
+_SLERP_ANY_NORM = {shortest: _normalising_first(_SLERP[ARRAY, shortest]) for shortest in (True, False)}
 
 
 def _unit_floats(q: Quaternion, what: str) -> tuple:
@@ -305,12 +352,10 @@ def squad(q1, q2, s1, s2, t):
     TypeError
         If t is missing.
     """
-    for q, name in ((q1, "q1"), (q2, "q2"), (s1, "s1"), (s2, "s2")):
-        _unit(as_quaternion(q, name), name)  # every argument is checked, by its own name, first
     t = _parameter(t)
-    along_keys = slerp(as_quaternion(q1, "q1"), as_quaternion(q2, "q2"), t, shortest=False)
-    along_controls = slerp(as_quaternion(s1, "s1"), as_quaternion(s2, "s2"), t, shortest=False)
-    result = slerp(along_keys, along_controls, 2 * t * (1 - t), shortest=False)
+    along_keys = _slerp(q1, q2, t, False, ("q1", "q2"))
+    along_controls = _slerp(s1, s2, t, False, ("s1", "s2"))
+    result = _slerp(along_keys, along_controls, 2 * t * (1 - t), False, ("slerp(q1, q2, t)", "slerp(s1, s2, t)"))
     return _like_input(result, q1, q2, s1, s2)
 
 

@@ -21,7 +21,7 @@ import numpy as np
 import sympy
 
 from . import _kinds
-from ._kinds import ARRAY, EXACT, FLOAT, in_safe_range
+from ._kinds import ARRAY, EXACT, FLOAT, HUGE, TINY, in_safe_range
 
 #: Large batches are computed :data:`BLOCK` quaternions at a time (see :func:`elementwise`).
 #: 16000 float64 numbers are 125 KiB: the formula's temporaries stay in the processor's
@@ -32,7 +32,11 @@ BLOCK = 16000
 _NAMES = ("the scalar part s", "the component x", "the component y", "the component z")
 
 
-def elementwise(formula, *components, stacked: bool = False):
+class UnsafeBlock(Exception):
+    """Raised by :func:`elementwise` when ``check`` refuses the input: the caller then takes its careful path."""
+
+
+def elementwise(formula, *components, stacked: bool = False, prepare=None):
     """Evaluate ``formula(*components)``, one formula for every element, block by block.
 
     ``formula`` takes components (numbers, arrays or sympy expressions) and
@@ -43,7 +47,7 @@ def elementwise(formula, *components, stacked: bool = False):
     blocks of :data:`BLOCK` elements, whose temporaries stay in the processor's
     cache; the numbers are exactly those of one call on the whole batch.
     Sympy expressions, single numbers and small batches are passed straight to
-    ``formula``. The inputs are checked before this is called: formulas do not raise.
+    ``formula``. Formulas never raise: inputs are checked at the boundary.
 
     Parameters
     ----------
@@ -55,36 +59,56 @@ def elementwise(formula, *components, stacked: bool = False):
     stacked : bool
         Return one array with the results on a new last axis, written block by
         block (so a 3×3 matrix needs no separate stacking pass).
+    prepare : callable, optional
+        ``prepare(*components) -> tuple or None``, run on each block (while it is in
+        the cache) before the formula: the validation of the boundary, done in the same
+        pass. It returns values that the formula takes after the components (such as
+        a checked |q|²), or None to refuse the block, which raises :class:`UnsafeBlock`
+        so that the caller can take a slower, careful path (e.g. scaled norms).
     """
     if any(isinstance(c, np.ndarray) and c.ndim and c.dtype != object for c in components):
         shape = np.broadcast_shapes(*(np.shape(c) for c in components))
         size = math.prod(shape)
         if size > 2 * BLOCK:
-            return _in_blocks(formula, components, shape, size, stacked)
+            return _in_blocks(formula, components, shape, size, stacked, prepare)
+    if prepare is not None:
+        extra = prepare(*components)
+        if extra is None:
+            raise UnsafeBlock
+        components = components + extra
     results = formula(*components)
     if stacked:
         return np.stack(np.broadcast_arrays(*results), axis=-1)
     return results
 
 
-def _in_blocks(formula, components, shape, size, stacked):
+def _in_blocks(formula, components, shape, size, stacked, prepare):
     """The loop of :func:`elementwise`: flatten the batch, run ``formula`` on each block, gather."""
     flat = [c if np.ndim(c) == 0 else np.broadcast_to(c, shape).reshape(-1) for c in components]
     out = None
     for start in range(0, size, BLOCK):
         block = slice(start, start + BLOCK)
-        results = formula(*(c if np.ndim(c) == 0 else c[block] for c in flat))
-        if out is None:  # one buffer for all the results: (size, k) when stacked, else k contiguous rows
-            dtype = np.result_type(*results)
-            out = np.empty((size, len(results)) if stacked else (len(results), size), dtype)
+        parts = [c if np.ndim(c) == 0 else c[block] for c in flat]
+        if prepare is not None:
+            extra = prepare(*parts)
+            if extra is None:
+                raise UnsafeBlock
+            parts += extra
+        results = formula(*parts)
+        if out is None:  # one buffer for all the results, k contiguous rows (written fast, without strides)
+            out = np.empty((len(results), size), np.result_type(*results))
         for k, result in enumerate(results):
-            if stacked:
-                out[block, k] = result
-            else:
-                out[k, block] = result
-    if stacked:
-        return out.reshape(shape + (out.shape[-1],))
+            out[k, block] = result
+    if stacked:  # the results on a last axis: a transposed view of the rows, no copy
+        return out.T.reshape(shape + (len(out),))
     return tuple(row.reshape(shape) for row in out)
+
+
+def norm_squared_in_range(s, x, y, z, *others):
+    """A ``prepare`` for :func:`elementwise`: ``(|q|²,)`` of the first four components, or None
+    unless |q|² lies where unscaled formulas are accurate (which also means q ≠ 0)."""
+    n2 = s * s + x * x + y * y + z * z
+    return (n2,) if in_safe_range(n2) else None
 
 
 def _frozen(kind, components):
@@ -172,7 +196,7 @@ class Quaternion:
     __array_ufunc__ = None  # so that ``ndarray * Quaternion`` calls Quaternion.__rmul__
 
     def __init__(self, s, x=0, y=0, z=0):
-        kind, values = _kinds.arguments((s, _NAMES[0]), (x, _NAMES[1]), (y, _NAMES[2]), (z, _NAMES[3]))
+        kind, values = _kinds.arguments((s, _NAMES[0]), (x, _NAMES[1]), (y, _NAMES[2]), (z, _NAMES[3]), copy=True)
         self._c = _frozen(kind, values)
         self._kind = kind
 
@@ -211,23 +235,17 @@ class Quaternion:
     @classmethod
     def from_axis_angle(cls, axis, angle) -> "Quaternion":
         """The rotation quaternion q = [cos θ/2, sin θ/2 v̂] (eq. 88). See :func:`quatbook.rotation.from_axis_angle`."""
-        from .rotation import from_axis_angle
-
-        return from_axis_angle(axis, angle)
+        return _rotation.from_axis_angle(axis, angle)
 
     @classmethod
     def from_matrix(cls, matrix) -> "Quaternion":
         """The unit quaternion of a 3×3 rotation matrix (§8). See :func:`quatbook.rotation.from_matrix`."""
-        from .rotation import from_matrix
-
-        return from_matrix(matrix)
+        return _rotation.from_matrix(matrix)
 
     @classmethod
-    def from_euler(cls, yaw, pitch, roll) -> "Quaternion":
-        """The quaternion of intrinsic z-y′-x″ Euler angles (§8). See :func:`quatbook.rotation.from_euler`."""
-        from .rotation import from_euler
-
-        return from_euler(yaw, pitch, roll)
+    def from_euler(cls, yaw, pitch, roll, seq: str = "ZYX") -> "Quaternion":
+        """The quaternion of three Euler angles (§8), by default intrinsic z-y′-x″. See :func:`quatbook.euler.from_euler`."""
+        return _euler.from_euler(yaw, pitch, roll, seq=seq)
 
     @classmethod
     def identity(cls) -> "Quaternion":
@@ -489,9 +507,20 @@ class Quaternion:
         ValueError
             If q (or any quaternion of a batch) is zero: it has no direction.
         """
+        kind = self._kind
+        if kind is FLOAT:
+            s, x, y, z = self._c
+            n2 = s * s + x * x + y * y + z * z
+            if TINY <= n2 <= HUGE:  # the fast path; else scale first, below
+                r = 1 / math.sqrt(n2)
+                return Quaternion._make(FLOAT, (s * r, x * r, y * r, z * r))
+        elif kind is ARRAY:
+            try:
+                return Quaternion._make(ARRAY, elementwise(_normalized(ARRAY), *self._c, prepare=norm_squared_in_range))
+            except UnsafeBlock:
+                pass
         c, n2 = _direction(self, "cannot normalise the zero quaternion: it has no direction")
-        f = self._kind
-        return Quaternion._make(f, elementwise(_normalized(f), *c, n2))
+        return Quaternion._make(kind, elementwise(_normalized(kind), *c, n2))
 
     def inverse(self) -> "Quaternion":
         """The inverse q⁻¹ = q* / |q|² (eq. 62), so that q q⁻¹ = 1 (eq. 63).
@@ -505,10 +534,21 @@ class Quaternion:
         OverflowError
             If |q| is so small (below about 1e-308) that 1/|q| is not a float.
         """
+        kind = self._kind
+        if kind is FLOAT:
+            s, x, y, z = self._c
+            n2 = s * s + x * x + y * y + z * z
+            if TINY <= n2 <= HUGE:  # the fast path: 1/|q|² cannot overflow
+                return Quaternion._make(FLOAT, _inverse(s, x, y, z, n2))
+        elif kind is ARRAY:
+            try:
+                return Quaternion._make(ARRAY, elementwise(_inverse, *self._c, prepare=norm_squared_in_range))
+            except UnsafeBlock:
+                pass
         c, n2, scale = _direction(self, "the zero quaternion has no inverse (|q|² = 0 in q* / |q|²)", with_scale=True)
-        if scale is None:  # a batch in the safe range: 1/|q|² cannot overflow
-            return Quaternion._make(self._kind, elementwise(_inverse, *c, n2))
-        return _checked(self._kind, elementwise(_inverse, *c, n2 * scale), "q⁻¹")  # q = scale·c: q⁻¹ = c*/(scale |c|²)
+        if scale is None:
+            return Quaternion._make(kind, elementwise(_inverse, *c, n2))
+        return _checked(kind, elementwise(_inverse, *c, n2 * scale), "q⁻¹")  # q = scale·c: q⁻¹ = c*/(scale |c|²)
 
     def dot(self, other: "Quaternion"):
         """The dot product q₁·q₂ = s₁s₂ + x₁x₂ + y₁y₂ + z₁z₂ (eq. 67)."""
@@ -551,9 +591,7 @@ class Quaternion:
 
         With ``rotation=True``, q and −q count as equal, as they stand for the same rotation.
         """
-        from .rotation import isclose
-
-        return isclose(self, other, atol=atol, rotation=rotation)
+        return _rotation.isclose(self, other, atol=atol, rotation=rotation)
 
     def _zero_mask(self):
         """True where q is the zero quaternion (a bool, or a bool array for a batch)."""
@@ -604,27 +642,19 @@ class Quaternion:
     # ----------------------------------------------------------- rotation (§6)
     def rotate(self, v):
         """Rotate ``v[..., 3]``: the vector part of q [0, v] q⁻¹ (eq. 86–88). See :func:`quatbook.rotation.rotate`."""
-        from .rotation import rotate
-
-        return rotate(self, v)
+        return _rotation.rotate(self, v)
 
     def to_matrix(self):
         """The 3×3 rotation matrix of q (the matrix form of eq. 86–88). See :func:`quatbook.rotation.to_matrix`."""
-        from .rotation import to_matrix
-
-        return to_matrix(self)
+        return _rotation.to_matrix(self)
 
     def to_axis_angle(self):
         """The axis v̂ and angle θ with q = ±[cos θ/2, sin θ/2 v̂] (eq. 88 read backwards). See :func:`quatbook.rotation.to_axis_angle`."""
-        from .rotation import to_axis_angle
-
-        return to_axis_angle(self)
+        return _rotation.to_axis_angle(self)
 
     def to_euler(self, seq: str = "ZYX"):
-        """Euler angles of q (§8); by default the intrinsic z-y′-x″ (yaw, pitch, roll). See :func:`quatbook.rotation.to_euler`."""
-        from .rotation import to_euler
-
-        return to_euler(self, seq=seq)
+        """Euler angles of q (§8); by default the intrinsic z-y′-x″ (yaw, pitch, roll). See :func:`quatbook.euler.to_euler`."""
+        return _euler.to_euler(self, seq=seq)
 
 
 # ------------------------------------------------------------------ helpers of the class
@@ -651,7 +681,8 @@ def _stack(kind, components):
 def _check_result(kind, values, what):
     """Raise ``OverflowError`` if a numeric result overflowed (finite input, infinite output)."""
     if kind is FLOAT:
-        if not all(math.isfinite(v) for v in values):
+        # a finite sum means every term is finite; only an infinite one needs a closer look
+        if not math.isfinite(sum(values)) and not all(math.isfinite(v) for v in values):
             raise OverflowError(f"{what} overflows: the result is larger than the largest float (1.8e308).")
     elif kind is ARRAY:
         for v in values:
@@ -738,10 +769,11 @@ def sphere_angle(kind, a, b):
     """
     if kind is EXACT:
         return EXACT.acos(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
-    d = [p - q for p, q in zip(a, b)]
-    h = [p + q for p, q in zip(a, b)]
-    diff = kind.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3])  # unit inputs: no scaling needed
-    total = kind.sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2] + h[3] * h[3])
+    (s1, x1, y1, z1), (s2, x2, y2, z2) = a, b
+    ds, dx, dy, dz = s1 - s2, x1 - x2, y1 - y2, z1 - z2
+    hs, hx, hy, hz = s1 + s2, x1 + x2, y1 + y2, z1 + z2
+    diff = kind.sqrt(ds * ds + dx * dx + dy * dy + dz * dz)  # unit inputs: no scaling needed
+    total = kind.sqrt(hs * hs + hx * hx + hy * hy + hz * hz)
     return 2 * kind.atan2(diff, total)
 
 
@@ -813,15 +845,14 @@ def _logarithm(f, c, n2, scale):
         return _exact_logarithm(s, x, y, z, n2, log_norm)
     vlen = f.hypot(x, y, z)
     angle = f.atan2(vlen, s)  # acos(s/|q|), accurately
+    # v̂ θ as (v / |v|) θ: dividing first keeps a tiny |v| (even a subnormal one) from overflowing θ / |v|.
     if f is FLOAT:
         if vlen == 0:
             return log_norm, (math.pi if s < 0 else 0.0), 0.0, 0.0
-        w = angle / vlen
-        return log_norm, w * x, w * y, w * z
+        return log_norm, x / vlen * angle, y / vlen * angle, z / vlen * angle
     safe = np.where(vlen > 0, vlen, 1.0)
-    w = angle / safe
     negative_real = (vlen == 0) & (s < 0)
-    return log_norm, np.where(negative_real, math.pi, w * x), w * y, w * z
+    return log_norm, np.where(negative_real, math.pi, x / safe * angle), y / safe * angle, z / safe * angle
 
 
 def _exact_logarithm(s, x, y, z, n2, log_norm):
@@ -844,3 +875,8 @@ ONE = Quaternion(1, 0, 0, 0)
 I = Quaternion(0, 1, 0, 0)
 J = Quaternion(0, 0, 1, 0)
 K = Quaternion(0, 0, 0, 1)
+
+# The methods that rotate (q.rotate, q.to_matrix …) are written in rotation.py and euler.py, which build on
+# this module; they are bound here, once, after everything they import from this module exists.
+from . import euler as _euler  # noqa: E402
+from . import rotation as _rotation  # noqa: E402

@@ -2,7 +2,7 @@
 
 Rotations are active: a vector p turns into p′ = q p q⁻¹, with the rotation
 quaternion q = [cos θ/2, sin θ/2 v̂] of eq. 88. Angles are in radians.
-Euler angles live in :mod:`quatbook.euler` (and are re-exported here).
+Euler angles live in :mod:`quatbook.euler`.
 """
 
 from __future__ import annotations
@@ -13,9 +13,10 @@ import numpy as np
 import sympy
 
 from . import _kinds
-from ._kinds import ARRAY, EXACT, FLOAT
+from ._kinds import ARRAY, EXACT, FLOAT, HUGE, TINY
 from .quaternion import (
     Quaternion,
+    UnsafeBlock,
     _check_result,
     _direction,
     _kind_of_pair,
@@ -23,6 +24,7 @@ from .quaternion import (
     _to_exact,
     as_quaternion,
     elementwise,
+    norm_squared_in_range,
     sphere_angle,
 )
 
@@ -188,24 +190,31 @@ def rotate(q, v):
         vx, vy, vz = plain
         if not (math.isfinite(vx) and math.isfinite(vy) and math.isfinite(vz)):
             _kinds.require_finite_array(np.array([vx, vy, vz]), "the vector to rotate")
-        (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
-        return np.array(_rotated(s, x, y, z, n2, vx, vy, vz))
-    (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
+        s, x, y, z = q._c
+        n2 = s * s + x * x + y * y + z * z
+        if not TINY <= n2 <= HUGE:
+            (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
+        return np.array(_rotated(s, x, y, z, vx, vy, vz, n2))
     vx, vy, vz = _kinds.last_axis(v, 3, "the vector to rotate")
     kind, (vx, vy, vz) = _kinds.arguments((vx, "the vector to rotate"), (vy, "the vector to rotate"), (vz, "the vector to rotate"))
     common = _kind_of_pair(q._kind, kind)
-    if common is EXACT and q._kind is not EXACT:
-        (s, x, y, z), n2 = _direction(Quaternion._make(EXACT, _to_exact(q._c, q._kind, "the rotation quaternion")), _ZERO_ROTATION)
-    elif common is EXACT:
-        vx, vy, vz = (_kinds.exact(np.asarray(c) if kind is ARRAY else c, "the vector to rotate") for c in (vx, vy, vz))
     if common is EXACT:
-        return _stack(EXACT, _rotated(s, x, y, z, n2, vx, vy, vz))
-    out = elementwise(_rotated, s, x, y, z, n2, vx, vy, vz, stacked=True)
+        if q._kind is not EXACT:
+            q = Quaternion._make(EXACT, _to_exact(q._c, q._kind, "the rotation quaternion"))
+        else:
+            vx, vy, vz = (_kinds.exact(np.asarray(c) if kind is ARRAY else c, "the vector to rotate") for c in (vx, vy, vz))
+        (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
+        return _stack(EXACT, _rotated(s, x, y, z, vx, vy, vz, n2))
+    try:  # one pass, checking on the way that |q|² needs no scaling
+        out = elementwise(_rotated, *q._c, vx, vy, vz, stacked=True, prepare=norm_squared_in_range)
+    except UnsafeBlock:
+        (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
+        out = elementwise(_rotated, s, x, y, z, vx, vy, vz, n2, stacked=True)
     _check_result(ARRAY, (out,), "the rotated vector")
     return out
 
 
-def _rotated(s, ux, uy, uz, n2, vx, vy, vz):
+def _rotated(s, ux, uy, uz, vx, vy, vz, n2):
     """The components of (s² − u·u) v + 2 (u·v) u + 2 s (u × v), divided by |q|² (see :func:`rotate`)."""
     u_dot_v = ux * vx + uy * vy + uz * vz
     a = (s * s - (ux * ux + uy * uy + uz * uz)) / n2  # (s² − u·u)/|q|²
@@ -255,16 +264,24 @@ def to_matrix(q):
         If q is zero.
     """
     q = as_quaternion(q, "the rotation quaternion")
-    c, n2 = _direction(q, _ZERO_ROTATION)
     if q._kind is FLOAT:
+        s, x, y, z = c = q._c
+        n2 = s * s + x * x + y * y + z * z
+        if not TINY <= n2 <= HUGE:
+            c, n2 = _direction(q, _ZERO_ROTATION)
         return np.array(_matrix_entries(*c, n2)).reshape(3, 3)
-    if q._kind is EXACT:
-        entries = _matrix_entries(*c, n2)
-        if not q.shape:
-            return sympy.Matrix([entries[0:3], entries[3:6], entries[6:9]])
-        nine = _stack(EXACT, entries)
-    else:
-        nine = elementwise(_matrix_entries, *c, n2, stacked=True)
+    if q._kind is ARRAY:
+        try:  # one pass, checking on the way that |q|² needs no scaling
+            nine = elementwise(_matrix_entries, *q._c, stacked=True, prepare=norm_squared_in_range)
+        except UnsafeBlock:
+            c, n2 = _direction(q, _ZERO_ROTATION)
+            nine = elementwise(_matrix_entries, *c, n2, stacked=True)
+        return nine.reshape(nine.shape[:-1] + (3, 3))
+    c, n2 = _direction(q, _ZERO_ROTATION)  # exact input
+    entries = _matrix_entries(*c, n2)
+    if not q.shape:
+        return sympy.Matrix([entries[0:3], entries[3:6], entries[6:9]])
+    nine = _stack(EXACT, entries)
     return nine.reshape(nine.shape[:-1] + (3, 3))
 
 
@@ -539,5 +556,3 @@ def mean_rotation(q, weights=None) -> Quaternion:
         mean = -mean
     return Quaternion(*mean.tolist())
 
-
-from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler  # noqa: E402  (re-exported)

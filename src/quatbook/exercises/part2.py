@@ -14,7 +14,8 @@ import sympy
 
 from ..interpolation import make_continuous, nlerp, slerp, squad_control_points
 from ..quaternion import Quaternion
-from ..rotation import from_axis_angle, from_euler, from_matrix, to_axis_angle, to_matrix
+from ..euler import from_euler
+from ..rotation import from_axis_angle, from_matrix, to_axis_angle, to_matrix
 from . import checker
 
 TOLERANCE = 1e-6

@@ -15,7 +15,8 @@ import numpy as np
 import plotly.graph_objects as go
 
 from ..interactive import LiveSlider, reuse_figure, slider_figure
-from ..rotation import from_axis_angle, from_euler, is_gimbal_locked, to_euler
+from ..euler import from_euler, is_gimbal_locked, to_euler
+from ..rotation import from_axis_angle
 from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
 
 COLOURS = {"yaw": "#1f77b4", "pitch": "#2ca02c", "roll": "#d62728"}
