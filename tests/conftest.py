@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import sympy
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -47,3 +48,89 @@ def unit_quaternions(draw):
 
 
 vectors = hnp.arrays(np.float64, (3,), elements=finite)
+
+
+# ------------------------------------------------------------------ the kinds of value
+#: Three quaternions and a vector, written exactly. Every kind below holds these same numbers.
+#: p and r are not unit (so the laws about norms and inverses mean something); q is a unit rotor.
+EXACT_VALUES = {
+    "p": (sympy.Rational(1, 2), -1, sympy.Rational(3, 2), 2),
+    "q": (sympy.sqrt(2) / 2, 0, sympy.sqrt(2) / 2, 0),
+    "r": (sympy.sqrt(3), -1, 2, sympy.Rational(1, 3)),
+    "v": (1, -2, sympy.Rational(1, 2)),
+}
+
+
+class Kind:
+    """The same quaternions p, q, r and vector v, held as one kind of value.
+
+    ``close(actual, expected, scale)`` is the kind's notion of equality: for exact
+    values the difference simplifies to zero; for numbers it is within the kind's
+    tolerance times ``scale`` (the size of the values compared).
+    """
+
+    def __init__(self, name, p, q, r, v, tolerance):
+        self.name, self.p, self.q, self.r, self.v, self.tolerance = name, p, q, r, v, tolerance
+
+    @property
+    def exact(self) -> bool:
+        return self.name == "exact"
+
+    def __repr__(self):
+        return f"Kind({self.name})"
+
+    @staticmethod
+    def _entries(value):
+        if isinstance(value, Quaternion):
+            return value.as_array()
+        if isinstance(value, sympy.MatrixBase):
+            return np.array(value.tolist(), dtype=object)
+        return np.asarray(value, dtype=object if _has_sympy(value) else None)
+
+    def close(self, actual, expected, scale=1.0) -> bool:
+        a, e = self._entries(actual), self._entries(expected)
+        a, e = np.broadcast_arrays(a, e)
+        if self.exact:
+            return all(_simplifies_to_zero(sympy.sympify(x) - sympy.sympify(y)) for x, y in zip(a.flat, e.flat))
+        error = np.max(np.abs(a.astype(float) - e.astype(float)))
+        return bool(error <= self.tolerance * scale)
+
+
+def _simplifies_to_zero(difference) -> bool:
+    """True when sympy proves ``difference`` = 0 (expanding first: it makes sums of squares of sines collapse)."""
+    if difference == 0:
+        return True
+    expanded = sympy.expand(difference)
+    return expanded == 0 or sympy.simplify(expanded) == 0 or sympy.simplify(difference) == 0
+
+
+def _has_sympy(value) -> bool:
+    return any(isinstance(x, sympy.Basic) for x in np.asarray(value, dtype=object).flat)
+
+
+def _kind(name):
+    from tolerances import CHAIN, FLOAT32
+
+    as_float = {k: np.array([float(c) for c in v]) for k, v in EXACT_VALUES.items()}
+    if name == "exact":
+        p, q, r = (Quaternion(*(sympy.sympify(c) for c in EXACT_VALUES[k])) for k in "pqr")
+        return Kind(name, p, q, r, [sympy.sympify(c) for c in EXACT_VALUES["v"]], 0)
+    if name == "float":
+        p, q, r = (Quaternion(*as_float[k].tolist()) for k in "pqr")
+        return Kind(name, p, q, r, as_float["v"].tolist(), CHAIN)
+    if name == "float32":
+        p, q, r = (Quaternion.from_array(as_float[k].astype(np.float32)) for k in "pqr")
+        return Kind(name, p, q, r, as_float["v"].astype(np.float32), FLOAT32)
+    # a batch of three: each of p, q, r runs through all three values, in a different order
+    rows = [as_float[k] for k in "pqr"]
+    p, q, r = (Quaternion.from_array(np.stack(rows[n:] + rows[:n])) for n in range(3))
+    return Kind(name, p, q, r, np.stack([as_float["v"], -as_float["v"], 2 * as_float["v"]]), CHAIN)
+
+
+KINDS = ["float", "float32", "batch", "exact"]
+
+
+@pytest.fixture(params=KINDS)
+def kind(request):
+    """The same quaternions as one float64 value, float32, a batch of three, and exact sympy values."""
+    return _kind(request.param)

@@ -22,17 +22,18 @@ from quatbook import (
     squad_path,
 )
 from quatbook.symbolic import verify
+from tolerances import CHAIN, FINITE_DIFFERENCE, PEERS, WELL_CONDITIONED
 
 ts = st.floats(min_value=0, max_value=1)
 
 
-def same_rotation(p, q, atol=1e-9):
-    return np.allclose(np.abs(np.sum(np.asarray(p) * np.asarray(q), axis=-1)), 1, atol=atol)
+def same_rotation(p, q, atol=WELL_CONDITIONED):
+    return np.allclose(np.abs(np.sum(np.asarray(p) * np.asarray(q), axis=-1)), 1, rtol=0, atol=atol)
 
 
 @given(unit_quaternions(), unit_quaternions())
 def test_slerp_endpoints(q1, q2):
-    assert np.allclose(slerp(q1, q2, 0).as_array(), q1.as_array(), atol=1e-9)
+    assert np.allclose(slerp(q1, q2, 0).as_array(), q1.as_array(), rtol=0, atol=WELL_CONDITIONED)
     end = slerp(q1, q2, 1)
     assert same_rotation(end.as_array(), q2.as_array())
 
@@ -42,14 +43,14 @@ def test_slerp_is_unit_and_takes_the_short_way(q1, q2, t):
     q = slerp(q1, q2, t)
     assert np.isclose(q.norm(), 1)
     # the short way: the angle travelled from q1 never exceeds 90° in 4D
-    assert q.dot(q1) >= -1e-12
+    assert q.dot(q1) >= -WELL_CONDITIONED
 
 
 @given(unit_quaternions(), unit_quaternions())
 def test_slerp_constant_speed(q1, q2):
     path = slerp(q1, q2, np.linspace(0, 1, 41))
     speed = angular_speed(path, 1 / 40)
-    assert np.allclose(speed, speed.mean(), rtol=1e-6, atol=1e-6)
+    assert np.allclose(speed, speed.mean(), rtol=0, atol=CHAIN * 40)  # an angle error of CHAIN per step of 1/40
 
 
 def test_slerp_against_scipy():
@@ -58,7 +59,7 @@ def test_slerp_against_scipy():
     ours = slerp(q1, q2, t).as_array()
     keys = Rotation.from_quat(np.stack([q1.as_array(), q2.as_array()]), scalar_first=True)
     theirs = Slerp([0, 1], keys)(t).as_quat(scalar_first=True)
-    assert same_rotation(ours, theirs)
+    assert same_rotation(ours, theirs, atol=PEERS)
 
 
 @given(unit_quaternions(), unit_quaternions(), ts)
@@ -66,7 +67,7 @@ def test_power_form_equals_sin_form_eq_96_98(q1, q2, t):
     a = slerp(q1, q2, t, shortest=False).as_array()
     b = slerp_by_power(q1, q2, t).as_array()
     if q1.dot(q2) > -0.999:  # near θ = π the power form picks a different, equally short circle
-        assert np.allclose(a, b, atol=1e-7)
+        assert np.allclose(a, b, rtol=0, atol=CHAIN)
 
 
 def test_power_form_equals_sin_form_symbolically():
@@ -173,7 +174,7 @@ def test_squad_passes_through_keys_and_is_c1():
         # body-frame velocities at slightly different points: compare in the world frame
         w_before_world = before[1].rotate(w_before)
         w_after_world = after[0].rotate(w_after)
-        assert np.allclose(w_before_world, w_after_world, atol=1e-2 * np.linalg.norm(w_after_world))
+        assert np.allclose(w_before_world, w_after_world, rtol=0, atol=FINITE_DIFFERENCE * np.linalg.norm(w_after_world))
 
 
 def test_piecewise_slerp_has_a_kink_at_the_keys():

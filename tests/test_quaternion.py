@@ -9,6 +9,7 @@ from sympy.algebras.quaternion import Quaternion as SympyQuaternion
 from conftest import BASIS, INF, NAN, SHAPES, ZERO, quaternions, random_unit, unit_quaternions
 from quatbook import Quaternion
 from quatbook.symbolic import quaternion_symbols, verify
+from tolerances import CHAIN, EXP_LOG_PER_UNIT, UNIT, WELL_CONDITIONED
 
 i, j, k, one = BASIS["i"], BASIS["j"], BASIS["k"], BASIS["1"]
 
@@ -124,47 +125,48 @@ def test_product_against_sympy_quaternion_oracle():
 
 @given(quaternions(), quaternions(), quaternions())
 def test_associative(p, q, r):
-    assert allclose((p * q) * r, p * (q * r), rtol=1e-9, atol=1e-6)
+    assert allclose((p * q) * r, p * (q * r), rtol=0, atol=CHAIN * p.norm() * q.norm() * r.norm())
 
 
 @given(quaternions(), quaternions(), quaternions())
 def test_distributive(p, q, r):
-    assert allclose(p * (q + r), p * q + p * r, atol=1e-8)
+    assert allclose(p * (q + r), p * q + p * r, rtol=0, atol=CHAIN * p.norm() * (q.norm() + r.norm()))
 
 
 @given(quaternions(), quaternions())
 def test_conjugate_anti_automorphism(p, q):
-    assert allclose((p * q).conjugate(), q.conjugate() * p.conjugate(), atol=1e-8)
+    assert allclose((p * q).conjugate(), q.conjugate() * p.conjugate(), rtol=0, atol=WELL_CONDITIONED * p.norm() * q.norm())
 
 
 @given(quaternions(), quaternions())
 def test_norm_multiplicative(p, q):
-    assert np.isclose((p * q).norm(), p.norm() * q.norm(), rtol=1e-10)
+    assert np.isclose((p * q).norm(), p.norm() * q.norm(), rtol=WELL_CONDITIONED, atol=0)
 
 
 @given(quaternions())
 def test_inverse_law(q):
-    assert allclose(q * q.inverse(), one, atol=1e-9)
-    assert allclose(q.inverse() * q, one, atol=1e-9)
+    assert allclose(q * q.inverse(), one, rtol=0, atol=WELL_CONDITIONED)
+    assert allclose(q.inverse() * q, one, rtol=0, atol=WELL_CONDITIONED)
 
 
 @given(quaternions())
 @settings(max_examples=200)
 def test_exp_log_round_trip(q):
-    assert allclose(q.log().exp(), q, rtol=1e-9, atol=1e-9)
+    assert allclose(q.log().exp(), q, rtol=0, atol=EXP_LOG_PER_UNIT * (1 + abs(np.log(q.norm()))) * q.norm())
 
 
 @given(unit_quaternions())
 def test_log_of_unit_is_pure_eq_93(q):
-    assert abs(q.log().scalar) < 1e-12
+    assert abs(q.log().scalar) <= UNIT
 
 
 @given(quaternions())
 def test_integer_powers_match_products(q):
-    assert allclose(q**2, q * q, rtol=1e-8, atol=1e-8)
-    assert allclose(q**-1, q.inverse(), rtol=1e-8, atol=1e-8)
-    assert allclose(q**0, one, atol=1e-12)  # eq. 94
-    assert allclose(q**1, q, rtol=1e-9, atol=1e-9)  # eq. 95
+    n = q.norm()
+    for power, expected in ((2, q * q), (-1, q.inverse()), (0, one), (1, q)):  # eq. 94, eq. 95
+        size = n**power
+        tol = EXP_LOG_PER_UNIT * (1 + abs(np.log(size))) * size
+        assert allclose(q**power, expected, rtol=0, atol=tol)
 
 
 def test_exp_of_zero_and_negative_real_log_are_finite():
@@ -209,5 +211,5 @@ def test_nan_and_inf_propagate_only_into_algebra_not_rotations():
 def test_log_exp_with_a_vector_part_whose_squares_are_denormal(s):
     """Found by hypothesis: with v = 1.6e-158, √(x²) lost digits and q**1 drifted by 5e-9."""
     q = Quaternion(s, 1.6e-158, 0, 0)
-    assert allclose(q**1, q, rtol=1e-12, atol=1e-15)
-    assert allclose(q.log().exp(), q, rtol=1e-12, atol=1e-15)
+    assert allclose(q**1, q, rtol=CHAIN, atol=UNIT)  # the tiny x comes back as rounding: sin(fl(π)) ≠ 0
+    assert allclose(q.log().exp(), q, rtol=CHAIN, atol=UNIT)

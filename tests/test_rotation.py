@@ -21,6 +21,7 @@ from quatbook import (
     to_matrix,
 )
 from quatbook.symbolic import quaternion_symbols, vector_symbols, verify
+from tolerances import UNIT, WELL_CONDITIONED
 
 SQRT2 = np.sqrt(2)
 
@@ -84,23 +85,24 @@ def test_from_axis_angle_against_scipy_and_non_unit_axis():
 
 @given(unit_quaternions(), vectors)
 def test_rotate_equals_literal_sandwich(q, v):
-    assert np.allclose(rotate(q, v), rotate_by_sandwich(q, v), atol=1e-9)
+    assert np.allclose(rotate(q, v), rotate_by_sandwich(q, v), rtol=0, atol=WELL_CONDITIONED * max(1, np.linalg.norm(v)))
 
 
 @given(unit_quaternions(), vectors)
 def test_double_cover(q, v):
     """q and −q give the same rotation."""
-    assert np.allclose(rotate(q, v), rotate(-q, v), atol=1e-9)
-    assert np.allclose(to_matrix(q), to_matrix(-q), atol=1e-12)
+    assert np.allclose(rotate(q, v), rotate(-q, v), rtol=0, atol=WELL_CONDITIONED * max(1, np.linalg.norm(v)))
+    assert np.allclose(to_matrix(q), to_matrix(-q), rtol=0, atol=UNIT)
 
 
 @given(unit_quaternions())
 def test_matrix_round_trip(q):
     back = from_matrix(to_matrix(q))
-    assert np.isclose(abs(back.dot(q)), 1, atol=1e-9)
+    assert np.isclose(abs(back.dot(q)), 1, rtol=0, atol=WELL_CONDITIONED)
     assert back.scalar >= 0
     r = to_matrix(q)
-    assert np.allclose(r @ r.T, np.eye(3), atol=1e-12) and np.isclose(np.linalg.det(r), 1)
+    assert np.allclose(r @ r.T, np.eye(3), rtol=0, atol=WELL_CONDITIONED)
+    assert np.isclose(np.linalg.det(r), 1, rtol=0, atol=WELL_CONDITIONED)
 
 
 def test_from_matrix_batches_and_all_branches():
@@ -156,14 +158,14 @@ def test_exact_gimbal_lock_is_detected_and_round_trips(pitch):
     for yaw, roll in rng.uniform(-np.pi, np.pi, size=(50, 2)):
         q = from_euler(yaw, pitch, roll)
         back = from_euler(*to_euler(q))
-        assert np.allclose(back.to_matrix(), q.to_matrix(), atol=1e-9)
+        assert np.allclose(back.to_matrix(), q.to_matrix(), rtol=0, atol=WELL_CONDITIONED)
         assert to_euler(q)[2] == 0
 
 
 def test_near_gimbal_lock_round_trips():
     for offset in (1e-4, 1e-6, 1e-8):
         q = from_euler(0.5, np.pi / 2 - offset, 0.2)
-        assert np.allclose(from_euler(*to_euler(q)).to_matrix(), q.to_matrix(), atol=1e-7)
+        assert np.allclose(from_euler(*to_euler(q)).to_matrix(), q.to_matrix(), rtol=0, atol=WELL_CONDITIONED)
 
 
 def test_gimbal_lock_loses_a_degree_of_freedom():
@@ -174,8 +176,9 @@ def test_gimbal_lock_loses_a_degree_of_freedom():
     assert np.allclose(a.to_matrix(), b.to_matrix())
     assert is_gimbal_locked(pitch) and not is_gimbal_locked(0.3)
     yaw, p, roll = to_euler(a)
-    assert np.isclose(p, pitch, atol=1e-6) and roll == 0 and np.isclose(yaw, 0.5)
-    assert np.allclose(from_euler(yaw, p, roll).to_matrix(), a.to_matrix(), atol=1e-6)
+    assert np.isclose(p, pitch, rtol=0, atol=WELL_CONDITIONED) and roll == 0
+    assert np.isclose(yaw, 0.5, rtol=0, atol=WELL_CONDITIONED)
+    assert np.allclose(from_euler(yaw, p, roll).to_matrix(), a.to_matrix(), rtol=0, atol=WELL_CONDITIONED)
 
 
 def test_sandwich_is_pure_length_preserving_rodrigues_symbolically():

@@ -1,8 +1,9 @@
 """The two kinds of value the core computes with, decided once, where a value enters.
 
 * **numeric**: floating-point numbers. float64 by default; float32 is kept end to end
-  when every array argument is float32. Python ints, numpy ints and bools are turned
-  into floats before any arithmetic. A single float64 quaternion is held as four plain
+  when every numpy float argument is float32 (plain Python numbers, lists of them and
+  integer arrays adapt; a float64 array or a float64 quaternion makes the result float64,
+  as in numpy). Python ints, numpy ints and bools are turned into floats before any arithmetic. A single float64 quaternion is held as four plain
   Python floats (the kind :data:`FLOAT`), so one quaternion costs no numpy call;
   anything with a batch shape, or float32, is held as numpy arrays (:data:`ARRAY`).
 * **exact**: sympy expressions (:data:`EXACT`), alone or in object arrays for a batch.
@@ -264,6 +265,12 @@ def _array(value, what: str) -> np.ndarray:
     return array
 
 
+def _is_numpy(value) -> bool:
+    """True for numpy arrays and numpy scalars: their float type counts (NEP 50); plain Python numbers,
+    and lists of them, adapt to the others."""
+    return isinstance(value, (np.ndarray, np.generic))
+
+
 def _has_exact(array) -> bool:
     return array.dtype == object and any(isinstance(e, sympy.Basic) for e in array.flat)
 
@@ -327,7 +334,7 @@ def arguments(*named, dtype=None, copy=False):
         return EXACT, [exact(a, what) for a, (_, what) in zip(arrays, named)]
     # Numbers: float32 survives only if every float array is float32 (plain Python numbers are weak).
     if dtype is None:
-        floats = [a.dtype for a, (v, _) in zip(arrays, named) if a.dtype.kind == "f" and not isinstance(v, float)]
+        floats = [a.dtype for a, (v, _) in zip(arrays, named) if a.dtype.kind == "f" and _is_numpy(v)]
         dtype = np.float32 if floats and all(d == np.float32 for d in floats) else np.float64
     values = []
     for a, (_, what) in zip(arrays, named):
@@ -359,6 +366,21 @@ def plain_floats(value, size: int):
     if kind is np.ndarray and value.shape == (size,) and value.dtype == np.float64:
         return value.tolist()
     return None
+
+
+def named_components(value, size: int, what: str) -> list:
+    """``(component, name)`` pairs of an array_like ``[..., size]``, named "what: x" and so on, for :func:`arguments`."""
+    letters = "sxyz" if size == 4 else "xyz"
+    return [(c, f"{what}: {letter}") for c, letter in zip(last_axis(value, size, what), letters)]
+
+
+def tolerance(atol, what: str = "atol") -> float:
+    """``atol`` as a float, refused unless it is a finite number ≥ 0."""
+    if isinstance(atol, (bool, np.bool_)) or not isinstance(atol, (numbers.Real, np.floating, np.integer)):
+        raise TypeError(f"{what} must be a number (a tolerance); got {_describe(atol)}.")
+    if not (math.isfinite(atol) and atol >= 0):
+        raise ValueError(f"{what} is {atol}: a tolerance must be a finite number ≥ 0.")
+    return float(atol)
 
 
 def last_axis(value, size: int, what: str):

@@ -153,6 +153,7 @@ def to_euler(q, atol: float = 1e-9, seq: str = "ZYX"):
         For exact input: which branch to take at the lock cannot be decided for symbols.
     """
     axes, intrinsic = _parse(seq)
+    atol = _kinds.tolerance(atol)
     q = as_quaternion(q, "the rotation quaternion")
     if q._kind is EXACT:
         raise TypeError(
@@ -160,7 +161,7 @@ def to_euler(q, atol: float = 1e-9, seq: str = "ZYX"):
             "cannot be decided for sympy expressions. Pass floats, e.g. Quaternion(*map(float, q.components))."
         )
     (w, *vector), _ = _direction(q, "the zero quaternion is not a rotation: give a non-zero quaternion")
-    w, vector = np.asarray(w, dtype=float), [np.asarray(v, dtype=float) for v in vector]
+    w, vector = np.asarray(w), [np.asarray(v) for v in vector]  # float64, or float32 kept
     i, j, k = axes if not intrinsic else axes[::-1]
     symmetric = i == k
     if symmetric:
@@ -204,6 +205,7 @@ def is_gimbal_locked(pitch, atol: float = 1e-9, seq: str = "ZYX"):
     Raises ``TypeError`` for exact input (whether cos θ = 0 is a numeric test here).
     """
     axes, _ = _parse(seq)
+    atol = _kinds.tolerance(atol)
     kind, (pitch,) = _kinds.arguments((pitch, "the middle angle"))
     if kind is EXACT:
         raise TypeError("is_gimbal_locked needs numbers: it tests |cos θ| ≤ atol, a numeric tolerance.")

@@ -20,6 +20,7 @@ from .quaternion import (
     UnsafeBlock,
     _direction,
     _to_exact,
+    as_float64_if_float,
     _normalized,
     as_quaternion,
     elementwise,
@@ -49,8 +50,9 @@ def _units_and_t(q1, q2, t, what=("q1", "q2")):
         b_c = _to_exact(b._c, b._kind, what[1])
         t = t if t_kind is EXACT else _kinds.exact(np.asarray(t) if t_kind is ARRAY else t, "t")
         return EXACT, a_c, b_c, t
-    kind = FLOAT if kinds == {FLOAT} else ARRAY
-    return kind, a._c, b._c, t
+    if kinds == {FLOAT}:
+        return FLOAT, a._c, b._c, t
+    return ARRAY, as_float64_if_float(a._kind, a._c), as_float64_if_float(b._kind, b._c), t
 
 
 def _unit(q: Quaternion, what: str) -> Quaternion:
@@ -168,7 +170,7 @@ def slerp(q1, q2, t, shortest: bool = True):
     Examples
     --------
     >>> from quatbook import from_axis_angle
-    >>> slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1]
+    >>> round(slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1], 12)
     0.5
     """
     return _like_input(_slerp(q1, q2, t, shortest, ("q1", "q2")), q1, q2)
@@ -187,7 +189,8 @@ def _slerp(q1, q2, t, shortest, names):
         kind, a, b, t = _units_and_t(a, b, t, names)
         return Quaternion._make(kind, _SLERP[kind, shortest](*a, *b, t))
     try:  # one pass over the batch, normalising q1 and q2 block by block
-        return Quaternion._make(ARRAY, elementwise(_SLERP_ANY_NORM[shortest], *a._c, *b._c, t, prepare=_both_norms_squared))
+        return Quaternion._make(ARRAY, elementwise(_SLERP_ANY_NORM[shortest], *as_float64_if_float(a._kind, a._c),
+                                                   *as_float64_if_float(b._kind, b._c), t, prepare=_both_norms_squared))
     except UnsafeBlock:  # a zero, or a norm that needs scaling: normalise carefully first
         a, b = _unit(a, names[0]), _unit(b, names[1])
         return Quaternion._make(ARRAY, elementwise(_SLERP[ARRAY, shortest], *a._c, *b._c, t))

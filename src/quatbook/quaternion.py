@@ -107,7 +107,8 @@ def _in_blocks(formula, components, shape, size, stacked, prepare):
 def norm_squared_in_range(s, x, y, z, *others):
     """A ``prepare`` for :func:`elementwise`: ``(|q|²,)`` of the first four components, or None
     unless |q|² lies where unscaled formulas are accurate (which also means q ≠ 0)."""
-    n2 = s * s + x * x + y * y + z * z
+    with np.errstate(over="ignore", under="ignore"):  # out of range is found below, and handled by the caller
+        n2 = s * s + x * x + y * y + z * z
     return (n2,) if in_safe_range(n2) else None
 
 
@@ -148,6 +149,14 @@ def _kind_of_pair(a, b):
     if EXACT in (a, b):
         return EXACT
     return ARRAY
+
+
+def as_float64_if_float(kind, components):
+    """A single float64 quaternion (or vector) as numpy float64 scalars, so that meeting a float32
+    batch gives float64, as numpy would for a float64 array (plain floats would leave it float32)."""
+    if kind is FLOAT:
+        return tuple(np.float64(c) for c in components)
+    return components
 
 
 def _to_exact(components, kind, what):
@@ -196,9 +205,7 @@ class Quaternion:
     __array_ufunc__ = None  # so that ``ndarray * Quaternion`` calls Quaternion.__rmul__
 
     def __init__(self, s, x=0, y=0, z=0):
-        kind, values = _kinds.arguments((s, _NAMES[0]), (x, _NAMES[1]), (y, _NAMES[2]), (z, _NAMES[3]), copy=True)
-        self._c = _frozen(kind, values)
-        self._kind = kind
+        self._kind, self._c = _read_components((s, x, y, z), _NAMES)
 
     @classmethod
     def _make(cls, kind, components) -> "Quaternion":
@@ -220,12 +227,14 @@ class Quaternion:
         TypeError
             If the entries are not real numbers or sympy expressions.
         """
-        return cls(*_kinds.last_axis(array, 4, "a quaternion array"))
+        return _named(_kinds.last_axis(array, 4, "the quaternion array"), "the quaternion array")
 
     @classmethod
     def from_scalar_vector(cls, s, v) -> "Quaternion":
         """Build the ordered pair [s, v] of eq. 28 from a scalar and ``v[..., 3]``."""
-        return cls(s, *_kinds.last_axis(v, 3, "the vector part"))
+        kind, c = _read_components((s, *_kinds.last_axis(v, 3, "the vector part")),
+                                   (_NAMES[0], "the vector part: x", "the vector part: y", "the vector part: z"))
+        return cls._make(kind, c)
 
     @classmethod
     def pure(cls, v) -> "Quaternion":
@@ -343,6 +352,8 @@ class Quaternion:
         if kind is EXACT:
             a = _to_exact(a, self._kind, "the left quaternion")
             b = _to_exact(b, other._kind, "the right quaternion")
+        elif kind is ARRAY:
+            a, b = as_float64_if_float(self._kind, a), as_float64_if_float(other._kind, b)
         return kind, a, b
 
     def _with_scalar(self, value):
@@ -407,7 +418,9 @@ class Quaternion:
             if self._kind is FLOAT and other._kind is FLOAT:  # the fast path: plain floats
                 return _checked(FLOAT, hamilton_product(*self._c, *other._c), "q p")
             kind, a, b = self._pair(other)
-            return _checked(kind, elementwise(hamilton_product, *a, *b), "q p")
+            with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported by _checked, below
+                product = elementwise(hamilton_product, *a, *b)
+            return _checked(kind, product, "q p")
         if _is_scalar_like(other):
             kind, (s, x, y, z), lam = self._with_scalar(other)
             return _checked(kind, (s * lam, x * lam, y * lam, z * lam), "λ q")
@@ -710,7 +723,8 @@ def _norm(kind, c):
     """|q| (eq. 56) without overflow or underflow: plain for exact input, scaled for numbers."""
     if kind is FLOAT:
         return math.hypot(*c)
-    (n2,) = elementwise(_norm_squared, *c)
+    with np.errstate(over="ignore", under="ignore"):  # an |q|² out of range is rescaled below
+        (n2,) = elementwise(_norm_squared, *c)
     if kind is EXACT:
         return EXACT.sqrt(n2)
     if in_safe_range(n2):
@@ -738,7 +752,8 @@ def _direction(q, zero_message, with_scale=False):
             c = tuple(v / scale for v in c)
             n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]
         return (c, n2, scale) if with_scale else (c, n2)
-    (n2,) = elementwise(_norm_squared, *c)
+    with np.errstate(over="ignore", under="ignore"):  # an |q|² out of range is rescaled below
+        (n2,) = elementwise(_norm_squared, *c)
     if kind is EXACT:
         zero = np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(np.asarray(n2, dtype=object))
         if np.any(zero):
@@ -781,13 +796,30 @@ def as_quaternion(value, what: str = "the quaternion") -> Quaternion:
     """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion."""
     if isinstance(value, Quaternion):
         return value
-    return Quaternion(*_kinds.last_axis(value, 4, what))
+    return _named(_kinds.last_axis(value, 4, what), what)
+
+
+def _read_components(values, names):
+    """The kind and the frozen components of a new quaternion, each checked under its name."""
+    kind, values = _kinds.arguments(*zip(values, names), copy=True)
+    return kind, _frozen(kind, values)
+
+
+def _named(components, what: str) -> Quaternion:
+    """A Quaternion whose errors name the argument ``what`` as well as the component."""
+    q = object.__new__(Quaternion)
+    q._kind, q._c = _read_components(components, [f"{what}: {name}" for name in _NAMES])
+    return q
 
 
 def _is_zero(value, atol):
+    """True where ``value`` is within ``atol`` of 0 (exactly 0 for exact input): a Python bool for one value."""
+    atol = _kinds.tolerance(atol)
     if isinstance(value, sympy.Basic) or (isinstance(value, np.ndarray) and value.dtype == object):
-        return np.vectorize(lambda v: sympy.simplify(v) == 0, otypes=[bool])(np.asarray(value, dtype=object))[()]
-    return np.abs(value) <= atol
+        result = np.vectorize(lambda v: sympy.simplify(v) == 0, otypes=[bool])(np.asarray(value, dtype=object))
+    else:
+        result = np.abs(value) <= atol
+    return bool(result) if np.ndim(result) == 0 else result
 
 
 # ------------------------------------------------ the formulas, one element at a time

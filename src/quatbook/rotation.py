@@ -22,6 +22,7 @@ from .quaternion import (
     _kind_of_pair,
     _stack,
     _to_exact,
+    as_float64_if_float,
     as_quaternion,
     elementwise,
     norm_squared_in_range,
@@ -84,11 +85,10 @@ def from_axis_angle(axis, angle) -> Quaternion:
             _kinds.require_finite_array(np.array(plain), "the rotation axis")
             _require_nonzero(FLOAT, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
         half = angle / 2
-        weight = math.sin(half) / length
-        return Quaternion._make(FLOAT, (math.cos(half), weight * plain[0], weight * plain[1], weight * plain[2]))
-    ax, ay, az = _kinds.last_axis(axis, 3, "the rotation axis")
-    kind, (ax, ay, az, angle) = _kinds.arguments((ax, "the rotation axis"), (ay, "the rotation axis"),
-                                                 (az, "the rotation axis"), (angle, "the angle"))
+        sin_half = math.sin(half)  # times v/|v|, divided first: a subnormal |v| must not overflow sin/|v|
+        return Quaternion._make(FLOAT, (math.cos(half), plain[0] / length * sin_half,
+                                        plain[1] / length * sin_half, plain[2] / length * sin_half))
+    kind, (ax, ay, az, angle) = _kinds.arguments(*_kinds.named_components(axis, 3, "the rotation axis"), (angle, "the angle"))
     length = kind.hypot(ax, ay, az)
     _require_nonzero(kind, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
     return Quaternion._make(kind, elementwise(_axis_angle_formula(kind), ax, ay, az, length, angle))
@@ -98,8 +98,8 @@ def _axis_angle_formula(f):
     def formula(ax, ay, az, length, angle):
         """The components of [cos θ/2, sin θ/2 v̂] (eq. 88), with v̂ = v/|v|."""
         half = angle / 2
-        weight = f.sin(half) / length
-        return f.cos(half), weight * ax, weight * ay, weight * az
+        sin_half = f.sin(half)  # times v/|v|, divided first: a subnormal |v| must not overflow sin/|v|
+        return f.cos(half), ax / length * sin_half, ay / length * sin_half, az / length * sin_half
 
     return formula
 
@@ -141,8 +141,9 @@ def to_axis_angle(q):
     vlen = f.hypot(x, y, z)
     angle = 2 * f.atan2(vlen, s)
     turning = f.decide(vlen > 0, "to_axis_angle needs to know whether q is the identity")
-    safe = f.where(turning, vlen, 1)
-    axis = (f.where(turning, x / safe, 1), f.where(turning, y / safe, 0), f.where(turning, z / safe, 0))
+    one, zero = (sympy.Integer(1), sympy.Integer(0)) if f is EXACT else (s * 0 + 1, s * 0)  # of q's own type
+    safe = f.where(turning, vlen, one)
+    axis = (f.where(turning, x / safe, one), f.where(turning, y / safe, zero), f.where(turning, z / safe, zero))
     if f is FLOAT:
         axis = tuple(float(a) for a in axis)
     return _stack(f, axis), angle
@@ -194,9 +195,8 @@ def rotate(q, v):
         n2 = s * s + x * x + y * y + z * z
         if not TINY <= n2 <= HUGE:
             (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
-        return np.array(_rotated(s, x, y, z, vx, vy, vz, n2))
-    vx, vy, vz = _kinds.last_axis(v, 3, "the vector to rotate")
-    kind, (vx, vy, vz) = _kinds.arguments((vx, "the vector to rotate"), (vy, "the vector to rotate"), (vz, "the vector to rotate"))
+        return np.array(_rotated(s, x, y, z, vx, vy, vz, 1 / math.sqrt(n2)))
+    kind, (vx, vy, vz) = _kinds.arguments(*_kinds.named_components(v, 3, "the vector to rotate"))
     common = _kind_of_pair(q._kind, kind)
     if common is EXACT:
         if q._kind is not EXACT:
@@ -204,27 +204,38 @@ def rotate(q, v):
         else:
             vx, vy, vz = (_kinds.exact(np.asarray(c) if kind is ARRAY else c, "the vector to rotate") for c in (vx, vy, vz))
         (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
-        return _stack(EXACT, _rotated(s, x, y, z, vx, vy, vz, n2))
+        return _stack(EXACT, _rotated(s, x, y, z, vx, vy, vz, 1 / EXACT.sqrt(n2)))
+    if _kinds._is_numpy(v) and v.dtype == np.float64:  # a float64 array makes a float32 q give float64
+        vx, vy, vz = as_float64_if_float(kind, (vx, vy, vz))
     try:  # one pass, checking on the way that |q|² needs no scaling
-        out = elementwise(_rotated, *q._c, vx, vy, vz, stacked=True, prepare=norm_squared_in_range)
+        out = elementwise(_rotated, *q._c, vx, vy, vz, stacked=True, prepare=_inverse_norm_in_range)
     except UnsafeBlock:
         (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
-        out = elementwise(_rotated, s, x, y, z, vx, vy, vz, n2, stacked=True)
+        out = elementwise(_rotated, s, x, y, z, vx, vy, vz, 1 / np.sqrt(n2), stacked=True)
     _check_result(ARRAY, (out,), "the rotated vector")
     return out
 
 
-def _rotated(s, ux, uy, uz, vx, vy, vz, n2):
-    """The components of (s² − u·u) v + 2 (u·v) u + 2 s (u × v), divided by |q|² (see :func:`rotate`)."""
-    u_dot_v = ux * vx + uy * vy + uz * vz
-    a = (s * s - (ux * ux + uy * uy + uz * uz)) / n2  # (s² − u·u)/|q|²
-    b = 2 * u_dot_v / n2  # 2 (u·v)/|q|²
-    c = 2 * s / n2  # 2 s/|q|²
+def _rotated(s, ux, uy, uz, vx, vy, vz, inverse_norm):
+    """The components of (s² − u·u) v + 2 (u·v) u + 2 s (u × v) for the unit q̂ = [s, u] / |q| (see :func:`rotate`).
+
+    Dividing q by |q| first (``inverse_norm`` = 1/|q|) keeps every term below 2|v|, whatever the size of q.
+    """
+    s, ux, uy, uz = s * inverse_norm, ux * inverse_norm, uy * inverse_norm, uz * inverse_norm
+    a = s * s - (ux * ux + uy * uy + uz * uz)  # s² − u·u
+    b = 2 * (ux * vx + uy * vy + uz * vz)  # 2 (u·v)
+    c = 2 * s
     return (
         a * vx + b * ux + c * (uy * vz - uz * vy),
         a * vy + b * uy + c * (uz * vx - ux * vz),
         a * vz + b * uz + c * (ux * vy - uy * vx),
     )
+
+
+def _inverse_norm_in_range(s, x, y, z, *others):
+    """The ``prepare`` of the one-pass rotate: ``(1/|q|,)``, or None when |q|² needs scaling (or q = 0)."""
+    n2 = norm_squared_in_range(s, x, y, z)
+    return None if n2 is None else (1 / np.sqrt(n2[0]),)
 
 
 def rotate_by_sandwich(q, v):
@@ -239,7 +250,9 @@ def rotate_by_sandwich(q, v):
         If q is zero or v has the wrong shape; NaN and infinity are refused where the quaternions are built.
     """
     q = as_quaternion(q, "the rotation quaternion")
-    return (q * Quaternion.pure(v) * q.inverse()).vector
+    kind, (vx, vy, vz) = _kinds.arguments(*_kinds.named_components(v, 3, "the vector to rotate"))
+    p = Quaternion(0, vx, vy, vz) if kind is not EXACT else Quaternion._make(EXACT, (sympy.Integer(0), vx, vy, vz))
+    return (q * p * q.inverse()).vector
 
 
 # ------------------------------------------------------------------ matrices
@@ -325,6 +338,7 @@ def from_matrix(matrix, atol: float = 1e-6) -> Quaternion:
             "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
             "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
         )
+    atol = _kinds.tolerance(atol)
     m = _kinds._array(matrix, "the rotation matrix")
     if m.ndim < 2 or m.shape[-2:] != (3, 3):
         raise ValueError(f"a rotation matrix must have shape (..., 3, 3); got shape {m.shape}.")
@@ -384,11 +398,8 @@ def rotation_between(a, b) -> Quaternion:
     TypeError
         If exact input leaves open whether the directions are opposite.
     """
-    ax, ay, az = _kinds.last_axis(a, 3, "the first direction")
-    bx, by, bz = _kinds.last_axis(b, 3, "the second direction")
-    kind, (ax, ay, az, bx, by, bz) = _kinds.arguments(
-        (ax, "the first direction"), (ay, "the first direction"), (az, "the first direction"),
-        (bx, "the second direction"), (by, "the second direction"), (bz, "the second direction"))
+    kind, (ax, ay, az, bx, by, bz) = _kinds.arguments(*_kinds.named_components(a, 3, "the first direction"),
+                                                      *_kinds.named_components(b, 3, "the second direction"))
     f = kind
     na, nb = f.hypot(ax, ay, az), f.hypot(bx, by, bz)
     _require_nonzero(kind, na, "the first direction has length zero, so it has no direction")
@@ -439,7 +450,8 @@ def rotation_angle(q1, q2):
     dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
     if kind is EXACT:
         return 2 * EXACT.acos(_kinds._each(sympy.Abs)(dot))
-    sign = kind.where(dot < 0, -1.0, 1.0)
+    one = dot * 0 + 1  # of the components' type: float32 stays float32
+    sign = one - kind.indicator(dot < 0) * one * 2
     return 2 * sphere_angle(kind, a, tuple(sign * c for c in b))
 
 
@@ -465,6 +477,7 @@ def isclose(q1, q2, atol: float = 1e-9, rotation: bool = False):
     ``rotation=True`` treats q and −q as equal, as rotations they are. For exact
     input, closeness is equality: the difference must simplify to zero.
     """
+    atol = _kinds.tolerance(atol)
     a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
     kind, a, b = a._pair(b)
     if kind is EXACT:
@@ -499,14 +512,40 @@ def random_rotations(size=None, seed=None) -> Quaternion:
     seed : int or numpy.random.Generator, optional
         Same seed, same rotations.
     """
-    rng = np.random.default_rng(seed)
-    shape = () if size is None else tuple(int(n) for n in np.atleast_1d(size))
+    rng = np.random.default_rng(_seed(seed))
+    shape = () if size is None else _batch_shape(size)
     u1, u2, u3 = rng.random((3,) + shape)
     a, b = np.sqrt(1 - u1), np.sqrt(u1)
     components = (a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2), b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3))
     if size is None:
         return Quaternion._make(FLOAT, tuple(float(c) for c in components))
     return Quaternion._make(ARRAY, components)
+
+
+def _batch_shape(size) -> tuple:
+    """``size`` (an int or a tuple of ints ≥ 0) as a shape; a TypeError or ValueError naming it otherwise."""
+    entries = size if isinstance(size, tuple) else (size,)
+    for n in entries:
+        if isinstance(n, (float, np.floating)) and not math.isfinite(n):
+            raise ValueError(f"size is {n}: it must be a whole number ≥ 0 (a batch shape).")
+        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)):
+            raise TypeError(f"size must be an int or a tuple of ints (a batch shape); got {size!r}.")
+        if n < 0:
+            raise ValueError(f"size must not be negative; got {size!r}.")
+    return tuple(int(n) for n in entries)
+
+
+def _seed(seed):
+    """``seed`` for numpy's default_rng: None, an int ≥ 0 or a Generator; a TypeError or ValueError naming it otherwise."""
+    if seed is None or isinstance(seed, np.random.Generator):
+        return seed
+    if isinstance(seed, (float, np.floating)) and not math.isfinite(seed):
+        raise ValueError(f"seed is {seed}: it must be None, an int ≥ 0 or a numpy.random.Generator.")
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"seed must be None, an int or a numpy.random.Generator; got {seed!r}.")
+    if seed < 0:
+        raise ValueError(f"seed must not be negative; got {seed!r}.")
+    return int(seed)
 
 
 def mean_rotation(q, weights=None) -> Quaternion:
