@@ -95,6 +95,11 @@ class _Float:
         """1.0 where the condition holds, else 0.0: a number to compute with."""
         return 1.0 if condition else 0.0
 
+    @staticmethod
+    def sign(value, why: str = ""):
+        """−1 where value < 0 (or is −0.0), else +1."""
+        return math.copysign(1.0, value)
+
 
 class _Array:
     """Numbers in numpy arrays (float64 or float32): batches, and float32 single values."""
@@ -118,6 +123,11 @@ class _Array:
     def indicator(condition):
         """1 where the condition holds, else 0 (a bool array: numpy computes with it without changing the float type)."""
         return condition
+
+    @staticmethod
+    def sign(value, why: str = ""):
+        """−1 where value < 0 (or is −0.0), else +1, of value's own float type."""
+        return np.copysign(1, value)
 
     @staticmethod
     def sinc(x):
@@ -178,6 +188,14 @@ class _Exact:
         if isinstance(value, np.ndarray):
             return np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(value)
         return value.is_zero is True
+
+    @staticmethod
+    def sign(value, why: str = ""):
+        """−1 where value < 0, else +1; a TypeError (saying ``why``) where the symbols leave it open."""
+        negative = _Exact.decide(value < 0, why)
+        if isinstance(negative, np.ndarray):
+            return np.where(negative, sympy.Integer(-1), sympy.Integer(1)).astype(object)
+        return sympy.Integer(-1) if negative else sympy.Integer(1)
 
     @staticmethod
     def indicator(condition):

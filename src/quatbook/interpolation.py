@@ -25,7 +25,6 @@ from .quaternion import (
     as_quaternion,
     elementwise,
     norm_squared_in_range,
-    sphere_angle,
 )
 
 
@@ -38,21 +37,69 @@ def _like_input(result: Quaternion, *inputs):
 
 def _units_and_t(q1, q2, t, what=("q1", "q2")):
     """q̂₁, q̂₂ (checked non-zero, normalised) and t, all of one kind: (kind, a, b, t)."""
-    a, b = as_quaternion(q1, what[0]), as_quaternion(q2, what[1])
-    if t is None:
-        raise TypeError("t is missing (None): give the interpolation parameter, a number or an array.")
-    t_kind, (t,) = _kinds.arguments((t, "t"))
-    a = _unit(a, what[0])
-    b = _unit(b, what[1])
-    kinds = {a._kind, b._kind, t_kind}
+    kind, (a, b), t = _units_of_one_kind((q1, q2), what, t)
+    return kind, a, b, t
+
+
+def _units_of_one_kind(quaternions, names, t):
+    """The unit quaternions (checked non-zero, each named in errors) and t, all of one kind:
+    ``(kind, [components of each], t)``. Exact wins over numbers, under the mixing rule."""
+    t_kind, t = _parameter_and_kind(t)
+    units = [_unit(as_quaternion(q, name), name) for q, name in zip(quaternions, names)]
+    kinds = {u._kind for u in units} | {t_kind}
     if EXACT in kinds:
-        a_c = _to_exact(a._c, a._kind, what[0])
-        b_c = _to_exact(b._c, b._kind, what[1])
         t = t if t_kind is EXACT else _kinds.exact(np.asarray(t) if t_kind is ARRAY else t, "t")
-        return EXACT, a_c, b_c, t
+        return EXACT, [_to_exact(u._c, u._kind, name) for u, name in zip(units, names)], t
     if kinds == {FLOAT}:
-        return FLOAT, a._c, b._c, t
-    return ARRAY, as_float64_if_float(a._kind, a._c), as_float64_if_float(b._kind, b._c), t
+        return FLOAT, [u._c for u in units], t
+    return ARRAY, [as_float64_if_float(u._kind, u._c) for u in units], t
+
+
+def _interpolate(formulas, quaternions, names, t):
+    """Run an interpolation formula (``formulas[kind]``, on unit components and t) as a Quaternion.
+
+    A batch is read once: each block is checked and normalised on the way (``prepare``);
+    if a block holds a zero quaternion or one whose norm needs scaling, the careful path
+    normalises everything first and names the argument at fault.
+    """
+    qs = [as_quaternion(q, name) for q, name in zip(quaternions, names)]
+    t_kind, t_value = _parameter_and_kind(t)
+    kinds = {q._kind for q in qs} | {t_kind}
+    if ARRAY in kinds and EXACT not in kinds:
+        components = [c for q in qs for c in as_float64_if_float(q._kind, q._c)]
+        try:
+            return Quaternion._make(ARRAY, elementwise(_normalising_first(formulas[ARRAY], len(qs)), *components,
+                                                       t_value, prepare=_norms_squared))
+        except UnsafeBlock:
+            pass
+    kind, units, t_value = _units_of_one_kind(qs, names, t_value)
+    components = [c for unit in units for c in unit]
+    if kind is ARRAY:
+        return Quaternion._make(ARRAY, elementwise(formulas[ARRAY], *components, t_value))
+    return Quaternion._make(kind, formulas[kind](*components, t_value))
+
+
+def _norms_squared(*components):
+    """The ``prepare`` of :func:`_interpolate`: |q|² of each quaternion (the last component is t), or None."""
+    squares = []
+    for n in range(0, len(components) - 1, 4):
+        n2 = norm_squared_in_range(*components[n:n + 4])
+        if n2 is None:
+            return None
+        squares += n2
+    return tuple(squares)
+
+
+def _normalising_first(formula, count):
+    """``formula`` on ``count`` quaternions normalised on the way, from their checked |q|² (after t)."""
+    unit = _normalized(ARRAY)
+
+    def normalising(*args):
+        components, t, squares = args[:4 * count], args[4 * count], args[4 * count + 1:]
+        units = [c for n in range(count) for c in unit(*components[4 * n:4 * n + 4], squares[n])]
+        return formula(*units, t)
+
+    return normalising
 
 
 def _unit(q: Quaternion, what: str) -> Quaternion:
@@ -182,52 +229,51 @@ def _slerp(q1, q2, t, shortest, names):
             and type(t) in (float, int) and math.isfinite(t):  # the fast path: two plain-float quaternions
         a, b = _unit_floats(q1, names[0]), _unit_floats(q2, names[1])
         return Quaternion._make(FLOAT, _SLERP[FLOAT, shortest](*a, *b, float(t)))
-    a, b = as_quaternion(q1, names[0]), as_quaternion(q2, names[1])
-    t_kind, t = _parameter_and_kind(t)
-    kinds = {a._kind, b._kind, t_kind}
-    if kinds == {FLOAT} or EXACT in kinds:
-        kind, a, b, t = _units_and_t(a, b, t, names)
-        return Quaternion._make(kind, _SLERP[kind, shortest](*a, *b, t))
-    try:  # one pass over the batch, normalising q1 and q2 block by block
-        return Quaternion._make(ARRAY, elementwise(_SLERP_ANY_NORM[shortest], *as_float64_if_float(a._kind, a._c),
-                                                   *as_float64_if_float(b._kind, b._c), t, prepare=_both_norms_squared))
-    except UnsafeBlock:  # a zero, or a norm that needs scaling: normalise carefully first
-        a, b = _unit(a, names[0]), _unit(b, names[1])
-        return Quaternion._make(ARRAY, elementwise(_SLERP[ARRAY, shortest], *a._c, *b._c, t))
-
-
-def _both_norms_squared(s1, x1, y1, z1, s2, x2, y2, z2, t):
-    """The ``prepare`` of the one-pass slerp: (|q₁|², |q₂|²), or None if either needs the careful path."""
-    first, second = norm_squared_in_range(s1, x1, y1, z1), norm_squared_in_range(s2, x2, y2, z2)
-    return None if first is None or second is None else first + second
+    return _interpolate(_SLERPS[shortest], (q1, q2), names, t)
 
 
 def _slerp_formula(f, shortest):
     """The body of :func:`slerp` on unit components, for the kind ``f`` (see its Notes)."""
-    sqrt, cos, sin, indicator, decide, is_zero = f.sqrt, f.cos, f.sin, f.indicator, f.decide, f.is_zero
+    sqrt, cos, sin, atan2, acos = f.sqrt, f.cos, f.sin, f.atan2, getattr(f, "acos", None)
+    sign, indicator, is_zero = f.sign, f.indicator, f.is_zero
     exact = f is EXACT
 
     def formula(s1, x1, y1, z1, s2, x2, y2, z2, t):
         dot = s1 * s2 + x1 * x2 + y1 * y2 + z1 * z2
-        one = dot * 0 + 1  # 1 of the components' own type: integer arithmetic would turn float32 into float64
         if shortest:
-            sign = one - indicator(decide(dot < 0, _UNDECIDED_SLERP)) * one * 2  # −1 where q̂₁·q̂₂ < 0, else 1
-            s2, x2, y2, z2, dot = sign * s2, sign * x2, sign * y2, sign * z2, sign * dot
-        theta = sphere_angle(f, (s1, x1, y1, z1), (s2, x2, y2, z2))
-        # ê ∝ d − (q̂₁·d) q̂₁ for d = q̂₂ (exactly), or for numbers the smaller of q̂₂ ∓ q̂₁, which
-        # floating point computes exactly where the two nearly cancel (after the flip: q̂₂ − q̂₁).
+            flip = sign(dot, _UNDECIDED_SLERP)  # −1 where q̂₁·q̂₂ < 0: use −q̂₂, the same rotation
+            s2, x2, y2, z2, dot = flip * s2, flip * x2, flip * y2, flip * z2, flip * dot
+        # ê ∝ d − (q̂₁·d) q̂₁ for d = q̂₂ (exactly), or for numbers the smaller of q̂₂ ∓ q̂₁, which floating
+        # point computes exactly where the two nearly cancel (after the flip it is always q̂₂ − q̂₁).
         if exact:
+            theta = acos(dot)  # eq. 99, as written
             d0, d1, d2, d3, a_dot_d = s2, x2, y2, z2, dot
         else:
-            toward = -one if shortest else indicator(dot < 0) * one * 2 - one
-            d0, d1, d2, d3 = s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1
+            if shortest:
+                d0, d1, d2, d3 = s2 - s1, x2 - x1, y2 - y1, z2 - z1
+            else:
+                toward = -sign(dot)
+                d0, d1, d2, d3 = s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1
             a_dot_d = s1 * d0 + x1 * d1 + y1 * d2 + z1 * d3
+            # θ = 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|), from |d| and |q̂₁ ± q̂₂|² = 4 − |d|² (the larger one, ≥ 2)
+            dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3
+            near, far = sqrt(dd), sqrt(4 - dd)
+            if shortest:
+                theta = 2 * atan2(near, far)
+            else:
+                long_way = indicator(dot < 0)  # d = q̂₂ + q̂₁: then |q̂₁ − q̂₂| is the far one
+                theta = 2 * atan2(near + long_way * (far - near), far + long_way * (near - far))
         e0, e1, e2, e3 = d0 - a_dot_d * s1, d1 - a_dot_d * x1, d2 - a_dot_d * y1, d3 - a_dot_d * z1  # ⟂ q̂₁
-        length = sqrt(e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3)
-        degenerate = indicator(is_zero(length))  # q̂₂ = ±q̂₁: take ê = q̂₁ i = [−x₁, s₁, z₁, −y₁] ⟂ q̂₁
+        if exact:
+            length = sqrt(e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3)
+        else:  # |e|² = |d|² − (q̂₁·d)², with (q̂₁·d)² at most half of |d|²: no cancellation, and 0 when d = 0
+            length = sqrt(dd - a_dot_d * a_dot_d)
+        degenerate = indicator(is_zero(length))  # q̂₂ = ±q̂₁
         c, s = cos(t * theta), sin(t * theta)
-        w = s / (length + degenerate)  # sin tθ / |e|, so that s ê = w e
-        sd = s * degenerate
+        w = s / (length + degenerate)  # sin tθ / |e|, so that sin tθ ê = w e (and 0, not 0/0, at q̂₂ = q̂₁)
+        if shortest:  # here θ ≤ 90°, so e = 0 only at θ = 0, where sin tθ = 0: ê is never needed
+            return c * s1 + w * e0, c * x1 + w * e1, c * y1 + w * e2, c * z1 + w * e3
+        sd = s * degenerate  # the long way at θ = 180°: ê = q̂₁ i = [−x₁, s₁, z₁, −y₁] ⟂ q̂₁
         return (c * s1 + w * e0 - sd * x1, c * x1 + w * e1 + sd * s1,
                 c * y1 + w * e2 + sd * z1, c * z1 + w * e3 - sd * y1)
 
@@ -238,17 +284,24 @@ def _slerp_formula(f, shortest):
 _SLERP = {(kind, shortest): _slerp_formula(kind, shortest) for kind in (FLOAT, ARRAY, EXACT) for shortest in (True, False)}
 
 
-def _normalising_first(formula):
-    """``formula`` on q̂₁ and q̂₂, normalised on the way from their checked |q₁|², |q₂|² (a batch is read once)."""
-    unit = _normalized(ARRAY)
-
-    def normalising(s1, x1, y1, z1, s2, x2, y2, z2, t, n2_1, n2_2):
-        return formula(*unit(s1, x1, y1, z1, n2_1), *unit(s2, x2, y2, z2, n2_2), t)
-
-    return normalising
+#: The slerp formulas by kind, with (True) and without (False) the short-way flip.
+_SLERPS = {shortest: {kind: _SLERP[kind, shortest] for kind in (FLOAT, ARRAY, EXACT)} for shortest in (True, False)}
 
 
-_SLERP_ANY_NORM = {shortest: _normalising_first(_SLERP[ARRAY, shortest]) for shortest in (True, False)}
+def _squad_formula(f):
+    """Eq. 103 on unit components (q₁, q₂, s₁, s₂, t), three slerps without the flip, in one pass."""
+    slerp_ = _SLERP[f, False]
+
+    def formula(*args):
+        q1, q2, s1, s2, t = args[0:4], args[4:8], args[8:12], args[12:16], args[16]
+        along_keys = slerp_(*q1, *q2, t)
+        along_controls = slerp_(*s1, *s2, t)
+        return slerp_(*along_keys, *along_controls, 2 * t * (1 - t))
+
+    return formula
+
+
+_SQUAD = {kind: _squad_formula(kind) for kind in (FLOAT, ARRAY, EXACT)}
 
 
 def _unit_floats(q: Quaternion, what: str) -> tuple:
@@ -355,10 +408,7 @@ def squad(q1, q2, s1, s2, t):
     TypeError
         If t is missing.
     """
-    t = _parameter(t)
-    along_keys = _slerp(q1, q2, t, False, ("q1", "q2"))
-    along_controls = _slerp(s1, s2, t, False, ("s1", "s2"))
-    result = _slerp(along_keys, along_controls, 2 * t * (1 - t), False, ("slerp(q1, q2, t)", "slerp(s1, s2, t)"))
+    result = _interpolate(_SQUAD, (q1, q2, s1, s2), ("q1", "q2", "s1", "s2"), t)
     return _like_input(result, q1, q2, s1, s2)
 
 

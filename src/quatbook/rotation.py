@@ -299,12 +299,20 @@ def to_matrix(q):
 
 
 def _matrix_entries(s, x, y, z, n2):
-    """The nine entries of R (see :func:`to_matrix`), row by row, given |q|²."""
-    two = 2 / n2  # 2/|q|², so that a non-unit q needs no square root
+    """The nine entries of R (see :func:`to_matrix`), row by row, given |q|².
+
+    Each 2 of the matrix is read as 2/|q|², so that a non-unit q needs no square root;
+    the twelve products 2x·x, 2x·y … are formed once and shared between the entries.
+    """
+    two = 2 / n2
+    tx, ty, tz = two * x, two * y, two * z
+    txx, tyy, tzz = tx * x, ty * y, tz * z
+    txy, txz, tyz = tx * y, tx * z, ty * z
+    tsx, tsy, tsz = tx * s, ty * s, tz * s
     return (
-        1 - two * (y * y + z * z), two * (x * y - s * z), two * (x * z + s * y),
-        two * (x * y + s * z), 1 - two * (x * x + z * z), two * (y * z - s * x),
-        two * (x * z - s * y), two * (y * z + s * x), 1 - two * (x * x + y * y),
+        1 - (tyy + tzz), txy - tsz, txz + tsy,
+        txy + tsz, 1 - (txx + tzz), tyz - tsx,
+        txz - tsy, tyz + tsx, 1 - (txx + tyy),
     )
 
 
