@@ -392,6 +392,17 @@ def named_components(value, size: int, what: str) -> list:
     return [(c, f"{what}: {letter}") for c, letter in zip(last_axis(value, size, what), letters)]
 
 
+def whole_number(value, what: str) -> int:
+    """``value`` as an int ≥ 0 (a count, a size, a seed); a TypeError or ValueError naming ``what`` otherwise."""
+    if isinstance(value, (float, np.floating)) and not math.isfinite(value):
+        raise ValueError(f"{what} is {value}: it must be a whole number ≥ 0.")
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{what} must be an int ≥ 0; got {_describe(value)}.")
+    if value < 0:
+        raise ValueError(f"{what} is {value}: it must not be negative.")
+    return int(value)
+
+
 def tolerance(atol, what: str = "atol") -> float:
     """``atol`` as a float, refused unless it is a finite number ≥ 0."""
     if isinstance(atol, (bool, np.bool_)) or not isinstance(atol, (numbers.Real, np.floating, np.integer)):

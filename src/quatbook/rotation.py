@@ -532,28 +532,14 @@ def random_rotations(size=None, seed=None) -> Quaternion:
 
 def _batch_shape(size) -> tuple:
     """``size`` (an int or a tuple of ints ≥ 0) as a shape; a TypeError or ValueError naming it otherwise."""
-    entries = size if isinstance(size, tuple) else (size,)
-    for n in entries:
-        if isinstance(n, (float, np.floating)) and not math.isfinite(n):
-            raise ValueError(f"size is {n}: it must be a whole number ≥ 0 (a batch shape).")
-        if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)):
-            raise TypeError(f"size must be an int or a tuple of ints (a batch shape); got {size!r}.")
-        if n < 0:
-            raise ValueError(f"size must not be negative; got {size!r}.")
-    return tuple(int(n) for n in entries)
+    return tuple(_kinds.whole_number(n, "size") for n in (size if isinstance(size, tuple) else (size,)))
 
 
 def _seed(seed):
-    """``seed`` for numpy's default_rng: None, an int ≥ 0 or a Generator; a TypeError or ValueError naming it otherwise."""
+    """``seed`` for numpy's default_rng: None, a Generator, or an int ≥ 0 (checked by name)."""
     if seed is None or isinstance(seed, np.random.Generator):
         return seed
-    if isinstance(seed, (float, np.floating)) and not math.isfinite(seed):
-        raise ValueError(f"seed is {seed}: it must be None, an int ≥ 0 or a numpy.random.Generator.")
-    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
-        raise TypeError(f"seed must be None, an int or a numpy.random.Generator; got {seed!r}.")
-    if seed < 0:
-        raise ValueError(f"seed must not be negative; got {seed!r}.")
-    return int(seed)
+    return _kinds.whole_number(seed, "seed")
 
 
 def mean_rotation(q, weights=None) -> Quaternion:
