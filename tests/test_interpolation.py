@@ -208,3 +208,15 @@ def test_make_continuous_and_path_errors():
         squad_path(keys, 3.5)
     with pytest.raises(ValueError, match="at least two keys"):
         squad_path(keys[:1], 0.0)
+
+
+def test_slerp_between_quaternions_one_rounding_apart():
+    """Found by hypothesis: q̂₂ − q̂₁ parallel to q̂₁ (the same direction, norms one rounding apart)
+    made |ê|² = |d|² − (q̂₁·d)² round below 0, and slerp returned NaN. It must return q₁ (= q₂)."""
+    q1 = Quaternion(0, 0.5773502691896258, 0.5773502691896258, 0.5773502691896258)
+    q2 = Quaternion(0, 0.5773502691896257, 0.5773502691896257, 0.5773502691896257)
+    for t in (0.0, 0.5, 1.0, np.linspace(0, 1, 5)):
+        for shortest in (True, False):
+            path = np.atleast_2d(slerp(q1, q2, t, shortest=shortest).as_array())
+            assert np.all(np.isfinite(path))
+            assert np.abs(path - q1.as_array()).max() <= 4e-16

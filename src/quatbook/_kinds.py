@@ -100,6 +100,11 @@ class _Float:
         """−1 where value < 0 (or is −0.0), else +1."""
         return math.copysign(1.0, value)
 
+    @staticmethod
+    def nonnegative(value):
+        """max(value, 0): for a difference that is ≥ 0 in exact arithmetic but may round below 0."""
+        return value if value > 0 else 0.0
+
 
 class _Array:
     """Numbers in numpy arrays (float64 or float32): batches, and float32 single values."""
@@ -128,6 +133,11 @@ class _Array:
     def sign(value, why: str = ""):
         """−1 where value < 0 (or is −0.0), else +1, of value's own float type."""
         return np.copysign(1, value)
+
+    @staticmethod
+    def nonnegative(value):
+        """max(value, 0): for a difference that is ≥ 0 in exact arithmetic but may round below 0."""
+        return np.maximum(value, 0)
 
     @staticmethod
     def sinc(x):

@@ -235,7 +235,7 @@ def _slerp(q1, q2, t, shortest, names):
 def _slerp_formula(f, shortest):
     """The body of :func:`slerp` on unit components, for the kind ``f`` (see its Notes)."""
     sqrt, cos, sin, atan2, acos = f.sqrt, f.cos, f.sin, f.atan2, getattr(f, "acos", None)
-    sign, indicator, is_zero = f.sign, f.indicator, f.is_zero
+    sign, indicator, is_zero, nonnegative = f.sign, f.indicator, f.is_zero, getattr(f, "nonnegative", None)
     exact = f is EXACT
 
     def formula(s1, x1, y1, z1, s2, x2, y2, z2, t):
@@ -266,8 +266,8 @@ def _slerp_formula(f, shortest):
         e0, e1, e2, e3 = d0 - a_dot_d * s1, d1 - a_dot_d * x1, d2 - a_dot_d * y1, d3 - a_dot_d * z1  # ⟂ q̂₁
         if exact:
             length = sqrt(e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3)
-        else:  # |e|² = |d|² − (q̂₁·d)², with (q̂₁·d)² at most half of |d|²: no cancellation, and 0 when d = 0
-            length = sqrt(dd - a_dot_d * a_dot_d)
+        else:  # |e|² = |d|² − (q̂₁·d)²: at most half of |d|² cancels, except where d ∥ q̂₁ and |e| = 0,
+            length = sqrt(nonnegative(dd - a_dot_d * a_dot_d))  # where rounding may leave a tiny negative
         degenerate = indicator(is_zero(length))  # q̂₂ = ±q̂₁
         c, s = cos(t * theta), sin(t * theta)
         w = s / (length + degenerate)  # sin tθ / |e|, so that sin tθ ê = w e (and 0, not 0/0, at q̂₂ = q̂₁)
