@@ -1,12 +1,22 @@
 """Named edge cases and hypothesis strategies shared by the tests (style of quaternionic's conftest)."""
 
+import os
+
 import numpy as np
 import pytest
 import sympy
+from hypothesis import settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from quatbook import Quaternion
+
+# Property tests search at random on a developer's machine, where a new counter-example is news.
+# In CI (CI=true) they replay a fixed sequence of examples instead, so that a run is reproducible
+# and a red CI always means a change broke something; no deadline, since CI machines are shared.
+settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True)
+settings.register_profile("dev", deadline=None)
+settings.load_profile("ci" if os.environ.get("CI") else "dev")
 
 #: Batch shapes every array operation is checked on (as in rowan's tests).
 SHAPES = [(), (1,), (3, 4), (12, 7, 3)]

@@ -53,7 +53,7 @@ from quatbook import (
     to_euler,
     to_matrix,
 )
-from tolerances import CHAIN, PEERS, REFERENCE, STATISTICAL, UNIT, WELL_CONDITIONED
+from tolerances import CHAIN, EPS, PEERS, REFERENCE, STATISTICAL, UNIT, WELL_CONDITIONED
 
 SEQUENCES = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"]
 ALL_SEQUENCES = SEQUENCES + [s.lower() for s in SEQUENCES]
@@ -1190,3 +1190,17 @@ def test_exact_input_gives_sympy_values_object_arrays_and_matrices():
     for result in (q * P_EXACT, q.inverse(), q.normalized(), slerp(q, P_EXACT, Rational(1, 2)), from_euler(pi, 0, 0),
                    from_axis_angle([0, 0, 1], pi / 3), rotation_between([Integer(1), 0, 0], [0, 0, 1])):
         assert isinstance(result, Quaternion) and result.is_symbolic and result.dtype == object
+
+
+# ------------------------------------------------------------------ subnormal vector parts
+def test_subnormal_vector_parts_keep_full_precision():
+    """Found by hypothesis in CI: |v| of a subnormal v is itself subnormal and has lost bits, so
+    v/|v| was not a unit vector to full precision; log q then held π(1 ± 1e-13) and exp(log q)
+    missed q by 2.4e-14. The core divides v by its largest component first (unit_vector)."""
+    q = Quaternion(-1, 2.225073858507e-311, 2.225073858507e-311, 2.225073858507e-311)
+    assert np.abs(q.log().exp().as_array() - q.as_array()).max() <= 4 * EPS
+    for axis in ([1e-310, 1e-310, 0], np.array([[1e-310, 1e-310, 0.0]] * 3), [5e-324, 0, 0]):
+        assert np.all(np.abs(from_axis_angle(axis, 1.0).norm() - 1) <= 2 * EPS)
+    assert abs(rotation_between([1e-310, 1e-310, 0], [0, 1, 0]).norm() - 1) <= 2 * EPS
+    axis, angle = to_axis_angle(Quaternion(1, 1e-310, 1e-310, 0))
+    assert abs(np.linalg.norm(axis) - 1) <= 2 * EPS and np.allclose(axis, [2**-0.5, 2**-0.5, 0], rtol=0, atol=2 * EPS)

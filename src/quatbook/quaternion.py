@@ -875,16 +875,36 @@ def _logarithm(f, c, n2, scale):
         log_norm = log_norm + f.log(scale)
     if f is EXACT:
         return _exact_logarithm(s, x, y, z, n2, log_norm)
-    vlen = f.hypot(x, y, z)
+    ux, uy, uz, vlen = unit_vector(f, x, y, z)  # v̂ and |v|, accurate even for a subnormal v
     angle = f.atan2(vlen, s)  # acos(s/|q|), accurately
-    # v̂ θ as (v / |v|) θ: dividing first keeps a tiny |v| (even a subnormal one) from overflowing θ / |v|.
     if f is FLOAT:
         if vlen == 0:
             return log_norm, (math.pi if s < 0 else 0.0), 0.0, 0.0
-        return log_norm, x / vlen * angle, y / vlen * angle, z / vlen * angle
-    safe = np.where(vlen > 0, vlen, 1.0)
+        return log_norm, ux * angle, uy * angle, uz * angle
     negative_real = (vlen == 0) & (s < 0)
-    return log_norm, np.where(negative_real, math.pi, x / safe * angle), y / safe * angle, z / safe * angle
+    return log_norm, np.where(negative_real, math.pi, ux * angle), uy * angle, uz * angle
+
+
+def unit_vector(f, x, y, z):
+    """The unit vector v̂ = v/|v| and the length |v| of v = (x, y, z), as (x̂, ŷ, ẑ, |v|); (0, 0, 0, 0) for v = 0.
+
+    For numbers, v is first divided by its largest component, which IEEE division does exactly
+    to the last bit even for subnormal components: |v| of a subnormal v is itself subnormal and
+    has lost bits, so v/|v| would not be a unit vector to full precision. Exactly, v/√(v·v).
+    """
+    if f is EXACT:
+        length = f.sqrt(x * x + y * y + z * z)
+        safe = length + f.indicator(f.is_zero(length))
+        return x / safe, y / safe, z / safe, length
+    largest = f.largest(x, y, z)
+    if f is FLOAT and largest > 1e-290:  # the common case: no scaling needed
+        length = math.hypot(x, y, z)
+        return x / length, y / length, z / length, length
+    safe = largest + f.indicator(f.is_zero(largest))
+    xs, ys, zs = x / safe, y / safe, z / safe  # the largest is ±1
+    scaled = f.hypot(xs, ys, zs)
+    unit_safe = scaled + f.indicator(f.is_zero(scaled))
+    return xs / unit_safe, ys / unit_safe, zs / unit_safe, largest * scaled
 
 
 def _exact_logarithm(s, x, y, z, n2, log_norm):

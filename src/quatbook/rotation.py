@@ -27,6 +27,7 @@ from .quaternion import (
     elementwise,
     norm_squared_in_range,
     sphere_angle,
+    unit_vector,
 )
 
 _ZERO_ROTATION = "the zero quaternion is not a rotation: give a non-zero quaternion"
@@ -80,26 +81,29 @@ def from_axis_angle(axis, angle) -> Quaternion:
     plain = _kinds.plain_floats(axis, 3)
     if plain is not None and type(angle) in (float, int):  # the fast path: plain numbers, no numpy
         length = math.hypot(*plain)
-        if length == 0 or not (math.isfinite(length) and math.isfinite(angle)):
-            _kinds.arguments((angle, "the angle"))  # names a NaN or infinite angle
-            _kinds.require_finite_array(np.array(plain), "the rotation axis")
-            _require_nonzero(FLOAT, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
+        if not 1e-290 < length < math.inf or not math.isfinite(angle):  # zero, tiny, non-finite: the general path
+            return _from_axis_angle(axis, angle)
         half = angle / 2
         sin_half = math.sin(half)  # times v/|v|, divided first: a subnormal |v| must not overflow sin/|v|
         return Quaternion._make(FLOAT, (math.cos(half), plain[0] / length * sin_half,
                                         plain[1] / length * sin_half, plain[2] / length * sin_half))
+    return _from_axis_angle(axis, angle)
+
+
+def _from_axis_angle(axis, angle) -> Quaternion:
+    """:func:`from_axis_angle` for any kind of input (the general path)."""
     kind, (ax, ay, az, angle) = _kinds.arguments(*_kinds.named_components(axis, 3, "the rotation axis"), (angle, "the angle"))
-    length = kind.hypot(ax, ay, az)
+    ux, uy, uz, length = unit_vector(kind, ax, ay, az)
     _require_nonzero(kind, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
-    return Quaternion._make(kind, elementwise(_axis_angle_formula(kind), ax, ay, az, length, angle))
+    return Quaternion._make(kind, elementwise(_axis_angle_formula(kind), ux, uy, uz, angle))
 
 
 def _axis_angle_formula(f):
-    def formula(ax, ay, az, length, angle):
-        """The components of [cos θ/2, sin θ/2 v̂] (eq. 88), with v̂ = v/|v|."""
+    def formula(ux, uy, uz, angle):
+        """The components of [cos θ/2, sin θ/2 v̂] (eq. 88), for the unit axis v̂."""
         half = angle / 2
-        sin_half = f.sin(half)  # times v/|v|, divided first: a subnormal |v| must not overflow sin/|v|
-        return f.cos(half), ax / length * sin_half, ay / length * sin_half, az / length * sin_half
+        sin_half = f.sin(half)
+        return f.cos(half), ux * sin_half, uy * sin_half, uz * sin_half
 
     return formula
 
@@ -138,12 +142,11 @@ def to_axis_angle(q):
     q = as_quaternion(q, "the rotation quaternion")
     (s, x, y, z), _ = _direction(q, _ZERO_ROTATION)
     f = q._kind
-    vlen = f.hypot(x, y, z)
+    ux, uy, uz, vlen = unit_vector(f, x, y, z)
     angle = 2 * f.atan2(vlen, s)
     turning = f.decide(vlen > 0, "to_axis_angle needs to know whether q is the identity")
     one, zero = (sympy.Integer(1), sympy.Integer(0)) if f is EXACT else (s * 0 + 1, s * 0)  # of q's own type
-    safe = f.where(turning, vlen, one)
-    axis = (f.where(turning, x / safe, one), f.where(turning, y / safe, zero), f.where(turning, z / safe, zero))
+    axis = (f.where(turning, ux, one), f.where(turning, uy, zero), f.where(turning, uz, zero))
     if f is FLOAT:
         axis = tuple(float(a) for a in axis)
     return _stack(f, axis), angle
@@ -409,10 +412,10 @@ def rotation_between(a, b) -> Quaternion:
     kind, (ax, ay, az, bx, by, bz) = _kinds.arguments(*_kinds.named_components(a, 3, "the first direction"),
                                                       *_kinds.named_components(b, 3, "the second direction"))
     f = kind
-    na, nb = f.hypot(ax, ay, az), f.hypot(bx, by, bz)
+    ax, ay, az, na = unit_vector(f, ax, ay, az)
+    bx, by, bz, nb = unit_vector(f, bx, by, bz)
     _require_nonzero(kind, na, "the first direction has length zero, so it has no direction")
     _require_nonzero(kind, nb, "the second direction has length zero, so it has no direction")
-    ax, ay, az, bx, by, bz = ax / na, ay / na, az / na, bx / nb, by / nb, bz / nb
     hx, hy, hz = ax + bx, ay + by, az + bz  # â + b̂
     cx, cy, cz = ay * hz - az * hy, az * hx - ax * hz, ax * hy - ay * hx  # â × (â + b̂) = â × b̂
     clen = f.hypot(cx, cy, cz)
