@@ -935,7 +935,8 @@ def test_mean_of_symmetric_perturbations_is_the_centre_even_with_flipped_signs()
     deltas = 0.05 * rng.normal(size=(20, 3))
     turns = Quaternion.pure(np.concatenate([deltas, -deltas])).exp()
     samples = (centre * turns).as_array() * rng.choice([-1, 1], size=(40, 1))
-    mean = mean_rotation(samples)
+    mean = mean_rotation(Quaternion.from_array(samples))
+    assert np.array_equal(mean_rotation(samples), mean.as_array())  # plain arrays in, a plain array out
     assert mean.s >= 0
     assert rotation_angle(mean, centre) <= WELL_CONDITIONED
     assert abs(mean.norm() - 1) <= UNIT
@@ -1093,7 +1094,7 @@ def test_single_float64_quaternion_values_and_vectors():
     for result in (SINGLE * UNIT_Q, SINGLE.normalized(), SINGLE.inverse(), SINGLE.exp(), SINGLE.log(), SINGLE ** 0.5,
                    slerp(SINGLE, UNIT_Q, 0.3), nlerp(SINGLE, UNIT_Q, 0.3), from_axis_angle([0, 0, 1], 1.0),
                    from_euler(0.1, 0.2, 0.3), from_matrix(np.eye(3)), rotation_between([1, 0, 0], [0, 1, 0]),
-                   random_rotations(seed=0), mean_rotation([[1, 0, 0, 0], [0, 1, 0, 0]])):
+                   random_rotations(seed=0), mean_rotation(Quaternion.from_array([[1, 0, 0, 0], [0, 1, 0, 0]]))):
         assert isinstance(result, Quaternion) and result.shape == () and result.dtype == np.float64
         assert all(type(c) is float for c in result.components)
     for result, shape in ((rotate(UNIT_Q, [1, 0, 0]), (3,)), (to_matrix(UNIT_Q), (3, 3)), (UNIT_Q.vector, (3,)),
@@ -1204,3 +1205,86 @@ def test_subnormal_vector_parts_keep_full_precision():
     assert abs(rotation_between([1e-310, 1e-310, 0], [0, 1, 0]).norm() - 1) <= 2 * EPS
     axis, angle = to_axis_angle(Quaternion(1, 1e-310, 1e-310, 0))
     assert abs(np.linalg.norm(axis) - 1) <= 2 * EPS and np.allclose(axis, [2**-0.5, 2**-0.5, 0], rtol=0, atol=2 * EPS)
+
+
+# ------------------------------------------------------------------ a second review's findings
+# An adversarial review of core v2 found these; each was a silent wrong answer, a NaN or inf that
+# got out, or an error that named nothing. Each must stay fixed.
+BIG, TINY_Q = 1.7e308, 1e-200
+
+
+def _close(a, b, atol=WELL_CONDITIONED):
+    return np.allclose(np.asarray(a, dtype=float), np.asarray(b, dtype=float), rtol=0, atol=atol)
+
+
+def test_review_huge_and_tiny_inputs_give_right_answers():
+    """Inputs near the ends of the float range: the right answer, or an OverflowError."""
+    assert _close(from_axis_angle([BIG, BIG, 0], 1.0).as_array(), from_axis_angle([1, 1, 0], 1.0).as_array())
+    q = from_axis_angle([1, 2, 3], 0.4)
+    assert rotation_angle(mean_rotation(Quaternion.from_array(np.stack([q.as_array()] * 2)), [BIG, BIG]), q) <= UNIT
+    keys = np.array([from_axis_angle([0, 0, 1], a).as_array() for a in (0, 0.2, 0.4)])
+    keys[1] *= -1
+    assert _close(squad_path(keys * TINY_Q, 0.5), squad_path(keys, 0.5))
+    assert _close(angular_speed([[TINY_Q, 0, 0, 0], [0, TINY_Q, 0, 0]], 1.0), [np.pi])
+    assert _close(rotate_by_sandwich([1e-300, 0, 0, 0], [1e-300, 0, 0]), [1e-300, 0, 0], atol=1e-315)
+    assert _close(rotate_by_sandwich([1e10, 0, 0, 0], [1e300, 0, 0]) / 1e300, [1, 0, 0])
+    inverse = Quaternion(BIG, BIG, 0, 0).inverse()
+    assert _close(inverse.as_array() * BIG, [0.5, -0.5, 0, 0])
+    assert _close(slerp_by_power(Quaternion(1e-300, 0, 0, 0), Quaternion(0, 1e300, 0, 0), 0.5).as_array(),
+                  [2**-0.5, 2**-0.5, 0, 0])
+    assert _close(rotation_between([1, 0, 0], [-1, 1e-310, 0]).as_array(), [5e-311, 0, 0, 1])
+    assert _close(rotation_between([BIG, BIG, 0], [-BIG, 0, BIG]).as_array(),
+                  rotation_between([1, 1, 0], [-1, 0, 1]).as_array())
+    for call in (lambda: Quaternion(BIG, BIG, 0, 0).norm(), lambda: rotate([0, 1, 0, 0], [1.5e308, 0, 0]),
+                 lambda: angular_speed([[1, 0, 0, 0], [0, 1, 0, 0]], 5e-324), lambda: Quaternion(0, BIG, BIG, 0).exp()):
+        with pytest.raises(OverflowError):
+            call()
+
+
+def test_review_refusals_name_what_is_wrong():
+    """Zero keys, zero orientations, huge t, masked arrays, exact matrices and weights, a bad shortest."""
+    cases = [
+        (lambda: angular_speed([[1, 0, 0, 0], [0, 0, 0, 0], [1, 0, 0, 0]], 1.0), ValueError, r"index \(1,\)"),
+        (lambda: slerp_by_power(ONE, [0, 0, 0, 0], 0.5), ValueError, "q2"),
+        (lambda: rotation_angle(ONE, [0, 0, 0, 0]), ValueError, "q2"),
+        (lambda: slerp(ONE, I, np.array([BIG])), ValueError, "t is"),
+        (lambda: squad(ONE, I, J, K, 1e300), ValueError, "t is"),
+        (lambda: slerp(ONE, I, 0.5, shortest="no"), TypeError, "shortest"),
+        (lambda: Quaternion.from_array(np.ma.array([1.0, 5, 0, 0], mask=[0, 1, 0, 0])), TypeError, "masked"),
+        (lambda: from_matrix([[sympy.Integer(1), 0, 0], [0, 1, 0], [0, 0, 1]]), TypeError, "from_matrix"),
+        (lambda: mean_rotation([[1, 0, 0, 0], [0, 1, 0, 0]], [sympy.Rational(1, 3)] * 2), TypeError, "weights"),
+        (lambda: mean_rotation([[1, 0, 0, 0]] * 3, np.ones(2)), ValueError, "one per rotation"),
+        (lambda: mean_rotation([[1, 0, 0, 0]] * 3, [1, -1, 1]), ValueError, "index 1"),
+        (lambda: angular_speed([[1, 0, 0, 0], [0, 1, 0, 0]], sympy.Rational(1, 2)), TypeError, "dt"),
+        (lambda: Quaternion(10**400), ValueError, "scalar part"),
+        (lambda: from_axis_angle([1, 0, 0], 10**400), ValueError, "angle"),
+        (lambda: quatbook.ONE.__init__(2, 0, 0, 0), TypeError, "cannot be changed"),
+    ]
+    for call, error, words in cases:
+        with pytest.raises(error, match=words):
+            call()
+
+
+def test_review_components_cannot_be_made_writeable_again():
+    """A batch's components are read-only views of read-only arrays: numpy refuses to unlock them."""
+    batch = Quaternion.from_array(np.random.default_rng(0).normal(size=(3, 4)))
+    with pytest.raises(ValueError):
+        batch.s.flags.writeable = True
+    assert quatbook.ONE == Quaternion(1, 0, 0, 0)
+
+
+def test_review_types_follow_the_rule():
+    """float64 quaternions stay float64 against float32 scalars; paths keep float32; exact powers stay exact."""
+    q64, f32 = from_axis_angle([1, 2, 3], 0.4), np.float32
+    for result in (q64 * f32(2), q64 + f32(1), q64 / f32(3), q64 ** f32(0.5), lerp(q64, I, f32(0.3))):
+        assert result.dtype == np.float64
+    keys = Quaternion.from_array(np.float32([[1, 0, 0, 0], [0.8, 0.6, 0, 0], [0.6, 0.8, 0, 0]]))
+    assert squad_path(keys, np.float32([0.5, 1.2])).dtype == np.float32
+    assert slerp_path(keys, np.float32([0.5])).dtype == np.float32
+    assert I ** sympy.Rational(1, 2) == Quaternion(sympy.sqrt(2) / 2, sympy.sqrt(2) / 2, 0, 0)
+    assert type(is_gimbal_locked(np.float32(1.0))) is bool
+    assert type(isclose(Quaternion.from_array(np.float32([1, 0, 0, 0])), ONE)) is bool
+    assert make_continuous(np.zeros((0, 4))).shape == (0, 4)
+    assert isinstance(mean_rotation([[1, 0, 0, 0], [0, 1, 0, 0]]), np.ndarray)  # plain arrays in, array out
+    y = sympy.Symbol("y", real=True)
+    assert rotation_between([y, 0, 0], [0, 1, 0]).is_symbolic  # never opposite: no undecidable branch

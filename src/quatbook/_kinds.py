@@ -280,6 +280,9 @@ def _array(value, what: str) -> np.ndarray:
     """A numpy array of ``value``, refusing what is not real numbers (but letting sympy through as objects)."""
     if value is None or isinstance(value, (str, bytes)):
         raise TypeError(_BAD_TYPE.format(what=what, got=_describe(value)))
+    if isinstance(value, np.ma.MaskedArray):
+        raise TypeError(f"{what} is a masked array, whose mask quatbook would ignore: fill it (.filled()) "
+                        "or drop the masked entries (.compressed()) first.")
     try:
         array = np.asarray(value)
     except (ValueError, TypeError) as error:  # ragged lists
@@ -294,9 +297,9 @@ def _array(value, what: str) -> np.ndarray:
 
 
 def _is_numpy(value) -> bool:
-    """True for numpy arrays and numpy scalars: their float type counts (NEP 50); plain Python numbers,
-    and lists of them, adapt to the others."""
-    return isinstance(value, (np.ndarray, np.generic))
+    """True for numpy arrays and numpy scalars, whose float type counts; plain Python numbers, lists
+    of them, and numpy float64 scalars (a subclass of Python's float) adapt to the others."""
+    return isinstance(value, np.ndarray) or (isinstance(value, np.generic) and not isinstance(value, float))
 
 
 def _has_exact(array) -> bool:
@@ -315,7 +318,8 @@ def kind_of(*values):
 
 def first_bad(array) -> tuple | None:
     """The index of the first NaN or infinity in ``array``, or None when all entries are finite."""
-    total = array.sum() if array.ndim else array
+    with np.errstate(over="ignore", invalid="ignore"):  # a sum that overflows is looked at closer below
+        total = array.sum() if array.ndim else array
     if np.isfinite(total):
         return None  # a sum is finite only if every entry is (it may overflow: then look closer)
     bad = np.argwhere(~np.isfinite(array))
@@ -350,7 +354,10 @@ def arguments(*named, dtype=None, copy=False):
     if all(type(v) in (float, int) for v, _ in named):  # the fast path: plain numbers
         values = []
         for v, what in named:
-            v = float(v)
+            try:
+                v = float(v)
+            except OverflowError:  # an int beyond the largest float
+                raise ValueError(f"{what} is an int of {len(str(abs(v)))} digits, beyond the largest float (1.8e308).") from None
             if not math.isfinite(v):
                 raise ValueError(f"{what} is {v}: it must be a finite number.")
             values.append(v)
@@ -386,7 +393,7 @@ def plain_floats(value, size: int):
         for v in value:
             if isinstance(v, float):
                 out.append(float(v))
-            elif type(v) is int:
+            elif type(v) is int and abs(v) < 2**1000:  # a larger int is named by the general path
                 out.append(float(v))
             else:
                 return None

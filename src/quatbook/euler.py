@@ -211,4 +211,4 @@ def is_gimbal_locked(pitch, atol: float = 1e-9, seq: str = "ZYX"):
         raise TypeError("is_gimbal_locked needs numbers: it tests |cos θ| ≤ atol, a numeric tolerance.")
     test = np.abs(np.sin(pitch)) if axes[0] == axes[2] else np.abs(np.cos(pitch))
     locked = test <= atol
-    return bool(locked) if kind is FLOAT else locked
+    return bool(locked) if np.ndim(locked) == 0 else locked

@@ -64,6 +64,11 @@ def _interpolate(formulas, quaternions, names, t):
     """
     qs = [as_quaternion(q, name) for q, name in zip(quaternions, names)]
     t_kind, t_value = _parameter_and_kind(t)
+    if t_kind is not EXACT and np.size(t_value):
+        largest = _LARGEST_T if np.result_type(t_value) != np.float32 else _LARGEST_T32
+        if float(np.max(np.abs(t_value))) > largest:
+            raise ValueError(f"t is {float(np.max(np.abs(t_value))):g} in size: it must be at most {largest:g}, "
+                             "beyond which the angle tθ (and squad's 2t(1 − t)) is no longer a finite float.")
     kinds = {q._kind for q in qs} | {t_kind}
     if ARRAY in kinds and EXACT not in kinds:
         components = [c for q in qs for c in as_float64_if_float(q._kind, q._c)]
@@ -77,6 +82,10 @@ def _interpolate(formulas, quaternions, names, t):
     if kind is ARRAY:
         return Quaternion._make(ARRAY, elementwise(formulas[ARRAY], *components, t_value))
     return Quaternion._make(kind, formulas[kind](*components, t_value))
+
+
+#: The largest |t| that slerp and squad accept (float64, float32): 2t(1 − t) must stay finite.
+_LARGEST_T, _LARGEST_T32 = 1e150, 1e18
 
 
 def _norms_squared(*components):
@@ -225,8 +234,10 @@ def slerp(q1, q2, t, shortest: bool = True):
 
 def _slerp(q1, q2, t, shortest, names):
     """:func:`slerp` returning a Quaternion; ``names`` name q1 and q2 in error messages."""
+    if shortest is not True and shortest is not False:
+        raise TypeError(f"shortest must be True or False; got {shortest!r}.")
     if type(q1) is Quaternion and type(q2) is Quaternion and q1._kind is FLOAT and q2._kind is FLOAT \
-            and type(t) in (float, int) and math.isfinite(t):  # the fast path: two plain-float quaternions
+            and type(t) in (float, int) and abs(t) <= _LARGEST_T:  # the fast path: two plain-float quaternions
         a, b = _unit_floats(q1, names[0]), _unit_floats(q2, names[1])
         return Quaternion._make(FLOAT, _SLERP[FLOAT, shortest](*a, *b, float(t)))
     return _interpolate(_SLERPS[shortest], (q1, q2), names, t)
@@ -321,7 +332,8 @@ def slerp_by_power(q1, q2, t):
     q₁⁻¹q₂ points, with no sign flip, and is equal to :func:`slerp` with
     ``shortest=False``. It also works on sympy quaternions.
     """
-    a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
+    a = _unit(as_quaternion(q1, "q1"), "q1")  # orientations: unit first, as in slerp
+    b = _unit(as_quaternion(q2, "q2"), "q2")
     return _like_input(a * (a.inverse() * b) ** _parameter(t), q1, q2)
 
 
@@ -345,9 +357,15 @@ def make_continuous(keys):
     q = as_quaternion(keys, "the keys")
     if len(q.shape) != 1:
         raise ValueError(f"keys must be a sequence of quaternions with shape (n, 4); got batch shape {q.shape}.")
+    if len(q) == 0:
+        return _like_input(q, keys)
     rows = list(q.as_array())
+    directions = q.as_array() if q.is_symbolic else _unit(q, "the keys").as_array()  # tiny keys: no underflow
+    flipped = False
     for n in range(1, len(rows)):
-        if q._kind.decide(np.dot(rows[n - 1], rows[n]) < 0, "make_continuous needs the sign of q_i · q_(i+1)"):
+        negative = q._kind.decide(np.dot(directions[n - 1], directions[n]) < 0, "make_continuous needs the sign of q_i · q_(i+1)")
+        flipped = flipped != bool(negative)  # q_n is compared with q_(n−1) as it was flipped
+        if flipped:
             rows[n] = -rows[n]
     return _like_input(Quaternion.from_array(np.array(rows)), keys)
 
@@ -422,14 +440,14 @@ def _segments(keys, u):
         raise ValueError("a path needs at least two keys.")
     if u is None:
         raise TypeError("u is missing (None): give the path parameter, a number or an array.")
-    kind, (u,) = _kinds.arguments((u, "the path parameter u"), dtype=np.float64)
+    kind, (u,) = _kinds.arguments((u, "the path parameter u"))
     if kind is EXACT:
         raise TypeError("a path through keys needs a numeric u: the segment index floor(u) is not defined for symbols.")
-    u = np.asarray(u, dtype=float)
+    u = np.asarray(u)
     if np.any(u < 0) or np.any(u > n - 1):
         raise ValueError(f"the path parameter must lie in [0, {n - 1}] for {n} keys.")
-    i = np.minimum(np.floor(u).astype(int), n - 2)
-    return q, i, u - i
+    start = np.minimum(np.floor(u), n - 2)  # of u's own float type, so that t = u − i keeps float32
+    return q, start.astype(int), u - start
 
 
 def squad_path(keys, u):
@@ -472,8 +490,15 @@ def angular_speed(orientations, dt):
     if q.is_symbolic:
         raise TypeError("angular_speed needs numbers: it takes finite differences of a sampled path.")
     kind, (dt,) = _kinds.arguments((dt, "dt"))
-    if kind is EXACT or np.any(np.asarray(dt) <= 0):
+    if kind is EXACT:
+        raise TypeError("angular_speed needs a numeric dt: it takes finite differences of a sampled path.")
+    if np.any(np.asarray(dt) <= 0):
         raise ValueError("dt must be a positive number (the time between samples).")
+    q = _unit(q, "the orientations")  # unit first: the product of tiny or huge neighbours stays representable
     step = q[:-1].conjugate() * q[1:]
     vlen = np.hypot(np.hypot(step.x, step.y), step.z)
-    return 2 * np.arctan2(vlen, np.abs(step.s)) / dt
+    with np.errstate(over="ignore"):
+        speed = 2 * np.arctan2(vlen, np.abs(step.s)) / dt
+    if not np.all(np.isfinite(speed)):
+        raise OverflowError("angular_speed overflows: dt is too small for the angles between the samples.")
+    return speed

@@ -124,8 +124,7 @@ def _frozen(kind, components):
         for c in components:
             a = np.empty(shape, dtype=object)
             a[...] = c
-            a.flags.writeable = False
-            out.append(a)
+            out.append(_read_only_view(a))
         return tuple(out)
     shapes = [np.shape(c) for c in components]
     if not shapes[0] and all(s == () for s in shapes):
@@ -136,10 +135,19 @@ def _frozen(kind, components):
     for c in components:
         if np.shape(c) != shape:
             c = np.broadcast_to(c, shape)  # a read-only view
-        elif c.flags.writeable:
-            c.flags.writeable = False
+        else:
+            c = _read_only_view(c)
         out.append(c)
     return tuple(out)
+
+
+def _read_only_view(array):
+    """A read-only view of a read-only array: numpy refuses to make it writeable again."""
+    if array.flags.writeable:
+        array.flags.writeable = False
+    view = array.view()
+    view.flags.writeable = False
+    return view
 
 
 def _kind_of_pair(a, b):
@@ -205,7 +213,12 @@ class Quaternion:
     __array_ufunc__ = None  # so that ``ndarray * Quaternion`` calls Quaternion.__rmul__
 
     def __init__(self, s, x=0, y=0, z=0):
-        self._kind, self._c = _read_components((s, x, y, z), _NAMES)
+        try:
+            self._c
+        except AttributeError:
+            self._kind, self._c = _read_components((s, x, y, z), _NAMES)
+        else:
+            raise TypeError("a Quaternion cannot be changed once built: make a new one instead.")
 
     @classmethod
     def _make(cls, kind, components) -> "Quaternion":
@@ -364,6 +377,8 @@ class Quaternion:
         if kind is EXACT:
             c = _to_exact(c, self._kind, "the quaternion")
             lam = _kinds.exact(np.asarray(lam) if isinstance(lam, np.ndarray) else lam, "the scalar")
+        elif kind is ARRAY:
+            c = as_float64_if_float(self._kind, c)  # a float64 quaternion keeps float64 against a float32 λ
         return kind, c, lam
 
     def __add__(self, other):
@@ -466,9 +481,11 @@ class Quaternion:
         if isinstance(t, Quaternion):
             raise TypeError("a quaternion can only be raised to a real power t.")
         kind, (t_value,) = _scalar_argument(t, "the exponent t")
+        if kind is EXACT and self._kind is not EXACT:  # an exact power of a whole-number quaternion is exact
+            return Quaternion._make(EXACT, _to_exact(self._c, self._kind, "the quaternion")) ** t_value
         zero = self._zero_mask()
         if not np.any(zero):
-            return (t * self.log()).exp()
+            return (t_value * self.log()).exp()
         if kind is EXACT or self._kind is EXACT:
             positive = EXACT.decide(t_value > 0, "0 ** t is defined only for t > 0")
         else:
@@ -561,7 +578,8 @@ class Quaternion:
         c, n2, scale = _direction(self, "the zero quaternion has no inverse (|q|² = 0 in q* / |q|²)", with_scale=True)
         if scale is None:
             return Quaternion._make(kind, elementwise(_inverse, *c, n2))
-        return _checked(kind, elementwise(_inverse, *c, n2 * scale), "q⁻¹")  # q = scale·c: q⁻¹ = c*/(scale |c|²)
+        # q = scale·c, so q⁻¹ = (c*/|c|²)/scale: divided last, so that a huge scale cannot overflow |c|²·scale
+        return _checked(kind, tuple(v / scale for v in elementwise(_inverse, *c, n2)), "q⁻¹")
 
     def dot(self, other: "Quaternion"):
         """The dot product q₁·q₂ = s₁s₂ + x₁x₂ + y₁y₂ + z₁z₂ (eq. 67)."""
@@ -634,6 +652,10 @@ class Quaternion:
             s = self._c[0]
             if np.any(np.asarray(s) > 709.78):
                 raise OverflowError(f"exp(q) overflows: the scalar part s = {np.max(s)} makes e^s larger than any float.")
+            try:
+                _norm(kind, self._c[1:] + (0 * s,))  # |v|, the angle of cos |v| and sin |v|
+            except OverflowError:
+                raise OverflowError("exp(q) cannot be computed: |v| is beyond the largest float (1.8e308).") from None
         return _checked(kind, _exponential(kind, *self._c), "exp q")
 
     def log(self) -> "Quaternion":
@@ -722,7 +744,9 @@ def _require_nonzero_scalar(kind, lam):
 def _norm(kind, c):
     """|q| (eq. 56) without overflow or underflow: plain for exact input, scaled for numbers."""
     if kind is FLOAT:
-        return math.hypot(*c)
+        norm = math.hypot(*c)
+        _check_result(FLOAT, (norm,), "|q|")
+        return norm
     with np.errstate(over="ignore", under="ignore"):  # an |q|² out of range is rescaled below
         (n2,) = elementwise(_norm_squared, *c)
     if kind is EXACT:
@@ -731,7 +755,10 @@ def _norm(kind, c):
         return np.sqrt(n2)
     m = ARRAY.largest(*c)
     safe = np.where(m > 0, m, 1.0)
-    return m * np.sqrt(_norm_squared(*(x / safe for x in c))[0])
+    with np.errstate(over="ignore"):  # |q| itself may be beyond the largest float: reported just below
+        norm = m * np.sqrt(_norm_squared(*(x / safe for x in c))[0])
+    _check_result(ARRAY, (norm,), "|q|")
+    return norm
 
 
 def _direction(q, zero_message, with_scale=False):
@@ -897,7 +924,7 @@ def unit_vector(f, x, y, z):
         safe = length + f.indicator(f.is_zero(length))
         return x / safe, y / safe, z / safe, length
     largest = f.largest(x, y, z)
-    if f is FLOAT and largest > 1e-290:  # the common case: no scaling needed
+    if f is FLOAT and 1e-290 < largest < 1e290:  # the common case: no scaling needed
         length = math.hypot(x, y, z)
         return x / length, y / length, z / length, length
     safe = largest + f.indicator(f.is_zero(largest))

@@ -79,7 +79,7 @@ def from_axis_angle(axis, angle) -> Quaternion:
     Quaternion(0.7071067811865476, 0, 0, 0.7071067811865475)
     """
     plain = _kinds.plain_floats(axis, 3)
-    if plain is not None and type(angle) in (float, int):  # the fast path: plain numbers, no numpy
+    if plain is not None and (type(angle) is float or (type(angle) is int and abs(angle) < 2**1000)):  # the fast path
         length = math.hypot(*plain)
         if not 1e-290 < length < math.inf or not math.isfinite(angle):  # zero, tiny, non-finite: the general path
             return _from_axis_angle(axis, angle)
@@ -198,7 +198,9 @@ def rotate(q, v):
         n2 = s * s + x * x + y * y + z * z
         if not TINY <= n2 <= HUGE:
             (s, x, y, z), n2 = _direction(q, _ZERO_ROTATION)
-        return np.array(_rotated(s, x, y, z, vx, vy, vz, 1 / math.sqrt(n2)))
+        rotated = _rotated(s, x, y, z, vx, vy, vz, 1 / math.sqrt(n2))
+        _check_result(FLOAT, rotated, "the rotated vector")
+        return np.array(rotated)
     kind, (vx, vy, vz) = _kinds.arguments(*_kinds.named_components(v, 3, "the vector to rotate"))
     common = _kind_of_pair(q._kind, kind)
     if common is EXACT:
@@ -255,6 +257,8 @@ def rotate_by_sandwich(q, v):
     q = as_quaternion(q, "the rotation quaternion")
     kind, (vx, vy, vz) = _kinds.arguments(*_kinds.named_components(v, 3, "the vector to rotate"))
     p = Quaternion(0, vx, vy, vz) if kind is not EXACT else Quaternion._make(EXACT, (sympy.Integer(0), vx, vy, vz))
+    if not q.is_symbolic:  # q/|q| rotates alike, and keeps the two products of tiny or huge q representable
+        q = q.normalized()
     return (q * p * q.inverse()).vector
 
 
@@ -351,6 +355,11 @@ def from_matrix(matrix, atol: float = 1e-6) -> Quaternion:
         )
     atol = _kinds.tolerance(atol)
     m = _kinds._array(matrix, "the rotation matrix")
+    if m.dtype == object:
+        raise TypeError(
+            "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
+            "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
+        )
     if m.ndim < 2 or m.shape[-2:] != (3, 3):
         raise ValueError(f"a rotation matrix must have shape (..., 3, 3); got shape {m.shape}.")
     m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
@@ -418,21 +427,27 @@ def rotation_between(a, b) -> Quaternion:
     _require_nonzero(kind, nb, "the second direction has length zero, so it has no direction")
     hx, hy, hz = ax + bx, ay + by, az + bz  # â + b̂
     cx, cy, cz = ay * hz - az * hy, az * hx - ax * hz, ax * hy - ay * hx  # â × (â + b̂) = â × b̂
-    clen = f.hypot(cx, cy, cz)
+    nx, ny, nz, clen = unit_vector(f, cx, cy, cz)  # n̂, accurate even where â × b̂ is subnormal
     half_sum, half_diff = f.hypot(hx, hy, hz) / 2, f.hypot(ax - bx, ay - by, az - bz) / 2
-    # For opposite directions (â × b̂ = 0 and â ≠ b̂), turn by π about â × x̂, or â × ŷ if â ∥ x̂.
-    use_y = f.decide((np.abs(ax) if f is ARRAY else abs(ax)) > 0.9, "rotation_between")
-    px, py, pz = f.where(use_y, -az, 0), f.where(use_y, 0, az), f.where(use_y, ax, -ay)
-    plen = f.hypot(px, py, pz)
-    has_axis = f.decide(clen > 0, "rotation_between needs to know whether the directions are opposite")
-    safe = f.where(has_axis, clen, 1)
-    w = half_diff / safe
-    wp = half_diff / plen
-    components = (half_sum, f.where(has_axis, w * cx, wp * px), f.where(has_axis, w * cy, wp * py),
-                  f.where(has_axis, w * cz, wp * pz))
+    opposite = f.is_zero(clen)  # â × b̂ = 0: b̂ = â (then half_diff = 0 and any axis will do) or b̂ = −â
+    if f is EXACT:  # decided once; an expression that sympy cannot prove zero counts as non-zero
+        if not np.any(opposite):
+            return Quaternion._make(EXACT, (half_sum, half_diff * nx, half_diff * ny, half_diff * nz))
+        nx, ny, nz = _perpendicular(f, ax, ay, az)
+        return Quaternion._make(EXACT, (half_sum, half_diff * nx, half_diff * ny, half_diff * nz))
+    px, py, pz = _perpendicular(f, ax, ay, az)
+    components = (half_sum, half_diff * f.where(opposite, px, nx), half_diff * f.where(opposite, py, ny),
+                  half_diff * f.where(opposite, pz, nz))
     if f is FLOAT:
         components = tuple(float(c) for c in components)
     return Quaternion._make(kind, components)
+
+
+def _perpendicular(f, ax, ay, az):
+    """A unit vector perpendicular to the unit â: â × x̂ normalised, or â × ŷ where â is nearly along x̂."""
+    use_y = f.decide((np.abs(ax) if f is ARRAY else abs(ax)) > 0.9, "rotation_between")
+    px, py, pz = f.where(use_y, -az, 0 * ax), f.where(use_y, 0 * ax, az), f.where(use_y, ax, -ay)
+    return unit_vector(f, px, py, pz)[:3]
 
 
 # ------------------------------------------------------------------ comparing rotations
@@ -455,8 +470,8 @@ def rotation_angle(q1, q2):
     >>> round(rotation_angle(q, -from_axis_angle([0, 0, 1], 0.8)), 12)
     0.3
     """
-    a = as_quaternion(q1, "q1").normalized()
-    b = as_quaternion(q2, "q2").normalized()
+    a = _named_unit(as_quaternion(q1, "q1"), "q1")
+    b = _named_unit(as_quaternion(q2, "q2"), "q2")
     kind, a, b = a._pair(b)
     dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
     if kind is EXACT:
@@ -472,8 +487,8 @@ def rotation_distance(q1, q2):
     It is 0 for the same rotation (q̂₂ = ±q̂₁) and at most √2; it grows like half of
     :func:`rotation_angle` for nearby rotations (2 sin(ω/4) exactly).
     """
-    a = as_quaternion(q1, "q1").normalized()
-    b = as_quaternion(q2, "q2").normalized()
+    a = _named_unit(as_quaternion(q1, "q1"), "q1")
+    b = _named_unit(as_quaternion(q2, "q2"), "q2")
     kind, a, b = a._pair(b)
     diff = kind.hypot(*(p - q for p, q in zip(a, b)))
     total = kind.hypot(*(p + q for p, q in zip(a, b)))
@@ -500,7 +515,7 @@ def isclose(q1, q2, atol: float = 1e-9, rotation: bool = False):
     close = kind.hypot(*(p - q for p, q in zip(a, b))) <= atol
     if rotation:
         close = close | (kind.hypot(*(p + q for p, q in zip(a, b))) <= atol)
-    return bool(close) if kind is FLOAT else close[()]
+    return bool(close) if np.ndim(close) == 0 else close
 
 
 def allclose(q1, q2, atol: float = 1e-9, rotation: bool = False) -> bool:
@@ -561,8 +576,8 @@ def mean_rotation(q, weights=None) -> Quaternion:
 
     Returns
     -------
-    Quaternion
-        A single unit quaternion, with s ≥ 0.
+    Quaternion or ndarray of shape (4,)
+        A single unit quaternion, with s ≥ 0 (an array if the rotations were given as a plain array).
 
     Raises
     ------
@@ -571,24 +586,44 @@ def mean_rotation(q, weights=None) -> Quaternion:
     TypeError
         For exact input: an eigenvector of a symbolic matrix is not what this needs.
     """
-    q = as_quaternion(q, "the rotations")
-    if q._kind is EXACT:
+    quaternions = as_quaternion(q, "the rotations")
+    if quaternions._kind is EXACT:
         raise TypeError("mean_rotation needs numbers: it takes an eigenvector, which is not exact for symbols.")
-    q = q.normalized()
-    array = np.atleast_2d(q.as_array()).reshape(-1, 4).astype(np.float64)
+    dtype = quaternions.dtype
+    array = np.atleast_2d(_named_unit(quaternions, "the rotations").as_array()).reshape(-1, 4).astype(np.float64)
     if len(array) == 0:
         raise ValueError("mean_rotation needs at least one rotation.")
     if weights is None:
         w = np.ones(len(array))
     else:
-        _, (w,) = _kinds.arguments((weights, "the weights"))
-        w = np.broadcast_to(np.asarray(w, dtype=np.float64).reshape(-1), (len(array),))
-        if np.any(w < 0) or not np.any(w > 0):
-            raise ValueError("the weights must be non-negative and not all zero.")
+        kind, (w,) = _kinds.arguments((weights, "the weights"), dtype=np.float64)
+        if kind is EXACT:
+            raise TypeError("mean_rotation needs numeric weights: it takes an eigenvector, which is not exact for symbols.")
+        w = np.asarray(w, dtype=np.float64).reshape(-1)
+        if w.shape != (len(array),) and w.size != 1:
+            raise ValueError(f"the weights must be one per rotation: {len(array)} rotations, got {w.size} weights.")
+        w = np.broadcast_to(w, (len(array),))
+        if np.any(w < 0):
+            raise ValueError(f"the weights must be non-negative: the weight at index {int(np.argmax(w < 0))} is {w[w < 0][0]}.")
+        if not np.any(w > 0):
+            raise ValueError("the weights must not all be zero.")
+        w = w / w.max()  # only their ratios matter; this keeps Σ w q qᵀ from overflowing
     m = (array * w[:, None]).T @ array
     _, vectors = np.linalg.eigh(m)
     mean = vectors[:, -1]
     if mean[0] < 0:
         mean = -mean
-    return Quaternion(*mean.tolist())
+    return _like_quaternions(Quaternion.from_array(mean.astype(dtype)), q)
 
+
+def _named_unit(q: Quaternion, what: str) -> Quaternion:
+    """q / |q|, with the zero quaternion refused under the argument's name."""
+    try:
+        return q.normalized()
+    except ValueError as error:
+        raise ValueError(f"{what}: {error}") from None
+
+
+def _like_quaternions(result: Quaternion, given):
+    """The return-type rule: a Quaternion, unless the quaternions were given as a plain array."""
+    return result if isinstance(given, Quaternion) else result.as_array()
