@@ -33,16 +33,6 @@ from .quaternion import (
 _ZERO_ROTATION = "the zero quaternion is not a rotation: give a non-zero quaternion"
 
 
-def _common(q: Quaternion, kind, values, what):
-    """q's components and other values, brought to one kind (see the mixing rule of :mod:`quatbook._kinds`)."""
-    common = _kind_of_pair(q._kind, kind)
-    c = q._c
-    if common is EXACT:
-        c = _to_exact(c, q._kind, "the rotation quaternion")
-        values = [_kinds.exact(np.asarray(v) if kind is ARRAY else v, what) for v in values]
-    return common, c, values
-
-
 # ------------------------------------------------------------------ axis and angle
 def from_axis_angle(axis, angle) -> Quaternion:
     """The rotation quaternion q = [cos θ/2, sin θ/2 v̂] (eq. 88).
