@@ -23,29 +23,18 @@ from .quaternion import (
     as_float64_if_float,
     _normalized,
     as_quaternion,
+    like_input,
+    unit_named,
     elementwise,
     norm_squared_in_range,
 )
-
-
-def _like_input(result: Quaternion, *inputs):
-    """Return a Quaternion if any input was one, else an array [..., 4]."""
-    if any(isinstance(q, Quaternion) for q in inputs):
-        return result
-    return result.as_array()
-
-
-def _units_and_t(q1, q2, t, what=("q1", "q2")):
-    """q̂₁, q̂₂ (checked non-zero, normalised) and t, all of one kind: (kind, a, b, t)."""
-    kind, (a, b), t = _units_of_one_kind((q1, q2), what, t)
-    return kind, a, b, t
 
 
 def _units_of_one_kind(quaternions, names, t):
     """The unit quaternions (checked non-zero, each named in errors) and t, all of one kind:
     ``(kind, [components of each], t)``. Exact wins over numbers, under the mixing rule."""
     t_kind, t = _parameter_and_kind(t)
-    units = [_unit(as_quaternion(q, name), name) for q, name in zip(quaternions, names)]
+    units = [unit_named(as_quaternion(q, name), name) for q, name in zip(quaternions, names)]
     kinds = {u._kind for u in units} | {t_kind}
     if EXACT in kinds:
         t = t if t_kind is EXACT else _kinds.exact(np.asarray(t) if t_kind is ARRAY else t, "t")
@@ -111,17 +100,6 @@ def _normalising_first(formula, count):
     return normalising
 
 
-def _unit(q: Quaternion, what: str) -> Quaternion:
-    """q / |q| (eq. 58), with the zero quaternion refused by name."""
-    c, n2 = _direction(q, f"{what} is the zero quaternion, which is no orientation")
-    return Quaternion._make(q._kind, _normalize(q._kind, c, n2))
-
-
-def _normalize(f, c, n2):
-    r = 1 / f.sqrt(n2)
-    return tuple(v * r for v in c)
-
-
 def lerp(q1, q2, t):
     """Plain linear interpolation (1 − t) q₁ + t q₂ (eq. 89 applied to quaternions).
 
@@ -130,7 +108,7 @@ def lerp(q1, q2, t):
     """
     a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
     t = _parameter(t)
-    return _like_input((1 - t) * a + t * b, q1, q2)
+    return like_input((1 - t) * a + t * b, q1, q2)
 
 
 def _parameter(t, name="t"):
@@ -160,7 +138,7 @@ def nlerp(q1, q2, t, shortest: bool = True):
     TypeError
         If exact input leaves the sign of q₁·q₂ open (pass ``shortest=False``).
     """
-    kind, a, b, t = _units_and_t(q1, q2, t)
+    kind, (a, b), t = _units_of_one_kind((q1, q2), ("q1", "q2"), t)
     if shortest:
         dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
         one = dot * 0 + 1  # of the components' type (float32 stays float32)
@@ -171,7 +149,7 @@ def nlerp(q1, q2, t, shortest: bool = True):
         result = mixed.normalized()
     except ValueError as error:
         raise ValueError(f"nlerp passes through the zero quaternion here (q₂ = −q₁ at t = ½): {error}") from None
-    return _like_input(result, q1, q2)
+    return like_input(result, q1, q2)
 
 
 _UNDECIDED = (
@@ -229,7 +207,7 @@ def slerp(q1, q2, t, shortest: bool = True):
     >>> round(slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1], 12)
     0.5
     """
-    return _like_input(_slerp(q1, q2, t, shortest, ("q1", "q2")), q1, q2)
+    return like_input(_slerp(q1, q2, t, shortest, ("q1", "q2")), q1, q2)
 
 
 def _slerp(q1, q2, t, shortest, names):
@@ -320,7 +298,7 @@ def _unit_floats(q: Quaternion, what: str) -> tuple:
     s, x, y, z = q._c
     n2 = s * s + x * x + y * y + z * z
     if not _kinds.in_safe_range(n2):
-        return _unit(q, what)._c
+        return unit_named(q, what)._c
     r = 1 / math.sqrt(n2)
     return s * r, x * r, y * r, z * r
 
@@ -332,9 +310,9 @@ def slerp_by_power(q1, q2, t):
     q₁⁻¹q₂ points, with no sign flip, and is equal to :func:`slerp` with
     ``shortest=False``. It also works on sympy quaternions.
     """
-    a = _unit(as_quaternion(q1, "q1"), "q1")  # orientations: unit first, as in slerp
-    b = _unit(as_quaternion(q2, "q2"), "q2")
-    return _like_input(a * (a.inverse() * b) ** _parameter(t), q1, q2)
+    a = unit_named(as_quaternion(q1, "q1"), "q1")  # orientations: unit first, as in slerp
+    b = unit_named(as_quaternion(q2, "q2"), "q2")
+    return like_input(a * (a.inverse() * b) ** _parameter(t), q1, q2)
 
 
 def make_continuous(keys):
@@ -358,16 +336,16 @@ def make_continuous(keys):
     if len(q.shape) != 1:
         raise ValueError(f"keys must be a sequence of quaternions with shape (n, 4); got batch shape {q.shape}.")
     if len(q) == 0:
-        return _like_input(q, keys)
+        return like_input(q, keys)
     rows = list(q.as_array())
-    directions = q.as_array() if q.is_symbolic else _unit(q, "the keys").as_array()  # tiny keys: no underflow
+    directions = q.as_array() if q.is_symbolic else unit_named(q, "the keys").as_array()  # tiny keys: no underflow
     flipped = False
     for n in range(1, len(rows)):
         negative = q._kind.decide(np.dot(directions[n - 1], directions[n]) < 0, "make_continuous needs the sign of q_i · q_(i+1)")
         flipped = flipped != bool(negative)  # q_n is compared with q_(n−1) as it was flipped
         if flipped:
             rows[n] = -rows[n]
-    return _like_input(Quaternion.from_array(np.array(rows)), keys)
+    return like_input(Quaternion.from_array(np.array(rows)), keys)
 
 
 def squad_control_points(keys):
@@ -399,14 +377,14 @@ def squad_control_points(keys):
         raise ValueError(f"keys must be a sequence of quaternions with shape (n, 4); got batch shape {q.shape}.")
     _direction(q, "a key is the zero quaternion, which is no orientation")
     if len(q) <= 2:
-        return _like_input(q, keys)
+        return like_input(q, keys)
     previous, current, following = q[:-2], q[1:-1], q[2:]
     inverse = current.inverse()
     minus_quarter = sympy.Rational(-1, 4) if q.is_symbolic else -0.25
     tangent = ((following * inverse).log() + (previous * inverse).log()) * minus_quarter
     controls = q.as_array()
     controls[1:-1] = (tangent.exp() * current).as_array()
-    return _like_input(Quaternion.from_array(controls), keys)
+    return like_input(Quaternion.from_array(controls), keys)
 
 
 def squad(q1, q2, s1, s2, t):
@@ -427,7 +405,7 @@ def squad(q1, q2, s1, s2, t):
         If t is missing.
     """
     result = _interpolate(_SQUAD, (q1, q2, s1, s2), ("q1", "q2", "s1", "s2"), t)
-    return _like_input(result, q1, q2, s1, s2)
+    return like_input(result, q1, q2, s1, s2)
 
 
 def _segments(keys, u):
@@ -461,7 +439,7 @@ def squad_path(keys, u):
     q, i, t = _segments(keys, u)
     s = as_quaternion(squad_control_points(q))
     result = squad(q[i], q[i + 1], s[i], s[i + 1], t)
-    return _like_input(result, keys)
+    return like_input(result, keys)
 
 
 def slerp_path(keys, u):
@@ -470,7 +448,7 @@ def slerp_path(keys, u):
     Continuous, but its angular velocity jumps at every key: the kink that SQUAD removes.
     """
     q, i, t = _segments(keys, u)
-    return _like_input(slerp(q[i], q[i + 1], t), keys)
+    return like_input(slerp(q[i], q[i + 1], t), keys)
 
 
 def angular_speed(orientations, dt):
@@ -494,7 +472,7 @@ def angular_speed(orientations, dt):
         raise TypeError("angular_speed needs a numeric dt: it takes finite differences of a sampled path.")
     if np.any(np.asarray(dt) <= 0):
         raise ValueError("dt must be a positive number (the time between samples).")
-    q = _unit(q, "the orientations")  # unit first: the product of tiny or huge neighbours stays representable
+    q = unit_named(q, "the orientations")  # unit first: the product of tiny or huge neighbours stays representable
     step = q[:-1].conjugate() * q[1:]
     vlen = np.hypot(np.hypot(step.x, step.y), step.z)
     with np.errstate(over="ignore"):

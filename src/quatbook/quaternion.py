@@ -463,7 +463,7 @@ class Quaternion:
             )
         if _is_scalar_like(other):
             kind, (s, x, y, z), lam = self._with_scalar(other)
-            _require_nonzero_scalar(kind, lam)
+            require_nonzero(kind, lam, "cannot divide a quaternion by zero")
             return _checked(kind, (s / lam, x / lam, y / lam, z / lam), "q / λ")
         return NotImplemented
 
@@ -504,8 +504,7 @@ class Quaternion:
             return NotImplemented
         if EXACT in (self._kind, other._kind):
             _, a, b = self._pair(other)
-            same = np.vectorize(lambda d: sympy.simplify(d) == 0, otypes=[bool])
-            return all(bool(np.all(same(np.asarray(p - q, dtype=object)))) for p, q in zip(a, b))
+            return all(np.all(simplifies_to_zero(p - q)) for p, q in zip(a, b))
         return bool(np.array_equal(self.as_array(), other.as_array()))
 
     __hash__ = None
@@ -733,12 +732,12 @@ def _checked(kind, components, what) -> Quaternion:
     return Quaternion._make(kind, components)
 
 
-def _require_nonzero_scalar(kind, lam):
-    if kind is EXACT:
-        if np.any(np.vectorize(lambda v: v.is_zero is True)(np.asarray(lam, dtype=object))):
-            raise ValueError("cannot divide a quaternion by zero.")
-    elif np.any(np.asarray(lam) == 0):
-        raise ValueError("cannot divide a quaternion by zero.")
+def require_nonzero(kind, value, message):
+    """Raise ``ValueError(message)``, naming the first index of a batch, where ``value`` is zero
+    (for exact input: provably zero)."""
+    zero = kind.is_zero(value)
+    if np.any(zero):
+        raise ValueError(message + _at_first(zero) + ".")
 
 
 def _norm(kind, c):
@@ -782,16 +781,12 @@ def _direction(q, zero_message, with_scale=False):
     with np.errstate(over="ignore", under="ignore"):  # an |q|² out of range is rescaled below
         (n2,) = elementwise(_norm_squared, *c)
     if kind is EXACT:
-        zero = np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(np.asarray(n2, dtype=object))
-        if np.any(zero):
-            raise ValueError(zero_message + _at_first(zero) + ".")
+        require_nonzero(EXACT, n2, zero_message)
         return (c, n2, sympy.Integer(1)) if with_scale else (c, n2)
     scale = None
     if not in_safe_range(n2):
         scale = ARRAY.largest(*c)
-        zero = scale == 0
-        if np.any(zero):
-            raise ValueError(zero_message + _at_first(zero) + ".")
+        require_nonzero(ARRAY, scale, zero_message)
         c = tuple(v / scale for v in c)
         (n2,) = elementwise(_norm_squared, *c)
     return (c, n2, scale) if with_scale else (c, n2)
@@ -819,6 +814,19 @@ def sphere_angle(kind, a, b):
     return 2 * kind.atan2(diff, total)
 
 
+def like_input(result: Quaternion, *inputs):
+    """The return-type rule: a Quaternion if any quaternion argument was one, else an array [..., 4]."""
+    if any(isinstance(q, Quaternion) for q in inputs):
+        return result
+    return result.as_array()
+
+
+def unit_named(q: Quaternion, what: str) -> Quaternion:
+    """q / |q| (eq. 58) for a quaternion meant as an orientation, refusing zero under the argument's name."""
+    c, n2 = _direction(q, f"{what} is the zero quaternion, which is no orientation")
+    return Quaternion._make(q._kind, _normalized(q._kind)(*c, n2))
+
+
 def as_quaternion(value, what: str = "the quaternion") -> Quaternion:
     """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion."""
     if isinstance(value, Quaternion):
@@ -843,10 +851,15 @@ def _is_zero(value, atol):
     """True where ``value`` is within ``atol`` of 0 (exactly 0 for exact input): a Python bool for one value."""
     atol = _kinds.tolerance(atol)
     if isinstance(value, sympy.Basic) or (isinstance(value, np.ndarray) and value.dtype == object):
-        result = np.vectorize(lambda v: sympy.simplify(v) == 0, otypes=[bool])(np.asarray(value, dtype=object))
+        result = simplifies_to_zero(value)
     else:
         result = np.abs(value) <= atol
     return bool(result) if np.ndim(result) == 0 else result
+
+
+def simplifies_to_zero(value):
+    """True where an exact value (an expression or an object array of them) simplifies to 0."""
+    return np.vectorize(lambda v: sympy.simplify(v) == 0, otypes=[bool])(np.asarray(value, dtype=object))
 
 
 # ------------------------------------------------ the formulas, one element at a time

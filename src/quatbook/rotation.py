@@ -25,8 +25,12 @@ from .quaternion import (
     as_float64_if_float,
     as_quaternion,
     elementwise,
+    like_input,
     norm_squared_in_range,
+    require_nonzero,
+    simplifies_to_zero,
     sphere_angle,
+    unit_named,
     unit_vector,
 )
 
@@ -84,7 +88,7 @@ def _from_axis_angle(axis, angle) -> Quaternion:
     """:func:`from_axis_angle` for any kind of input (the general path)."""
     kind, (ax, ay, az, angle) = _kinds.arguments(*_kinds.named_components(axis, 3, "the rotation axis"), (angle, "the angle"))
     ux, uy, uz, length = unit_vector(kind, ax, ay, az)
-    _require_nonzero(kind, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
+    require_nonzero(kind, length, "the rotation axis has length zero, so it has no direction: give a non-zero axis")
     return Quaternion._make(kind, elementwise(_axis_angle_formula(kind), ux, uy, uz, angle))
 
 
@@ -96,19 +100,6 @@ def _axis_angle_formula(f):
         return f.cos(half), ux * sin_half, uy * sin_half, uz * sin_half
 
     return formula
-
-
-def _require_nonzero(kind, value, message):
-    """Raise ``ValueError(message)``, naming the first index of a batch, where ``value`` is zero."""
-    if kind is FLOAT:
-        zero = value == 0
-    elif kind is EXACT:
-        zero = np.vectorize(lambda v: v.is_zero is True, otypes=[bool])(np.asarray(value, dtype=object))
-    else:
-        zero = np.asarray(value) == 0
-    if np.any(zero):
-        where = "" if np.ndim(zero) == 0 else f" (at index {tuple(int(i) for i in np.argwhere(zero)[0])})"
-        raise ValueError(message + where + ".")
 
 
 def to_axis_angle(q):
@@ -413,8 +404,8 @@ def rotation_between(a, b) -> Quaternion:
     f = kind
     ax, ay, az, na = unit_vector(f, ax, ay, az)
     bx, by, bz, nb = unit_vector(f, bx, by, bz)
-    _require_nonzero(kind, na, "the first direction has length zero, so it has no direction")
-    _require_nonzero(kind, nb, "the second direction has length zero, so it has no direction")
+    require_nonzero(kind, na, "the first direction has length zero, so it has no direction")
+    require_nonzero(kind, nb, "the second direction has length zero, so it has no direction")
     hx, hy, hz = ax + bx, ay + by, az + bz  # â + b̂
     cx, cy, cz = ay * hz - az * hy, az * hx - ax * hz, ax * hy - ay * hx  # â × (â + b̂) = â × b̂
     nx, ny, nz, clen = unit_vector(f, cx, cy, cz)  # n̂, accurate even where â × b̂ is subnormal
@@ -460,8 +451,8 @@ def rotation_angle(q1, q2):
     >>> round(rotation_angle(q, -from_axis_angle([0, 0, 1], 0.8)), 12)
     0.3
     """
-    a = _named_unit(as_quaternion(q1, "q1"), "q1")
-    b = _named_unit(as_quaternion(q2, "q2"), "q2")
+    a = unit_named(as_quaternion(q1, "q1"), "q1")
+    b = unit_named(as_quaternion(q2, "q2"), "q2")
     kind, a, b = a._pair(b)
     dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
     if kind is EXACT:
@@ -477,8 +468,8 @@ def rotation_distance(q1, q2):
     It is 0 for the same rotation (q̂₂ = ±q̂₁) and at most √2; it grows like half of
     :func:`rotation_angle` for nearby rotations (2 sin(ω/4) exactly).
     """
-    a = _named_unit(as_quaternion(q1, "q1"), "q1")
-    b = _named_unit(as_quaternion(q2, "q2"), "q2")
+    a = unit_named(as_quaternion(q1, "q1"), "q1")
+    b = unit_named(as_quaternion(q2, "q2"), "q2")
     kind, a, b = a._pair(b)
     diff = kind.hypot(*(p - q for p, q in zip(a, b)))
     total = kind.hypot(*(p + q for p, q in zip(a, b)))
@@ -497,10 +488,9 @@ def isclose(q1, q2, atol: float = 1e-9, rotation: bool = False):
     a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
     kind, a, b = a._pair(b)
     if kind is EXACT:
-        same = np.vectorize(lambda d: sympy.simplify(d) == 0, otypes=[bool])
-        result = np.all([same(np.asarray(p - q, dtype=object)) for p, q in zip(a, b)], axis=0)
+        result = np.all([simplifies_to_zero(p - q) for p, q in zip(a, b)], axis=0)
         if rotation:
-            result = result | np.all([same(np.asarray(p + q, dtype=object)) for p, q in zip(a, b)], axis=0)
+            result = result | np.all([simplifies_to_zero(p + q) for p, q in zip(a, b)], axis=0)
         return result[()] if np.ndim(result) else bool(result)
     close = kind.hypot(*(p - q for p, q in zip(a, b))) <= atol
     if rotation:
@@ -580,7 +570,7 @@ def mean_rotation(q, weights=None) -> Quaternion:
     if quaternions._kind is EXACT:
         raise TypeError("mean_rotation needs numbers: it takes an eigenvector, which is not exact for symbols.")
     dtype = quaternions.dtype
-    array = np.atleast_2d(_named_unit(quaternions, "the rotations").as_array()).reshape(-1, 4).astype(np.float64)
+    array = np.atleast_2d(unit_named(quaternions, "the rotations").as_array()).reshape(-1, 4).astype(np.float64)
     if len(array) == 0:
         raise ValueError("mean_rotation needs at least one rotation.")
     if weights is None:
@@ -603,17 +593,4 @@ def mean_rotation(q, weights=None) -> Quaternion:
     mean = vectors[:, -1]
     if mean[0] < 0:
         mean = -mean
-    return _like_quaternions(Quaternion.from_array(mean.astype(dtype)), q)
-
-
-def _named_unit(q: Quaternion, what: str) -> Quaternion:
-    """q / |q|, with the zero quaternion refused under the argument's name."""
-    try:
-        return q.normalized()
-    except ValueError as error:
-        raise ValueError(f"{what}: {error}") from None
-
-
-def _like_quaternions(result: Quaternion, given):
-    """The return-type rule: a Quaternion, unless the quaternions were given as a plain array."""
-    return result if isinstance(given, Quaternion) else result.as_array()
+    return like_input(Quaternion.from_array(mean.astype(dtype)), q)
