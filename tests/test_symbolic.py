@@ -12,17 +12,52 @@ from quatbook.symbolic import (
     quaternion_symbols,
     simplify,
     to_sympy,
+    EXACT_EXAMPLE,
+    GENERAL,
+    NUMERIC,
+    SPECIAL_CASE,
+    Verified,
+    exact_units,
     vector_symbols,
     verify,
+    verify_numerically,
 )
 
 
 def test_verify_passes_true_identities_and_shows_a_check_mark():
     q = quaternion_symbols("q")
     result = verify(q * q.conjugate(), q.norm_squared(), "q q* = |q|^2")
-    assert repr(result) == "✔ q q* = |q|^2"
-    assert "verified" in result._repr_markdown_()
-    assert verify(I * J * K, -1, "ijk = -1")
+    assert repr(result) == "✔ q q* = |q|^2 (general proof, all real s_q, x_q, y_q, z_q)"
+    assert result.kind == GENERAL
+    assert result._repr_markdown_() == "✔ q q* = |q|^2 *(general proof, all real s_q, x_q, y_q, z_q)*"
+
+
+def test_each_verdict_names_its_kind():
+    one, i, j, k = exact_units()
+    assert verify(i * j * k, -1, "ijk = -1").kind == EXACT_EXAMPLE
+    assert verify(I * J * K, -1, "ijk = -1").kind == NUMERIC          # the float units
+    theta = sympy.symbols("theta", positive=True)
+    x = sympy.symbols("x", real=True)
+    special = verify(Quaternion(sympy.cos(theta), 0, 0, sympy.sin(theta)).norm_squared(), 1, "|q| = 1", case="the axis k")
+    assert special.kind == SPECIAL_CASE
+    assert repr(special) == "✔ |q| = 1 (proof for a special case, the axis k; all positive theta)"
+    mixed = verify(x + theta, theta + x, "sum")
+    assert mixed.scope == "all positive theta; all real x"
+    p, q, r = quaternion_symbols("p"), quaternion_symbols("q"), quaternion_symbols("r")
+    assert verify(p * q, p * q).scope == "all real s_p, x_p, y_p, z_p, s_q, x_q, y_q, z_q"
+    assert verify((p * q) * r, p * (q * r)).scope == "all real s_p, x_p, y_p, z_p, s_q, x_q, … (12 symbols)"
+    with pytest.raises(ValueError, match="kind must be one of"):
+        Verified("x", "a hunch")
+
+
+def test_numeric_check_states_its_points_and_fails_when_it_should():
+    passed = verify_numerically("sin² + cos² = 1", np.sin([0.1, 2.0]) ** 2 + np.cos([0.1, 2.0]) ** 2, [1, 1],
+                                at="2 sample angles", atol=1e-15)
+    assert passed.kind == NUMERIC and "at 2 sample angles" in repr(passed)
+    with pytest.raises(AssertionError, match="fails at 2 points: largest difference 0.1 > tolerance 0.01"):
+        verify_numerically("wrong", [1.0, 2.1], [1.0, 2.0], at="2 points", atol=0.01)
+    with pytest.raises(AssertionError, match="fails"):
+        verify_numerically("nan is not a pass", [np.nan], [0.0], at="1 point", atol=1.0)
 
 
 def test_verify_refuses_false_identities_with_the_leftover():

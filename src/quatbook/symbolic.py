@@ -6,8 +6,8 @@ decide whether two sides are equal. Nothing is re-implemented for sympy.
 
 >>> from quatbook.symbolic import quaternion_symbols, verify
 >>> q = quaternion_symbols("q")
->>> verify(q * q.conjugate(), q.norm_squared(), "q q* = |q|²")
-✔ q q* = |q|²
+>>> verify(q * q.conjugate(), q.norm_squared(), "eq. 57: q q* = |q|²")
+✔ eq. 57: q q* = |q|² (general proof, all real s_q, x_q, y_q, z_q)
 """
 
 from __future__ import annotations
@@ -25,6 +25,16 @@ def quaternion_symbols(name: str = "q", real: bool = True) -> Quaternion:
     return Quaternion(s, x, y, z)
 
 
+def exact_units() -> tuple[Quaternion, Quaternion, Quaternion, Quaternion]:
+    """The units 1, i, j, k with sympy Integer components, for exact worked examples (eq. 32).
+
+    ``quatbook.ONE, I, J, K`` hold floats; these hold exact numbers, so products of them are exact.
+    """
+    zero, one = sympy.Integer(0), sympy.Integer(1)
+    return (Quaternion(one, zero, zero, zero), Quaternion(zero, one, zero, zero),
+            Quaternion(zero, zero, one, zero), Quaternion(zero, zero, zero, one))
+
+
 def vector_symbols(name: str = "v", real: bool = True) -> np.ndarray:
     """A 3-vector (x_name, y_name, z_name) of real sympy symbols, as an object array."""
     return np.array(sympy.symbols(f"x_{name} y_{name} z_{name}", real=real), dtype=object)
@@ -32,7 +42,7 @@ def vector_symbols(name: str = "v", real: bool = True) -> np.ndarray:
 
 def _flatten(value) -> list:
     if isinstance(value, Quaternion):
-        return list(value.components)
+        return [sympy.sympify(c) for c in value.components]
     if isinstance(value, sympy.MatrixBase):
         return list(value)
     if isinstance(value, (np.ndarray, list, tuple)):
@@ -73,29 +83,111 @@ def _is_zero(value) -> bool:
     return value == 0 or value.is_zero is True
 
 
-class Verified:
-    """The record of an identity that sympy has proved: shows as '✔ label' in notebooks."""
+# The four kinds of check the book makes, from strongest to weakest. Every verdict names its kind,
+# so that no reader takes a worked example for a proof.
+GENERAL = "general proof"
+SPECIAL_CASE = "proof for a special case"
+EXACT_EXAMPLE = "exact worked example"
+NUMERIC = "numeric check"
+KINDS = (GENERAL, SPECIAL_CASE, EXACT_EXAMPLE, NUMERIC)
 
-    def __init__(self, label: str):
-        self.label = label
+# The assumption a symbol was made with, strongest first, as a reader would say it.
+_ASSUMPTION_WORDS = (("integer", "integer"), ("positive", "positive"), ("nonnegative", "non-negative"),
+                     ("real", "real"))
+
+
+def _free_symbols(values: list) -> list:
+    symbols = set().union(*(v.free_symbols for v in values)) if values else set()
+    return sorted(symbols, key=lambda symbol: (str(symbol).rpartition("_")[2], str(symbol)))  # q's together
+
+
+def _has_floats(values: list) -> bool:
+    return any(v.has(sympy.Float) for v in values)
+
+
+def _describe_symbols(symbols: list) -> str:
+    """'all real s_q, x_q; all positive θ': for which values a symbolic proof holds."""
+    groups: dict[str, list[str]] = {}
+    for symbol in symbols:
+        word = next((w for key, w in _ASSUMPTION_WORDS if getattr(symbol, f"is_{key}")), "complex")
+        groups.setdefault(word, []).append(str(symbol))
+    parts = []
+    for word, names in groups.items():
+        shown = ", ".join(names) if len(names) <= 8 else ", ".join(names[:6]) + f", … ({len(names)} symbols)"
+        parts.append(f"all {word} {shown}")
+    return "; ".join(parts)
+
+
+class Verified:
+    """The record of a check that passed: shows as '✔ label (what kind of check, for which values)'.
+
+    ``kind`` is one of :data:`KINDS`; ``scope`` says for which values it holds.
+    """
+
+    def __init__(self, label: str, kind: str = GENERAL, scope: str = ""):
+        if kind not in KINDS:
+            raise ValueError(f"kind must be one of {KINDS}; got {kind!r}")
+        self.label, self.kind, self.scope = label, kind, scope
+
+    def _verdict(self) -> str:
+        return f"{self.kind}, {self.scope}" if self.scope else self.kind
 
     def __repr__(self) -> str:
-        return f"✔ {self.label}"
+        return f"✔ {self.label} ({self._verdict()})"
 
     def _repr_markdown_(self) -> str:
-        return f"✔ **verified:** {self.label}"
+        return f"✔ {self.label} *({self._verdict()})*"
 
 
-def verify(lhs, rhs, label: str = "identity") -> Verified:
-    """Prove lhs = rhs symbolically, or raise ``AssertionError`` showing what is left over.
+def verify(lhs, rhs, label: str = "identity", *, case: str | None = None) -> Verified:
+    """Prove lhs = rhs with sympy, or raise ``AssertionError`` showing what is left over.
 
     Both sides may be Quaternions, vectors, matrices or expressions, built with
     the core code. Use it in chapters so that a false identity breaks the build.
+
+    The verdict says what was proved, from the free symbols of the two sides:
+
+    - symbols and no ``case``: a **general proof**, for all values the symbols allow
+      (their assumptions, such as real or positive, are listed);
+    - symbols and ``case="…"``: a **proof for a special case**, which ``case`` names
+      (for example ``case="the axis k"``);
+    - no symbols: an **exact worked example** with sympy numbers;
+    - any floating-point number inside: a **numeric check**, since a float is not exact.
+
+    >>> one, i, j, k = exact_units()
+    >>> verify(i * j * k, -1, "eq. 25: ijk = −1")
+    ✔ eq. 25: ijk = −1 (exact worked example)
+    >>> from quatbook import I, J, K          # the float units: the same products, in floating point
+    >>> verify(I * J * K, -1, "ijk = −1")
+    ✔ ijk = −1 (numeric check, in floating point)
     """
     leftover = difference(lhs, rhs)
     if not all(_is_zero(d) for d in leftover):
         raise AssertionError(f"{label} does not hold: lhs − rhs simplifies to {leftover}")
-    return Verified(label)
+    values = _flatten(lhs) + _flatten(rhs)
+    symbols = _free_symbols(values)
+    if _has_floats(values):
+        return Verified(label, NUMERIC, "in floating point" + (f", at {case}" if case else ""))
+    if not symbols:
+        return Verified(label, SPECIAL_CASE if case else EXACT_EXAMPLE, case or "")
+    scope = _describe_symbols(symbols)
+    return Verified(label, SPECIAL_CASE, f"{case}; {scope}") if case else Verified(label, GENERAL, scope)
+
+
+def verify_numerically(label: str, computed, expected, *, at: str, atol: float) -> Verified:
+    """Check computed ≈ expected to within ``atol`` at the sample points ``at`` names, or raise.
+
+    The weakest kind of check: it holds at these points, to this tolerance, and says nothing
+    about the others. NaN or infinity anywhere fails.
+
+    >>> verify_numerically("1 + 1 = 2", [1 + 1.0], [2], at="one point", atol=0)
+    ✔ 1 + 1 = 2 (numeric check, at one point: largest difference 0, tolerance 0)
+    """
+    gap = np.abs(np.asarray(computed, dtype=float) - np.asarray(expected, dtype=float))
+    largest = float(np.max(gap)) if gap.size else 0.0
+    if not np.all(np.isfinite(gap)) or largest > atol:
+        raise AssertionError(f"{label} fails at {at}: largest difference {largest:.2g} > tolerance {atol:g}")
+    return Verified(label, NUMERIC, f"at {at}: largest difference {largest:.2g}, tolerance {atol:g}")
 
 
 def to_sympy(q: Quaternion) -> SympyQuaternion:
