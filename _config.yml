@@ -45,6 +45,7 @@ sphinx:
   local_extensions:
     offline_assets: book/_ext
     notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
+    equation_index: book/_ext       # a build error for any equation the index does not truthfully cover (issue 11)
   extra_extensions:
     - sphinx_exercise
   config:

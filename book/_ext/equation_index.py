@@ -1,0 +1,176 @@
+"""Sphinx extension: the equation index must say, truthfully, how each of the 103 equations is checked.
+
+The appendix's table has a row per article equation with a **kind** column. When the book is built
+(and in ``tests/test_equation_index.py``), this module reads the book's sources and reports, as a
+build warning (an error under ``-W``), every row that
+
+* is missing, repeated, or has no kind from :data:`KINDS`;
+* claims a *general proof* while no chapter has a ``verify(...)`` without ``case=`` whose label
+  names the equation ("eq. 57: …");
+* claims a *special case* while no chapter has a ``verify(..., case=…)`` naming it;
+* claims an *exact example* while no chapter has a ``verify`` naming it;
+* claims a *numeric check* while no chapter has a ``verify_numerically`` naming it and the row
+  names no test of the suite;
+* names a ``test_…`` that does not exist in ``tests/``;
+
+and every ``{eq}`` reference to a label that is not defined, or defined twice. It reads code cells
+with :mod:`ast`, so it sees the calls as Python sees them. Labels must be string literals.
+
+It runs at every build, unlike a notebook cell, which the execution cache would skip when only
+the table's Markdown changed.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+PAGE = "appendix-errata-and-equation-index.md"
+EQUATIONS = range(1, 104)
+
+GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION = (
+    "general proof", "special case", "exact example", "numeric check", "definition")
+KINDS = (GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION)
+
+CODE_CELL = re.compile(r"^```\{code-cell\}[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
+ROW = re.compile(r"^\| (\d+) \|(.*)\|\s*$", re.MULTILINE)
+EQ_LABEL = re.compile(r"^\$\$ *\((eq-\d+)\)", re.MULTILINE)
+EQ_REFERENCE = re.compile(r"\{eq\}`(eq-\d+)`")
+TEST_NAME = re.compile(r"`(test_\w+)`")
+
+
+@dataclass(frozen=True)
+class Check:
+    """One verify/verify_numerically call found in a chapter's code."""
+    page: str
+    function: str          # "verify" or "verify_numerically"
+    label: str
+    special_case: bool     # verify(..., case=...)
+
+    def equations(self) -> set[int]:
+        """The equations its label names before the first colon: 'eq. 33–37, 38: …' → {33, …, 38}."""
+        head = self.label.split(":", 1)[0]
+        if not head.lstrip().startswith("eq"):
+            return set()
+        numbers = set()
+        for first, last in re.findall(r"(\d+)(?:\s*[–-]\s*(\d+))?", head):
+            numbers.update(range(int(first), int(last or first) + 1))
+        return numbers
+
+
+def _code(cell: str) -> str:
+    lines = cell.splitlines()
+    if lines and lines[0].strip() == "---":  # options as a YAML block between two "---" lines
+        lines = lines[lines.index("---", 1) + 1:] if "---" in lines[1:] else lines
+    while lines and lines[0].startswith(":"):
+        lines.pop(0)  # options as lines such as ":tags: [hide-input]"
+    return "\n".join(line for line in lines if not line.lstrip().startswith(("%", "!")))
+
+
+def _label(call: ast.Call, position: int) -> str | None:
+    node = call.args[position] if len(call.args) > position else next(
+        (k.value for k in call.keywords if k.arg == "label"), None)
+    return node.value if isinstance(node, ast.Constant) and isinstance(node.value, str) else None
+
+
+def checks_in(page: str, text: str) -> list[Check]:
+    """Every verify(lhs, rhs, label) and verify_numerically(label, …) call in a page's code cells."""
+    found = []
+    for cell in CODE_CELL.findall(text):
+        try:
+            tree = ast.parse(_code(cell))
+        except SyntaxError as error:
+            raise ValueError(f"{page}: a code cell does not parse ({error})") from error
+        calls = sorted((n for n in ast.walk(tree) if isinstance(n, ast.Call)), key=lambda n: (n.lineno, n.col_offset))
+        for call in calls:
+            name = getattr(call.func, "id", getattr(call.func, "attr", None))
+            if name not in ("verify", "verify_numerically"):
+                continue
+            label = _label(call, 2 if name == "verify" else 0)
+            if label is not None:
+                found.append(Check(page, name, label, any(k.arg == "case" for k in call.keywords)))
+    return found
+
+
+def rows_of(page_text: str) -> dict[int, list[str]]:
+    """Equation number → its row's cells after the number (what, where, kind, how)."""
+    rows: dict[int, list[list[str]]] = {}
+    for number, rest in ROW.findall(page_text):
+        rows.setdefault(int(number), []).append([cell.strip() for cell in rest.split(" | ")])
+    return rows
+
+
+def kinds_of(cells: list[str]) -> list[str]:
+    return [kind for kind in KINDS if kind in cells[2].lower()] if len(cells) >= 4 else []
+
+
+def problems(book: Path, tests: Path) -> list[str]:
+    """Everything wrong with the equation index and the equation labels, as sentences (empty if none)."""
+    sources = {path.name: path.read_text(encoding="utf-8") for path in sorted(book.glob("*.md"))}
+    found: list[str] = []
+    rows = rows_of(sources[PAGE])
+    checks = [check for name, text in sources.items() if name != PAGE for check in checks_in(name, text)]
+    test_names = {name for path in tests.glob("test_*.py")
+                  for name in re.findall(r"^def (test_\w+)", path.read_text(encoding="utf-8"), re.MULTILINE)}
+
+    def named(number: int, function: str, special: bool | None = None) -> bool:
+        return any(number in c.equations() and c.function == function
+                   and (special is None or c.special_case == special) for c in checks)
+
+    for number in EQUATIONS:
+        if number not in rows:
+            found.append(f"eq. {number} has no row in the equation index")
+            continue
+        if len(rows[number]) > 1:
+            found.append(f"eq. {number} has {len(rows[number])} rows in the equation index")
+        cells = rows[number][0]
+        kinds = kinds_of(cells)
+        if not kinds:
+            found.append(f"eq. {number}: the row names no kind of check (one of {', '.join(KINDS)})")
+        tests_named = TEST_NAME.findall(cells[-1])
+        for test in tests_named:
+            if test not in test_names:
+                found.append(f"eq. {number}: the row names {test}, which is not a test in {tests.name}/")
+        if GENERAL in kinds and not named(number, "verify", special=False):
+            found.append(f"eq. {number}: 'general proof', but no verify without case= names eq. {number}")
+        if SPECIAL in kinds and not named(number, "verify", special=True):
+            found.append(f"eq. {number}: 'special case', but no verify(..., case=...) names eq. {number}")
+        if EXACT in kinds and not named(number, "verify"):
+            found.append(f"eq. {number}: 'exact example', but no verify names eq. {number}")
+        if NUMERIC in kinds and not (named(number, "verify_numerically") or tests_named):
+            found.append(f"eq. {number}: 'numeric check', but neither a verify_numerically nor a test names it")
+    for number in sorted(set(rows) - set(EQUATIONS)):
+        found.append(f"the equation index has a row for eq. {number}, which the article does not have")
+
+    defined: dict[str, list[str]] = {}
+    for name, text in sources.items():
+        for label in EQ_LABEL.findall(text):
+            defined.setdefault(label, []).append(name)
+    for name, text in sources.items():
+        for label in sorted(set(EQ_REFERENCE.findall(text)) - set(defined)):
+            found.append(f"{name} refers to {label}, which no page defines")
+    found += [f"{label} is defined more than once: {', '.join(names)}"
+              for label, names in defined.items() if len(names) > 1]
+    return found
+
+
+def kind_counts(book: Path) -> dict[str, int]:
+    """How many of the 103 rows name each kind (a row may name several)."""
+    rows = rows_of((book / PAGE).read_text(encoding="utf-8"))
+    return {kind: sum(kind in kinds_of(cells[0]) for cells in rows.values()) for kind in KINDS}
+
+
+def _check_at_build(app) -> None:
+    from sphinx.util import logging
+
+    logger = logging.getLogger(__name__)
+    root = Path(app.srcdir)
+    for problem in problems(root / "book", root / "tests"):
+        logger.warning(f"equation index: {problem}", location=f"book/{PAGE.removesuffix('.md')}")
+
+
+def setup(app):
+    app.connect("builder-inited", _check_at_build)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}

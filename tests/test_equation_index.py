@@ -1,0 +1,98 @@
+"""The equation index's build check (book/_ext/equation_index.py): it passes on the book, and fails when it should."""
+
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "book" / "_ext"))
+import equation_index  # noqa: E402
+
+PAGE = equation_index.PAGE
+
+
+def test_every_equation_has_a_truthful_row():
+    assert equation_index.problems(REPO / "book", REPO / "tests") == []
+
+
+def test_every_row_names_a_kind():
+    counts = equation_index.kind_counts(REPO / "book")
+    assert sum(counts.values()) >= 103 and counts[equation_index.GENERAL] > 0, counts
+
+
+@pytest.fixture()
+def book(tmp_path):
+    """A copy of the book's sources and tests, to break on purpose."""
+    shutil.copytree(REPO / "book", tmp_path / "book", ignore=shutil.ignore_patterns("_static", "_ext"))
+    shutil.copytree(REPO / "tests", tmp_path / "tests", ignore=shutil.ignore_patterns("__pycache__"))
+    return tmp_path
+
+
+def _edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text(encoding="utf-8")
+    assert old in text, old
+    path.write_text(text.replace(old, new, 1), encoding="utf-8")
+
+
+def _problems(book: Path) -> list[str]:
+    return equation_index.problems(book / "book", book / "tests")
+
+
+def test_a_missing_row_fails(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 57 |"))
+    _edit(index, row + "\n", "")
+    assert "eq. 57 has no row in the equation index" in _problems(book)
+
+
+def test_a_row_without_a_kind_fails(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 57 |"))
+    _edit(index, row, row.replace("| general proof |", "| checked |"))
+    assert any(p.startswith("eq. 57: the row names no kind") for p in _problems(book))
+
+
+def test_a_claimed_proof_without_a_verify_fails(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 24 |"))
+    _edit(index, row, row.replace("| definition |", "| general proof |"))
+    assert "eq. 24: 'general proof', but no verify without case= names eq. 24" in _problems(book)
+
+
+def test_a_claimed_special_case_needs_case(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 57 |"))
+    _edit(index, row, row.replace("| general proof |", "| special case |"))
+    assert "eq. 57: 'special case', but no verify(..., case=...) names eq. 57" in _problems(book)
+
+
+def test_a_test_that_does_not_exist_fails(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 57 |"))
+    _edit(index, row, row[:-1] + "`test_that_was_renamed` |")
+    assert "eq. 57: the row names test_that_was_renamed, which is not a test in tests/" in _problems(book)
+
+
+def test_an_undefined_label_fails(book):
+    index = book / "book" / PAGE
+    _edit(index, "{eq}`eq-57`", "{eq}`eq-570`")
+    assert f"{PAGE} refers to eq-570, which no page defines" in _problems(book)
+
+
+def test_labels_are_read_from_the_calls_as_python_sees_them():
+    text = '''
+```{code-cell} ipython3
+---
+tags: [hide-input]
+---
+display(verify(a, b, "eq. 33–35, 38: the expansion"))
+verify(a, b, label="eq. 93: log", case="the axis k")
+verify_numerically("eq. 5: sums", x, y, at="100 pairs", atol=0)
+verify(a, b, f"eq. {n}: not a literal")
+```
+'''
+    checks = equation_index.checks_in("page.md", text)
+    assert [(c.function, sorted(c.equations()), c.special_case) for c in checks] == [
+        ("verify", [33, 34, 35, 38], False), ("verify", [93], True), ("verify_numerically", [5], False)]
