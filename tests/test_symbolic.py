@@ -35,9 +35,12 @@ def test_verify_passes_true_identities_and_shows_a_check_mark():
 def test_each_verdict_names_its_kind():
     one, i, j, k = exact_units()
     assert verify(i * j * k, -1, "ijk = -1").kind == EXACT_EXAMPLE
-    assert verify(I * J * K, -1, "ijk = -1").kind == NUMERIC          # the float units
+    assert verify(I * J * K, -1, "ijk = -1").kind == NUMERIC          # computed with the float units
+    assert verify(i * j * k, Quaternion(-1, 0, 0, 0), "ijk = -1").kind == EXACT_EXAMPLE  # a whole-number expectation
+    assert verify(Quaternion(0.5, 0, 0, 0) * 2, 1, "½ · 2 = 1").kind == NUMERIC
     theta = sympy.symbols("theta", positive=True)
     x = sympy.symbols("x", real=True)
+    assert verify(sympy.Float(1.5) + x, x + sympy.Rational(3, 2), "1.5 + x").kind == NUMERIC
     special = verify(Quaternion(sympy.cos(theta), 0, 0, sympy.sin(theta)).norm_squared(), 1, "|q| = 1", case="the axis k")
     assert special.kind == SPECIAL_CASE
     assert repr(special) == "✔ |q| = 1 (proof for a special case, the axis k; all positive theta)"

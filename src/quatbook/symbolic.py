@@ -16,6 +16,7 @@ import numpy as np
 import sympy
 from sympy.algebras.quaternion import Quaternion as SympyQuaternion
 
+from ._kinds import EXACT
 from .quaternion import Quaternion
 
 
@@ -101,8 +102,17 @@ def _free_symbols(values: list) -> list:
     return sorted(symbols, key=lambda symbol: (str(symbol).rpartition("_")[2], str(symbol)))  # q's together
 
 
-def _has_floats(values: list) -> bool:
-    return any(v.has(sympy.Float) for v in values)
+def _made_of_floats(value) -> bool:
+    """True if the value was computed in floating point: a float Quaternion, float array or float."""
+    if isinstance(value, Quaternion):
+        return value._kind is not EXACT
+    if isinstance(value, (float, np.floating)) or (isinstance(value, np.ndarray) and value.dtype.kind == "f"):
+        return True
+    return any(v.has(sympy.Float) for v in _flatten(value))
+
+
+def _whole_numbers(value) -> bool:
+    return all(float(f).is_integer() for v in _flatten(value) for f in v.atoms(sympy.Float))
 
 
 def _describe_symbols(symbols: list) -> str:
@@ -152,21 +162,23 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None) -> Ver
     - symbols and ``case="…"``: a **proof for a special case**, which ``case`` names
       (for example ``case="the axis k"``);
     - no symbols: an **exact worked example** with sympy numbers;
-    - any floating-point number inside: a **numeric check**, since a float is not exact.
+    - ``lhs`` (the side computed) computed in floating point, or ``rhs`` holding a float that is not
+      a whole number: a **numeric check**, since floats are rounded. An expected value written with
+      whole numbers, such as ``Quaternion(0, 0, 0, 0)``, is exact, as in the core's mixing rule.
 
     >>> one, i, j, k = exact_units()
     >>> verify(i * j * k, -1, "eq. 25: ijk = −1")
     ✔ eq. 25: ijk = −1 (exact worked example)
-    >>> from quatbook import I, J, K          # the float units: the same products, in floating point
-    >>> verify(I * J * K, -1, "ijk = −1")
-    ✔ ijk = −1 (numeric check, in floating point)
+    >>> from quatbook import from_axis_angle
+    >>> verify(from_axis_angle([0, 0, 1], 0.5).norm(), 1, "|q| = 1")
+    ✔ |q| = 1 (numeric check, in floating point)
     """
     leftover = difference(lhs, rhs)
     if not all(_is_zero(d) for d in leftover):
         raise AssertionError(f"{label} does not hold: lhs − rhs simplifies to {leftover}")
     values = _flatten(lhs) + _flatten(rhs)
     symbols = _free_symbols(values)
-    if _has_floats(values):
+    if _made_of_floats(lhs) or (_made_of_floats(rhs) and not _whole_numbers(rhs)):
         return Verified(label, NUMERIC, "in floating point" + (f", at {case}" if case else ""))
     if not symbols:
         return Verified(label, SPECIAL_CASE if case else EXACT_EXAMPLE, case or "")
