@@ -83,7 +83,7 @@ WRONG = [
     ("quaternion-algebra-2", np.array([1, 4, 4, -4]) / 49, "q itself by 49"),
     ("quaternion-algebra-3", 60, "degrees"),
     ("quaternion-algebra-3", 0.5, "arccosine"),
-    ("quaternion-algebra-3", 2 * np.pi / 3, "2θ"),
+    ("quaternion-algebra-3", 2 * np.pi / 3, "2Ω"),
     ("quaternion-algebra-4", 0, "do not commute"),
     ("quaternion-algebra-4", [0, 3, -3, -1], "2 a × b"),
     ("quaternion-algebra-4", [0, -6, 6, 2], "qp − pq"),

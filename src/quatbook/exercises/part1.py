@@ -352,16 +352,16 @@ def _algebra_2(answer):
 
 @checker("quaternion-algebra-3")
 def _algebra_3(answer):
-    """The angle between [1, 0] and [1/2, (1/2, 1/2, 1/2)] by eq. 68."""
+    """The angle Ω between [1, 0] and [1/2, (1/2, 1/2, 1/2)] by eq. 68."""
     q1, q2 = ONE, Quaternion(0.5, 0.5, 0.5, 0.5)
-    theta = float(q1.angle_to(q2))
+    omega = float(q1.angle_to(q2))
     value = as_real(answer)
-    return _diagnose(value, theta, [
-        (np.degrees(theta), "that is the angle in degrees; the book's functions return radians (π/3)."),
-        (float(np.cos(theta)), "that is cos θ = q₁·q₂; now take the arccosine."),
-        (2 * theta, "that is 2θ. Eq. 68 gives θ itself; the doubled angle appears in Part II as a rotation angle."),
-    ], "q₁·q₂ = 1/2 and both have norm 1, so θ = arccos(1/2) = π/3.",
-        "cos θ = q₁·q₂ / (|q₁||q₂|), eq. 68.")
+    return _diagnose(value, omega, [
+        (np.degrees(omega), "that is the angle in degrees; the book's functions return radians (π/3)."),
+        (float(np.cos(omega)), "that is cos Ω = q₁·q₂; now take the arccosine."),
+        (2 * omega, "that is 2Ω. Eq. 68 gives Ω itself; the doubled angle appears in Part II as a rotation angle."),
+    ], "q₁·q₂ = 1/2 and both have norm 1, so Ω = arccos(1/2) = π/3.",
+        "cos Ω = q₁·q₂ / (|q₁||q₂|), eq. 68.")
 
 
 #: The quaternions of exercise quaternion-algebra-4: p = 2 + i + j, q = 1 − j + 3k.
