@@ -1,10 +1,11 @@
 """Figures and sliders for Euler angles and gimbal lock (article §7 intro and §8).
 
-The Euler angles are the core's intrinsic z-y′-x″ sequence (yaw ψ about z, pitch θ
-about the new y, roll φ about the newest x; :func:`~quatbook.from_euler`). For each
-set of angles the figure draws the three axes the rotations turn about, in the world
-frame, with the circle each rotation moves along. At θ = ±90° the roll axis lands on
-the yaw axis: two sliders then do the same thing, and one degree of freedom is lost.
+The Euler angles are the core's intrinsic z-y′-x″ sequence (yaw ψ about z, pitch β
+about the new y, roll φ about the newest x; :func:`~quatbook.from_euler`; the book writes
+β for the pitch, which many texts call θ). For each set of angles the figure draws the
+three axes the rotations turn about, in the world frame, with the circle each rotation
+moves along. At β = ±90° the roll axis lands on the line of the yaw axis (on −z at +90°,
+on +z at −90°): two sliders then do the same thing, and one degree of freedom is lost.
 
 Slider registered in :data:`SLIDERS`: ``"gimbal"`` (yaw, pitch, roll in degrees).
 """
@@ -33,10 +34,10 @@ def gimbal_axes(yaw: float, pitch: float, roll: float) -> dict:
         ``axes_angle`` (degrees between the lines of the yaw and the roll axis, 0 at gimbal lock), ``locked``
         (the core's is_gimbal_locked) and ``recovered`` (the core's to_euler, in degrees).
     """
-    psi, theta, phi = np.radians([yaw, pitch, roll])
+    psi, beta, phi = np.radians([yaw, pitch, roll])
     q_yaw = from_euler(psi, 0.0, 0.0)
-    q_yaw_pitch = from_euler(psi, theta, 0.0)
-    q = from_euler(psi, theta, phi)
+    q_yaw_pitch = from_euler(psi, beta, 0.0)
+    q = from_euler(psi, beta, phi)
     axes = {
         "yaw": np.array([0.0, 0.0, 1.0]),
         "pitch": q_yaw.rotate([0.0, 1.0, 0.0]),
@@ -47,7 +48,7 @@ def gimbal_axes(yaw: float, pitch: float, roll: float) -> dict:
         "q": q,
         **axes,
         "axes_angle": float(np.degrees(np.arccos(cosine))),
-        "locked": bool(is_gimbal_locked(theta, atol=1e-6)),
+        "locked": bool(is_gimbal_locked(beta, atol=1e-6)),
         "recovered": tuple(round(float(np.degrees(a)), 6) + 0.0 for a in to_euler(q, atol=1e-6)),
     }
 
@@ -95,10 +96,10 @@ def draw_gimbal(fig, yaw: float = 30.0, pitch: float = 40.0, roll: float = 20.0)
         state["rings"][name].set_data_3d(*ring(axis, RADII[name]).T)
         state["lines"][name].set_data_3d(*np.array([-1.9 * axis, 1.9 * axis]).T)
     draw_object(ax, data["q"], alpha=0.7)
-    psi, theta, phi = data["recovered"]
+    psi, beta, phi = data["recovered"]
     ax.set_title(
         f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {readout(data['q'])}\n"
-        f"{_status(data)}\nto_euler gives back ({psi:.0f}°, {theta:.0f}°, {phi:.0f}°)",
+        f"{_status(data)}\nto_euler gives back ({psi:.0f}°, {beta:.0f}°, {phi:.0f}°)",
         fontsize=9,
         color="tab:red" if data["locked"] else "black",
     )
@@ -124,11 +125,11 @@ def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 5.0) -> g
 
     def annotations(pitch):
         data = gimbal_axes(yaw, pitch, roll)
-        psi, theta, phi = data["recovered"]
+        psi, beta, phi = data["recovered"]
         return [{"x": 0.0, "y": 1.08, "xref": "paper", "yref": "paper", "showarrow": False, "align": "left",
                  "font": {"family": "monospace", "size": 11, "color": "#d62728" if data["locked"] else "black"},
                  "text": (f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}°   {readout(data['q'])}<br>"
-                          f"{_status(data)}<br>to_euler gives back ({psi:.0f}°, {theta:.0f}°, {phi:.0f}°)")}]
+                          f"{_status(data)}<br>to_euler gives back ({psi:.0f}°, {beta:.0f}°, {phi:.0f}°)")}]
 
     figure = slider_figure(
         lambda pitch: _gimbal_traces(yaw, pitch, roll)[0], pitches, label=lambda p: f"{p:.0f}°", prefix="pitch = ",
