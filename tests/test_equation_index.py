@@ -55,10 +55,10 @@ def test_a_row_without_a_kind_fails(book):
 
 
 def test_a_claimed_proof_without_a_verify_fails(book):
-    index = book / "book" / PAGE
-    row = next(line for line in index.read_text().splitlines() if line.startswith("| 24 |"))
-    _edit(index, row, row.replace("| definition |", "| general proof |"))
-    assert "eq. 24: 'general proof', but no verify without case= names eq. 24" in _problems(book)
+    for chapter in (book / "book").glob("*.md"):
+        if chapter.name != PAGE:
+            chapter.write_text(chapter.read_text(encoding="utf-8").replace("eq. 57:", "eq. fifty-seven:"), encoding="utf-8")
+    assert "eq. 57: 'general proof', but no verify without case= names eq. 57" in _problems(book)
 
 
 def test_a_claimed_special_case_needs_case(book):
@@ -92,7 +92,14 @@ verify(a, b, label="eq. 93: log", case="the axis k")
 verify_numerically("eq. 5: sums", x, y, at="100 pairs", atol=0)
 verify(a, b, f"eq. {n}: not a literal")
 ```
+
+```{code-cell} ipython3
+table = [(i * j, k, "eq. 26: ij = k"), (j * i, -k, "eq. 26: ji = −k")]
+for product, expected, label in table:
+    verify(product, expected, label)
+```
 '''
     checks = equation_index.checks_in("page.md", text)
     assert [(c.function, sorted(c.equations()), c.special_case) for c in checks] == [
-        ("verify", [33, 34, 35, 38], False), ("verify", [93], True), ("verify_numerically", [5], False)]
+        ("verify", [33, 34, 35, 38], False), ("verify", [93], True), ("verify_numerically", [5], False),
+        ("verify", [26], False), ("verify", [26], False)]

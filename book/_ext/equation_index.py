@@ -14,7 +14,8 @@ build warning (an error under ``-W``), every row that
 * names a ``test_…`` that does not exist in ``tests/``;
 
 and every ``{eq}`` reference to a label that is not defined, or defined twice. It reads code cells
-with :mod:`ast`, so it sees the calls as Python sees them. Labels must be string literals.
+with :mod:`ast`, so it sees the calls as Python sees them. Labels must be string literals, in the
+call or, for a call in a loop whose label is a variable, anywhere in the same cell.
 
 It runs at every build, unlike a notebook cell, which the execution cache would skip when only
 the table's Markdown changed.
@@ -75,6 +76,13 @@ def _label(call: ast.Call, position: int) -> str | None:
     return node.value if isinstance(node, ast.Constant) and isinstance(node.value, str) else None
 
 
+def _label_is_a_name(call: ast.Call, function: str) -> bool:
+    position = 2 if function == "verify" else 0
+    node = call.args[position] if len(call.args) > position else next(
+        (k.value for k in call.keywords if k.arg == "label"), None)
+    return isinstance(node, ast.Name)
+
+
 def checks_in(page: str, text: str) -> list[Check]:
     """Every verify(lhs, rhs, label) and verify_numerically(label, …) call in a page's code cells."""
     found = []
@@ -84,13 +92,18 @@ def checks_in(page: str, text: str) -> list[Check]:
         except SyntaxError as error:
             raise ValueError(f"{page}: a code cell does not parse ({error})") from error
         calls = sorted((n for n in ast.walk(tree) if isinstance(n, ast.Call)), key=lambda n: (n.lineno, n.col_offset))
+        # Labels a loop passes to verify ("for product, expected, label in table: verify(..., label)"):
+        # every literal of the cell that reads like a label ("eq. 26: ij = k") counts for such calls.
+        label_like = [n.value for n in ast.walk(tree) if isinstance(n, ast.Constant)
+                      and isinstance(n.value, str) and re.match(r"eq\. ?\d", n.value)]
         for call in calls:
             name = getattr(call.func, "id", getattr(call.func, "attr", None))
             if name not in ("verify", "verify_numerically"):
                 continue
+            special = any(k.arg == "case" for k in call.keywords)
             label = _label(call, 2 if name == "verify" else 0)
-            if label is not None:
-                found.append(Check(page, name, label, any(k.arg == "case" for k in call.keywords)))
+            labels = [label] if label is not None else label_like if _label_is_a_name(call, name) else []
+            found += [Check(page, name, text, special) for text in labels]
     return found
 
 
