@@ -1,10 +1,10 @@
 """Euler angles: three turns about coordinate axes, and where they lose a degree of freedom (article §8).
 
 All 12 sequences, named as in SciPy: upper case for **intrinsic** turns (each about the
-axis as already turned: ``"ZYX"`` is yaw ψ about z, then pitch θ about the new y, then
-roll φ about the newest x, so R = R_z(ψ) R_y(θ) R_x(φ)) and lower case for **extrinsic**
+axis as already turned: ``"ZYX"`` is yaw ψ about z, then pitch β about the new y, then
+roll φ about the newest x, so R = R_z(ψ) R_y(β) R_x(φ)) and lower case for **extrinsic**
 turns (each about a fixed axis of the world: ``"zyx"`` turns about z, then the fixed y,
-then the fixed x, so R = R_x(φ) R_y(θ) R_z(ψ)). Six sequences use three different axes
+then the fixed x, so R = R_x(φ) R_y(β) R_z(ψ)). Six sequences use three different axes
 (Tait–Bryan, e.g. ZYX), six repeat the first axis (proper Euler angles, e.g. ZXZ).
 The default everywhere is the book's ``"ZYX"``. Angles are in radians.
 """
@@ -40,15 +40,15 @@ def _angles(yaw, pitch, roll):
 def from_euler(yaw, pitch, roll, seq: str = "ZYX") -> Quaternion:
     """The quaternion of three Euler angles: the half-angle quaternions (eq. 88) of the three turns, multiplied (eq. 31).
 
-    For the default intrinsic z-y′-x″ sequence, q = q_z(ψ) q_y(θ) q_x(φ). An intrinsic
+    For the default intrinsic z-y′-x″ sequence, q = q_z(ψ) q_y(β) q_x(φ). An intrinsic
     sequence multiplies its turns left to right; an extrinsic one right to left
-    (``"zyx"`` gives q = q_x(φ) q_y(θ) q_z(ψ)).
+    (``"zyx"`` gives q = q_x(φ) q_y(β) q_z(ψ)).
 
     Parameters
     ----------
     yaw, pitch, roll : float, array_like or sympy expression
         The first, second and third angle, in radians (for ``"ZYX"``: ψ about z,
-        θ about the new y, φ about the newest x).
+        β about the new y, φ about the newest x).
     seq : str
         One of the 12 sequences, e.g. ``"ZYX"`` (intrinsic) or ``"xyz"`` (extrinsic).
 
@@ -83,7 +83,7 @@ def euler_to_matrix(yaw, pitch, roll, seq: str = "ZYX"):
     """The rotation matrix of three Euler angles, as a product of three coordinate-axis rotations (§8).
 
     Each factor is the 3D form of the rotor matrix of eq. 23 about one axis; for
-    ``"ZYX"``, R = R_z(ψ) R_y(θ) R_x(φ). Shape ``(..., 3, 3)``; a sympy.Matrix for exact angles.
+    ``"ZYX"``, R = R_z(ψ) R_y(β) R_x(φ). Shape ``(..., 3, 3)``; a sympy.Matrix for exact angles.
     """
     axes, intrinsic = _parse(seq)
     kind, angles = _angles(yaw, pitch, roll)
@@ -116,7 +116,7 @@ def _product(a, b):
 
 
 def to_euler(q, atol: float = 1e-9, seq: str = "ZYX"):
-    """The three Euler angles of a rotation quaternion (§8); by default yaw ψ, pitch θ, roll φ of ``"ZYX"``.
+    """The three Euler angles of a rotation quaternion (§8); by default yaw ψ, pitch β, roll φ of ``"ZYX"``.
 
     Read directly off the quaternion by the method of Bernardes and Viollet (2022),
     which SciPy uses too: after a permutation of q's components fitted to ``seq``, the
@@ -127,7 +127,7 @@ def to_euler(q, atol: float = 1e-9, seq: str = "ZYX"):
     **Gimbal lock.** When the middle angle reaches its lock (±90° for Tait–Bryan
     sequences such as ZYX, 0° or 180° for proper Euler sequences such as ZXZ), the
     first and third axes line up and only their sum or difference is determined
-    (for ZYX: ψ − φ at θ = +90°, ψ + φ at θ = −90°). A whole line of angle triples gives
+    (for ZYX: ψ − φ at β = +90°, ψ + φ at β = −90°). A whole line of angle triples gives
     the same rotation. Within ``atol`` of the lock this function sets the third angle to 0
     and puts the whole turn into the first. See :func:`is_gimbal_locked`.
 
@@ -200,15 +200,15 @@ def _wrap(angle):
 
 def is_gimbal_locked(pitch, atol: float = 1e-9, seq: str = "ZYX"):
     """True where the middle Euler angle is at its lock: ±90° for Tait–Bryan sequences
-    (|cos θ| ≤ ``atol``), 0° or 180° for proper Euler sequences (|sin θ| ≤ ``atol``); §7 and §8.
+    (|cos β| ≤ ``atol``), 0° or 180° for proper Euler sequences (|sin β| ≤ ``atol``); §7 and §8.
 
-    Raises ``TypeError`` for exact input (whether cos θ = 0 is a numeric test here).
+    Raises ``TypeError`` for exact input (whether cos β = 0 is a numeric test here).
     """
     axes, _ = _parse(seq)
     atol = _kinds.tolerance(atol)
     kind, (pitch,) = _kinds.arguments((pitch, "the middle angle"))
     if kind is EXACT:
-        raise TypeError("is_gimbal_locked needs numbers: it tests |cos θ| ≤ atol, a numeric tolerance.")
+        raise TypeError("is_gimbal_locked needs numbers: it tests |cos β| ≤ atol, a numeric tolerance.")
     test = np.abs(np.sin(pitch)) if axes[0] == axes[2] else np.abs(np.cos(pitch))
     locked = test <= atol
     return bool(locked) if np.ndim(locked) == 0 else locked

@@ -57,7 +57,7 @@ def _interpolate(formulas, quaternions, names, t):
         largest = _LARGEST_T if np.result_type(t_value) != np.float32 else _LARGEST_T32
         if float(np.max(np.abs(t_value))) > largest:
             raise ValueError(f"t is {float(np.max(np.abs(t_value))):g} in size: it must be at most {largest:g}, "
-                             "beyond which the angle tθ (and squad's 2t(1 − t)) is no longer a finite float.")
+                             "beyond which the angle tΩ (and squad's 2t(1 − t)) is no longer a finite float.")
     kinds = {q._kind for q in qs} | {t_kind}
     if ARRAY in kinds and EXACT not in kinds:
         components = [c for q in qs for c in as_float64_if_float(q._kind, q._c)]
@@ -160,9 +160,9 @@ _UNDECIDED_SLERP = _UNDECIDED.format("slerp")
 
 
 def slerp(q1, q2, t, shortest: bool = True):
-    """Spherical linear interpolation (eq. 98 with θ from eq. 99).
+    """Spherical linear interpolation (eq. 98 with Ω from eq. 99).
 
-    q_t = sin((1 − t)θ)/sin θ · q₁ + sin(tθ)/sin θ · q₂,  cos θ = q̂₁·q̂₂
+    q_t = sin((1 − t)Ω)/sin Ω · q₁ + sin(tΩ)/sin Ω · q₂,  cos Ω = q̂₁·q̂₂
 
     Parameters
     ----------
@@ -189,15 +189,15 @@ def slerp(q1, q2, t, shortest: bool = True):
 
     Notes
     -----
-    Eq. 98 is evaluated in the equivalent form q_t = cos(tθ) q̂₁ + sin(tθ) ê, where
-    ê = (q̂₂ − cos θ q̂₁)/sin θ is the unit quaternion perpendicular to q̂₁ in the plane
+    Eq. 98 is evaluated in the equivalent form q_t = cos(tΩ) q̂₁ + sin(tΩ) ê, where
+    ê = (q̂₂ − cos Ω q̂₁)/sin Ω is the unit quaternion perpendicular to q̂₁ in the plane
     of q̂₁ and q̂₂ (substituting ê gives eq. 98 back; the book proves it with sympy).
-    This form never divides by sin θ, so it has no 0/0 for equal inputs and no
+    This form never divides by sin Ω, so it has no 0/0 for equal inputs and no
     cancellation for nearly opposite ones, where eq. 98 written out adds two huge,
-    nearly opposite terms. For numbers, θ = 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|), which is accurate
+    nearly opposite terms. For numbers, Ω = 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|), which is accurate
     at every angle, and ê is built from q̂₂ ∓ q̂₁ (the smaller one), which is exact in
     floating point where the two nearly cancel. When the long way is asked for between
-    exactly opposite quaternions (θ = π), every great circle is a shortest path;
+    exactly opposite quaternions (Ω = π), every great circle is a shortest path;
     the one through q̂₁ i is used, and likewise ê = q̂₁ i where q̂₁ = q̂₂ (any ê works there).
     See :func:`slerp_by_power` for the equivalent form q₁ (q₁⁻¹ q₂)ᵗ of eq. 96.
 
@@ -244,7 +244,7 @@ def _slerp_formula(f, shortest):
                 toward = -sign(dot)
                 d0, d1, d2, d3 = s2 + toward * s1, x2 + toward * x1, y2 + toward * y1, z2 + toward * z1
             a_dot_d = s1 * d0 + x1 * d1 + y1 * d2 + z1 * d3
-            # θ = 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|), from |d| and |q̂₁ ± q̂₂|² = 4 − |d|² (the larger one, ≥ 2)
+            # Ω = 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|), from |d| and |q̂₁ ± q̂₂|² = 4 − |d|² (the larger one, ≥ 2)
             dd = d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3
             near, far = sqrt(dd), sqrt(4 - dd)
             if shortest:
@@ -259,10 +259,10 @@ def _slerp_formula(f, shortest):
             length = sqrt(nonnegative(dd - a_dot_d * a_dot_d))  # where rounding may leave a tiny negative
         degenerate = indicator(is_zero(length))  # q̂₂ = ±q̂₁
         c, s = cos(t * theta), sin(t * theta)
-        w = s / (length + degenerate)  # sin tθ / |e|, so that sin tθ ê = w e (and 0, not 0/0, at q̂₂ = q̂₁)
-        if shortest:  # here θ ≤ 90°, so e = 0 only at θ = 0, where sin tθ = 0: ê is never needed
+        w = s / (length + degenerate)  # sin tΩ / |e|, so that sin tΩ ê = w e (and 0, not 0/0, at q̂₂ = q̂₁)
+        if shortest:  # here Ω ≤ 90°, so e = 0 only at Ω = 0, where sin tΩ = 0: ê is never needed
             return c * s1 + w * e0, c * x1 + w * e1, c * y1 + w * e2, c * z1 + w * e3
-        sd = s * degenerate  # the long way at θ = 180°: ê = q̂₁ i = [−x₁, s₁, z₁, −y₁] ⟂ q̂₁
+        sd = s * degenerate  # the long way at Ω = 180°: ê = q̂₁ i = [−x₁, s₁, z₁, −y₁] ⟂ q̂₁
         return (c * s1 + w * e0 - sd * x1, c * x1 + w * e1 + sd * s1,
                 c * y1 + w * e2 + sd * z1, c * z1 + w * e3 - sd * y1)
 

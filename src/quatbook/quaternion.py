@@ -588,7 +588,7 @@ class Quaternion:
         return value
 
     def angle_to(self, other: "Quaternion"):
-        """The angle θ between two quaternions as 4-vectors: cos θ = q₁·q₂ / (|q₁||q₂|) (eq. 68).
+        """The angle Ω between two quaternions as 4-vectors: cos Ω = q₁·q₂ / (|q₁||q₂|) (eq. 68).
 
         Computed as 2 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|) for numbers (accurate near 0 and π,
         where acos loses half the digits); as acos(q̂₁·q̂₂) for exact input.
@@ -637,7 +637,7 @@ class Quaternion:
     def exp(self) -> "Quaternion":
         """The exponential exp([s, v]) = e^s [cos|v|, sin|v| v̂] (eq. 92, for any quaternion).
 
-        The article states the pure case exp([0, θv̂]) = [cos θ, sin θ v̂]; the
+        The article states the pure case exp([0, αv̂]) = [cos α, sin α v̂]; the
         factor e^s handles a non-zero scalar part. ``sin|v| v̂`` is computed as
         ``sinc|v| · v`` with sinc x = sin x / x, which is 1 at 0, so exp(0) = 1 with no NaN.
 
@@ -660,7 +660,7 @@ class Quaternion:
     def log(self) -> "Quaternion":
         """The logarithm log q = [ln|q|, v̂ acos(s/|q|)] (eq. 93, for any non-zero quaternion).
 
-        For a unit quaternion [cos θ, sin θ v̂] this is the article's [0, θ v̂].
+        For a unit quaternion [cos α, sin α v̂] this is the article's [0, α v̂].
         For numbers the angle acos(s/|q|) is computed as atan2(|v|, s), the same
         number but accurate near 0 and π; exact input uses acos as written. A
         negative real quaternion [s, 0] has many logarithms; this one returns [ln|s|, π i].
@@ -801,8 +801,8 @@ def _at_first(flags) -> str:
 def sphere_angle(kind, a, b):
     """The angle between unit quaternions a, b on the 4-sphere (eq. 68–69 for |a| = |b| = 1).
 
-    For numbers: θ = 2 atan2(|a − b|, |a + b|), accurate for every angle (acos(a·b)
-    loses half its digits near 0 and π). For exact input: θ = acos(a·b), as written.
+    For numbers: Ω = 2 atan2(|a − b|, |a + b|), accurate for every angle (acos(a·b)
+    loses half its digits near 0 and π). For exact input: Ω = acos(a·b), as written.
     """
     if kind is EXACT:
         return EXACT.acos(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
@@ -908,7 +908,7 @@ def _exponential(f, s, x, y, z):
 
 
 def _logarithm(f, c, n2, scale):
-    """[ln|q|, v̂ θ] with θ = acos(s/|q|) (eq. 93); the components c = q / scale have |c|² = n2."""
+    """[ln|q|, v̂ α] with α = acos(s/|q|) (eq. 93); the components c = q / scale have |c|² = n2."""
     s, x, y, z = c
     log_norm = f.log(n2) / 2
     if scale is not None and (f is not FLOAT or scale != 1.0):

@@ -64,8 +64,8 @@ def from_axis_angle(axis, angle) -> Quaternion:
 
     Notes
     -----
-    The article first tries q = [cos θ, sin θ v̂] (eq. 71) and finds that the
-    sandwich q p q⁻¹ turns p by 2θ (eq. 86–87); halving the angle fixes it.
+    The article first tries q = [cos α, sin α v̂] (eq. 71) and finds that the
+    sandwich q p q⁻¹ turns p by 2α (eq. 86–87); so α = θ/2 turns it by θ.
 
     Examples
     --------
@@ -435,9 +435,9 @@ def _perpendicular(f, ax, ay, az):
 def rotation_angle(q1, q2):
     """The angle of the rotation that takes orientation q₁ to orientation q₂: their distance in rotation space.
 
-    q and −q are the same rotation, so this is 2 · min(θ, π − θ)·… written accurately: with
+    q and −q are the same rotation, so this is 2 · min(Ω, π − Ω)·… written accurately: with
     unit q̂₁, q̂₂ put on the same side (q̂₁·q̂₂ ≥ 0), ω = 4 atan2(|q̂₁ − q̂₂|, |q̂₁ + q̂₂|) ∈ [0, π].
-    It equals the angle of q₂ q₁⁻¹ (eq. 88 read backwards): twice the angle θ of eq. 68–69
+    It equals the angle of q₂ q₁⁻¹ (eq. 88 read backwards): twice the angle Ω of eq. 68–69
     on the 4-sphere, after choosing the nearer of q₂ and −q₂. Exact input uses 2 acos(|q̂₁·q̂₂|).
 
     Raises

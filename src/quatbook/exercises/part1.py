@@ -135,7 +135,7 @@ def _intro_1(answer):
         (_q(K * J), "that is only k j; multiply it by i on the right as well."),
         (np.zeros(4), "the product of unit quaternions is never 0: every unit has |·| = 1, and |pq| = |p||q|."),
     ], "k j = −i, and (−i) i = −i² = 1, so k j i = 1.",
-        "Use k j = −i from the table (eq. 26), then (−i) i = −i².")
+        "Use k j = −i (one of the six products worked out in the introduction, eq. 26), then (−i) i = −i².")
 
 
 #: The SciPy quaternion of exercise intro-2, in SciPy's scalar-last order [x, y, z, w].
