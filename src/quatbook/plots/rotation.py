@@ -6,8 +6,9 @@ Everything numeric here is computed by the core (:class:`~quatbook.Quaternion`,
 Two sliders are registered in :data:`SLIDERS`:
 
 * ``"half-angle"`` — the article's vectors (p = 2i, v̂ = (i + k)/√2, eq. 81) with
-  q = [cos θ, sin θ v̂] (eq. 71). It shows qp next to q p q⁻¹: the real part, the
-  length of the vector part and the angle actually turned about v̂.
+  q = [cos α, sin α v̂] (eq. 71; α is the angle inside q, which the article calls θ).
+  It shows qp next to q p q⁻¹: the real part, the length of the vector part and the
+  angle actually turned about v̂.
 * ``"axis-angle"`` — an object turned by q = [cos θ/2, sin θ/2 v̂] (eq. 88), with
   the live quaternion. A zero-length axis shows a message instead of crashing.
 """
@@ -55,7 +56,9 @@ def turned_about(axis, before, after) -> float:
 
 
 def half_angle_comparison(theta_degrees: float) -> dict:
-    """qp and q p q⁻¹ for the article's vectors at one angle θ, with q = [cos θ, sin θ v̂] (eq. 71).
+    """qp and q p q⁻¹ for the article's vectors at one angle α, with q = [cos α, sin α v̂] (eq. 71).
+
+    ``theta_degrees`` is that angle α inside q, in degrees (the name is kept for callers).
 
     Returns
     -------
@@ -146,9 +149,9 @@ def _build_half_angle(fig, state):
 
 
 def draw_half_angle(fig, theta: float = 45.0):
-    """Draw qp (left) and q p q⁻¹ (right) for q = [cos θ, sin θ v̂] with the article's p and v̂.
+    """Draw qp (left) and q p q⁻¹ (right) for q = [cos α, sin α v̂] with the article's p and v̂.
 
-    ``theta`` is in degrees. The grey circle is where p goes under true rotations about v̂.
+    ``theta`` is the angle α inside q, in degrees. The grey circle is where p goes under true rotations about v̂.
     The scenes are built on the first call; later calls on the same figure move the
     vector parts and rewrite the texts (:func:`quatbook.interactive.reuse_figure`).
     """
@@ -168,7 +171,7 @@ def draw_half_angle(fig, theta: float = 45.0):
             fontsize=9,
             family="monospace",
         )
-    fig.suptitle(f"θ = {theta:.0f}°   q = [cos θ, sin θ v̂]:  {readout(data['q'])}", fontsize=9)
+    fig.suptitle(f"α = {theta:.0f}°   q = [cos α, sin α v̂]:  {readout(data['q'])}", fontsize=9)
 
 
 # ------------------------------------------------------------ the object to turn
@@ -281,7 +284,7 @@ def _scene(domain_x, limit=2.2, domain_y=(0.12, 1.0), ticks=True):
 
 
 def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
-    """The kernel-free half-angle slider: qp (left) next to q p q⁻¹ (right), θ from 0° to 360°.
+    """The kernel-free half-angle slider: qp (left) next to q p q⁻¹ (right), α from 0° to 360°.
 
     The default step of 9° gives 41 steps and includes the article's 45°, where the slider starts.
     """
@@ -318,11 +321,11 @@ def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
             })
         notes.append({"x": 0.0, "xanchor": "left", "y": 1.13, "xref": "paper", "yref": "paper", "showarrow": False,
                       "font": {"family": "monospace", "size": 11},
-                      "text": f"q = [cos θ, sin θ v̂] = {readout(data['q'])[4:]}"})
+                      "text": f"q = [cos α, sin α v̂] = {readout(data['q'])[4:]}"})
         return notes
 
     figure = slider_figure(
-        traces, angles, label=lambda a: f"{a:.0f}°", prefix="θ = ", annotations_at=annotations,
+        traces, angles, label=lambda a: f"{a:.0f}°", prefix="α = ", annotations_at=annotations,
         active=int(round(45 / step_degrees)),
         layout={"scene": _scene([0.0, 0.5], domain_y=(0.3, 1.0), ticks=False),
                 "scene2": _scene([0.5, 1.0], domain_y=(0.3, 1.0), ticks=False), "height": 620,
