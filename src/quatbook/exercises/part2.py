@@ -214,10 +214,10 @@ def _slerp_3(answer):
     if abs(q.s) > 1e-6:
         return False, "the logarithm of a unit quaternion is pure: its real part is ln|q| = 0 (eq. 93)."
     if _close(q.as_array(), 2 * expected.as_array()):
-        return False, "that is the full rotation angle 2π/3; the logarithm holds θ of q = [cos θ, sin θ v̂], i.e. half of it."
+        return False, "that is the full rotation angle 2π/3; the logarithm holds the angle α of q = [cos α, sin α v̂], i.e. half of it."
     if _close(q.as_array(), np.degrees(expected.as_array())):
         return False, "the angle must be in radians: 60° is π/3."
-    return False, "write q as [cos θ, sin θ v̂] and read off log q = [0, θ v̂] (eq. 93)."
+    return False, "write q as [cos α, sin α v̂] and read off log q = [0, α v̂] (eq. 93)."
 
 
 # ------------------------------------------------------------------ squad (chapter 7)
