@@ -124,7 +124,7 @@ def problems(book: Path, tests: Path) -> list[str]:
     sources = {path.name: path.read_text(encoding="utf-8") for path in sorted(book.glob("*.md"))}
     found: list[str] = []
     rows = rows_of(sources[PAGE])
-    checks = [check for name, text in sources.items() if name != PAGE for check in checks_in(name, text)]
+    checks = [check for name, text in sources.items() for check in checks_in(name, text)]
     test_names = {name for path in tests.glob("test_*.py")
                   for name in re.findall(r"^def (test_\w+)", path.read_text(encoding="utf-8"), re.MULTILINE)}
 
