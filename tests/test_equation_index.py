@@ -55,9 +55,8 @@ def test_a_row_without_a_kind_fails(book):
 
 
 def test_a_claimed_proof_without_a_verify_fails(book):
-    for chapter in (book / "book").glob("*.md"):
-        if chapter.name != PAGE:
-            chapter.write_text(chapter.read_text(encoding="utf-8").replace("eq. 57:", "eq. fifty-seven:"), encoding="utf-8")
+    for page in (book / "book").glob("*.md"):
+        page.write_text(page.read_text(encoding="utf-8").replace("eq. 57:", "eq. fifty-seven:"), encoding="utf-8")
     assert "eq. 57: 'general proof', but no verify without case= names eq. 57" in _problems(book)
 
 
