@@ -56,6 +56,7 @@ sphinx:
     numfig_secnum_depth: 0   # equations keep the article's numbers, (1) … (103), book-wide
     # The book works offline: every script, font and style sheet is served by the book itself.
     html_static_path: [book/_static]
+    html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
     mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)
     mathjax3_config:                             # typeset maths as it nears the screen: long
