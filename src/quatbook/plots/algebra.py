@@ -134,10 +134,11 @@ def polar_quaternion(angle, axis) -> Quaternion:
 
 
 def product_order_state(alpha: float, beta: float, gamma: float) -> dict:
-    """p, q, pq, qp and pq − qp for p = cos α + sin α i and q = cos β + sin β (cos γ i + sin γ j).
+    """p, q, pq, qp and pq − qp for p = cos α_p + sin α_p i and q = cos α_q + sin α_q (cos δ i + sin δ j).
 
-    Angles in degrees. γ is the angle between the directions of the two pure parts, so the
-    commutator pq − qp = [0, 2 a × b] (from eq. 38) is 2 sin α sin β sin γ k.
+    Angles in degrees: ``alpha`` = α_p and ``beta`` = α_q are the angles inside p and q, ``gamma`` = δ
+    the angle between the directions of their pure parts, so the commutator
+    pq − qp = [0, 2 a × b] (from eq. 38) is 2 sin α_p sin α_q sin δ k.
     """
     for name, value in (("alpha", alpha), ("beta", beta), ("gamma", gamma)):
         if not np.isfinite(value):
@@ -185,7 +186,7 @@ def draw_product_order(fig: Figure, alpha: float = 60.0, beta: float = 45.0, gam
     for key in ("pq", "qp"):
         for rectangle, height in zip(bars[key], np.asarray(state[key].as_array(), dtype=float)):
             rectangle.set_height(height)
-    bars["ax"].set_title(f"α = {float(alpha):.0f}°, β = {float(beta):.0f}°, γ = {float(gamma):.0f}°", fontsize=10)
+    bars["ax"].set_title(f"α_p = {float(alpha):.0f}°, α_q = {float(beta):.0f}°, δ = {float(gamma):.0f}°", fontsize=10)
     fig.text(0.02, 0.01, "\n".join(_readouts(state)), family="monospace", fontsize=8, va="bottom")
 
 
@@ -199,17 +200,17 @@ SLIDERS = {
 
 #: The choices of p in the kernel-free figure: (button label, α in degrees, γ in degrees).
 P_PRESETS = [
-    ("γ = 90°: perpendicular axes", 60.0, 90.0),
-    ("γ = 45°", 60.0, 45.0),
-    ("γ = 0°: the same axis", 60.0, 0.0),
+    ("δ = 90°: perpendicular axes", 60.0, 90.0),
+    ("δ = 45°", 60.0, 45.0),
+    ("δ = 0°: the same axis", 60.0, 0.0),
 ]
 
 
 def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.Figure:
     """The kernel-free pq-versus-qp figure for the HTML book.
 
-    The slider moves β, the angle of q = cos β + sin β (cos γ i + sin γ j); the buttons
-    choose γ, the angle between the pure parts of p and q (p = cos α + sin α i).
+    The slider moves α_q, the angle inside q = cos α_q + sin α_q (cos δ i + sin δ j); the buttons
+    choose δ, the angle between the pure parts of p and q (p = cos α_p + sin α_p i).
     Every step is computed at build time by :func:`product_order_state`.
     """
     if not step_degrees > 0:
@@ -241,7 +242,7 @@ def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.F
         traces_at,
         betas,
         label=lambda d: f"{d:.0f}°",
-        prefix="β (angle of q) = ",
+        prefix="α_q (angle inside q) = ",
         active=int(np.argmin(np.abs(betas - 45))),
         layout={
             "barmode": "group",
