@@ -44,6 +44,9 @@ def test_each_verdict_names_its_kind():
     special = verify(Quaternion(sympy.cos(theta), 0, 0, sympy.sin(theta)).norm_squared(), 1, "|q| = 1", case="the axis k")
     assert special.kind == SPECIAL_CASE
     assert repr(special) == "✔ |q| = 1 (proof for a special case, the axis k; all positive theta)"
+    branch = verify(sympy.acos(sympy.cos(theta)).subs(sympy.acos(sympy.cos(theta)), theta), theta, "acos(cos θ) = θ",
+                    where="0 < θ < π")
+    assert branch.kind == GENERAL and branch.scope == "all positive theta, where 0 < θ < π"
     mixed = verify(x + theta, theta + x, "sum")
     assert mixed.scope == "all positive theta; all real x"
     p, q, r = quaternion_symbols("p"), quaternion_symbols("q"), quaternion_symbols("r")

@@ -149,7 +149,7 @@ class Verified:
         return f"✔ {self.label} *({self._verdict()})*"
 
 
-def verify(lhs, rhs, label: str = "identity", *, case: str | None = None) -> Verified:
+def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where: str | None = None) -> Verified:
     """Prove lhs = rhs with sympy, or raise ``AssertionError`` showing what is left over.
 
     Both sides may be Quaternions, vectors, matrices or expressions, built with
@@ -161,6 +161,9 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None) -> Ver
       (their assumptions, such as real or positive, are listed);
     - symbols and ``case="…"``: a **proof for a special case**, which ``case`` names
       (for example ``case="the axis k"``);
+    - ``where="…"`` states a condition the proof used beyond the symbols' assumptions, such as
+      ``where="0 < α < π"`` when a simplification holds only on that branch; the verdict then
+      says the proof holds there and nowhere else;
     - no symbols: an **exact worked example** with sympy numbers;
     - ``lhs`` (the side computed) computed in floating point, or ``rhs`` holding a float that is not
       a whole number: a **numeric check**, since floats are rounded. An expected value written with
@@ -182,7 +185,7 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None) -> Ver
         return Verified(label, NUMERIC, "in floating point" + (f", at {case}" if case else ""))
     if not symbols:
         return Verified(label, SPECIAL_CASE if case else EXACT_EXAMPLE, case or "")
-    scope = _describe_symbols(symbols)
+    scope = _describe_symbols(symbols) + (f", where {where}" if where else "")
     return Verified(label, SPECIAL_CASE, f"{case}; {scope}") if case else Verified(label, GENERAL, scope)
 
 
