@@ -63,8 +63,8 @@ def test_a_claimed_proof_without_a_verify_fails(book):
 def test_a_claimed_special_case_needs_case(book):
     index = book / "book" / PAGE
     row = next(line for line in index.read_text().splitlines() if line.startswith("| 57 |"))
-    _edit(index, row, row.replace("| general proof |", "| special case |"))
-    assert "eq. 57: 'special case', but no verify(..., case=...) names eq. 57" in _problems(book)
+    _edit(index, row, row.replace("| general proof |", "| proof for a special case |"))
+    assert "eq. 57: 'proof for a special case', but no verify(..., case=...) names eq. 57" in _problems(book)
 
 
 def test_a_test_that_does_not_exist_fails(book):

@@ -7,8 +7,8 @@ build warning (an error under ``-W``), every row that
 * is missing, repeated, or has no kind from :data:`KINDS`;
 * claims a *general proof* while no chapter has a ``verify(...)`` without ``case=`` whose label
   names the equation ("eq. 57: …");
-* claims a *special case* while no chapter has a ``verify(..., case=…)`` naming it;
-* claims an *exact example* while no chapter has a ``verify`` naming it;
+* claims a *proof for a special case* while no chapter has a ``verify(..., case=…)`` naming it;
+* claims an *exact worked example* while no chapter has a ``verify`` naming it;
 * claims a *numeric check* while no chapter has a ``verify_numerically`` naming it and the row
   names no test of the suite;
 * names a ``test_…`` that does not exist in ``tests/``;
@@ -31,8 +31,9 @@ from pathlib import Path
 PAGE = "appendix-errata-and-equation-index.md"
 EQUATIONS = range(1, 104)
 
+# The words of the verdicts (quatbook.symbolic.KINDS), and one for an equation that defines a name.
 GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION = (
-    "general proof", "special case", "exact example", "numeric check", "definition")
+    "general proof", "proof for a special case", "exact worked example", "numeric check", "definition")
 KINDS = (GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION)
 
 CODE_CELL = re.compile(r"^```\{code-cell\}[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
@@ -147,13 +148,13 @@ def problems(book: Path, tests: Path) -> list[str]:
             if test not in test_names:
                 found.append(f"eq. {number}: the row names {test}, which is not a test in {tests.name}/")
         if GENERAL in kinds and not named(number, "verify", special=False):
-            found.append(f"eq. {number}: 'general proof', but no verify without case= names eq. {number}")
+            found.append(f"eq. {number}: '{GENERAL}', but no verify without case= names eq. {number}")
         if SPECIAL in kinds and not named(number, "verify", special=True):
-            found.append(f"eq. {number}: 'special case', but no verify(..., case=...) names eq. {number}")
+            found.append(f"eq. {number}: '{SPECIAL}', but no verify(..., case=...) names eq. {number}")
         if EXACT in kinds and not named(number, "verify"):
-            found.append(f"eq. {number}: 'exact example', but no verify names eq. {number}")
+            found.append(f"eq. {number}: '{EXACT}', but no verify names eq. {number}")
         if NUMERIC in kinds and not (named(number, "verify_numerically") or tests_named):
-            found.append(f"eq. {number}: 'numeric check', but neither a verify_numerically nor a test names it")
+            found.append(f"eq. {number}: '{NUMERIC}', but neither a verify_numerically nor a test names it")
     for number in sorted(set(rows) - set(EQUATIONS)):
         found.append(f"the equation index has a row for eq. {number}, which the article does not have")
 
