@@ -193,6 +193,12 @@ def test_gimbal_lock_detected_and_angles_recovered(pitch):
     assert abs(float(recovered.dot(d["q"]))) == pytest.approx(1.0)
 
 
+def test_gimbal_status_names_what_survives_the_lock():
+    assert "only yaw − roll counts" in euler._status(euler.gimbal_axes(30.0, 90.0, 40.0))
+    assert "only yaw + roll counts" in euler._status(euler.gimbal_axes(30.0, -90.0, 40.0))
+    assert "GIMBAL" not in euler._status(euler.gimbal_axes(30.0, 60.0, 40.0))
+
+
 def test_gimbal_free_case():
     d = euler.gimbal_axes(30.0, 0.0, 40.0)
     assert not d["locked"] and d["axes_angle"] == pytest.approx(90.0)

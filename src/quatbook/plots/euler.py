@@ -5,7 +5,9 @@ about the new y, roll φ about the newest x; :func:`~quatbook.from_euler`; the b
 β for the pitch, which many texts call θ). For each set of angles the figure draws the
 three axes the rotations turn about, in the world frame, with the circle each rotation
 moves along. At β = ±90° the roll axis lands on the line of the yaw axis (on −z at +90°,
-on +z at −90°): two sliders then do the same thing, and one degree of freedom is lost.
+where yaw and roll turn opposite ways and only ψ − φ counts; on +z at −90°, where they turn
+the same way and only ψ + φ counts): two sliders then act along one line, and one degree of
+freedom is lost.
 
 Slider registered in :data:`SLIDERS`: ``"gimbal"`` (yaw, pitch, roll in degrees).
 """
@@ -65,8 +67,11 @@ def ring(axis, radius: float, n: int = 61) -> np.ndarray:
 
 
 def _status(data) -> str:
+    """The status line: at the lock, whether roll turns about the yaw axis reversed (+90°) or the same way (−90°)."""
     if data["locked"]:
-        return "GIMBAL LOCK: the roll axis lies on the yaw axis"
+        if np.dot(data["yaw"], data["roll"]) < 0:  # pitch +90°: the roll axis is −z
+            return "GIMBAL LOCK: roll axis = −(yaw axis), only yaw − roll counts"
+        return "GIMBAL LOCK: roll axis = yaw axis, only yaw + roll counts"
     return f"angle between yaw axis and roll axis: {data['axes_angle']:.0f}°"
 
 
