@@ -143,7 +143,7 @@ def _rotations_2(answer):
     return False, "not the rotated vector: compute q [0, p] q⁻¹ with q = [cos 60°, sin 60° (1, 1, 1)/√3]."
 
 
-#: rotations-4: first 90° about x, then 90° about y, as one quaternion.
+#: rotations-4: first 90° about x, then 90° about the fixed y axis, as one quaternion.
 ROTATIONS_4 = {"first": ((1.0, 0.0, 0.0), np.pi / 2), "second": ((0.0, 1.0, 0.0), np.pi / 2)}
 
 
@@ -155,8 +155,9 @@ def _rotations_4(answer):
     if _same_rotation(q, second * first):
         return True, "q = q_y q_x: the rotation applied first stands on the right, next to p."
     if _same_rotation(q, first * second):
-        return False, ("that is q_x q_y, which turns about y first and then about x: wrong multiplication order. "
-                       "In q₂ q₁ p q₁⁻¹ q₂⁻¹ the first rotation sits next to p.")
+        return False, ("that is q_x q_y, which turns about the fixed y axis first and then about x (or about x first "
+                       "and then about the object's own, turned y axis): wrong multiplication order for two turns "
+                       "about fixed axes. In q₂ q₁ p q₁⁻¹ q₂⁻¹ the first rotation sits next to p.")
     if _same_rotation(q, from_axis_angle(*ROTATIONS_4["second"]) * from_axis_angle((1.0, 0.0, 0.0), np.pi)):
         return False, "check the half angles: each factor should be [cos 45°, sin 45° axis]."
     return False, "compose the two rotation quaternions with a Hamilton product: q = q_y q_x."
