@@ -168,8 +168,8 @@ def is_local(url: str) -> bool:
 class OfflineContext:
     """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted."""
 
-    def __init__(self, browser):
-        self.context = browser.new_context(viewport=VIEWPORT, service_workers="block")
+    def __init__(self, browser, viewport: dict = VIEWPORT):
+        self.context = browser.new_context(viewport=viewport, service_workers="block")
         self.blocked: list[str] = []
         self.requested_elsewhere: list[str] = []
         self.context.route("**/*", self._route)
@@ -348,8 +348,12 @@ def _typeset_all_maths(page, timeout_ms: int = 20_000) -> None:
     while time.monotonic() < deadline:
         left = page.evaluate(
             f"""() => {{
+              // MathJax's lazy typesetting puts an empty mjx-container in place at once and fills it
+              // when it nears the screen: a formula is done when its container has a size.
+              const done = m => {{ const c = m.querySelector('mjx-container');
+                                   return c && c.getBoundingClientRect().width > 0; }};
               const todo = Array.from({_ARTICLE}.querySelectorAll('.math'))
-                  .filter(m => !m.querySelector('mjx-container') && m.offsetParent !== null);
+                  .filter(m => m.offsetParent !== null && !done(m));
               if (todo.length) todo[0].scrollIntoView({{block: 'start'}});
               return todo.length;
             }}"""
@@ -518,6 +522,38 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         page.close()
     report.external = sorted(set(offline.external()) - external_before)
     return report
+
+
+PHONE = {"width": 390, "height": 844}
+
+
+def inline_formulas_wider_than_the_screen(browser, url: str, viewport: dict = PHONE) -> list[str]:
+    """The inline formulas of a page that run past the right edge of a phone's screen.
+
+    MathJax 3 does not break inline maths across lines, so a long $…$ is clipped on a phone; display
+    maths scroll sideways by themselves, and so do tables. Every formula is typeset first (MathJax
+    here typesets as the reader scrolls), and hidden solutions are opened, as a reader would.
+    """
+    offline = OfflineContext(browser, viewport)
+    try:
+        page = offline.context.new_page()
+        page.goto(url, wait_until="networkidle")
+        _reveal_hidden_content(page)
+        _typeset_all_maths(page)
+        return page.evaluate(
+            f"""() => {{
+              const limit = document.documentElement.clientWidth, wide = [];
+              for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"])')) {{
+                if (m.closest('table, pre, .cell_output, .pst-scrollable-table-container')) continue;
+                const box = m.getBoundingClientRect();
+                if (box.width > 0 && box.right > limit + 1)
+                  wide.push(`${{Math.round(box.width)}} px: ${{(m.getAttribute('aria-label') || m.textContent).slice(0, 70)}}`);
+              }}
+              return wide;
+            }}"""
+        )
+    finally:
+        offline.close()
 
 
 def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:

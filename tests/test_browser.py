@@ -30,6 +30,7 @@ from browser_support import (
     check_page,
     check_search,
     ensure_build,
+    inline_formulas_wider_than_the_screen,
     launch_chromium,
     page_url_path,
     toc_pages,
@@ -78,6 +79,12 @@ def test_page_works_offline(page, site, offline):
     report = check_page(offline, site.url + page_url_path(page))
     problems = report.problems()
     assert not problems, f"{page}:\n  " + "\n  ".join(problems)
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_inline_formula_is_wider_than_a_phone(page, site, browser):
+    wide = inline_formulas_wider_than_the_screen(browser, site.url + page_url_path(page))
+    assert not wide, f"{page}: inline formulas clipped at 390 px (make them display maths or split them):\n  " + "\n  ".join(wide)
 
 
 def test_search_page_finds_quaternion(site, offline):
@@ -140,6 +147,11 @@ def broken_site(tmp_path_factory):
             "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>",
         ),
         "error.html": _page("", "<script>undefinedFunction();</script>"),
+        "wide-formula.html": _page(
+            "<script defer src='mathjax/tex-chtml.js'></script>",
+            "<p>Short: <span class='math'>\\(q\\)</span>. Too long for a phone: <span class='math'>\\("
+            + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\)</span></p>",
+        ),
         "widget.html": _page("", "<script type='application/vnd.jupyter.widget-view+json'>{}</script>"),
     }
     for name, text in pages.items():
@@ -185,6 +197,11 @@ def test_vendored_mathjax_renders_offline(broken_site, offline):
     report = check_page(offline, broken_site.url + "mathjax.html")
     assert report.problems() == []
     assert report.math_elements == report.math_rendered == 1
+
+
+def test_checks_catch_an_inline_formula_wider_than_a_phone(broken_site, browser):
+    wide = inline_formulas_wider_than_the_screen(browser, broken_site.url + "wide-formula.html")
+    assert len(wide) == 1 and "x" in wide[0], wide
 
 
 def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
