@@ -168,8 +168,8 @@ def is_local(url: str) -> bool:
 class OfflineContext:
     """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted."""
 
-    def __init__(self, browser, viewport: dict = VIEWPORT):
-        self.context = browser.new_context(viewport=viewport, service_workers="block")
+    def __init__(self, browser):
+        self.context = browser.new_context(viewport=VIEWPORT, service_workers="block")
         self.blocked: list[str] = []
         self.requested_elsewhere: list[str] = []
         self.context.route("**/*", self._route)
@@ -235,6 +235,7 @@ class PageReport:
     broken_images: list[str] = field(default_factory=list)
     dead_widgets: int = 0
     hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
+    wide_on_phone: list[str] = field(default_factory=list)  # inline formulas clipped at 390 px
     sliders: list[SliderResult] = field(default_factory=list)
     buttons: list[SliderResult] = field(default_factory=list)
     local_paths: set[str] = field(default_factory=set)  # URL paths the page loaded from the book
@@ -256,6 +257,8 @@ class PageReport:
         if self.math_errors:
             out.append(f"{self.math_errors} MathJax TeX error(s) (mjx-merror)")
         out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
+        out += [f"inline formula wider than a 390 px phone (make it display maths or split it): {w}"
+                for w in self.wide_on_phone]
         if self.figures_drawn < self.figures:
             out.append(f"only {self.figures_drawn} of {self.figures} plotly figures drawn")
         out += [f"image not shown: {src}" for src in self.broken_images]
@@ -345,7 +348,11 @@ def _reveal_hidden_content(page) -> int:
 def _typeset_all_maths(page, timeout_ms: int = 20_000) -> None:
     """Scroll through the page until MathJax (which typesets maths as it nears the screen) has done it all."""
     deadline = time.monotonic() + timeout_ms / 1000
-    while time.monotonic() < deadline:
+    height, step = page.evaluate("[document.body.scrollHeight, window.innerHeight]")
+    for y in range(0, height, step):  # a reader's scroll through the page: MathJax fills what it passes
+        page.evaluate(f"window.scrollTo(0, {y})")
+        page.wait_for_timeout(30)
+    while time.monotonic() < deadline:  # then whatever is still empty, one by one
         left = page.evaluate(
             f"""() => {{
               // MathJax's lazy typesetting puts an empty mjx-container in place at once and fills it
@@ -518,6 +525,9 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
                 if pressed is not None:
                     report.buttons.append(pressed)
             page.wait_for_timeout(50)  # let errors from the redraws arrive
+        page.set_viewport_size(PHONE)  # the same page, every formula typeset, on a phone's width
+        page.wait_for_timeout(100)
+        report.wide_on_phone = page.evaluate(_WIDE_INLINE_JS)
     finally:
         page.close()
     report.external = sorted(set(offline.external()) - external_before)
@@ -526,34 +536,18 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
 
 PHONE = {"width": 390, "height": 844}
 
-
-def inline_formulas_wider_than_the_screen(browser, url: str, viewport: dict = PHONE) -> list[str]:
-    """The inline formulas of a page that run past the right edge of a phone's screen.
-
-    MathJax 3 does not break inline maths across lines, so a long $…$ is clipped on a phone; display
-    maths scroll sideways by themselves, and so do tables. Every formula is typeset first (MathJax
-    here typesets as the reader scrolls), and hidden solutions are opened, as a reader would.
-    """
-    offline = OfflineContext(browser, viewport)
-    try:
-        page = offline.context.new_page()
-        page.goto(url, wait_until="networkidle")
-        _reveal_hidden_content(page)
-        _typeset_all_maths(page)
-        return page.evaluate(
-            f"""() => {{
-              const limit = document.documentElement.clientWidth, wide = [];
-              for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"])')) {{
-                if (m.closest('table, pre, .cell_output, .pst-scrollable-table-container')) continue;
-                const box = m.getBoundingClientRect();
-                if (box.width > 0 && box.right > limit + 1)
-                  wide.push(`${{Math.round(box.width)}} px: ${{(m.getAttribute('aria-label') || m.textContent).slice(0, 70)}}`);
-              }}
-              return wide;
-            }}"""
-        )
-    finally:
-        offline.close()
+# Inline formulas that run past the right edge of the screen. MathJax 3 does not break inline maths
+# across lines, so a long $…$ is clipped on a phone; display maths and tables scroll sideways.
+_WIDE_INLINE_JS = f"""() => {{
+  const limit = document.documentElement.clientWidth, wide = [];
+  for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"])')) {{
+    if (m.closest('table, pre, .cell_output, .pst-scrollable-table-container')) continue;
+    const box = m.getBoundingClientRect();
+    if (box.width > 0 && box.right > limit + 1)
+      wide.push(`${{Math.round(box.width)}} px: ${{(m.getAttribute('aria-label') || m.textContent).slice(0, 70)}}`);
+  }}
+  return wide;
+}}"""
 
 
 def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:

@@ -2,8 +2,8 @@
 
 For every page that ``_toc.yml`` lists: no page or console error, no request
 leaves the machine, MathJax rendered the maths, every plotly slider moves and
-changes its figure, images and figures appear, no dead ipywidget is shown. The
-search page finds "quaternion".
+changes its figure, images and figures appear, no dead ipywidget is shown, and on a
+390 px phone no inline formula runs off the screen. The search page finds "quaternion".
 
 The book is built first when ``_build/html`` is missing or older than a source
 (see ``tests/browser_support.py``); set ``QUATBOOK_HTML`` to test another build,
@@ -30,7 +30,6 @@ from browser_support import (
     check_page,
     check_search,
     ensure_build,
-    inline_formulas_wider_than_the_screen,
     launch_chromium,
     page_url_path,
     toc_pages,
@@ -79,12 +78,6 @@ def test_page_works_offline(page, site, offline):
     report = check_page(offline, site.url + page_url_path(page))
     problems = report.problems()
     assert not problems, f"{page}:\n  " + "\n  ".join(problems)
-
-
-@pytest.mark.parametrize("page", PAGES)
-def test_no_inline_formula_is_wider_than_a_phone(page, site, browser):
-    wide = inline_formulas_wider_than_the_screen(browser, site.url + page_url_path(page))
-    assert not wide, f"{page}: inline formulas clipped at 390 px (make them display maths or split them):\n  " + "\n  ".join(wide)
 
 
 def test_search_page_finds_quaternion(site, offline):
@@ -199,9 +192,10 @@ def test_vendored_mathjax_renders_offline(broken_site, offline):
     assert report.math_elements == report.math_rendered == 1
 
 
-def test_checks_catch_an_inline_formula_wider_than_a_phone(broken_site, browser):
-    wide = inline_formulas_wider_than_the_screen(browser, broken_site.url + "wide-formula.html")
-    assert len(wide) == 1 and "x" in wide[0], wide
+def test_checks_catch_an_inline_formula_wider_than_a_phone(broken_site, offline):
+    report = check_page(offline, broken_site.url + "wide-formula.html")
+    assert len(report.wide_on_phone) == 1 and "x" in report.wide_on_phone[0], report.wide_on_phone
+    assert any("wider than a 390 px phone" in p for p in report.problems())
 
 
 def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
