@@ -181,6 +181,8 @@ def _check_at_build(app) -> None:
 
     logger = logging.getLogger(__name__)
     root = Path(app.srcdir)
+    if not (root / "book" / PAGE).exists():
+        return  # a build of a single page (jupyter-book build book/<page>.md): there is no index to check
     for problem in problems(root / "book", root / "tests"):
         logger.warning(f"equation index: {problem}", location=f"book/{PAGE.removesuffix('.md')}")
 
