@@ -236,6 +236,7 @@ class PageReport:
     dead_widgets: int = 0
     hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
     wide_on_phone: list[str] = field(default_factory=list)  # inline formulas clipped at 390 px
+    wide_displays_on_phone: list[str] = field(default_factory=list)  # display equations wider than the column
     sliders: list[SliderResult] = field(default_factory=list)
     buttons: list[SliderResult] = field(default_factory=list)
     local_paths: set[str] = field(default_factory=set)  # URL paths the page loaded from the book
@@ -259,6 +260,8 @@ class PageReport:
         out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
         out += [f"inline formula wider than a 390 px phone (make it display maths or split it): {w}"
                 for w in self.wide_on_phone]
+        out += [f"display equation wider than the column on a 390 px phone (break it with aligned): {w}"
+                for w in self.wide_displays_on_phone]
         if self.figures_drawn < self.figures:
             out.append(f"only {self.figures_drawn} of {self.figures} plotly figures drawn")
         out += [f"image not shown: {src}" for src in self.broken_images]
@@ -525,11 +528,9 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
                 if pressed is not None:
                     report.buttons.append(pressed)
             page.wait_for_timeout(50)  # let errors from the redraws arrive
-        page.set_viewport_size(PHONE)  # the same page, every formula typeset, on a phone's width
-        page.wait_for_timeout(100)
-        report.wide_on_phone = page.evaluate(_WIDE_INLINE_JS)
     finally:
         page.close()
+    report.wide_on_phone, report.wide_displays_on_phone = _formulas_too_wide_on_a_phone(offline, url)
     report.external = sorted(set(offline.external()) - external_before)
     return report
 
@@ -548,6 +549,34 @@ _WIDE_INLINE_JS = f"""() => {{
   }}
   return wide;
 }}"""
+
+# Display equations wider than the column: MathJax 3 cannot break them either, so they would scroll
+# sideways (or be cut); a long one is broken into lines with aligned in the source instead.
+_WIDE_DISPLAY_JS = f"""() => {{
+  const wide = [];
+  for (const m of {_ARTICLE}.querySelectorAll('mjx-container[display="true"]')) {{
+    if (m.closest('table, .cell_output')) continue;
+    if (m.scrollWidth > m.clientWidth + 1) {{
+      const id = (m.closest('.math') || {{}}).id;
+      wide.push(`${{id ? '(' + id + ') ' : ''}}${{m.scrollWidth}} px in ${{m.clientWidth}}: ${{(m.getAttribute('aria-label') || m.textContent).slice(0, 60)}}`);
+    }}
+  }}
+  return wide;
+}}"""
+
+
+def _formulas_too_wide_on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str]]:
+    """The page loaded afresh at 390 px (MathJax lays out numbered equations for the width it typesets
+    at, so resizing a desktop page would not show what a phone shows): too-wide inline and display maths."""
+    page = offline.context.new_page()
+    try:
+        page.set_viewport_size(PHONE)
+        page.goto(url, wait_until="load", timeout=30_000)
+        _reveal_hidden_content(page)
+        _typeset_all_maths(page)
+        return page.evaluate(_WIDE_INLINE_JS), page.evaluate(_WIDE_DISPLAY_JS)
+    finally:
+        page.close()
 
 
 def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:

@@ -3,7 +3,7 @@
 For every page that ``_toc.yml`` lists: no page or console error, no request
 leaves the machine, MathJax rendered the maths, every plotly slider moves and
 changes its figure, images and figures appear, no dead ipywidget is shown, and on a
-390 px phone no inline formula runs off the screen. The search page finds "quaternion".
+390 px phone no formula runs off the screen or needs sideways scrolling. The search page finds "quaternion".
 
 The book is built first when ``_build/html`` is missing or older than a source
 (see ``tests/browser_support.py``); set ``QUATBOOK_HTML`` to test another build,
@@ -145,6 +145,11 @@ def broken_site(tmp_path_factory):
             "<p>Short: <span class='math'>\\(q\\)</span>. Too long for a phone: <span class='math'>\\("
             + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\)</span></p>",
         ),
+        "wide-display.html": _page(
+            "<script defer src='mathjax/tex-chtml.js'></script>",
+            "<div class='math'>\\[" + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\]</div>"
+            "<div class='math'>\\[q p q^{-1}\\]</div>",
+        ),
         "widget.html": _page("", "<script type='application/vnd.jupyter.widget-view+json'>{}</script>"),
     }
     for name, text in pages.items():
@@ -196,6 +201,12 @@ def test_checks_catch_an_inline_formula_wider_than_a_phone(broken_site, offline)
     report = check_page(offline, broken_site.url + "wide-formula.html")
     assert len(report.wide_on_phone) == 1 and "x" in report.wide_on_phone[0], report.wide_on_phone
     assert any("wider than a 390 px phone" in p for p in report.problems())
+
+
+def test_checks_catch_a_display_equation_wider_than_a_phone(broken_site, offline):
+    report = check_page(offline, broken_site.url + "wide-display.html")
+    assert len(report.wide_displays_on_phone) == 1 and "x" in report.wide_displays_on_phone[0], report.wide_displays_on_phone
+    assert any("display equation wider than the column" in p for p in report.problems())
 
 
 def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
