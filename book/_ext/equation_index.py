@@ -28,12 +28,15 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from quatbook import symbolic
+
 PAGE = "appendix-errata-and-equation-index.md"
 EQUATIONS = range(1, 104)
 
-# The words of the verdicts (quatbook.symbolic.KINDS), and one for an equation that defines a name.
-GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION = (
-    "general proof", "proof for a special case", "exact worked example", "numeric check", "definition")
+# The words of the verdicts, taken from the code that prints them, and one for an equation that
+# only defines a name.
+GENERAL, SPECIAL, EXACT, NUMERIC = symbolic.GENERAL, symbolic.SPECIAL_CASE, symbolic.EXACT_EXAMPLE, symbolic.NUMERIC
+DEFINITION = "definition"
 KINDS = (GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION)
 
 CODE_CELL = re.compile(r"^```\{code-cell\}[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
@@ -71,17 +74,11 @@ def _code(cell: str) -> str:
     return "\n".join(line for line in lines if not line.lstrip().startswith(("%", "!")))
 
 
-def _label(call: ast.Call, position: int) -> str | None:
-    node = call.args[position] if len(call.args) > position else next(
-        (k.value for k in call.keywords if k.arg == "label"), None)
-    return node.value if isinstance(node, ast.Constant) and isinstance(node.value, str) else None
-
-
-def _label_is_a_name(call: ast.Call, function: str) -> bool:
+def _label_node(call: ast.Call, function: str) -> ast.expr | None:
+    """The label argument: verify(lhs, rhs, label) or verify_numerically(label, …), by position or keyword."""
     position = 2 if function == "verify" else 0
-    node = call.args[position] if len(call.args) > position else next(
+    return call.args[position] if len(call.args) > position else next(
         (k.value for k in call.keywords if k.arg == "label"), None)
-    return isinstance(node, ast.Name)
 
 
 def checks_in(page: str, text: str) -> list[Check]:
@@ -102,9 +99,12 @@ def checks_in(page: str, text: str) -> list[Check]:
             if name not in ("verify", "verify_numerically"):
                 continue
             special = any(k.arg == "case" for k in call.keywords)
-            label = _label(call, 2 if name == "verify" else 0)
-            labels = [label] if label is not None else label_like if _label_is_a_name(call, name) else []
-            found += [Check(page, name, text, special) for text in labels]
+            node = _label_node(call, name)
+            if isinstance(node, ast.Constant) and isinstance(node.value, str):
+                labels = [node.value]
+            else:
+                labels = label_like if isinstance(node, ast.Name) else []
+            found += [Check(page, name, label, special) for label in labels]
     return found
 
 

@@ -102,17 +102,18 @@ def _free_symbols(values: list) -> list:
     return sorted(symbols, key=lambda symbol: (str(symbol).rpartition("_")[2], str(symbol)))  # q's together
 
 
-def _made_of_floats(value) -> bool:
-    """True if the value was computed in floating point: a float Quaternion, float array or float."""
+def _made_of_floats(value, flat: list) -> bool:
+    """True if the value (``flat``: its components) was computed in floating point: a float
+    Quaternion, float array or float."""
     if isinstance(value, Quaternion):
         return value._kind is not EXACT
     if isinstance(value, (float, np.floating)) or (isinstance(value, np.ndarray) and value.dtype.kind == "f"):
         return True
-    return any(v.has(sympy.Float) for v in _flatten(value))
+    return any(v.has(sympy.Float) for v in flat)
 
 
-def _whole_numbers(value) -> bool:
-    return all(float(f).is_integer() for v in _flatten(value) for f in v.atoms(sympy.Float))
+def _whole_numbers(flat: list) -> bool:
+    return all(float(f).is_integer() for v in flat for f in v.atoms(sympy.Float))
 
 
 def _describe_symbols(symbols: list) -> str:
@@ -179,9 +180,9 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where:
     leftover = difference(lhs, rhs)
     if not all(_is_zero(d) for d in leftover):
         raise AssertionError(f"{label} does not hold: lhs − rhs simplifies to {leftover}")
-    values = _flatten(lhs) + _flatten(rhs)
-    symbols = _free_symbols(values)
-    if _made_of_floats(lhs) or (_made_of_floats(rhs) and not _whole_numbers(rhs)):
+    left, right = _flatten(lhs), _flatten(rhs)
+    symbols = _free_symbols(left + right)
+    if _made_of_floats(lhs, left) or (_made_of_floats(rhs, right) and not _whole_numbers(right)):
         return Verified(label, NUMERIC, "in floating point" + (f", at {case}" if case else ""))
     if not symbols:
         return Verified(label, SPECIAL_CASE if case else EXACT_EXAMPLE, case or "")
