@@ -214,7 +214,7 @@ class SliderResult:
     moved: bool = False
     changed: bool = False
     note: str = ""
-    kind: str = "slider"  # or "buttons": a row of plotly buttons (e.g. the choice of axis)
+    kind: str = "slider"  # or "buttons": an HTML button of the figure (a choice such as the axis, or play)
 
 
 @dataclass
@@ -270,9 +270,9 @@ class PageReport:
         if self.dead_widgets:
             out.append(f"{self.dead_widgets} ipywidgets output(s) shown (dead without a kernel)")
         for s in self.sliders + self.buttons:
-            if not (s.moved and s.changed):
+            if not (s.moved and s.changed) or s.note:
                 out.append(
-                    f"figure {s.figure} {s.kind} {s.slider} ({s.prefix}{s.labels[:1]}…): "
+                    f"figure {s.figure} {s.kind} {s.slider} ({s.prefix}{s.labels[:1]}…) from the keyboard: "
                     f"{'moved' if s.moved else 'did not move'}, figure {'changed' if s.changed else 'unchanged'}"
                     + (f" ({s.note})" if s.note else "")
                 )
@@ -323,19 +323,23 @@ _INSPECT_JS = r"""
 
 _INSPECT_JS = _INSPECT_JS.replace("ARTICLE", _ARTICLE)
 
-_SLIDERS_JS = """
-() => Array.from(document.querySelectorAll('.js-plotly-plot')).map((div, f) => {
-  div.setAttribute('data-quatbook-index', f);
-  const sliders = (div._fullLayout && div._fullLayout.sliders) || [];
-  return sliders.filter(s => s.visible !== false).map(s => ({
-    steps: s.steps.filter(t => t.visible !== false).length,
-    active: s.active,
-    labels: s.steps.map(t => t.label),
-    prefix: (s.currentvalue && s.currentvalue.prefix) || '',
-  }));
+_CONTROLS_JS = """
+() => Array.from(document.querySelectorAll('.quatbook-explorable')).map((box, f) => {
+  box.setAttribute('data-quatbook-index', f);
+  const plot = box.querySelector('.quatbook-plotly');
+  if (plot) plot.setAttribute('data-quatbook-plot', f);
+  const name = e => ((e.labels && e.labels.length ? Array.from(e.labels).map(l => l.textContent).join(' ') : '')
+                     || e.getAttribute('aria-label') || '').trim();
+  return {
+    sliders: Array.from(box.querySelectorAll('input[type=range]')).map(r => ({
+      id: r.id, name: name(r), steps: Number(r.max) - Number(r.min) + 1, active: Number(r.value),
+      valuetext: r.getAttribute('aria-valuetext') || ''})),
+    buttons: Array.from(box.querySelectorAll('.quatbook-controls button')).map(b => ({
+      label: (b.getAttribute('aria-label') || b.textContent).trim(), pressed: b.getAttribute('aria-pressed'),
+      play: b.classList.contains('quatbook-play')})),
+  };
 })
 """
-
 
 def _reveal_hidden_content(page) -> int:
     """Open every collapsed solution and dropdown, as a reader clicking each; return how many stay shut."""
@@ -391,105 +395,143 @@ def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
     page.evaluate("window.scrollTo(0, 0)")
 
 
-def _screenshot_without_sliders(page, figure_index: int) -> bytes:
-    """The figure's pixels, with its slider and button areas painted over (they move by design)."""
+def _figure_pixels(page, figure_index: int) -> bytes:
+    """The drawing's pixels, with plotly's tool bar painted over (it comes and goes with the pointer)."""
     from PIL import Image, ImageDraw
 
-    div = page.locator(f'[data-quatbook-index="{figure_index}"]')
-    png = div.screenshot(animations="disabled")
+    plot = page.locator(f'[data-quatbook-plot="{figure_index}"]')
+    png = plot.screenshot(animations="disabled")
     boxes = page.evaluate(
         """(f) => {
-          const div = document.querySelector(`[data-quatbook-index="${f}"]`);
-          const origin = div.getBoundingClientRect();
-          return Array.from(div.querySelectorAll('.slider-container, .updatemenu-container, .modebar-container'))
+          const plot = document.querySelector(`[data-quatbook-plot="${f}"]`);
+          const origin = plot.getBoundingClientRect();
+          return Array.from(plot.querySelectorAll('.modebar-container'))
             .map(e => e.getBoundingClientRect())
             .map(r => [r.left - origin.left, r.top - origin.top, r.right - origin.left, r.bottom - origin.top]);
         }""",
         figure_index,
     )
     image = Image.open(io.BytesIO(png)).convert("RGB")
-    scale = image.width / max(1.0, div.bounding_box()["width"])
+    scale = image.width / max(1.0, plot.bounding_box()["width"])
     draw = ImageDraw.Draw(image)
-    margin = 8  # the grip at an end of the rail, and its anti-aliasing, reach a little outside the box
     for left, top, right, bottom in boxes:
-        box = [(left - margin) * scale, (top - margin) * scale, (right + margin) * scale, (bottom + margin) * scale]
-        draw.rectangle(box, fill=(255, 0, 255))
+        draw.rectangle([left * scale, top * scale, right * scale, bottom * scale], fill=(255, 0, 255))
     return image.tobytes()
 
 
-def move_slider(page, figure_index: int, slider_index: int, info: dict) -> SliderResult:
-    """Click another step of one plotly slider, then compare the figure with what it was."""
-    result = SliderResult(figure_index, slider_index, info["steps"], info["labels"], info["prefix"])
-    if info["steps"] < 2:
-        result.note = "fewer than two steps"
-        return result
-    div = page.locator(f'[data-quatbook-index="{figure_index}"]')
-    div.scroll_into_view_if_needed()
-    group = div.locator(".slider-group").nth(slider_index)
-    ticks = group.locator(".slider-tick-rect")
-    target = (info["active"] + max(1, info["steps"] // 2)) % info["steps"]
-    page.mouse.move(0, 0)  # a hover label would change the picture by itself
-    before = _screenshot_without_sliders(page, figure_index)
-    rail = group.locator(".slider-rail-touch-rect").bounding_box()
-    if ticks.count() == info["steps"]:
-        tick = ticks.nth(target).bounding_box()
-        x = tick["x"] + tick["width"] / 2
-    else:  # plotly draws a tick per step; fall back on the rail's geometry
-        x = rail["x"] + rail["width"] * (0.1 + 0.8 * target / (info["steps"] - 1))
-    page.mouse.click(x, rail["y"] + rail["height"] / 2)
-    page.mouse.move(0, 0)
-    active = page.evaluate(
-        "([f, s]) => document.querySelector(`[data-quatbook-index=\"${f}\"]`)._fullLayout.sliders"
-        ".filter(t => t.visible !== false)[s].active",
-        [figure_index, slider_index],
-    )
-    result.moved = active != info["active"]
-    if not result.moved:
-        result.note = f"a click on step {target} left the slider at step {active}"
-        return result
-    result.changed = _redrawn(page, figure_index, before)
-    if not result.changed:
-        result.note = f"step {info['labels'][info['active']]!r} → {info['labels'][active]!r} drew the same picture"
-    return result
-
-
 def _redrawn(page, figure_index: int, before: bytes) -> bool:
-    """Whether the figure's picture differs from ``before``.
-
-    Plotly redraws (WebGL scenes too) on the next frames: look a few times before giving up.
-    """
-    for _ in range(8):
+    """Whether the drawing differs from ``before``: plotly redraws (WebGL scenes too) on the next frames."""
+    for _ in range(10):
         page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-        if _screenshot_without_sliders(page, figure_index) != before:
+        if _figure_pixels(page, figure_index) != before:
             return True
         page.wait_for_timeout(100)
     return False
 
 
-def press_other_button(page, figure_index: int) -> SliderResult | None:
-    """Click a not-yet-active button of the figure's first row of plotly buttons, and compare."""
-    div = page.locator(f'[data-quatbook-index="{figure_index}"]')
-    menu = page.evaluate(
-        """(f) => { const d = document.querySelector(`[data-quatbook-index="${f}"]`);
-                    const m = ((d._fullLayout || {}).updatemenus || []).find(u => u.visible !== false && u.type === 'buttons');
-                    return m ? {active: m.active, labels: m.buttons.map(b => b.label)} : null; }""",
-        figure_index,
+def _focused(page) -> str:
+    return page.evaluate("document.activeElement ? (document.activeElement.id || document.activeElement.textContent.trim()) : ''")
+
+
+def tab_reachable(page, limit: int = 800) -> set[str]:
+    """The figure controls (ids of sliders, 'f<figure>:<label>' of buttons) that Tab reaches from the top."""
+    page.evaluate("() => { document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0); }")
+    seen, first = set(), None
+    for _ in range(limit):
+        page.keyboard.press("Tab")
+        here = page.evaluate(
+            """() => { const e = document.activeElement; const box = e && e.closest('.quatbook-explorable');
+                       if (!e || e === document.body) return null;
+                       const key = e.id || e.outerHTML.slice(0, 120);
+                       if (!box || !box.querySelector('.quatbook-controls').contains(e)) return ['other', key];
+                       return ['control', e.matches('input') ? e.id
+                               : `f${box.dataset.quatbookIndex}:${(e.getAttribute('aria-label') || e.textContent).trim()}`]; }"""
+        )
+        if here is None:
+            continue
+        if here == first:
+            break  # round the page once
+        first = first or here
+        if here[0] == "control":
+            seen.add(here[1])
+    return seen
+
+
+def move_slider(page, figure_index: int, slider_index: int, info: dict, reachable: set[str]) -> SliderResult:
+    """Move one slider from the keyboard (arrow keys, then End), and compare the drawing with what it was."""
+    result = SliderResult(figure_index, slider_index, info["steps"], [info["valuetext"]], info["name"])
+    problems = []
+    if not info["name"]:
+        problems.append("no accessible name")
+    if not info["valuetext"]:
+        problems.append("no aria-valuetext")
+    if info["id"] not in reachable:
+        problems.append("Tab does not reach it")
+    if info["steps"] < 2:
+        problems.append("fewer than two steps")
+    slider = page.locator(f"#{info['id']}")
+    slider.scroll_into_view_if_needed()
+    page.wait_for_function(
+        "(f) => { const d = document.querySelector(`[data-quatbook-plot=\"${f}\"]`); return d.hasAttribute('data-quatbook-drawn') || d.hasAttribute('data-quatbook-error'); }",
+        arg=figure_index, timeout=15_000,
     )
-    buttons = div.locator(".updatemenu-container .updatemenu-button")
-    if not menu or buttons.count() != len(menu["labels"]) or len(menu["labels"]) < 2:
-        return None
-    result = SliderResult(figure_index, 0, len(menu["labels"]), menu["labels"], "buttons: ", kind="buttons")
-    target = (menu["active"] + 1) % len(menu["labels"]) if menu["active"] is not None and menu["active"] >= 0 else 1
-    div.scroll_into_view_if_needed()
-    page.mouse.move(0, 0)
-    before = _screenshot_without_sliders(page, figure_index)
-    buttons.nth(target).click()
-    page.mouse.move(0, 0)
-    result.moved = True
-    result.changed = _redrawn(page, figure_index, before)
-    if not result.changed:
-        result.note = f"button {menu['labels'][target]!r} drew the same picture"
+    page.mouse.move(0, 0)  # a hover label would change the picture by itself
+    before = _figure_pixels(page, figure_index)
+    slider.focus()
+    key = "ArrowLeft" if info["active"] == info["steps"] - 1 else "ArrowRight"
+    for _ in range(min(10, info["steps"] - 1)):
+        page.keyboard.press(key)
+    moved_to = page.evaluate(f"[Number(document.getElementById('{info['id']}').value), document.getElementById('{info['id']}').getAttribute('aria-valuetext')]")
+    result.labels.append(moved_to[1])
+    result.moved = moved_to[0] != info["active"] and moved_to[1] != info["valuetext"]
+    if not result.moved:
+        problems.append(f"{key} left it at step {moved_to[0]} ({moved_to[1]!r})")
+    else:
+        result.changed = _redrawn(page, figure_index, before)
+        if not result.changed:
+            problems.append(f"{info['valuetext']!r} → {moved_to[1]!r} drew the same picture")
+    page.keyboard.press("End")
+    end = page.evaluate(f"Number(document.getElementById('{info['id']}').value)")
+    if end != info["steps"] - 1:
+        problems.append(f"End took it to step {end}, not the last ({info['steps'] - 1})")
+    page.keyboard.press("Home")
+    for _ in range(info["active"]):  # back where it started, so that the buttons are tried there
+        page.keyboard.press("ArrowRight")
+    result.note = "; ".join(problems)  # any problem is reported (PageReport.problems)
     return result
+
+
+def press_buttons(page, figure_index: int, buttons: list[dict], reachable: set[str]) -> list[SliderResult]:
+    """Press each figure button from the keyboard (Enter); a choice must change the drawing, play must move it."""
+    results = []
+    box = page.locator(f'[data-quatbook-index="{figure_index}"]')
+    for b, info in enumerate(buttons):
+        result = SliderResult(figure_index, b, 1, [info["label"]], "button ", kind="buttons")
+        problems = []
+        if not info["label"]:
+            problems.append("no accessible name")
+        if f"f{figure_index}:{info['label']}" not in reachable:
+            problems.append("Tab does not reach it")
+        if info["pressed"] == "true" and not info["play"]:
+            continue  # the choice already shown: pressing it again changes nothing, by design
+        button = box.locator(".quatbook-controls button").nth(b)
+        button.scroll_into_view_if_needed()
+        page.mouse.move(0, 0)
+        before = _figure_pixels(page, figure_index)
+        button.focus()
+        page.keyboard.press("Enter")
+        if info["play"]:
+            page.wait_for_timeout(700)
+            page.keyboard.press("Enter")  # pause
+        result.moved = button.get_attribute("aria-pressed") == ("false" if info["play"] else "true")
+        if not result.moved:
+            problems.append(f"aria-pressed is {button.get_attribute('aria-pressed')!r} after Enter")
+        result.changed = _redrawn(page, figure_index, before)
+        if not result.changed:
+            problems.append("drew the same picture")
+        result.note = "; ".join(problems)
+        results.append(result)
+    return results
 
 
 def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> PageReport:
@@ -521,12 +563,12 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
             setattr(report, key, seen[key])
         report.raw_tex = sorted(set(m.group(0)[:60] for m in RAW_TEX.finditer(seen["text"])))
         if move_sliders:
-            for f, sliders in enumerate(page.evaluate(_SLIDERS_JS)):
-                for s, info in enumerate(sliders):
-                    report.sliders.append(move_slider(page, f, s, info))
-                pressed = press_other_button(page, f)
-                if pressed is not None:
-                    report.buttons.append(pressed)
+            controls = page.evaluate(_CONTROLS_JS)
+            reachable = tab_reachable(page) if controls else set()
+            for f, figure in enumerate(controls):
+                for s, info in enumerate(figure["sliders"]):
+                    report.sliders.append(move_slider(page, f, s, info, reachable))
+                report.buttons += press_buttons(page, f, figure["buttons"], reachable)
             page.wait_for_timeout(50)  # let errors from the redraws arrive
     finally:
         page.close()

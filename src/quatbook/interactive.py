@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import itertools
 import json
-import re
 from typing import Callable, Iterable, Sequence
 
 import numpy as np
@@ -90,43 +89,6 @@ def _numeric(value) -> bool:
     return True
 
 
-#: The script that draws one figure of the HTML book. The figure is drawn when it comes
-#: near the screen, and plotly.js is loaded only then (or once the page is idle), so that
-#: the text and maths of a page show at once however many figures it has. The book sets
-#: ``window.quatbookPlotlyJs`` to its one shared local copy of plotly.js.
-_DRAW_JS = """
-(function () {
-  var div = document.getElementById("__ID__");
-  function draw() {
-    Plotly.newPlot(div, __DATA__, __LAYOUT__, __CONFIG__)__FRAMES__;
-  }
-  function withPlotly(then) {
-    if (window.Plotly) { then(); return; }
-    var script = document.querySelector("script[data-quatbook-plotly]");
-    if (!script) {
-      script = document.createElement("script");
-      // Outside the book (e.g. a notebook front end with HTML only) plotly's CDN is the last resort.
-      script.src = window.quatbookPlotlyJs || "__FALLBACK__";
-      script.setAttribute("data-quatbook-plotly", "");
-      document.head.appendChild(script);
-    }
-    script.addEventListener("load", then);
-    script.addEventListener("error", function () { div.setAttribute("data-quatbook-error", "plotly.js did not load"); });
-  }
-  if (!("IntersectionObserver" in window)) { withPlotly(draw); return; }
-  var watch = new IntersectionObserver(function (entries) {
-    if (entries.some(function (e) { return e.isIntersecting; })) { watch.disconnect(); withPlotly(draw); }
-  }, {rootMargin: "400px 0px"});
-  watch.observe(div);
-  if (window.quatbookPlotlyJs) {  // in the book: fetch plotly.js when the page is idle
-    window.addEventListener("load", function () {
-      (window.requestIdleCallback || setTimeout)(function () { withPlotly(function () {}); });
-    });
-  }
-})();
-"""
-
-
 class PlotlyHTML:
     """A plotly figure for both kinds of reader, without plotly.js inside.
 
@@ -165,34 +127,20 @@ class PlotlyHTML:
     def _html(figure: dict) -> str:
         from plotly.offline import get_plotlyjs_version
 
-        def as_json(value) -> str:
-            # "</" would end the <script> element early inside an HTML page.
-            return json.dumps(value, separators=(",", ":")).replace("</", "<\\/")
+        from .explorable import explorable_html
 
-        div_id = f"quatbook-figure-{next(_figure_ids)}"
-        # Reserve the figure's height (plotly's default is 450 px): the page does not jump when it draws.
-        height = figure.get("layout", {}).get("height") or 450
-        frames = figure.get("frames")
-        values = {
-            "ID": div_id,
-            "DATA": as_json(figure.get("data", [])),
-            "LAYOUT": as_json(figure.get("layout", {})),
-            "CONFIG": as_json(PLOTLY_CONFIG),
-            "FRAMES": f".then(function () {{ return Plotly.addFrames(div, {as_json(frames)}); }})" if frames else "",
-            "FALLBACK": f"https://cdn.plot.ly/plotly-{get_plotlyjs_version()}.min.js",
-        }
-        # One pass, so that text inside the figure is never taken for a placeholder.
-        script = re.sub(r"__([A-Z]+)__", lambda m: values[m.group(1)], _DRAW_JS)
-        return (
-            f'<div id="{div_id}" class="quatbook-plotly" data-quatbook-figure="{FIGURE_FORMAT}" '
-            f'style="height:{height}px; width:100%;"></div>\n'
-            f'<script type="text/javascript">{script}</script>'
+        return explorable_html(
+            figure,
+            div_id=f"quatbook-figure-{next(_figure_ids)}",
+            config=PLOTLY_CONFIG,
+            fallback_js=f"https://cdn.plot.ly/plotly-{get_plotlyjs_version()}.min.js",
+            format_version=FIGURE_FORMAT,
         )
 
 
 #: Version of the figure HTML above. The book's Sphinx extension warns about pages whose
 #: figures carry another version: their outputs come from a stale execution cache.
-FIGURE_FORMAT = 3
+FIGURE_FORMAT = 4
 
 #: The plotly config of every book figure: no plotly logo, no link to plotly's cloud.
 PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False}

@@ -206,7 +206,7 @@ P_PRESETS = [
 ]
 
 
-def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.Figure:
+def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.Figure:
     """The kernel-free pq-versus-qp figure for the HTML book.
 
     The slider moves α_q, the angle inside q = cos α_q + sin α_q (cos δ i + sin δ j); the buttons
@@ -227,10 +227,10 @@ def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.F
                                  marker_color=BLUE, visible=visible, showlegend=n == 0, legendgroup="pq"))
             traces.append(go.Bar(x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
                                  marker_color=ORANGE, visible=visible, showlegend=n == 0, legendgroup="qp"))
-            traces.append(go.Scatter(x=[-0.45] * 5, y=[-1.3, -1.5, -1.7, -1.9, -2.1], mode="text",
-                                     text=_readouts(state), textposition="middle right",
-                                     textfont={"family": "monospace", "size": 12}, visible=visible,
-                                     showlegend=False, hoverinfo="skip"))
+            # The readout: shown as text under the figure in the HTML book (quatbook.explorable).
+            traces.append(go.Scatter(x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
+                                     textposition="bottom right", textfont={"family": "monospace", "size": 12},
+                                     visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))
         return traces
 
     per_group = 3
@@ -246,16 +246,15 @@ def product_order_figure(step_degrees: float = 5.0, alpha: float = 60.0) -> go.F
         active=int(np.argmin(np.abs(betas - 45))),
         layout={
             "barmode": "group",
-            "yaxis": {"range": [-2.25, 1.15], "tickvals": [-1, -0.5, 0, 0.5, 1], "title": "component"},
+            "yaxis": {"range": [-1.15, 1.15], "tickvals": [-1, -0.5, 0, 0.5, 1], "title": "component"},
             "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS,
                       "title": "blue: pq      orange: qp"},
-            "height": 620,
+            "height": 420,
             "showlegend": True,
             "legend": {"orientation": "h", "x": 1.0, "xanchor": "right", "y": 1.02, "yanchor": "bottom"},
             "updatemenus": [{"type": "buttons", "direction": "right", "buttons": buttons, "x": 0.0, "y": 1.12,
                              "xanchor": "left", "yanchor": "bottom", "showactive": True}],
         },
     )
-    figure.add_shape(type="line", x0=-0.5, x1=3.5, y0=-1.17, y1=-1.17, line={"color": "#bbbbbb", "width": 1})
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 70, "b": 10})
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 40, "b": 10})
     return figure

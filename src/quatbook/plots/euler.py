@@ -124,7 +124,7 @@ def _gimbal_traces(yaw, pitch, roll, scene="scene"):
     return out, data
 
 
-def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 5.0) -> go.Figure:
+def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 1.0) -> go.Figure:
     """The kernel-free gimbal-lock slider: pitch from −90° to 90° with yaw and roll fixed."""
     pitches = np.arange(-90.0, 90.0 + step / 2, step)
 
@@ -138,15 +138,15 @@ def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 5.0) -> g
 
     figure = slider_figure(
         lambda pitch: _gimbal_traces(yaw, pitch, roll)[0], pitches, label=lambda p: f"{p:.0f}°", prefix="pitch = ",
-        annotations_at=annotations, active=len(pitches) // 2 + 8,
-        layout={"scene": _scene([0.0, 1.0], limit=1.9, domain_y=(0.0, 0.92)), "height": 600,
-                "legend": {"x": 1.0, "xanchor": "right", "y": 0.9}},
+        annotations_at=annotations, active=int(np.argmin(np.abs(pitches - 40.0))),
+        layout={"scene": _scene([0.0, 1.0], limit=1.9, domain_y=(0.0, 1.0)), "height": 520,
+                "legend": {"x": 1.0, "xanchor": "right", "y": 1.0}},
     )
-    figure.update_layout(margin={"t": 110})
+    figure.update_layout(margin={"t": 10})
     return figure
 
 
-def same_motion_figure(pitch_free: float = 60.0, step: float = 5.0) -> go.Figure:
+def same_motion_figure(pitch_free: float = 60.0, step: float = 1.0) -> go.Figure:
     """Slider a: yaw = a and roll = a together, at pitch 60° (left) and at pitch 90° (right, locked: nothing moves)."""
     values = np.arange(0.0, 90.0 + step / 2, step)
 
@@ -168,8 +168,8 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 5.0) -> go.Figure
 
     return slider_figure(
         traces, values, label=lambda a: f"{a:.0f}°", prefix="yaw = roll = ", annotations_at=annotations,
-        layout={"scene": _scene([0.0, 0.5], limit=1.9, domain_y=(0.18, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], limit=1.9, domain_y=(0.18, 1.0), ticks=False), "height": 540,
+        layout={"scene": _scene([0.0, 0.5], limit=1.9, domain_y=(0.0, 1.0), ticks=False),
+                "scene2": _scene([0.5, 1.0], limit=1.9, domain_y=(0.0, 1.0), ticks=False), "height": 440,
                 "showlegend": False},
     )
 

@@ -109,7 +109,7 @@ def draw_slerp(fig, t: float = 0.5):
 
 
 # ------------------------------------------------------------ slerp: plotly (kernel-free)
-def slerp_figure(steps: int = 41) -> go.Figure:
+def slerp_figure(steps: int = 101) -> go.Figure:
     """The kernel-free t slider: the short way and the long way side by side, t from 0 to 1."""
     ts = np.linspace(0, 1, 61)
     trails = {name: _trail(slerp(SLERP_Q1, SLERP_Q2, ts, shortest=(name == "short"))) for name in ("short", "long")}
@@ -141,10 +141,10 @@ def slerp_figure(steps: int = 41) -> go.Figure:
     figure = slider_figure(
         traces, np.linspace(0, 1, steps), label=lambda t: f"{t:.3f}".rstrip("0").rstrip(".") if t else "0", prefix="t = ",
         annotations_at=annotations, active=steps // 2,
-        layout={"scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.22, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.22, 1.0), ticks=False), "height": 560, "showlegend": False},
+        layout={"scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.0, 1.0), ticks=False),
+                "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.0, 1.0), ticks=False), "height": 420, "showlegend": False},
     )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 60, "b": 10})
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 10, "b": 10})
     return figure
 
 
@@ -272,7 +272,7 @@ def draw_squad(fig, u: float = 1.5):
     fig.suptitle(f"u = {u:.2f}", fontsize=10)
 
 
-def squad_figure(steps: int = 41) -> go.Figure:
+def squad_figure(steps: int = 401) -> go.Figure:
     """The kernel-free squad slider: u along the path, SQUAD (left) next to piecewise slerp (right)."""
     data = squad_comparison(samples=97)
     keys = data["keys"]
@@ -314,11 +314,11 @@ def squad_figure(steps: int = 41) -> go.Figure:
         traces, np.linspace(0, len(keys) - 1, steps), label=lambda u: f"{u:.2f}", prefix="u = ",
         annotations_at=annotations, active=steps // 3,
         layout={
-            "scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.46, 1.0), ticks=False),
-            "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.46, 1.0), ticks=False),
+            "scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
+            "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
             "xaxis": {"domain": [0.08, 0.98], "anchor": "y", "title": {"text": "u (key i at u = i)"}},
             "yaxis": {"domain": [0.0, 0.28], "anchor": "x", "title": {"text": "|ω| (°/unit u)"}, "range": [0, max_speed * 1.05]},
-            "height": 760, "legend": {"orientation": "h", "x": 0.0, "y": 0.31, "font": {"size": 10}},
+            "height": 640, "legend": {"orientation": "h", "x": 0.0, "y": 0.31, "font": {"size": 10}},
         },
     )
 

@@ -285,8 +285,8 @@ SLIDERS = {
 }
 
 
-def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
-    """The kernel-free rotor slider for the HTML book: θ from 0° to 360° in steps (eq. 21–22).
+def rotor_slider_figure(step_degrees: float = 1.0) -> go.Figure:
+    """The kernel-free rotor slider for the HTML book: θ from 0° to 360° in 1° steps (eq. 21–22).
 
     Each step's picture is computed at build time by :func:`rotor_state`, i.e. by the core.
     """
@@ -332,10 +332,10 @@ def rotor_slider_figure(step_degrees: float = 5.0) -> go.Figure:
         layout={
             "xaxis": {"range": [-3.2, 3.2], "zeroline": True, "title": "real part"},
             "yaxis": {"range": [-3.2, 3.2], "scaleanchor": "x", "scaleratio": 1, "title": "imaginary part"},
-            "height": 620,
+            "height": 560,
             "showlegend": True,
-            "legend": {"orientation": "h", "y": -0.32},
+            "legend": {"orientation": "h", "y": -0.2},
         },
     )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 80, "b": 10})
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 20, "b": 10})
     return figure

@@ -283,10 +283,10 @@ def _scene(domain_x, limit=2.2, domain_y=(0.12, 1.0), ticks=True):
     }
 
 
-def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
+def half_angle_figure(step_degrees: float = 1.0) -> go.Figure:
     """The kernel-free half-angle slider: qp (left) next to q p q⁻¹ (right), α from 0° to 360°.
 
-    The default step of 9° gives 41 steps and includes the article's 45°, where the slider starts.
+    The default step of 1° gives 361 steps; the slider starts at the article's 45°.
     """
     circle = _cone_circle(ARTICLE_AXIS, ARTICLE_P)
     angles = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
@@ -327,11 +327,11 @@ def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
     figure = slider_figure(
         traces, angles, label=lambda a: f"{a:.0f}°", prefix="α = ", annotations_at=annotations,
         active=int(round(45 / step_degrees)),
-        layout={"scene": _scene([0.0, 0.5], domain_y=(0.3, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], domain_y=(0.3, 1.0), ticks=False), "height": 620,
-                "legend": {"orientation": "h", "y": 1.06, "x": 0.0, "font": {"size": 10}}},
+        layout={"scene": _scene([0.0, 0.5], domain_y=(0.0, 1.0), ticks=False),
+                "scene2": _scene([0.5, 1.0], domain_y=(0.0, 1.0), ticks=False), "height": 440,
+                "legend": {"orientation": "h", "y": 1.02, "yanchor": "bottom", "x": 0.0, "font": {"size": 10}}},
     )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 70, "b": 10})
+    figure.update_layout(margin={"l": 10, "r": 10, "t": 50, "b": 10})
     return figure
 
 
@@ -339,7 +339,7 @@ def half_angle_figure(step_degrees: float = 9.0) -> go.Figure:
 PRESET_AXES = {"z axis": (0.0, 0.0, 1.0), "x axis": (1.0, 0.0, 0.0), "(1, 1, 1)": (1.0, 1.0, 1.0)}
 
 
-def axis_angle_figure(step_degrees: float = 10.0, axes: dict | None = None) -> go.Figure:
+def axis_angle_figure(step_degrees: float = 1.0, axes: dict | None = None) -> go.Figure:
     """The kernel-free axis-angle slider: θ from 0° to 360°, buttons choose the axis, readout shows q."""
     axes = axes or PRESET_AXES
     angles = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
@@ -355,18 +355,17 @@ def axis_angle_figure(step_degrees: float = 10.0, axes: dict | None = None) -> g
             out += object_traces(q)
             out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
                                     line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:  {readout(q)}"],
+            # The readout: shown as text under the figure in the HTML book (quatbook.explorable).
+            out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:<br>{readout(q)}"],
                                   textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y",
-                                  showlegend=False, hoverinfo="skip"))
+                                  showlegend=False, hoverinfo="skip", meta="readout"))
         return out
 
     figure = slider_figure(
         traces, angles, label=lambda a: f"{a:.0f}°", prefix="θ = ", active=int(round(60 / step_degrees)),
         layout={
-            "scene": dict(_scene([0.0, 1.0], limit=1.6), domain={"x": [0.0, 1.0], "y": [0.12, 1.0]}),
-            "xaxis": {"domain": [0.0, 1.0], "visible": False, "range": [-1, 1]},
-            "yaxis": {"domain": [0.0, 0.1], "visible": False, "range": [-1, 1]},
-            "height": 560, "showlegend": False,
+            "scene": dict(_scene([0.0, 1.0], limit=1.6), domain={"x": [0.0, 1.0], "y": [0.0, 1.0]}),
+            "height": 480, "showlegend": False,
         },
     )
     per_axis = len(figure.data) // len(names)
