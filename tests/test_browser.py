@@ -92,18 +92,28 @@ def test_search_page_finds_nothing_for_a_word_not_in_the_book(site, offline):
     assert (results, errors) == (0, [])
 
 
-def test_plotly_js_is_shared(book_build):
-    """One copy of plotly.js for the whole book, and none inside a page."""
+def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
+    """Pages with figures share one plotly.js bundle per kind, made for their trace types; none is inlined."""
+    import re
+
+    from quatbook.explorable import BUNDLES
+
     html = Path(book_build.html)
-    copies = [p for p in html.rglob("*.js") if p.name.startswith("plotly") and p.stat().st_size > 1_000_000]
-    assert [p.relative_to(html).as_posix() for p in copies] == ["_static/vendor/plotly/plotly.min.js"]
+    chosen = {}
     for page in PAGES:
         text = (html / page_url_path(page)).read_text(encoding="utf-8")
         assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.interactive.show"
-        if "Plotly.newPlot" in text:
-            assert "window.quatbookPlotlyJs" in text and "_static/vendor/plotly/plotly.min.js" in text, (
-                f"{page} draws plotly figures without pointing them at the shared plotly.js"
-            )
+        if "Plotly.newPlot" not in text:
+            continue
+        url = re.search(r'window.quatbookPlotlyJs = "([^"]+)"', text)
+        assert url, f"{page} draws plotly figures without pointing them at a shared plotly.js"
+        bundle = re.search(r"plotly-(basic|gl3d)\.min\.js$", url.group(1))
+        assert bundle, f"{page} loads {url.group(1)}, not one of the partial bundles"
+        types = {t for m in re.finditer(r'data-quatbook-traces="([a-z0-9,]*)"', text) for t in m.group(1).split(",")}
+        assert types <= BUNDLES[bundle.group(1)], f"{page}: {types - BUNDLES[bundle.group(1)]} not in the {bundle.group(1)} bundle"
+        assert (html / "book" / url.group(1)).resolve().is_file()
+        chosen[page] = bundle.group(1)
+    assert set(chosen.values()) == {"basic", "gl3d"}, chosen  # 2D chapters take the lighter bundle
 
 
 # ------------------------------------------------------------- the checks can fail

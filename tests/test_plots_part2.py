@@ -119,26 +119,34 @@ def finite_restyles(figure):
 
 
 FIGURES = {
-    "half-angle": (rotation.half_angle_figure, 41, "0°", "360°"),
-    "axis-angle": (rotation.axis_angle_figure, 37, "0°", "360°"),
-    "slerp": (interpolation.slerp_figure, 41, "0", "1"),
-    "squad": (interpolation.squad_figure, 41, "0.00", "4.00"),
-    "gimbal": (euler.gimbal_figure, 37, "-90°", "90°"),
-    "same-motion": (euler.same_motion_figure, 19, "0°", "90°"),
+    "half-angle": (rotation.half_angle_figure, 361, "0°", "360°"),
+    "axis-angle": (rotation.axis_angle_figure, 361, "0°", "360°"),
+    "slerp": (interpolation.slerp_figure, 101, "0", "1"),
+    "squad": (interpolation.squad_figure, 401, "0.00", "4.00"),
+    "gimbal": (euler.gimbal_figure, 181, "-90°", "90°"),
+    "same-motion": (euler.same_motion_figure, 91, "0°", "90°"),
 }
+
+#: The most one figure may add to its page in the HTML book (its controls, readouts and step data).
+FIGURE_HTML_BYTES = 250_000
 
 
 @pytest.mark.parametrize("name", FIGURES)
 def test_kernel_free_figures(name):
+    from quatbook.interactive import show
+
     build, n_steps, first, last = FIGURES[name]
     figure = build()
     steps = steps_of(figure)
     assert len(steps) == n_steps
     assert steps[0].label == first and steps[-1].label == last
     finite_restyles(figure)
-    html = figure.to_html(full_html=False, include_plotlyjs=False)
-    assert len(html) < 1_000_000
-    assert "NaN" not in json.dumps(figure.to_plotly_json()["layout"]["sliders"])
+    values = np.array([float(step.label.rstrip("°")) for step in steps])
+    fine_enough = 1.0 if first.endswith("°") else 0.01  # issue 12: no coarser than 1°, or 0.01 in t or u
+    assert np.all(np.diff(values) <= fine_enough + 1e-12), f"{name}: steps of {np.diff(values).max()}"
+    html = show(figure)._repr_html_()
+    assert len(html.encode()) < FIGURE_HTML_BYTES, f"{name}: {len(html.encode())} bytes in the page"
+    assert "NaN" not in html
 
 
 def test_axis_angle_buttons_switch_whole_groups_of_traces():

@@ -5,11 +5,13 @@ manager from CDNs. ``_config.yml`` points MathJax at the vendored copy in
 ``book/_static/vendor/mathjax`` and turns the widget scripts off. This
 extension does the rest:
 
-* it copies plotly.js from the installed ``plotly`` package to
-  ``_static/vendor/plotly/plotly.min.js`` (one shared copy for the whole book)
-  and tells the pages that draw a plotly figure where it is (``window.quatbookPlotlyJs``);
-  the figures of :func:`quatbook.interactive.show` load it and draw when they near the
-  screen, so pages show their text and maths first;
+* it tells each page that draws a plotly figure which shared plotly.js to load
+  (``window.quatbookPlotlyJs``): the smallest bundle that draws the trace types of the page's
+  figures, from ``book/_static/vendor/plotly`` (basic 1.2 MB for 2D pages, gl3d 1.75 MB for 3D
+  ones; see its SOURCE.txt), or the full plotly.js of the installed ``plotly`` package (4.8 MB,
+  copied to ``_static/vendor/plotly/plotly.min.js``) for a type neither has. The figures of
+  :func:`quatbook.interactive.show` load it and draw when they near the screen, so pages show
+  their text and maths first;
 * it drops duplicated inline scripts (sphinx-thebe adds its one twice, a page error)
   and the unused ipywidgets state that MyST-NB embeds;
 * it warns (so ``-W`` fails the build) about any page that would still load a
@@ -30,6 +32,11 @@ from sphinx.util import logging
 logger = logging.getLogger(__name__)
 
 PLOTLY_JS = "vendor/plotly/plotly.min.js"
+#: The partial bundles in book/_static/vendor/plotly, by the name quatbook.explorable.bundle_for gives.
+PLOTLY_BUNDLES = {"basic": "vendor/plotly/plotly-basic.min.js", "gl3d": "vendor/plotly/plotly-gl3d.min.js",
+                  "full": PLOTLY_JS}
+#: The trace types a figure of quatbook.interactive.show draws, in its HTML.
+_FIGURE_TRACES = re.compile(r'data-quatbook-traces="([a-z0-9,]*)"')
 #: A reference to another machine inside an HTML attribute that makes the browser fetch it.
 _REMOTE_FETCH = re.compile(r"""<(?:script|img|link|iframe|source|audio|video)\b[^>]*?\b(?:src|href)\s*=\s*["']?(?:https?:)?//""", re.I)
 _WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
@@ -52,10 +59,38 @@ def copy_plotly_js(app: Sphinx) -> None:
         return
     target = Path(app.outdir) / "_static" / PLOTLY_JS
     source = plotly_js_source()
+    _check_bundle_version(app)
     if target.is_file() and target.stat().st_size == source.stat().st_size and target.stat().st_mtime >= source.stat().st_mtime:
         return
     target.parent.mkdir(parents=True, exist_ok=True)
     shutil.copy2(source, target)
+
+
+def _check_bundle_version(app: Sphinx) -> None:
+    """Warn when the vendored bundles are of another major version than the plotly package's plotly.js."""
+    from plotly.offline import get_plotlyjs_version
+
+    wanted = get_plotlyjs_version()
+    for name, path in PLOTLY_BUNDLES.items():
+        if name == "full":
+            continue
+        source = Path(app.srcdir) / "book" / "_static" / path
+        header = source.read_text(encoding="utf-8", errors="replace")[:200] if source.is_file() else ""
+        found = re.search(r"v(\d+)\.(\d+)\.(\d+)", header)
+        if not found or found.group(1) != wanted.split(".")[0]:
+            logger.warning(
+                f"{source}: plotly.js {found.group(0) if found else '(missing)'}, but the plotly package makes figures "
+                f"for plotly.js {wanted}: refresh the bundles (see book/_static/vendor/plotly/SOURCE.txt).",
+                type="offline", subtype="plotly-version",
+            )
+
+
+def page_bundle(body: str) -> str:
+    """The plotly.js bundle a page needs: the smallest that draws every trace type of its figures."""
+    from quatbook.explorable import bundle_for
+
+    types = {t for match in _FIGURE_TRACES.finditer(body) for t in match.group(1).split(",") if t}
+    return bundle_for(types) if types else "full"
 
 
 def _is_remote(url: str) -> bool:
@@ -113,7 +148,7 @@ def page_assets(app: Sphinx, pagename: str, templatename: str, context: dict, do
     _warn_stale_figures(body, pagename)
     if "Plotly.newPlot" in body:
         # The figures load it themselves, when one nears the screen or the page is idle.
-        url = context["pathto"]("_static/" + PLOTLY_JS, 1)
+        url = context["pathto"]("_static/" + PLOTLY_BUNDLES[page_bundle(body)], 1)
         app.add_js_file(None, priority=100, body=f"window.quatbookPlotlyJs = {json.dumps(url)};")
     _tidy_scripts(context)
     for kind in ("script_files", "css_files"):

@@ -325,7 +325,7 @@ def explorable_html(figure: dict, div_id: str, config: dict, fallback_js: str, f
         f'<figure class="quatbook-explorable" id="{div_id}-box">'
         + _controls_html(div_id, spec)
         + f'<div id="{div_id}" class="quatbook-plotly" data-quatbook-figure="{format_version}" '
-        f'data-quatbook-bundle="{bundle}" role="group" aria-label="{_figure_label(spec)}" style="height:{height:.0f}px; width:100%;"></div>'
+        f'data-quatbook-bundle="{bundle}" data-quatbook-traces="{",".join(sorted(trace_types(figure)))}" role="group" aria-label="{_figure_label(spec)}" style="height:{height:.0f}px; width:100%;"></div>'
         + _readouts_html(spec)
         + f'<style>@media (max-width: {NARROW_PX}px) {{ #{div_id} {{ height: {narrow_height:.0f}px !important; }} }}</style>'
         + f'<script type="application/json" class="quatbook-spec">{as_json(spec)}</script>'

@@ -1,0 +1,169 @@
+"""quatbook.explorable: the HTML book's figures, their compact step data, readouts and controls.
+
+What a reader sees in the browser (keyboard, dark mode, phone) is tested in test_browser.py; here
+the data the page's script receives is checked against what the core computed.
+"""
+
+import json
+import re
+
+import numpy as np
+import plotly.graph_objects as go
+import pytest
+
+from quatbook import explorable
+from quatbook.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
+from quatbook.interactive import show, slider_figure
+from quatbook.plots import algebra, interpolation, plane, rotation
+
+
+def _dict(figure):
+    return json.loads(figure.to_json())
+
+
+def test_a_stream_decodes_to_what_was_stored_within_half_a_level():
+    rng = np.random.default_rng(3)
+    steps = [rng.uniform(-2.5, 1.5, size=40) for _ in range(361)]
+    stream = encode_stream(steps)
+    back = decode_stream(stream)
+    bound = quantisation_error(-2.5, 1.5)
+    assert bound < 3.1e-5
+    worst = max(np.abs(a - b).max() for a, b in zip(steps, back))
+    assert worst <= quantisation_error(stream["low"], stream["low"] + stream["span"]) + 1e-15
+    assert stream["lengths"] == 40 and len(back) == 361
+
+
+def test_streams_of_varying_length_and_constant_value_round_trip():
+    steps = [np.full(n, 0.25) for n in (1, 3, 2)]
+    stream = encode_stream(steps)
+    assert stream["lengths"] == [1, 3, 2] and stream["span"] == 0.0
+    assert [list(a) for a in decode_stream(stream)] == [[0.25], [0.25] * 3, [0.25] * 2]
+
+
+def test_a_step_with_nan_is_refused_not_drawn():
+    with pytest.raises(ValueError, match="NaN or infinity"):
+        encode_stream([np.array([0.0, np.nan])])
+
+
+def test_readout_markup_keeps_bold_and_line_breaks_and_escapes_the_rest():
+    assert explorable.readout_html("<b>qp</b><br>real part −1.000") == "<b>qp</b><br>real part −1.000"
+    assert explorable.readout_html("a < b & <script>x</script>") == "a &lt; b &amp; &lt;script&gt;x&lt;/script&gt;"
+
+
+def test_only_what_moves_is_stored_per_step():
+    figure = slider_figure(
+        lambda t: [go.Scatter(x=[0, 1], y=[0, 0], name="still"), go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])],
+        np.radians(np.arange(0, 361, 1)),
+        label=lambda t: f"{np.degrees(t):.0f}°",
+        prefix="θ = ",
+    )
+    spec = explorable_spec(_dict(figure))
+    moving = {(s["trace"], s["key"]) for s in spec["slider"]["streams"]}
+    assert moving == {(1, "x"), (1, "y")}
+    assert spec["slider"]["labels"][:2] == ["0°", "1°"] and spec["slider"]["name"] == "θ"
+    x = decode_stream(next(s for s in spec["slider"]["streams"] if s["key"] == "x"))
+    assert np.allclose([a[1] for a in x], np.cos(np.radians(np.arange(0, 361))), atol=2e-5)
+
+
+def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
+    """half_angle_figure: each decoded step equals the core's plotly step to within half a level."""
+    figure = rotation.half_angle_figure()
+    steps = figure.layout.sliders[0].steps
+    spec = explorable_spec(_dict(figure))
+    assert len(spec["slider"]["labels"]) == len(steps) == 361
+    for stream in spec["slider"]["streams"]:
+        decoded = decode_stream(stream)
+        bound = quantisation_error(stream["low"], stream["low"] + stream["span"]) + 1e-12
+        for step, values in zip(steps, decoded):
+            core = np.asarray(step.args[0][stream["key"]][stream["trace"]], dtype=float)
+            assert np.abs(core - values).max() <= bound
+
+
+def test_annotations_become_html_readouts_in_reading_order():
+    spec = explorable_spec(_dict(rotation.half_angle_figure()))
+    first = [r["html"][spec["slider"]["active"]] for r in spec["readouts"]]
+    assert first[0].startswith("q = [cos α, sin α v̂]")  # the line across the top comes first
+    assert first[1].startswith("<b>qp</b>") and first[2].startswith("<b>q p q⁻¹</b>")
+    assert "annotations" not in spec["layout"]
+
+
+def test_readout_text_traces_follow_the_buttons():
+    figure = rotation.axis_angle_figure()
+    spec = explorable_spec(_dict(figure))
+    assert len(spec["readouts"]) == len(rotation.PRESET_AXES)
+    assert all(r["trace"] is not None for r in spec["readouts"])
+    row = spec["buttons"][0]
+    assert row["labels"] == [f"axis: {name}" for name in rotation.PRESET_AXES]
+    for b in range(len(row["labels"])):
+        assert row["readoutVisible"][b] == [r == b for r in range(len(row["labels"]))]
+        assert len(row["visible"][b]) == len(spec["data"])  # the readout traces are not drawn
+    assert not any(t.get("meta") == "readout" for t in spec["data"])
+
+
+def test_gimbal_lock_readout_is_flagged():
+    from quatbook.plots import euler
+
+    spec = explorable_spec(_dict(euler.gimbal_figure()))
+    labels = spec["slider"]["labels"]
+    alert = spec["readouts"][0]["alert"]
+    assert alert[labels.index("90°")] and alert[labels.index("-90°")] and not alert[labels.index("40°")]
+
+
+def test_two_sliders_or_dropdowns_are_refused_with_a_reason():
+    figure = slider_figure(lambda t: [go.Scatter(x=[0, t], y=[0, 0])], [0.0, 1.0])
+    twice = _dict(figure)
+    twice["layout"]["sliders"] = twice["layout"]["sliders"] * 2
+    with pytest.raises(ValueError, match="at most one slider"):
+        explorable_spec(twice)
+    dropdown = _dict(figure)
+    dropdown["layout"]["updatemenus"] = [{"type": "dropdown", "buttons": []}]
+    with pytest.raises(ValueError, match="dropdown"):
+        explorable_spec(dropdown)
+
+
+def test_side_by_side_scenes_stack_on_a_narrow_screen_keeping_their_pixels():
+    layout = {"height": 440, "margin": {"t": 50, "b": 10},
+              "scene": {"domain": {"x": [0, 0.5], "y": [0.0, 1.0]}}, "scene2": {"domain": {"x": [0.5, 1], "y": [0.0, 1.0]}}}
+    update = narrow_layout(layout)
+    plot = 440 - 60
+    assert update["height"] == 440 + plot
+    top, bottom = update["scene.domain"]["y"], update["scene2.domain"]["y"]
+    assert top == [0.5, 1.0] and bottom == [0.0, 0.5] and update["scene.domain"]["x"] == [0.0, 1.0]
+    assert narrow_layout({"scene": {}}) is None  # one scene: nothing to stack
+
+
+def test_squads_speed_plot_keeps_its_height_when_the_scenes_stack():
+    figure = _dict(interpolation.squad_figure())
+    layout = figure["layout"]
+    update = narrow_layout(layout)
+    plot = layout["height"] - layout["margin"]["t"] - layout["margin"]["b"]
+    new_plot = update["height"] - layout["margin"]["t"] - layout["margin"]["b"]
+    old = np.diff(layout["yaxis"]["domain"])[0] * plot
+    new = np.diff(update["yaxis.domain"])[0] * new_plot
+    assert new == pytest.approx(old)
+
+
+def test_each_figure_asks_for_the_smallest_plotly_bundle():
+    assert explorable.bundle_for({"scatter"}) == "basic"
+    assert explorable.bundle_for({"scatter", "bar"}) == "basic"
+    assert explorable.bundle_for({"scatter3d", "mesh3d", "scatter"}) == "gl3d"
+    assert explorable.bundle_for({"bar", "mesh3d"}) == "full"
+    assert 'data-quatbook-bundle="basic"' in show(plane.rotor_slider_figure(step_degrees=30))._repr_html_()
+    assert 'data-quatbook-bundle="gl3d"' in show(rotation.axis_angle_figure(step_degrees=30))._repr_html_()
+
+
+def test_the_html_has_labelled_keyboard_controls_and_no_plotly_slider():
+    html = show(algebra.product_order_figure())._repr_html_()
+    slider = re.search(r'<input type="range" id="([^"]+)" min="0" max="(\d+)" step="1" value="(\d+)" aria-valuetext="([^"]+)">', html)
+    assert slider, html[:500]
+    assert f'<label for="{slider.group(1)}">' in html
+    assert slider.group(2) == "360" and slider.group(4) == "α_q (angle inside q) = 45°"
+    assert html.count('class="quatbook-choice"') == len(algebra.P_PRESETS)
+    assert 'aria-pressed="true"' in html and 'class="quatbook-play"' in html
+    spec = json.loads(re.search(r'<script type="application/json" class="quatbook-spec">(.*?)</script>', html).group(1))
+    assert "sliders" not in spec["layout"] and "updatemenus" not in spec["layout"]
+    assert html.count("</script>") == 2  # the data and the driver; text in the figure cannot end them early
+
+
+def test_the_driver_script_ships_with_the_package():
+    assert "quatbookExplorable" in explorable.driver_js()
