@@ -171,8 +171,8 @@ def broken_site(tmp_path_factory):
 def test_checks_pass_a_working_slider_page(broken_site, offline):
     report = check_page(offline, broken_site.url + "good-slider.html")
     assert report.problems() == []
-    assert [(s.moved, s.changed) for s in report.sliders] == [(True, True)]
-    assert report.sliders[0].labels[:3] == ["0°", "30°", "60°"]
+    assert [(s.moved, s.changed, s.note) for s in report.sliders] == [(True, True, "")]
+    assert report.sliders[0].labels == ["value = 0°", "value = 300°"]  # before and after ten presses of →
 
 
 def test_checks_catch_a_slider_that_changes_nothing(broken_site, offline):
@@ -252,7 +252,7 @@ def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
     html = bundle["text/html"]
     assert f'data-quatbook-figure="{FIGURE_FORMAT}"' in html
     assert "* plotly.js v" not in html and "<script src" not in html  # plotly.js is never inside
-    assert html.count("</script>") == 1  # the figure's text cannot end the script early
+    assert html.count("</script>") == 2  # its data and its script: the figure's text cannot end either early
     assert '"__DATA__"' in html  # text that looks like a placeholder stays text
 
 
@@ -261,3 +261,85 @@ def test_show_rejects_what_is_not_a_plotly_figure():
 
     with pytest.raises(ValueError, match="plotly Figure"):
         show({"data": []})
+
+
+# ------------------------------------------------------- the page draws the core's numbers
+def test_the_half_angle_figure_draws_the_cores_numbers_at_each_step(site, offline):
+    """Move the chapter 5 slider to several steps; the drawn data equal the core's to within 16-bit storage."""
+    import json
+
+    from quatbook.explorable import explorable_spec, quantisation_error
+    from quatbook.plots.rotation import half_angle_figure
+
+    figure = half_angle_figure()
+    steps = figure.layout.sliders[0].steps
+    spec = explorable_spec(json.loads(figure.to_json()))
+    page = offline.context.new_page()
+    try:
+        page.goto(site.url + "book/05-rotations.html", wait_until="load")
+        box = page.locator(".quatbook-explorable").first
+        box.scroll_into_view_if_needed()
+        page.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-drawn')", timeout=15_000)
+        for target in (0, 1, 45, 180, 359, 360):
+            box.locator("input[type=range]").evaluate(
+                "(r, n) => { r.value = n; r.dispatchEvent(new Event('input')); }", target)
+            page.wait_for_function(f"document.querySelector('.quatbook-slider output').textContent === {json.dumps(steps[target].label)}")
+            page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+            for stream in spec["slider"]["streams"]:
+                drawn = page.evaluate(
+                    "([t, key]) => Array.from(document.querySelector('.quatbook-plotly').data[t][key])",
+                    [stream["trace"], stream["key"]])
+                core = steps[target].args[0][stream["key"]][stream["trace"]]
+                bound = quantisation_error(stream["low"], stream["low"] + stream["span"]) + 1e-9
+                assert np.abs(np.asarray(drawn, dtype=float) - np.asarray(core, dtype=float)).max() <= bound, (target, stream["key"])
+    finally:
+        page.close()
+
+
+def _luminance(css_colour: str) -> float:
+    """Relative luminance (0 black … 1 white) of an rgb()/rgba()/#rrggbb colour."""
+    import re
+
+    css_colour = {"black": "#000000", "white": "#ffffff"}.get(css_colour.lower(), css_colour)
+    if css_colour.startswith("#"):
+        values = [int(css_colour[i:i + 2], 16) for i in (1, 3, 5)]
+    else:
+        values = [float(v) for v in re.findall(r"[\d.]+", css_colour)[:3]]
+    r, g, b = ((v / 255) ** 2.2 for v in values)
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b
+
+
+@pytest.mark.parametrize("page", [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "06", "07", "08"}])
+def test_figures_follow_dark_mode_and_switch_live(page, site, browser):
+    """In dark mode every figure draws on a dark background with light text and ink; the mode button switches it back."""
+    context = OfflineContext(browser)
+    context.context.add_init_script("localStorage.setItem('mode', 'dark');")
+    tab = context.context.new_page()
+    look = """() => Array.from(document.querySelectorAll('.quatbook-plotly')).map(d => {
+        const L = d._fullLayout, scene = L.scene;
+        const background = scene ? scene.xaxis.backgroundcolor : L.plot_bgcolor;
+        const inks = d.data.flatMap(t => [t.line && t.line.color, t.marker && t.marker.color]).filter(c => typeof c === 'string');
+        return {background, font: L.font.color, inks};
+      })"""
+    try:
+        tab.goto(site.url + page_url_path(page), wait_until="load")
+        assert tab.evaluate("document.documentElement.dataset.theme") == "dark"
+        figures = tab.locator(".quatbook-plotly")
+        for i in range(figures.count()):
+            figures.nth(i).scroll_into_view_if_needed()
+            tab.wait_for_function("(i) => document.querySelectorAll('.quatbook-plotly')[i].hasAttribute('data-quatbook-drawn')", arg=i, timeout=15_000)
+        dark = tab.evaluate(look)
+        assert dark, f"{page}: no figure"
+        for n, figure in enumerate(dark):
+            assert _luminance(figure["background"]) < 0.1 and _luminance(figure["font"]) > 0.5, (page, n, figure)
+            assert all(_luminance(c) > 0.05 for c in figure["inks"] if c.startswith(("#", "rgb", "black"))), (page, n, figure["inks"])
+        for _ in range(3):  # the theme's button cycles light → dark → system
+            if tab.evaluate("document.documentElement.dataset.theme") == "light":
+                break
+            tab.locator(".theme-switch-button").first.click()
+        assert tab.evaluate("document.documentElement.dataset.theme") == "light"
+        tab.wait_for_timeout(300)
+        for n, figure in enumerate(tab.evaluate(look)):
+            assert _luminance(figure["background"]) > 0.5 and _luminance(figure["font"]) < 0.2, (page, n, figure)
+    finally:
+        context.close()

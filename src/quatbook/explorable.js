@@ -94,13 +94,17 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
       });
     }
 
-    function showStep() {
-      pending = false;
-      if (!slider) return;
+    function showValue() {  // at once, on every key press: what a screen reader reads out
       var label = slider.labels[step];
       range.value = step;
       range.setAttribute("aria-valuetext", slider.name + " = " + label);
       output.textContent = label;
+    }
+
+    function showStep() {  // at the next frame: the readouts and the drawing
+      pending = false;
+      if (!slider) return;
+      showValue();
       showReadouts();
       if (drawn && moving.length) { var u = stepUpdate(step); Plotly.restyle(plot, u[0], u[1]); }
     }
@@ -167,7 +171,7 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
 
     // The controls work at once, before plotly.js has arrived (the readouts follow them).
     if (range) {
-      range.addEventListener("input", function () { step = Number(range.value); stop(); request(); });
+      range.addEventListener("input", function () { step = Number(range.value); stop(); showValue(); request(); });
     }
     choices.forEach(function (button) {
       button.addEventListener("click", function () {
