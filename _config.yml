@@ -61,7 +61,7 @@ sphinx:
     mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)
     mathjax3_config:                             # typeset maths as it nears the screen: long
       loader: {load: [ui/lazy]}                  # chapters open in half the time; 2000 px ahead of
-      options: {lazyMargin: 2000px}              # the reader, so no line moves on the screen (layout shift)
+      options: {lazyMargin: 2000px, lazyAlwaysTypeset: [".bd-article > section > :not(section)", ".bd-article > section > section:first-of-type"]}
     nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
                                                  # live widgets are notebook-only (remove-cell)
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book

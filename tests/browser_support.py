@@ -165,11 +165,49 @@ def is_local(url: str) -> bool:
     return parts.hostname in LOCAL_HOSTS
 
 
+#: Records every layout shift that no click or key press caused (what CLS counts), from the page's start.
+_LAYOUT_SHIFT_OBSERVER = """
+window.__quatbookShifts = [];
+if (window.PerformanceObserver && PerformanceObserver.supportedEntryTypes.includes('layout-shift'))
+  new PerformanceObserver(list => { for (const e of list.getEntries()) if (!e.hadRecentInput)
+    window.__quatbookShifts.push({t: e.startTime, v: e.value,
+      what: (e.sources || []).map(s => s.node ? (s.node.nodeName + '.' + (s.node.className || '')).slice(0, 50) : '').join(' ')});
+  }).observe({type: 'layout-shift', buffered: true});
+"""
+
+#: The layout shift goal (Lighthouse's "good" CLS), measured while a reader scrolls through the page.
+LAYOUT_SHIFT_LIMIT = 0.1
+
+
+def layout_shift_while_scrolling(page, pixels_per_step: int = 300, pause_ms: int = 100) -> tuple[float, str]:
+    """Scroll through the page as a reader flicks through it (3000 px/s), then return its cumulative
+    layout shift, the largest session window (shifts under 1 s apart, at most 5 s long) as Chrome
+    and Lighthouse define it, with the elements that moved most in that window."""
+    height = page.evaluate("document.body.scrollHeight")
+    for _ in range(0, height, pixels_per_step):
+        page.mouse.wheel(0, pixels_per_step)
+        page.wait_for_timeout(pause_ms)
+    page.wait_for_timeout(300)
+    shifts = page.evaluate("window.__quatbookShifts || []")
+    best, best_what, current, what, start, last = 0.0, "", 0.0, [], -1e9, -1e9
+    for shift in shifts:
+        if shift["t"] - last > 1000 or shift["t"] - start > 5000:
+            current, what, start = 0.0, [], shift["t"]
+        current += shift["v"]
+        what.append((shift["v"], shift["what"]))
+        last = shift["t"]
+        if current > best:
+            best, best_what = current, max(what)[1]
+    page.evaluate("window.scrollTo(0, 0)")
+    return best, best_what
+
+
 class OfflineContext:
     """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted."""
 
     def __init__(self, browser):
         self.context = browser.new_context(viewport=VIEWPORT, service_workers="block")
+        self.context.add_init_script(_LAYOUT_SHIFT_OBSERVER)
         self.blocked: list[str] = []
         self.requested_elsewhere: list[str] = []
         self.context.route("**/*", self._route)
@@ -237,6 +275,9 @@ class PageReport:
     hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
     wide_on_phone: list[str] = field(default_factory=list)  # inline formulas clipped at 390 px
     wide_displays_on_phone: list[str] = field(default_factory=list)  # display equations wider than the column
+    layout_shift: float = 0.0  # CLS while scrolling through the page at 1280 px
+    layout_shift_on_phone: float = 0.0  # the same at 390 px
+    layout_shift_cause: str = ""
     sliders: list[SliderResult] = field(default_factory=list)
     buttons: list[SliderResult] = field(default_factory=list)
     local_paths: set[str] = field(default_factory=set)  # URL paths the page loaded from the book
@@ -262,6 +303,10 @@ class PageReport:
                 for w in self.wide_on_phone]
         out += [f"display equation wider than the column on a 390 px phone (break it with aligned): {w}"
                 for w in self.wide_displays_on_phone]
+        for width, shift in (("1280", self.layout_shift), ("390", self.layout_shift_on_phone)):
+            if shift > LAYOUT_SHIFT_LIMIT:
+                out.append(f"layout shift {shift:.3f} at {width} px while scrolling (goal < {LAYOUT_SHIFT_LIMIT}; "
+                           f"moved most: {self.layout_shift_cause})")
         if self.figures_drawn < self.figures:
             out.append(f"only {self.figures_drawn} of {self.figures} plotly figures drawn")
         out += [f"image not shown: {src}" for src in self.broken_images]
@@ -555,6 +600,8 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         report.status = response.status if response else None
         report.load_ms = page.evaluate("performance.getEntriesByType('navigation')[0].loadEventEnd")
         report.interactive_ms = page.evaluate(_READY_JS)
+        report.layout_shift, cause = layout_shift_while_scrolling(page)  # before any click opens a block
+        report.layout_shift_cause = f"{cause} at 1280 px" if report.layout_shift > LAYOUT_SHIFT_LIMIT else ""
         report.hidden_left = _reveal_hidden_content(page)
         _typeset_all_maths(page)
         _scroll_through_figures(page)
@@ -572,7 +619,9 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
             page.wait_for_timeout(50)  # let errors from the redraws arrive
     finally:
         page.close()
-    report.wide_on_phone, report.wide_displays_on_phone = _formulas_too_wide_on_a_phone(offline, url)
+    report.wide_on_phone, report.wide_displays_on_phone, report.layout_shift_on_phone, cause = _on_a_phone(offline, url)
+    if report.layout_shift_on_phone > LAYOUT_SHIFT_LIMIT:
+        report.layout_shift_cause += f" {cause} at 390 px"
     report.external = sorted(set(offline.external()) - external_before)
     return report
 
@@ -607,16 +656,19 @@ _WIDE_DISPLAY_JS = f"""() => {{
 }}"""
 
 
-def _formulas_too_wide_on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str]]:
+def _on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str], float, str]:
     """The page loaded afresh at 390 px (MathJax lays out numbered equations for the width it typesets
-    at, so resizing a desktop page would not show what a phone shows): too-wide inline and display maths."""
+    at, so resizing a desktop page would not show what a phone shows): its layout shift while
+    scrolling, then (every block opened) its too-wide inline and display maths."""
     page = offline.context.new_page()
     try:
         page.set_viewport_size(PHONE)
         page.goto(url, wait_until="load", timeout=30_000)
+        page.evaluate(_READY_JS)
+        shift, cause = layout_shift_while_scrolling(page)
         _reveal_hidden_content(page)
         _typeset_all_maths(page)
-        return page.evaluate(_WIDE_INLINE_JS), page.evaluate(_WIDE_DISPLAY_JS)
+        return page.evaluate(_WIDE_INLINE_JS), page.evaluate(_WIDE_DISPLAY_JS), shift, cause
     finally:
         page.close()
 

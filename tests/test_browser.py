@@ -161,6 +161,10 @@ def broken_site(tmp_path_factory):
             "<div class='math'>\\[q p q^{-1}\\]</div>",
         ),
         "widget.html": _page("", "<script type='application/vnd.jupyter.widget-view+json'>{}</script>"),
+        "shifting.html": _page(  # a block that appears late above the text pushes it all down
+            "<style>* { overflow-anchor: none; }</style>",  # (else Chrome's scroll anchoring may hide the jump)
+            "<div id='late'></div>" + "<p>Some text a reader is reading.</p>" * 80
+            + "<script>setTimeout(() => { document.getElementById('late').style.height = '500px'; }, 800);</script>"),
     }
     for name, text in pages.items():
         (root / name).write_text(text, encoding="utf-8")
@@ -217,6 +221,14 @@ def test_checks_catch_a_display_equation_wider_than_a_phone(broken_site, offline
     report = check_page(offline, broken_site.url + "wide-display.html")
     assert len(report.wide_displays_on_phone) == 1 and "x" in report.wide_displays_on_phone[0], report.wide_displays_on_phone
     assert any("display equation wider than the column" in p for p in report.problems())
+
+
+def test_checks_catch_a_layout_shift(broken_site, offline):
+    report = check_page(offline, broken_site.url + "shifting.html")
+    assert report.layout_shift > 0.1 and report.layout_shift_on_phone > 0.1, report
+    assert any("layout shift" in p for p in report.problems())
+    calm = check_page(offline, broken_site.url + "mathjax.html")
+    assert calm.layout_shift < 0.1
 
 
 def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):

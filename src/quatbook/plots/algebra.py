@@ -247,8 +247,7 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
         layout={
             "barmode": "group",
             "yaxis": {"range": [-1.15, 1.15], "tickvals": [-1, -0.5, 0, 0.5, 1], "title": "component"},
-            "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS,
-                      "title": "blue: pq      orange: qp"},
+            "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS},
             "height": 420,
             "showlegend": True,
             "legend": {"orientation": "h", "x": 1.0, "xanchor": "right", "y": 1.02, "yanchor": "bottom"},
