@@ -171,6 +171,15 @@ def test_static_figures_build_and_validate():
         plane.powers_of_i_figure(3, 1)
 
 
+@pytest.mark.parametrize("draw", [plane.operations_figure, plane.powers_of_i_figure, plane.quarter_turns_figure,
+                                  algebra.multiplication_table_figure, algebra.cycle_figure], ids=lambda f: f.__name__)
+def test_static_figures_fit_a_phone(draw):
+    """At most 4.5 in wide with no text under 9 pt: readable when a phone shrinks it to its column."""
+    from quatbook.plots.style import phone_problems
+
+    assert phone_problems(draw()) == []
+
+
 def _pixels(fig):
     fig.canvas.draw()
     return np.asarray(fig.canvas.buffer_rgba(), dtype=int)

@@ -250,3 +250,28 @@ def test_a_reused_figure_shows_what_a_fresh_one_shows(module, name, slider):
             axes = list(reused.axes)
         assert reused.axes == axes, f"{name} built new axes instead of reusing them"
     plt.close(reused)
+
+
+@pytest.mark.parametrize("draw", [interpolation.plot_speed_comparison, interpolation.plot_angular_velocity],
+                         ids=lambda f: f.__name__)
+def test_static_figures_fit_a_phone(draw):
+    """At most 4.5 in wide with no text under 9 pt: readable when a phone shrinks it to its column."""
+    from quatbook.plots.style import phone_problems
+
+    fig = draw()
+    try:
+        assert phone_problems(fig) == []
+    finally:
+        plt.close(fig)
+
+
+def test_phone_problems_names_a_wide_figure_and_its_small_text():
+    from quatbook.plots.style import phone_problems
+
+    fig = plt.figure(figsize=(9, 3))
+    fig.subplots().set_title("tiny", fontsize=7)
+    try:
+        problems = phone_problems(fig)
+    finally:
+        plt.close(fig)
+    assert any("in wide as saved" in p for p in problems) and any("'tiny' is 7 pt" in p for p in problems), problems

@@ -3,7 +3,8 @@
 Every product shown here is computed by :class:`quatbook.Quaternion`. The module holds
 
 * :func:`units_table` and :func:`multiplication_table_figure`: Hamilton's table of
-  1, i, j, k (eq. 25–26) beside the cycle i → j → k that the cross product shares (eq. 27);
+  1, i, j, k (eq. 25–26) above the cycle i → j → k that the cross product shares (eq. 27),
+  drawn narrow enough for a phone (:mod:`quatbook.plots.style`);
 * :func:`polar_quaternion`, the quaternion cos α + sin α û used by the sliders;
 * the live notebook slider ``SLIDERS["product-order"]`` (pq next to qp), drawn by
   :func:`draw_product_order`, and its kernel-free plotly twin :func:`product_order_figure`.
@@ -18,6 +19,7 @@ from matplotlib.patches import Rectangle
 
 from ..interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from ..quaternion import ONE, I, J, K, Quaternion
+from .style import SMALLEST_PT, WIDTH
 
 BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
 
@@ -45,8 +47,12 @@ def units_table() -> list[list[str]]:
     return [[unit_name(a * b) for b in UNITS.values()] for a in UNITS.values()]
 
 
-def draw_cycle(ax, labels=("i", "j", "k"), title: str | None = None) -> None:
-    """The circle i → j → k → i: going with the arrows gives +, against them − (eq. 26–27)."""
+def draw_cycle(ax, labels=("i", "j", "k"), title: str | None = None,
+               note: str | None = "with the arrows: +\nagainst them: −") -> None:
+    """The circle i → j → k → i: going with the arrows gives +, against them − (eq. 26–27).
+
+    ``note`` is written inside the circle (None: nothing, e.g. when a small circle has no room).
+    """
     angles = np.radians([90, 330, 210])
     ax.set_xlim(-1.6, 1.6)
     ax.set_ylim(-1.5, 1.6)
@@ -61,7 +67,8 @@ def draw_cycle(ax, labels=("i", "j", "k"), title: str | None = None) -> None:
         b = a - np.radians(60)
         ax.annotate("", xy=(np.cos(b - 0.05), np.sin(b - 0.05)), xytext=(np.cos(b + 0.05), np.sin(b + 0.05)),
                     arrowprops={"arrowstyle": "-|>", "color": ORANGE, "lw": 2, "mutation_scale": 18})
-    ax.text(0, 0.05, "with the arrows: +\nagainst them: −", ha="center", va="center", fontsize=9)
+    if note:
+        ax.text(0, 0.05, note, ha="center", va="center", fontsize=SMALLEST_PT)
     if title:
         ax.set_title(title, fontsize=10)
 
@@ -78,11 +85,15 @@ def cycle_figure() -> Figure:
 
 
 def multiplication_table_figure() -> Figure:
-    """Hamilton's table (computed by the core, eq. 25–26) beside the cycle it shares with × (eq. 27)."""
+    """Hamilton's table (computed by the core, eq. 25–26) above the cycle it shares with × (eq. 27).
+
+    The table spans the width; the two cycles, for i, j, k and for x, y, z, sit side by side below it.
+    """
     table = units_table()
     names = list(UNITS)
-    fig = Figure(figsize=(9.5, 4.2), layout="constrained")
-    left, mid, right = fig.subplots(1, 3, width_ratios=[1.25, 1, 1])
+    fig = Figure(figsize=(WIDTH, 5.2), layout="constrained")
+    panels = fig.subplot_mosaic([["table", "table"], ["units", "vectors"]], height_ratios=[1.3, 1])
+    left, mid, right = panels["table"], panels["units"], panels["vectors"]
     left.set_xlim(0, 5)
     left.set_ylim(0, 5)
     left.invert_yaxis()
@@ -98,8 +109,9 @@ def multiplication_table_figure() -> Figure:
             left.add_patch(Rectangle((c + 1, r + 1), 1, 1, facecolor="#fde0dc" if negative else "#e3f0fb",
                                      edgecolor="white", lw=2))
             left.text(c + 1.5, r + 1.5, entry, ha="center", va="center", fontsize=13)
-    draw_cycle(mid, ("i", "j", "k"), "quaternion units: ij = k, ji = −k")
-    draw_cycle(right, ("x", "y", "z"), "unit vectors: x × y = z, y × x = −z")
+    draw_cycle(mid, ("i", "j", "k"), "quaternion units:\nij = k, ji = −k", note=None)
+    draw_cycle(right, ("x", "y", "z"), "unit vectors:\nx × y = z, y × x = −z", note=None)
+    fig.supxlabel("around either circle: with the arrows +, against them −", fontsize=10)
     return fig
 
 

@@ -24,6 +24,7 @@ from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, 
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
 from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
+from .style import SMALLEST_PT, WIDTH
 
 #: The slerp example: q₂ is q₁ followed by 270° about a tilted axis, so q₁·q₂ = cos 135° < 0.
 SLERP_Q1 = from_axis_angle([1.0, 0.0, 0.0], np.radians(20.0))
@@ -172,25 +173,27 @@ def speed_comparison(q1=None, q2=None, samples: int = 201) -> dict:
 
 
 def plot_speed_comparison(fig=None):
-    """Angular speed of slerp, nlerp and lerp (left) and the norm of lerp's quaternions (right)."""
+    """Angular speed of slerp, nlerp and lerp (top) and the norm of lerp's quaternions (below).
+
+    The two plots share the t axis and are stacked, so that they fit the width of a phone
+    (:mod:`quatbook.plots.style`).
+    """
     import matplotlib.pyplot as plt
 
-    fig = fig or plt.figure(figsize=(9, 3.4))
+    fig = fig or plt.figure(figsize=(WIDTH, 5.6), layout="constrained")
     data = speed_comparison()
-    left, right = fig.subplots(1, 2)
+    top, bottom = fig.subplots(2, 1, sharex=True)
     styles = {"slerp": "-", "nlerp": "--", "lerp (normalised to rotate)": ":"}
     for name, speed in data["speed"].items():
-        left.plot(data["t_mid"], speed, styles[name], lw=2, label=name)
-    left.set_xlabel("t")
-    left.set_ylabel("angular speed (° per unit t)")
-    left.set_title("a 160° turn: how fast does each move?")
-    left.legend(fontsize=8)
-    right.plot(data["t"], data["lerp_norm"], lw=2, color="tab:purple")
-    right.axhline(1, color="0.6", lw=1)
-    right.set_xlabel("t")
-    right.set_ylabel("|lerp(q₁, q₂, t)|")
-    right.set_title("lerp leaves the unit sphere")
-    fig.tight_layout()
+        top.plot(data["t_mid"], speed, styles[name], lw=2, label=name)
+    top.set_ylabel("angular speed\n(° per unit t)")
+    top.set_title("a 160° turn: how fast does each move?")
+    top.legend(fontsize=SMALLEST_PT)
+    bottom.plot(data["t"], data["lerp_norm"], lw=2, color="tab:purple")
+    bottom.axhline(1, color="0.6", lw=1)
+    bottom.set_xlabel("t")
+    bottom.set_ylabel("|lerp(q₁, q₂, t)|")
+    bottom.set_title("lerp leaves the unit sphere")
     return fig
 
 
@@ -216,22 +219,25 @@ def squad_comparison(samples: int = 401) -> dict:
 
 
 def plot_angular_velocity(fig=None):
-    """The three components of the angular velocity along SQUAD and along piecewise slerp."""
+    """The three components of the angular velocity along piecewise slerp (top) and along SQUAD (below).
+
+    The two plots share both axes and are stacked, so that they fit the width of a phone
+    (:mod:`quatbook.plots.style`).
+    """
     import matplotlib.pyplot as plt
 
-    fig = fig or plt.figure(figsize=(9, 3.6))
+    fig = fig or plt.figure(figsize=(WIDTH, 5.6), layout="constrained")
     data = squad_comparison()
-    axes = fig.subplots(1, 2, sharey=True)
+    axes = fig.subplots(2, 1, sharex=True, sharey=True)
     for ax, name, title in ((axes[0], "slerp", "piecewise slerp: jumps at every key"), (axes[1], "squad", "SQUAD: continuous (C¹)")):
         for c, label in enumerate("xyz"):
             ax.plot(data["u_mid"], data[name + "_omega"][:, c], lw=2, label=f"ω_{label}")
         for key in range(len(data["keys"])):
             ax.axvline(key, color="0.8", lw=1, zorder=0)
         ax.set_title(title, fontsize=10)
-        ax.set_xlabel("u (key i at u = i)")
-    axes[0].set_ylabel("angular velocity (° per unit u)")
-    axes[0].legend(fontsize=8)
-    fig.tight_layout()
+        ax.set_ylabel("ω (° per unit u)")
+    axes[1].set_xlabel("u (key i at u = i)")
+    axes[0].legend(fontsize=SMALLEST_PT, ncols=3)
     return fig
 
 

@@ -4,7 +4,9 @@ Every point drawn here is computed by :mod:`quatbook.complex_plane`; this module
 only decides where the ink goes. It holds
 
 * matplotlib figures: :func:`operations_figure` (§2), :func:`powers_of_i_figure` (§3),
-  :func:`quarter_turns_figure` (§4, eq. 16–20);
+  :func:`quarter_turns_figure` (§4, eq. 16–20), each at most :data:`~quatbook.plots.style.WIDTH`
+  inches wide with no text under :data:`~quatbook.plots.style.SMALLEST_PT` points, so that a phone
+  can read them;
 * the live notebook slider ``SLIDERS["rotor"]`` (§4.1, eq. 21–22), drawn by :func:`draw_rotor`;
 * its kernel-free plotly twin for the HTML book, :func:`rotor_slider_figure`.
 """
@@ -17,6 +19,7 @@ from matplotlib.figure import Figure
 
 from .. import complex_plane as cp
 from ..interactive import LiveSlider, reuse_figure, slider_figure
+from .style import SMALLEST_PT, WIDTH
 
 #: Colours used consistently in Part I.
 BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
@@ -36,25 +39,28 @@ def setup_plane(ax, limit: float = 3.0, title: str | None = None) -> None:
     ax.set_ylim(-limit, limit)
     ax.set_aspect("equal")
     ax.grid(True, color="#dddddd", lw=0.6)
-    ax.set_xlabel("real part", fontsize=9)
-    ax.set_ylabel("imaginary part", fontsize=9)
-    ax.tick_params(labelsize=8)
+    ax.set_xlabel("real part", fontsize=SMALLEST_PT)
+    ax.set_ylabel("imaginary part", fontsize=SMALLEST_PT)
+    ax.tick_params(labelsize=SMALLEST_PT)
     if title:
         ax.set_title(title, fontsize=10)
 
 
-def arrow(ax, z, start=0, color=BLUE, label: str | None = None, offset=(6, 6)) -> None:
+def arrow(ax, z, start=0, color=BLUE, label: str | None = None, offset=(6, 6), fontsize: float = 10) -> None:
     """An arrow from ``start`` to ``z`` (both complex numbers), with an optional label at the tip."""
     x0, y0 = xy(start)
     x1, y1 = xy(z)
     ax.annotate("", xy=(x1, y1), xytext=(x0, y0),
                 arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.6, "shrinkA": 0, "shrinkB": 0})
     if label:
-        ax.annotate(label, (x1, y1), textcoords="offset points", xytext=offset, color=color, fontsize=9)
+        ax.annotate(label, (x1, y1), textcoords="offset points", xytext=offset, color=color, fontsize=fontsize)
 
 
 def operations_figure(z1=cp.ComplexNumber(3, 1), z2=cp.ComplexNumber(1, 2)) -> Figure:
     """Four pictures of §2: the sum (eq. 5), a scalar multiple (eq. 7), the conjugate (eq. 10), |z| (eq. 12).
+
+    Two by two, with short titles (the caption says what each shows) and the axes labelled on the
+    outside only, so that the four fit the width of a phone.
 
     Parameters
     ----------
@@ -62,27 +68,27 @@ def operations_figure(z1=cp.ComplexNumber(3, 1), z2=cp.ComplexNumber(1, 2)) -> F
         The two numbers drawn (a ComplexNumber, a Python complex or a pair).
     """
     z1, z2 = cp.as_complex_number(z1), cp.as_complex_number(z2)
-    fig = Figure(figsize=(8, 7.7), layout="constrained")
-    axes = fig.subplots(2, 2)
-    limit = 1.1 * max(float(cp.absolute(cp.add(z1, z2))), 1.5 * float(cp.absolute(z1)), 2.5)
+    fig = Figure(figsize=(WIDTH, 4.5), layout="constrained")
+    axes = fig.subplots(2, 2, sharex=True, sharey=True)
+    limit = 1.2 * max(float(cp.absolute(cp.add(z1, z2))), 1.5 * float(cp.absolute(z1)), 2.5)
 
     ax = axes[0, 0]
-    setup_plane(ax, limit, "sum: add the arrows tip to tail (eq. 5)")
+    setup_plane(ax, limit, "sum (eq. 5)")
     total = cp.add(z1, z2)
     arrow(ax, z1, color=BLUE, label="$z_1$")
     arrow(ax, z2, color=ORANGE, label="$z_2$")
     arrow(ax, total, start=z1, color=ORANGE)
     arrow(ax, total, start=z2, color=BLUE)
-    arrow(ax, total, color=GREEN, label="$z_1+z_2$")
+    arrow(ax, total, color=GREEN, label="$z_1+z_2$", offset=(-40, 6))
 
     ax = axes[0, 1]
-    setup_plane(ax, limit, "scalar multiple: stretch the arrow (eq. 7)")
+    setup_plane(ax, limit, "scalar multiple (eq. 7)")
     arrow(ax, cp.scale(1.5, z1), color=GREEN, label=r"$1.5\,z_1$", offset=(-10, 8))
     arrow(ax, z1, color=BLUE, label="$z_1$", offset=(6, -12))
     arrow(ax, cp.scale(-1, z1), color=RED, label="$-z_1$", offset=(-20, -14))
 
     ax = axes[1, 0]
-    setup_plane(ax, limit, "conjugate: mirror in the real axis (eq. 10)")
+    setup_plane(ax, limit, "conjugate (eq. 10)")
     arrow(ax, z2, color=ORANGE, label="$z_2$")
     arrow(ax, cp.conjugate(z2), color=RED, label="$z_2^*$")
     x, y = xy(z2)
@@ -90,14 +96,17 @@ def operations_figure(z1=cp.ComplexNumber(3, 1), z2=cp.ComplexNumber(1, 2)) -> F
 
     ax = axes[1, 1]
     r = float(cp.absolute(z1))
-    setup_plane(ax, limit, "absolute value: the length of the arrow (eq. 12)")
+    setup_plane(ax, limit, "absolute value (eq. 12)")
     t = np.linspace(0, 2 * np.pi, 200)
     ax.plot(r * np.cos(t), r * np.sin(t), color=GREY, lw=1, ls="--")
-    arrow(ax, z1, color=BLUE, label=f"$z_1$, $|z_1| = {r:.3f}$", offset=(-30, 10))
+    arrow(ax, z1, color=BLUE, label="$z_1$", offset=(-14, 4))
+    ax.text(0, r + 0.3, f"$|z_1| = {r:.3f}$", ha="center", va="bottom", color=BLUE, fontsize=SMALLEST_PT)
     x, y = xy(z1)
     ax.plot([x, x], [0, y], color=BLUE, lw=0.8, ls=":")
-    ax.annotate(f"a = {x:g}", (x / 2, 0), textcoords="offset points", xytext=(0, -12), ha="center", fontsize=8)
-    ax.annotate(f"b = {y:g}", (x, y / 2), textcoords="offset points", xytext=(4, 0), fontsize=8)
+    ax.annotate(f"a = {x:g}", (x / 2, 0), textcoords="offset points", xytext=(0, -12), ha="center", fontsize=SMALLEST_PT)
+    ax.annotate(f"b = {y:g}", (x, y / 2), textcoords="offset points", xytext=(5, -3), fontsize=SMALLEST_PT)
+    for ax in axes.flat:
+        ax.label_outer()  # axis labels and tick numbers on the outer edges only
     return fig
 
 
@@ -114,24 +123,27 @@ def format_complex(z, digits: int = 3) -> str:
 
 
 def _exponent_label(exponents) -> str:
-    return ", ".join(f"$i^{{{n}}}$" for n in exponents)
+    """'n = 1, −3, 5': the exponents as plain numbers (superscripts would be too small on a phone)."""
+    return "n = " + ", ".join(str(n).replace("-", "−") for n in exponents)
 
 
 def powers_of_i_figure(n_min: int = -8, n_max: int = 8) -> Figure:
     """iⁿ for n_min ≤ n ≤ n_max (eq. 14–15): where the powers land, and the period-4 wave they make.
 
-    Left: the four values 1, i, −1, −i on the unit circle, each labelled with the
+    Top: the four values 1, i, −1, −i on the unit circle, each labelled with the
     exponents that land on it, and the quarter turns that multiplying by i makes.
-    Right: the real and imaginary parts of iⁿ against n.
+    Below: the real and imaginary parts of iⁿ against n. (One above the other, not side
+    by side, so that both fit the width of a phone.)
     """
     if n_min > n_max:
         raise ValueError(f"n_min ({n_min}) must not exceed n_max ({n_max}).")
     exponents = list(range(n_min, n_max + 1))
     values = [cp.power_of_i(n) for n in exponents]
-    fig = Figure(figsize=(10, 4.4), layout="constrained")
-    left, right = fig.subplots(1, 2, width_ratios=[1, 1.5])
+    fig = Figure(figsize=(WIDTH, 6.2), layout="constrained")
+    left, right = fig.subplots(2, 1, height_ratios=[1.2, 1])
 
-    setup_plane(left, 1.75, "where $i^n$ lands")
+    setup_plane(left, 1.6, "where $i^n$ lands")
+    left.set_xlim(-2.7, 2.7)  # wider than tall: room for the labels beside 1 and −1
     t = np.linspace(0, 2 * np.pi, 200)
     left.plot(np.cos(t), np.sin(t), color=GREY, lw=0.8, ls="--")
     landing = {}
@@ -142,7 +154,7 @@ def powers_of_i_figure(n_min: int = -8, n_max: int = 8) -> Figure:
         left.plot(x, y, "o", color=BLUE, ms=7)
         dx, dy = offsets.get((x, y), (0.1, 0.1))
         shown = sorted(ns, key=abs)[:5]
-        left.text(x + dx, y + dy, _exponent_label(shown), fontsize=8, ha="left" if dx > 0 else "right")
+        left.text(x + dx, y + dy, _exponent_label(shown), fontsize=SMALLEST_PT, ha="left" if dx > 0 else "right")
     for start in range(4):  # the quarter turn from iⁿ to iⁿ⁺¹, computed by the core
         a = np.pi / 2 * start + 0.2
         b = np.pi / 2 * (start + 1) - 0.2
@@ -150,7 +162,7 @@ def powers_of_i_figure(n_min: int = -8, n_max: int = 8) -> Figure:
         left.plot(0.8 * np.cos(s), 0.8 * np.sin(s), color=ORANGE, lw=1.2)
         left.annotate("", xy=(0.8 * np.cos(b), 0.8 * np.sin(b)), xytext=(0.8 * np.cos(b - 0.05), 0.8 * np.sin(b - 0.05)),
                       arrowprops={"arrowstyle": "-|>", "color": ORANGE})
-    left.text(0, 0, "× i\n(90° turn)", ha="center", va="center", fontsize=8, color=ORANGE)
+    left.text(0, 0, "× i\n(90° turn)", ha="center", va="center", fontsize=SMALLEST_PT, color=ORANGE)
 
     re = [float(v.re) for v in values]
     im = [float(v.im) for v in values]
@@ -164,8 +176,8 @@ def powers_of_i_figure(n_min: int = -8, n_max: int = 8) -> Figure:
     right.set_xticks(exponents)
     right.set_xlabel("exponent n", fontsize=9)
     right.set_title("the pattern repeats every 4 steps (shaded blocks)", fontsize=10)
-    right.legend(loc="upper right", fontsize=8, ncols=2)
-    right.tick_params(labelsize=8)
+    right.legend(loc="upper center", fontsize=SMALLEST_PT, ncols=2, handlelength=1.5, columnspacing=1)
+    right.tick_params(labelsize=SMALLEST_PT)
     return fig
 
 
@@ -181,10 +193,10 @@ def quarter_turns_figure(p=cp.ComplexNumber(2, 1)) -> Figure:
     """The article's walk p → q → r → s → t = p (eq. 16–20), each step a multiplication by i."""
     points = quarter_turns(p, 4)
     names = ["p", "q", "r", "s", "t"]
-    fig = Figure(figsize=(5.2, 5.2), layout="constrained")
+    fig = Figure(figsize=(WIDTH, WIDTH), layout="constrained")
     ax = fig.subplots()
     r = float(cp.absolute(points[0]))
-    setup_plane(ax, 1.35 * r + 0.3, "multiplying by i, four times")
+    setup_plane(ax, 1.5 * r + 0.3, "multiplying by i, four times")
     t = np.linspace(0, 2 * np.pi, 300)
     ax.plot(r * np.cos(t), r * np.sin(t), color=GREY, lw=0.8, ls="--")
     for n, (z, name) in enumerate(zip(points[:4], names)):
@@ -192,9 +204,9 @@ def quarter_turns_figure(p=cp.ComplexNumber(2, 1)) -> Figure:
         arrow(ax, z, color=BLUE)
         label = f"${name}$ = {format_complex(z)}"
         if n == 0:
-            label += "  (= $t$)"
+            label += "\n(= $t$)"
         ax.annotate(label, (x, y), textcoords="offset points", xytext=(8 if x >= 0 else -8, 6 if y >= 0 else -14),
-                    ha="left" if x >= 0 else "right", fontsize=9, color=BLUE)
+                    ha="left" if x >= 0 else "right", fontsize=10, color=BLUE)
     for a, b in zip(points[:-1], points[1:]):  # a quarter arc from each point to the next
         start, end = np.angle(cp.to_python_complex(a)), np.angle(cp.to_python_complex(b))
         end = start + (end - start) % (2 * np.pi)
@@ -204,7 +216,7 @@ def quarter_turns_figure(p=cp.ComplexNumber(2, 1)) -> Figure:
                     xytext=(0.55 * r * np.cos(s[-2]), 0.55 * r * np.sin(s[-2])),
                     arrowprops={"arrowstyle": "-|>", "color": ORANGE})
         mid = (s[0] + s[-1]) / 2
-        ax.text(0.38 * r * np.cos(mid), 0.38 * r * np.sin(mid), "×i", color=ORANGE, ha="center", va="center", fontsize=9)
+        ax.text(0.38 * r * np.cos(mid), 0.38 * r * np.sin(mid), "×i", color=ORANGE, ha="center", va="center", fontsize=10)
     return fig
 
 
