@@ -579,6 +579,131 @@ def _formulas_too_wide_on_a_phone(offline: OfflineContext, url: str) -> tuple[li
         page.close()
 
 
+# ----------------------------------------------------------------------------- static figures on a phone
+#: The smallest font size, in CSS px, that a static figure may show on a 390 px phone. (Sub- and
+#: superscripts inside a formula are drawn smaller, as in any typeset maths: a text counts at the
+#: size of its largest glyphs.)
+MIN_FIGURE_TEXT_PX = 9.0
+#: matplotlib's SVGs draw text as glyph outlines (svg.fonttype "path") defined at 100 units to the em
+#: (matplotlib.textpath.TextToPath.FONT_SCALE): a glyph's font size is 100 × the scale it is drawn at.
+GLYPH_UNITS_PER_EM = 100
+#: A PNG's (or JPEG's) text cannot be found among its pixels: it is taken to be this many points at
+#: the dpi the file declares (matplotlib writes its dpi into the file).
+PNG_TEXT_PT = 9.0
+
+
+@dataclass
+class StaticFigure:
+    """One image in a chapter's code-cell outputs, as a 390 px phone shows it."""
+
+    src: str
+    kind: str  # "svg", or a raster image: "png", "jpeg", …
+    bytes: int
+    width: float  # CSS px on the page
+    natural_width: int  # for a raster image its pixels; for an SVG its own width in CSS px
+    texts: list[tuple[str, float]] = field(default_factory=list)  # (what a text says, its font size in CSS px)
+    filter: str = "none"  # the CSS filter the page puts on it (the dark theme dims images)
+    background: str = ""  # the CSS background colour behind it
+
+    def smallest_text(self) -> tuple[str, float] | None:
+        return min(self.texts, key=lambda t: t[1]) if self.texts else None
+
+    def problems(self, min_px: float = MIN_FIGURE_TEXT_PX) -> list[str]:
+        """What makes the figure hard to read on a phone, in words (empty when it is readable)."""
+        name = self.src.rsplit("/", 1)[-1]
+        out = []
+        small = [(text, px) for text, px in self.texts if px < min_px]
+        if small:
+            text, px = min(small, key=lambda t: t[1])
+            out.append(f"{name}: {len(small)} text(s) under {min_px:g} px at {self.width:.0f} px wide, the smallest "
+                       f"{px:.1f} px ({text!r}): draw the figure narrower (panels in a column) or its text larger")
+        if self.kind != "svg" and self.natural_width < 2 * self.width:
+            out.append(f"{name}: a {self.kind.upper()} of {self.natural_width} px shown {self.width:.0f} px wide is "
+                       "blurry on a 2× screen (use SVG)")
+        return out
+
+
+_FIGURE_TEXT_JS = f"""async ([glyphUnits]) => {{
+  // The font size on screen of an SVG element's text: its size in the SVG's units times the scale
+  // from those units to CSS px (getScreenCTM includes the viewBox and the element's own transforms).
+  const scale = e => {{ const m = e.getScreenCTM(); return Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)); }};
+  const figures = [];
+  for (const img of {_ARTICLE}.querySelectorAll('.cell_output img')) {{
+    // The picture's own box: the img's box less any padding and border (the dark theme's card has some).
+    const style = getComputedStyle(img), px = name => parseFloat(style[name]) || 0;
+    const outer = img.getBoundingClientRect();
+    const box = {{width: outer.width - px('paddingLeft') - px('paddingRight') - px('borderLeftWidth') - px('borderRightWidth'),
+                 height: outer.height - px('paddingTop') - px('paddingBottom') - px('borderTopWidth') - px('borderBottomWidth')}};
+    const blob = await (await fetch(img.src)).blob();
+    const kind = blob.type === 'image/svg+xml' ? 'svg' : blob.type.replace('image/', '');
+    const figure = {{src: img.src, kind, bytes: blob.size, width: box.width, natural_width: img.naturalWidth, texts: [],
+                    filter: style.filter, background: style.backgroundColor}};
+    if (kind === 'svg') {{
+      // An <img> hides its SVG's elements: draw the same SVG inline, off screen, at the size the img has.
+      const svg = new DOMParser().parseFromString(await blob.text(), 'image/svg+xml').documentElement;
+      svg.setAttribute('width', box.width);
+      svg.setAttribute('height', box.height);
+      const holder = document.createElement('div');
+      holder.style.cssText = 'position: absolute; left: -10000px; top: 0';
+      holder.append(document.importNode(svg, true));
+      document.body.append(holder);
+      for (const text of holder.querySelectorAll('text')) {{  // real text (svg.fonttype "none", hand-made SVGs)
+        const parts = [text, ...text.querySelectorAll('tspan')];
+        figure.texts.push([text.textContent.trim(),
+                           Math.max(...parts.map(t => parseFloat(getComputedStyle(t).fontSize) * scale(t)))]);
+      }}
+      for (const group of holder.querySelectorAll('g[id^="text_"]')) {{  // matplotlib's glyph outlines
+        const glyphs = Array.from(group.querySelectorAll('use'));
+        if (!glyphs.length) continue;
+        const comment = Array.from(group.childNodes).find(n => n.nodeType === Node.COMMENT_NODE);
+        figure.texts.push([comment ? comment.data.trim() : '', Math.max(...glyphs.map(g => glyphUnits * scale(g)))]);
+      }}
+      holder.remove();
+    }}
+    figures.push(figure);
+  }}
+  return figures;
+}}"""
+
+
+def _raster_dpi(url: str) -> float:
+    """The dots per inch a PNG or JPEG declares (matplotlib writes its dpi into the file); 72 if it says none."""
+    import urllib.request
+
+    from PIL import Image
+
+    with urllib.request.urlopen(url) as response:
+        image = Image.open(io.BytesIO(response.read()))
+    return float(image.info.get("dpi", (72, 72))[0])
+
+
+def figures_on_a_phone(offline: OfflineContext, url: str, theme: str | None = None) -> list[StaticFigure]:
+    """Every image in the page's code-cell outputs (the static figures), loaded afresh at 390 px.
+
+    An SVG's texts are measured in the browser, each at its font size on screen; a PNG's (or other
+    raster image's) text is estimated as :data:`PNG_TEXT_PT` points at its dpi, scaled as the image is. ``theme``
+    ("light" or "dark") switches the book's theme first, as its light/dark button does.
+    """
+    page = offline.context.new_page()
+    try:
+        page.set_viewport_size(PHONE)
+        page.goto(url, wait_until="load", timeout=30_000)
+        if theme:
+            page.evaluate("theme => { document.documentElement.dataset.theme = theme; }", theme)
+        page.evaluate("document.fonts.ready")
+        found = page.evaluate(_FIGURE_TEXT_JS, [GLYPH_UNITS_PER_EM])
+    finally:
+        page.close()
+    figures = []
+    for seen in found:
+        figure = StaticFigure(**{**seen, "texts": [tuple(t) for t in seen["texts"]]})
+        if figure.kind != "svg":
+            px = PNG_TEXT_PT * _raster_dpi(figure.src) / 72 * figure.width / max(1, figure.natural_width)
+            figure.texts = [(f"(taken to be {PNG_TEXT_PT:g} pt)", px)]
+        figures.append(figure)
+    return figures
+
+
 def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:
     """Search the book for ``query``; return the number of results and the page errors."""
     errors: list[str] = []
@@ -607,7 +732,8 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 
 
 __all__ = [
-    "REPO", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
-    "check_page", "check_search", "ensure_build", "is_fresh", "launch_chromium", "page_url_path",
+    "MIN_FIGURE_TEXT_PX", "REPO", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
+    "StaticFigure", "check_page", "check_search", "ensure_build", "figures_on_a_phone", "is_fresh",
+    "launch_chromium", "page_url_path",
     "toc_pages",
 ]

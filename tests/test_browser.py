@@ -4,6 +4,8 @@ For every page that ``_toc.yml`` lists: no page or console error, no request
 leaves the machine, MathJax rendered the maths, every plotly slider moves and
 changes its figure, images and figures appear, no dead ipywidget is shown, and on a
 390 px phone no formula runs off the screen or needs sideways scrolling. The search page finds "quaternion".
+On a 390 px phone every static figure's text is at least 9 CSS px tall, no PNG figure is blurry on
+a 2× screen, and in dark mode the figures keep their colours on a white card.
 
 The book is built first when ``_build/html`` is missing or older than a source
 (see ``tests/browser_support.py``); set ``QUATBOOK_HTML`` to test another build,
@@ -24,12 +26,14 @@ import plotly.graph_objects as go
 import pytest
 
 from browser_support import (
+    MIN_FIGURE_TEXT_PX,
     REPO,
     LocalServer,
     OfflineContext,
     check_page,
     check_search,
     ensure_build,
+    figures_on_a_phone,
     launch_chromium,
     page_url_path,
     toc_pages,
@@ -80,6 +84,28 @@ def test_page_works_offline(page, site, offline):
     assert not problems, f"{page}:\n  " + "\n  ".join(problems)
 
 
+@pytest.mark.parametrize("page", PAGES)
+def test_static_figures_are_readable_on_a_phone(page, site, offline, book_build):
+    """At 390 px no static figure shows text under 9 CSS px, and none is a PNG too coarse for a 2× screen."""
+    figures = figures_on_a_phone(offline, site.url + page_url_path(page))
+    # The only images in a chapter's _images/ are its code cells' figures: the browser must find them all.
+    html = (Path(book_build.html) / page_url_path(page)).read_text(encoding="utf-8")
+    assert len(figures) == html.count('src="../_images/'), f"{page}: found {len(figures)} figures in the page"
+    problems = [problem for figure in figures for problem in figure.problems()]
+    assert not problems, f"{page}:\n  " + "\n  ".join(problems)
+
+
+def test_static_figures_keep_their_colours_and_size_in_dark_mode(site, offline):
+    """Dark mode puts no dimming filter on a figure, keeps it on white, and keeps its text as big as in light mode."""
+    url = site.url + page_url_path("book/01-complex-numbers")
+    light, dark = (figures_on_a_phone(offline, url, theme) for theme in ("light", "dark"))
+    assert dark and len(dark) == len(light)
+    for lit, dim in zip(light, dark):
+        assert dim.filter == "none", f"dark mode filters the figure: {dim.filter}"
+        assert dim.background == "rgb(255, 255, 255)", f"dark mode puts the figure on {dim.background}"
+        assert dim.smallest_text()[1] == pytest.approx(lit.smallest_text()[1], rel=0.01)
+
+
 def test_search_page_finds_quaternion(site, offline):
     results, errors = check_search(offline, site.url, "quaternion")
     assert not errors, errors
@@ -113,6 +139,25 @@ MATHJAX = REPO / "book" / "_static" / "vendor" / "mathjax"
 
 def _page(head: str, body: str) -> str:
     return f"<!DOCTYPE html><html><head><meta charset='utf-8'>{head}</head><body><main>{body}</main></body></html>"
+
+
+def _figure_file(path: Path, width_inches: float, tick_pt: float, fonttype: str = "path") -> str:
+    """A small matplotlib plot saved as the book saves its figures (SVG, or PNG at 100 dpi); returns its name."""
+    import matplotlib
+    from matplotlib.figure import Figure
+
+    with matplotlib.rc_context({"svg.fonttype": fonttype}):
+        figure = Figure(figsize=(width_inches, 0.6 * width_inches), layout="constrained")
+        ax = figure.subplots()
+        ax.plot([0, 1, 2], [0, 1, 0])
+        ax.tick_params(labelsize=tick_pt)
+        ax.set_title("a title", fontsize=12)
+        figure.savefig(path, bbox_inches="tight", dpi=100)
+    return path.name
+
+
+#: What the theme does to images in cell outputs: never wider than the column.
+_FIGURE_CSS = "<style>img { max-width: 100%; height: auto; }</style>"
 
 
 @pytest.fixture(scope="module")
@@ -152,6 +197,16 @@ def broken_site(tmp_path_factory):
         ),
         "widget.html": _page("", "<script type='application/vnd.jupyter.widget-view+json'>{}</script>"),
     }
+    figures = {  # page: (file, width in inches, tick labels in pt, svg.fonttype)
+        "readable-figure.html": ("narrow.svg", 4.5, 10, "path"),
+        "small-figure-text.html": ("wide.svg", 10, 8, "path"),
+        "small-figure-text-as-text.html": ("wide-text.svg", 10, 8, "none"),
+        "wide-png.html": ("wide.png", 10, 8, "path"),
+        "narrow-png.html": ("narrow.png", 4.5, 10, "path"),
+    }
+    for name, (file, width, tick_pt, fonttype) in figures.items():
+        _figure_file(root / file, width, tick_pt, fonttype)
+        pages[name] = _page(_FIGURE_CSS, f"<p>A figure:</p><div class='cell_output'><img src='{file}' alt=''></div>")
     for name, text in pages.items():
         (root / name).write_text(text, encoding="utf-8")
     with LocalServer(root) as server:
@@ -214,6 +269,36 @@ def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
     assert any("undefinedFunction" in e for e in errors.errors)
     widget = check_page(offline, broken_site.url + "widget.html")
     assert widget.dead_widgets == 1 and widget.problems()
+
+
+def test_figure_check_passes_a_narrow_figure_and_measures_its_text(broken_site, offline):
+    """4.5 in (432 px) shrunk to the phone's column: 10 pt ticks show at 10 × 4/3 × shown / natural px."""
+    [figure] = figures_on_a_phone(offline, broken_site.url + "readable-figure.html")
+    assert figure.kind == "svg" and figure.problems() == []
+    sizes = dict(figure.texts)
+    assert sizes["a title"] == pytest.approx(12 * 4 / 3 * figure.width / figure.natural_width, rel=0.01)
+    assert min(sizes.values()) == pytest.approx(10 * 4 / 3 * figure.width / figure.natural_width, rel=0.01)
+    assert min(sizes.values()) >= MIN_FIGURE_TEXT_PX
+
+
+@pytest.mark.parametrize("name", ["small-figure-text.html", "small-figure-text-as-text.html"])
+def test_figure_check_catches_text_too_small_on_a_phone(broken_site, offline, name):
+    """10 in wide with 8 pt ticks (as the chapters' PNGs were): on the phone the ticks are about 4 px."""
+    [figure] = figures_on_a_phone(offline, broken_site.url + name)
+    text, px = figure.smallest_text()
+    assert figure.kind == "svg" and 3 < px < 5, (text, px)
+    assert any(f"under {MIN_FIGURE_TEXT_PX:g} px" in p for p in figure.problems()), figure.problems()
+
+
+def test_figure_check_estimates_a_png_and_catches_one_too_coarse_for_a_2x_screen(broken_site, offline):
+    """A PNG's text is estimated from its dpi and its scale: a 10 in PNG (1000 px) shrunk to the 374 px column
+    has too small a text; a 4.5 in one (450 px) is readable but has fewer pixels than a 2× screen shows there."""
+    [wide] = figures_on_a_phone(offline, broken_site.url + "wide-png.html")
+    [narrow] = figures_on_a_phone(offline, broken_site.url + "narrow-png.html")
+    assert wide.kind == narrow.kind == "png"
+    assert [p.split(":")[1][:10] for p in wide.problems()] == [" 1 text(s)"], wide.problems()
+    assert narrow.smallest_text()[1] >= MIN_FIGURE_TEXT_PX
+    assert len(narrow.problems()) == 1 and "blurry on a 2× screen" in narrow.problems()[0], narrow.problems()
 
 
 # ------------------------------------------------------- show(fig) for both readers
