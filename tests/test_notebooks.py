@@ -257,6 +257,8 @@ print("redrawn:", ", ".join(images))
     assert "redrawn:" in printed and "rotor" in printed
     widget_views = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert widget_views == []  # the boxes were built but not displayed; displaying is the notebook's job
+    pictures = [o for o in executed.cells[0].outputs if any(k.startswith("image/") for k in o.get("data", {}))]
+    assert pictures == [], "a live slider's figure also showed as a static picture under the cell"
 
 
 # ------------------------------------------------------- the Sphinx extension

@@ -257,13 +257,13 @@ def live_widget(slider: LiveSlider, figsize=(6, 4)):
     (:func:`render_png`), which replaces the picture in place without flicker.
     """
     import ipywidgets as widgets
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
-    was_interactive = plt.isinteractive()
-    plt.ioff()
-    fig = plt.figure(figsize=figsize)
-    if was_interactive:
-        plt.ion()
+    # A figure pyplot does not know of (drawn by Agg, into PNGs): the notebook shows it only through
+    # the widget, never as a second, static copy under the sliders when the cell ends.
+    fig = Figure(figsize=figsize)
+    FigureCanvasAgg(fig)
     image = widgets.Image(format="png")
     sliders = {
         arg: widgets.FloatSlider(min=lo, max=hi, step=step, value=initial, description=arg, continuous_update=True)
