@@ -5,7 +5,7 @@ copyright: "2026"
 logo: ""
 only_build_toc_files: true
 exclude_patterns: [_build, README.md, .ci, tests, benchmarks, src, "**.ipynb_checkpoints", .pytest_cache, .hypothesis,
-                   .benchmarks, .make, book/_static, book/_ext]
+                   .benchmarks, .make, book/_static, book/_ext, book/_templates]
 
 execute:
   execute_notebooks: cache
@@ -46,6 +46,7 @@ sphinx:
     offline_assets: book/_ext
     notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
     equation_index: book/_ext       # a build error for any equation the index does not truthfully cover (issue 11)
+    lean_theme: book/_ext           # no fontawesome.js, a subset icon font, search scripts on search.html only
   extra_extensions:
     - sphinx_exercise
   config:
@@ -56,6 +57,7 @@ sphinx:
     numfig_secnum_depth: 0   # equations keep the article's numbers, (1) … (103), book-wide
     # The book works offline: every script, font and style sheet is served by the book itself.
     html_static_path: [book/_static]
+    templates_path: [book/_templates]             # layout.html: the theme's page less unused scripts
     html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
     mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)

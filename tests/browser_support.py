@@ -160,16 +160,20 @@ def launch_chromium(playwright):
 # ----------------------------------------------------------------------------- offline guard
 def is_local(url: str) -> bool:
     parts = urlsplit(url)
-    if parts.scheme in ("data", "blob", "about", "javascript"):
+    if parts.scheme in ("data", "blob", "about", "javascript", "file"):
         return True
     return parts.hostname in LOCAL_HOSTS
 
 
 class OfflineContext:
-    """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted."""
+    """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted.
 
-    def __init__(self, browser):
-        self.context = browser.new_context(viewport=VIEWPORT, service_workers="block")
+    ``viewport`` and ``color_scheme`` ("light" or "dark": what the reader's system prefers, which
+    the theme's default "auto" mode follows) set the screen the pages are seen on.
+    """
+
+    def __init__(self, browser, viewport: dict = VIEWPORT, color_scheme: str = "light"):
+        self.context = browser.new_context(viewport=viewport, color_scheme=color_scheme, service_workers="block")
         self.blocked: list[str] = []
         self.requested_elsewhere: list[str] = []
         self.context.route("**/*", self._route)
@@ -600,6 +604,119 @@ def check_search(offline: OfflineContext, base_url: str, query: str = "quaternio
     return count, errors
 
 
+# ----------------------------------------------------------------------------- the page shell
+# Icons. The theme's icons are glyphs of an icon font (Font Awesome), put in by its CSS: an
+# <i class="fa-solid fa-sun"> gets a ::before whose content is the sun's code point, and some rules
+# draw icons by themselves (an admonition title's ::after). Each visible icon must be drawn from the
+# icon font (not a fallback font: the CSS did not apply or the font did not load), with a glyph the
+# served font really has (a missing one is drawn as the font's empty .notdef), and, for the icon
+# elements, with pixels that stand out from the background (light and dark mode alike).
+_ICONS_JS = r"""() => {
+  const icons = [];
+  const visible = e => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+  const codePoint = content => Array.from(content).map(c => c.codePointAt(0))
+      .find(c => c >= 0xE000 && c <= 0xF8FF);
+  for (const e of document.querySelectorAll('body *')) {
+    if (e.tagName.startsWith('MJX-') || !visible(e)) continue;  // MathJax draws its glyphs with ::before too
+    const element = /(^|\s)fa-/.test(e.getAttribute('class') || '');
+    for (const pseudo of ['before', 'after']) {
+      const point = codePoint(getComputedStyle(e, '::' + pseudo).content);
+      if (point === undefined && !(element && pseudo === 'before')) continue;
+      const r = e.getBoundingClientRect();
+      e.setAttribute('data-quatbook-icon', icons.length);
+      icons.push({index: icons.length, pseudo, point: point === undefined ? null : point, element,
+                  name: e.tagName.toLowerCase() + '.' + Array.from(e.classList).join('.'),
+                  // on the first screen: its pixels are looked at
+                  box: r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight && r.right <= innerWidth
+                      ? [r.left, r.top, r.right, r.bottom] : null});
+      break;
+    }
+  }
+  return icons;
+}"""
+
+
+def _fonts_of_pseudo_elements(page) -> dict[tuple[int, str], list[str]]:
+    """For each element marked data-quatbook-icon: the fonts Chromium drew its ::before/::after with."""
+    cdp = page.context.new_cdp_session(page)
+    try:
+        cdp.send("DOM.enable")
+        cdp.send("CSS.enable")
+        fonts = {}
+        root = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
+        for node_id in cdp.send("DOM.querySelectorAll", {"nodeId": root, "selector": "[data-quatbook-icon]"})["nodeIds"]:
+            node = cdp.send("DOM.describeNode", {"nodeId": node_id, "depth": 1})["node"]
+            attributes = dict(zip(node["attributes"][::2], node["attributes"][1::2]))
+            for pseudo in node.get("pseudoElements", []):
+                used = cdp.send("CSS.getPlatformFontsForNode", {"nodeId": pseudo["nodeId"]})["fonts"]
+                fonts[(int(attributes["data-quatbook-icon"]), pseudo.get("pseudoType"))] = [
+                    f["postScriptName"] for f in used if f["glyphCount"]]
+        return fonts
+    finally:
+        cdp.detach()
+
+
+def _icon_fonts_loaded(page) -> dict[str, set[int]]:
+    """PostScript name → code points, for every icon font file (woff2/ttf) the page loaded."""
+    from fontTools.ttLib import TTFont
+
+    urls = page.evaluate(
+        "performance.getEntriesByType('resource').map(r => r.name).filter(u => /fontawesome.*\\.(woff2|ttf)/.test(u))")
+    fonts = {}
+    for url in urls:
+        font = TTFont(io.BytesIO(page.request.get(url).body()))
+        fonts[font["name"].getDebugName(6)] = set(font.getBestCmap())
+    return fonts
+
+
+def _has_ink(image) -> bool:
+    """Whether a small picture shows something besides its background (its commonest colour)."""
+    colours = image.getcolors(image.width * image.height)
+    background = max(colours)[1]
+    ink = sum(count for count, colour in colours if max(abs(a - b) for a, b in zip(colour, background)) > 60)
+    return ink >= 6
+
+
+def icon_problems(page) -> list[str]:
+    """Every visible icon on the page that a reader would not see (empty when all show).
+
+    Icon elements on the first screen are also looked at: the screen is taken as it is, unscrolled.
+    """
+    from PIL import Image
+
+    problems = [f"page loads {u} (1.5 MB; the theme's CSS draws the icons)" for u in
+                page.evaluate("performance.getEntriesByType('resource').map(r => r.name)") if "/fontawesome.js" in u]
+    icons = page.evaluate(_ICONS_JS)
+    fonts = _fonts_of_pseudo_elements(page)
+    glyphs = _icon_fonts_loaded(page)
+    screen = Image.open(io.BytesIO(page.screenshot(animations="disabled"))).convert("RGB")
+    for icon in icons:
+        where = f"{icon['name']}::{icon['pseudo']}"
+        drawn_with = fonts.get((icon["index"], icon["pseudo"]), [])
+        if icon["point"] is None:
+            problems.append(f"{where}: no icon (the icon font's CSS did not apply)")
+        elif not drawn_with or not all(name in glyphs for name in drawn_with):
+            problems.append(f"{where}: U+{icon['point']:04X} drawn with {drawn_with or 'nothing'}, not the icon font")
+        elif not all(icon["point"] in glyphs[name] for name in drawn_with):
+            problems.append(f"{where}: the icon font has no glyph for U+{icon['point']:04X} (blank)")
+        elif icon["element"] and icon["box"]:
+            if not _has_ink(screen.crop([round(x) for x in icon["box"]])):
+                problems.append(f"{where}: U+{icon['point']:04X} does not stand out from its background")
+    return problems
+
+
+def header_icon_problems(page) -> list[str]:
+    """icon_problems on the page as it loads, then with each header menu (launch, download) open."""
+    problems = icon_problems(page)
+    toggles = page.locator(".bd-header-article .dropdown-toggle")
+    for i in range(toggles.count()):
+        if toggles.nth(i).is_visible():
+            toggles.nth(i).click()
+            problems += [f"menu {i + 1} open: {p}" for p in icon_problems(page)]
+            page.keyboard.press("Escape")
+    return sorted(set(problems))
+
+
 def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
     for r in reports:
         for p in r.problems():
@@ -607,7 +724,7 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 
 
 __all__ = [
-    "REPO", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
-    "check_page", "check_search", "ensure_build", "is_fresh", "launch_chromium", "page_url_path",
-    "toc_pages",
+    "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
+    "check_page", "check_search", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
+    "launch_chromium", "page_url_path", "toc_pages",
 ]

@@ -24,12 +24,16 @@ import plotly.graph_objects as go
 import pytest
 
 from browser_support import (
+    PHONE,
     REPO,
+    VIEWPORT,
     LocalServer,
     OfflineContext,
     check_page,
     check_search,
     ensure_build,
+    header_icon_problems,
+    icon_problems,
     launch_chromium,
     page_url_path,
     toc_pages,
@@ -104,6 +108,35 @@ def test_plotly_js_is_shared(book_build):
             assert "window.quatbookPlotlyJs" in text and "_static/vendor/plotly/plotly.min.js" in text, (
                 f"{page} draws plotly figures without pointing them at the shared plotly.js"
             )
+
+
+# ------------------------------------------------------------- the page shell
+#: The screens a reader may have: a desktop and a phone, each in light and in dark mode.
+SCREENS = [(VIEWPORT, "light"), (VIEWPORT, "dark"), (PHONE, "light"), (PHONE, "dark")]
+SCREEN_IDS = [f"{v['width']}px-{scheme}" for v, scheme in SCREENS]
+
+
+def _open(browser, url: str, viewport: dict = VIEWPORT, color_scheme: str = "light"):
+    """A page loaded offline on the given screen, fonts ready (close its .context when done)."""
+    context = OfflineContext(browser, viewport=viewport, color_scheme=color_scheme)
+    page = context.context.new_page()
+    page.goto(url, wait_until="load")
+    page.evaluate("document.fonts.ready.then(() => true)")
+    return context, page
+
+
+@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
+@pytest.mark.parametrize("page", [PAGES[0], PAGES[len(PAGES) // 2], "search"])
+def test_theme_icons_show(page, screen, site, browser):
+    """Search, mode, sidebar, launch, download and fullscreen icons, without fontawesome.js."""
+    viewport, scheme = screen
+    context, tab = _open(browser, site.url + page_url_path(page), viewport, scheme)
+    try:
+        assert tab.evaluate("document.documentElement.dataset.theme") == scheme
+        problems = header_icon_problems(tab)
+    finally:
+        context.close()
+    assert not problems, "\n".join(problems)
 
 
 # ------------------------------------------------------------- the checks can fail
@@ -214,6 +247,68 @@ def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
     assert any("undefinedFunction" in e for e in errors.errors)
     widget = check_page(offline, broken_site.url + "widget.html")
     assert widget.dead_widgets == 1 and widget.problems()
+
+
+# ------------------------------------------------------- the shell checks can fail
+THEME_STATIC = Path(__import__("pydata_sphinx_theme").__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
+
+
+@pytest.fixture(scope="module")
+def broken_shell(tmp_path_factory):
+    """Small pages with the theme's icons, each broken in one way (and one that works)."""
+    from fontTools import subset
+
+    root = tmp_path_factory.mktemp("broken-shell")
+    for name in ("styles", "vendor", "scripts"):
+        shutil.copytree(THEME_STATIC / name, root / "theme" / name)
+    # A copy of the theme whose icon font has the sun and nothing else.
+    shutil.copytree(root / "theme", root / "sun-only")
+    font = root / "sun-only" / "vendor" / "fontawesome" / "webfonts" / "fa-solid-900.woff2"
+    options = subset.Options(flavor="woff2")
+    sun = subset.load_font(str(font), options)
+    subsetter = subset.Subsetter(options)
+    subsetter.populate(unicodes=[0xF185])
+    subsetter.subset(sun)
+    subset.save_font(sun, str(font), options)
+    css = "<link rel='stylesheet' href='{}/styles/pydata-sphinx-theme.css'>"
+    icons = "<p><i class='fa-solid fa-sun'></i> sun, <i class='fa-solid fa-moon'></i> moon</p>"
+    pages = {
+        "icons.html": _page(css.format("theme"), icons),
+        "icons-without-css.html": _page("", icons),
+        "icons-missing-glyph.html": _page(css.format("sun-only"), icons),
+        "icons-invisible.html": _page(css.format("theme"), "<p><i class='fa-solid fa-sun' style='color: #fff'></i></p>"),
+        "fontawesome-js.html": _page(css.format("theme") + "<script src='theme/scripts/fontawesome.js'></script>", icons),
+    }
+    for name, text in pages.items():
+        (root / name).write_text(text, encoding="utf-8")
+    with LocalServer(root) as server:
+        yield server
+
+
+def _problems_on(browser, url, check):
+    context, page = _open(browser, url)
+    try:
+        return check(page)
+    finally:
+        context.close()
+
+
+def test_icon_check_passes_the_theme_icons(broken_shell, browser):
+    assert _problems_on(browser, broken_shell.url + "icons.html", icon_problems) == []
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [
+        ("icons-without-css.html", "no icon"),
+        ("icons-missing-glyph.html", "no glyph for U+F186"),
+        ("icons-invisible.html", "does not stand out"),
+        ("fontawesome-js.html", "fontawesome.js"),
+    ],
+)
+def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, name, expected):
+    problems = _problems_on(browser, broken_shell.url + name, icon_problems)
+    assert any(expected in p for p in problems), problems
 
 
 # ------------------------------------------------------- show(fig) for both readers
