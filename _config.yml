@@ -41,6 +41,7 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  recursive_update: true   # config: below adds to Jupyter Book's settings (html_theme_options) instead of replacing them
   # book/_ext/offline_assets.py: one shared local plotly.js, and a build warning for anything remote.
   local_extensions:
     offline_assets: book/_ext
@@ -60,6 +61,8 @@ sphinx:
     templates_path: [book/_templates]             # layout.html: the theme's page less unused scripts
     html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
+    html_theme_options:
+      navbar_persistent: []   # the theme's top bar held a second search field (the sidebar has one)
     mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)
     mathjax3_config:                             # typeset maths as it nears the screen: long
       loader: {load: [ui/lazy]}                  # chapters open in half the time

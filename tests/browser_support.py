@@ -717,6 +717,15 @@ def header_icon_problems(page) -> list[str]:
     return sorted(set(problems))
 
 
+def visible_search_controls(page) -> list[str]:
+    """The search fields and buttons a reader sees on the screen as the page loads (one is enough)."""
+    return page.evaluate(
+        """() => Array.from(document.querySelectorAll('.search-button__button, form.bd-search'))
+             .filter(e => !e.closest('dialog') && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden')
+             .map(e => e.tagName.toLowerCase() + '.' + Array.from(e.classList).join('.'))"""
+    )
+
+
 def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
     for r in reports:
         for p in r.problems():
@@ -726,5 +735,5 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 __all__ = [
     "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
     "check_page", "check_search", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
-    "launch_chromium", "page_url_path", "toc_pages",
+    "launch_chromium", "page_url_path", "toc_pages", "visible_search_controls",
 ]

@@ -37,6 +37,7 @@ from browser_support import (
     launch_chromium,
     page_url_path,
     toc_pages,
+    visible_search_controls,
 )
 
 BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
@@ -137,6 +138,17 @@ def test_theme_icons_show(page, screen, site, browser):
     finally:
         context.close()
     assert not problems, "\n".join(problems)
+
+
+@pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
+def test_one_search_field_on_screen(viewport, site, browser):
+    """The theme's top bar repeated the sidebar's search field at 1280 px; one is enough."""
+    context, tab = _open(browser, site.url + page_url_path(PAGES[len(PAGES) // 2]), viewport)
+    try:
+        controls = visible_search_controls(tab)
+    finally:
+        context.close()
+    assert len(controls) == 1, controls
 
 
 # ------------------------------------------------------------- the checks can fail
@@ -278,6 +290,7 @@ def broken_shell(tmp_path_factory):
         "icons-missing-glyph.html": _page(css.format("sun-only"), icons),
         "icons-invisible.html": _page(css.format("theme"), "<p><i class='fa-solid fa-sun' style='color: #fff'></i></p>"),
         "fontawesome-js.html": _page(css.format("theme") + "<script src='theme/scripts/fontawesome.js'></script>", icons),
+        "two-search-fields.html": _page(css.format("theme"), 2 * "<button class='btn search-button__button'>Search</button>"),
     }
     for name, text in pages.items():
         (root / name).write_text(text, encoding="utf-8")
@@ -291,6 +304,11 @@ def _problems_on(browser, url, check):
         return check(page)
     finally:
         context.close()
+
+
+def test_search_check_catches_two_search_fields(broken_shell, browser):
+    controls = _problems_on(browser, broken_shell.url + "two-search-fields.html", visible_search_controls)
+    assert len(controls) == 2, controls
 
 
 def test_icon_check_passes_the_theme_icons(broken_shell, browser):
