@@ -63,9 +63,18 @@ sphinx:
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
     html_theme_options:
       navbar_persistent: []   # the theme's top bar held a second search field (the sidebar has one)
-    mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)
-    mathjax3_config:                             # typeset maths as it nears the screen: long
-      loader: {load: [ui/lazy]}                  # chapters open in half the time
+    # MathJax 3.2.2, vendored (see its SOURCE.txt), as separate components rather than the
+    # tex-chtml.js bundle, whose 426 kB context menu the book does not need: TeX with only the
+    # packages the chapters use (a macro from any other is a TeX error, which the browser tests
+    # catch: add its package here and to the vendored copy), CommonHTML output, lazy typesetting
+    # (maths is typeset as it nears the screen: long chapters open in half the time) and hidden
+    # MathML beside each formula for screen readers.
+    mathjax_path: vendor/mathjax/startup.js
+    mathjax3_config:
+      loader:
+        load: [input/tex-base, "[tex]/ams", "[tex]/boldsymbol", output/chtml, ui/lazy, a11y/assistive-mml]
+      tex:
+        packages: {"[+]": [ams, boldsymbol]}
     nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
                                                  # live widgets are notebook-only (remove-cell)
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book

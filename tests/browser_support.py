@@ -233,6 +233,8 @@ class PageReport:
     math_elements: int = 0
     math_rendered: int = 0
     math_errors: int = 0
+    math_without_mathml: int = 0  # typeset formulas a screen reader cannot read (no hidden MathML)
+    mathjax_components: list[str] = field(default_factory=list)  # what MathJax's loader loaded
     raw_tex: list[str] = field(default_factory=list)
     figures: int = 0
     figures_drawn: int = 0
@@ -261,6 +263,12 @@ class PageReport:
             out.append(f"MathJax rendered {self.math_rendered} of {self.math_elements} maths elements")
         if self.math_errors:
             out.append(f"{self.math_errors} MathJax TeX error(s) (mjx-merror)")
+        if "ui/menu" in self.mathjax_components:
+            out.append("MathJax loads its context menu (ui/menu, 426 kB): load its components without it (_config.yml)")
+        if self.math_elements and "ui/lazy" not in self.mathjax_components:
+            out.append("MathJax typesets every formula at once: load ui/lazy")
+        if self.math_without_mathml:
+            out.append(f"{self.math_without_mathml} formula(s) without MathML for screen readers: load a11y/assistive-mml")
         out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
         out += [f"inline formula wider than a 390 px phone (make it display maths or split it): {w}"
                 for w in self.wide_on_phone]
@@ -314,6 +322,10 @@ _INSPECT_JS = r"""
     math_elements: maths.length,
     math_rendered: maths.filter(m => m.querySelector('mjx-container')).length,
     math_errors: article.querySelectorAll('mjx-merror').length,
+    math_without_mathml: Array.from(article.querySelectorAll('mjx-container'))
+        .filter(c => c.getBoundingClientRect().width > 0 && !c.querySelector('mjx-assistive-mml math')).length,
+    mathjax_components: window.MathJax && MathJax._ && MathJax._.components
+        ? Array.from(MathJax._.components.package.Package.packages.keys()) : [],
     text: clone.textContent,
     figures: figures.length,
     figures_drawn: figures.filter(d => d._fullLayout && d.querySelector('.main-svg')).length,
@@ -521,7 +533,8 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         _typeset_all_maths(page)
         _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
-        for key in ("math_elements", "math_rendered", "math_errors", "figures", "figures_drawn", "broken_images", "dead_widgets"):
+        for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_components",
+                    "figures", "figures_drawn", "broken_images", "dead_widgets"):
             setattr(report, key, seen[key])
         report.raw_tex = sorted(set(m.group(0)[:60] for m in RAW_TEX.finditer(seen["text"])))
         if move_sliders:

@@ -15,6 +15,7 @@ purpose, so that a check which cannot fail would show up here.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 from pathlib import Path
@@ -22,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import plotly.graph_objects as go
 import pytest
+import yaml
 
 from browser_support import (
     PHONE,
@@ -156,6 +158,18 @@ PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotl
 MATHJAX = REPO / "book" / "_static" / "vendor" / "mathjax"
 
 
+BOOK_CONFIG = yaml.safe_load((REPO / "_config.yml").read_text(encoding="utf-8"))["sphinx"]["config"]
+MATHJAX_LOAD = BOOK_CONFIG["mathjax3_config"]["loader"]["load"]
+
+
+def _mathjax_head(load: list[str] = MATHJAX_LOAD) -> str:
+    """MathJax as the book configures it (_config.yml), from the copy in ./mathjax, loading ``load``."""
+    config = BOOK_CONFIG["mathjax3_config"]
+    mathjax = dict(config, loader=dict(config["loader"], load=load))
+    script = Path(BOOK_CONFIG["mathjax_path"]).relative_to("vendor/mathjax").as_posix()
+    return f"<script>window.MathJax = {json.dumps(mathjax)};</script><script defer src='mathjax/{script}'></script>"
+
+
 def _page(head: str, body: str) -> str:
     return f"<!DOCTYPE html><html><head><meta charset='utf-8'>{head}</head><body><main>{body}</main></body></html>"
 
@@ -168,7 +182,9 @@ def broken_site(tmp_path_factory):
     root = tmp_path_factory.mktemp("broken-site")
     shutil.copy(PLOTLY_JS, root / "plotly.min.js")
     shutil.copytree(MATHJAX, root / "mathjax")
+    (root / "mathjax" / "ui" / "menu.js").write_text("/* stands in for MathJax's context menu, which the book does not ship */")
     plotly = "<script src='plotly.min.js'></script>"
+    formula = "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>"
     angles = np.radians(np.arange(0, 361, 30))
     label = lambda t: f"{np.degrees(t):.0f}°"  # noqa: E731
     turning = slider_figure(lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
@@ -180,18 +196,18 @@ def broken_site(tmp_path_factory):
         "cdn.html": _page("<script src='https://cdn.invalid/lib.js'></script>", "<p>hello</p>"),
         "font.html": _page("<link rel='stylesheet' href='https://fonts.invalid/css?family=Lato'>", "<p>hi</p>"),
         "raw-tex.html": _page("", "<p>The maths $$q p q^{-1}$$ stayed as text, and so did $\\theta$.</p>"),
-        "mathjax.html": _page(
-            "<script defer src='mathjax/tex-chtml.js'></script>",
-            "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>",
-        ),
+        "mathjax.html": _page(_mathjax_head(), formula),
+        "mathjax-menu.html": _page(_mathjax_head(MATHJAX_LOAD + ["ui/menu"]), formula),
+        "mathjax-eager.html": _page(_mathjax_head([c for c in MATHJAX_LOAD if c != "ui/lazy"]), formula),
+        "mathjax-no-mathml.html": _page(_mathjax_head([c for c in MATHJAX_LOAD if c != "a11y/assistive-mml"]), formula),
         "error.html": _page("", "<script>undefinedFunction();</script>"),
         "wide-formula.html": _page(
-            "<script defer src='mathjax/tex-chtml.js'></script>",
+            _mathjax_head(),
             "<p>Short: <span class='math'>\\(q\\)</span>. Too long for a phone: <span class='math'>\\("
             + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\)</span></p>",
         ),
         "wide-display.html": _page(
-            "<script defer src='mathjax/tex-chtml.js'></script>",
+            _mathjax_head(),
             "<div class='math'>\\[" + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\]</div>"
             "<div class='math'>\\[q p q^{-1}\\]</div>",
         ),
@@ -240,6 +256,16 @@ def test_vendored_mathjax_renders_offline(broken_site, offline):
     report = check_page(offline, broken_site.url + "mathjax.html")
     assert report.problems() == []
     assert report.math_elements == report.math_rendered == 1
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [("mathjax-menu.html", "context menu"), ("mathjax-eager.html", "ui/lazy"), ("mathjax-no-mathml.html", "screen readers")],
+)
+def test_checks_catch_mathjax_loaded_otherwise(broken_site, offline, name, expected):
+    report = check_page(offline, broken_site.url + name)
+    assert report.math_rendered == report.math_elements == 1
+    assert [p for p in report.problems() if expected in p], report.problems()
 
 
 def test_checks_catch_an_inline_formula_wider_than_a_phone(broken_site, offline):
