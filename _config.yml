@@ -48,6 +48,7 @@ sphinx:
     notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
     equation_index: book/_ext       # a build error for any equation the index does not truthfully cover (issue 11)
     lean_theme: book/_ext           # no fontawesome.js, a subset icon font, search scripts on search.html only
+    search_from_disk: book/_ext     # search.html opened from disk: result titles, no fetch errors
   extra_extensions:
     - sphinx_exercise
   config:

@@ -596,25 +596,60 @@ def _formulas_too_wide_on_a_phone(offline: OfflineContext, url: str) -> tuple[li
         page.close()
 
 
-def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:
-    """Search the book for ``query``; return the number of results and the page errors."""
+def _collect_errors(page) -> list[str]:
+    """Page errors and console errors of ``page`` from now on (kept across its navigations)."""
     errors: list[str] = []
-    page = offline.context.new_page()
     page.on("pageerror", lambda error: errors.append(str(error)))
     page.on("console", lambda msg: errors.append(f"console {msg.type}: {msg.text}") if msg.type == "error" else None)
+    return errors
+
+
+def _search_results(page) -> int:
+    """The number of results on a search page, once Sphinx has listed them all."""
+    try:  # Sphinx lists the results one by one, then writes its summary line
+        page.wait_for_function(
+            "/finished|did not match/.test((document.querySelector('#search-results .search-summary') || {}).innerText)",
+            timeout=20_000,
+        )
+    except Exception:  # noqa: BLE001 - zero results is reported, not raised
+        pass
+    return page.evaluate("document.querySelectorAll('#search-results li').length")
+
+
+def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:
+    """Search the book for ``query``; return the number of results and the page errors.
+
+    ``base_url`` is the book's root, served (http://…/) or on disk (file:///…/).
+    """
+    page = offline.context.new_page()
+    errors = _collect_errors(page)
     try:
         page.goto(f"{base_url}search.html?q={query}", wait_until="load")
-        try:  # Sphinx lists the results one by one, then writes its summary line
-            page.wait_for_function(
-                "/finished|did not match/.test((document.querySelector('#search-results .search-summary') || {}).innerText)",
-                timeout=20_000,
-            )
-        except Exception:  # noqa: BLE001 - zero results is reported, not raised
-            pass
-        count = page.evaluate("document.querySelectorAll('#search-results li').length")
+        count = _search_results(page)
+        page.wait_for_timeout(200)  # errors of the results' excerpts (fetched after the list) arrive
     finally:
         page.close()
     return count, errors
+
+
+def search_from_page(offline: OfflineContext, url: str, query: str) -> tuple[str, int, list[str]]:
+    """A reader's search from ``url``: click the search button on screen, type ``query``, press Enter.
+
+    Returns where the browser landed, the number of results there, and the errors on both pages.
+    """
+    page = offline.context.new_page()
+    errors = _collect_errors(page)
+    try:
+        page.goto(url, wait_until="load")
+        page.locator(".search-button__button:visible").first.click()
+        page.keyboard.type(query)
+        with page.expect_navigation(wait_until="load"):
+            page.keyboard.press("Enter")
+        count = _search_results(page)
+        page.wait_for_timeout(200)
+        return page.url, count, errors
+    finally:
+        page.close()
 
 
 # ----------------------------------------------------------------------------- the page shell
@@ -748,5 +783,5 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 __all__ = [
     "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
     "check_page", "check_search", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
-    "launch_chromium", "page_url_path", "toc_pages", "visible_search_controls",
+    "launch_chromium", "page_url_path", "search_from_page", "toc_pages", "visible_search_controls",
 ]

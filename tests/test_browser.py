@@ -38,6 +38,7 @@ from browser_support import (
     icon_problems,
     launch_chromium,
     page_url_path,
+    search_from_page,
     toc_pages,
     visible_search_controls,
 )
@@ -97,6 +98,23 @@ def test_search_page_finds_quaternion(site, offline):
 def test_search_page_finds_nothing_for_a_word_not_in_the_book(site, offline):
     results, errors = check_search(offline, site.url, "zyzzyvaquux")
     assert (results, errors) == (0, [])
+
+
+def test_search_page_works_from_disk(book_build, offline):
+    """search.html opened as a file (no server): results, and no "Failed to fetch" for their excerpts."""
+    results, errors = check_search(offline, Path(book_build.html).as_uri() + "/", "slerp")
+    assert errors == []
+    assert results > 0, "search.html?q=slerp from disk found nothing"
+
+
+@pytest.mark.parametrize("where", ["served", "disk"])
+def test_search_field_of_a_chapter_page(where, book_build, site, offline):
+    """A reader on a chapter clicks the search button, types slerp, presses Enter: the results page."""
+    page = page_url_path(PAGES[len(PAGES) // 2])
+    base = site.url if where == "served" else Path(book_build.html).as_uri() + "/"
+    landed, results, errors = search_from_page(offline, base + page, "slerp")
+    assert errors == []
+    assert landed.startswith(base + "search.html?q=slerp") and results > 0, (landed, results)
 
 
 def test_plotly_js_is_shared(book_build):
@@ -330,6 +348,17 @@ def _problems_on(browser, url, check):
         return check(page)
     finally:
         context.close()
+
+
+def test_search_check_catches_a_search_page_that_fetches_from_disk(book_build, tmp_path, offline):
+    """The built search page without search_from_disk.py's line: from disk, every excerpt fails."""
+    html = Path(book_build.html)
+    shutil.copytree(html / "_static", tmp_path / "_static", ignore=shutil.ignore_patterns("plotly"))
+    shutil.copy(html / "searchindex.js", tmp_path)
+    search = (html / "search.html").read_text(encoding="utf-8")
+    (tmp_path / "search.html").write_text(search.replace("SHOW_SEARCH_SUMMARY = false", "SHOW_SEARCH_SUMMARY"), encoding="utf-8")
+    results, errors = check_search(offline, tmp_path.as_uri() + "/", "slerp")
+    assert results > 0 and any("Failed to fetch" in e for e in errors), errors
 
 
 def test_search_check_catches_two_search_fields(broken_shell, browser):
