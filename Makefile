@@ -5,7 +5,7 @@ PYTHON ?= python3
 PIP    ?= $(PYTHON) -m pip
 STAMP  := .make
 
-.PHONY: install browser book test notebooks browser-test page-weight clean
+.PHONY: install browser axe book test notebooks browser-test page-weight clean
 
 $(STAMP)/installed: requirements.txt pyproject.toml
 	$(PIP) install -q -r requirements.txt
@@ -21,6 +21,16 @@ browser:
 # stale outputs behind: when the core's source changes, the cache and doctrees are dropped first.
 CORE_HASH = $(shell cat $$(find src/quatbook -name '*.py' | sort) | sha256sum | cut -c1-16)
 
+# axe-core, the accessibility checker the browser tests load into each page, at the version
+# pinned in tests/package-lock.json (npm comes with Debian's npm package when it is missing).
+AXE := tests/node_modules/axe-core/axe.min.js
+$(AXE): tests/package.json tests/package-lock.json
+	@command -v npm >/dev/null || (apt-get update -qq && apt-get install -y -qq npm)
+	npm ci --prefix tests --ignore-scripts --no-audit --no-fund
+	@touch $@
+
+axe: $(AXE)
+
 book: install
 	@if [ "$$(cat $(STAMP)/core-hash 2>/dev/null)" != "$(CORE_HASH)" ]; then \
 		echo "src/quatbook changed since the last build: re-executing every chapter"; \
@@ -32,12 +42,12 @@ book: install
 notebooks: install
 	$(PYTHON) -m quatbook.notebooks --out _build/notebooks
 
-test: install browser
+test: install browser axe
 	$(PYTHON) -m pytest
 
 # Only the offline browser tests (they build the book first if _build/html is stale;
 # QUATBOOK_HTML=<dir>/_build/html tests another build), and the page weight/speed table.
-browser-test: install browser
+browser-test: install browser axe
 	$(PYTHON) -m pytest -q tests/test_browser.py
 
 page-weight: install browser

@@ -49,6 +49,7 @@ sphinx:
     equation_index: book/_ext       # a build error for any equation the index does not truthfully cover (issue 11)
     lean_theme: book/_ext           # no fontawesome.js, a subset icon font, search scripts on search.html only
     search_from_disk: book/_ext     # search.html opened from disk: result titles, no fetch errors
+    a11y_fixes: book/_ext           # hidden code cells' toggles named by their visible text (axe)
   extra_extensions:
     - sphinx_exercise
   config:
@@ -61,6 +62,7 @@ sphinx:
     html_static_path: [book/_static]
     templates_path: [book/_templates]             # layout.html: the theme's page less unused scripts
     html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones
+    html_js_files: [quatbook.js]                  # book/_static/quatbook.js: scrolling code blocks are tab stops
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
     html_theme_options:
       navbar_persistent: []   # the theme's top bar held a second search field (the sidebar has one)

@@ -765,6 +765,47 @@ def header_icon_problems(page) -> list[str]:
     return sorted(set(problems))
 
 
+# Accessibility: axe-core (tests/package.json; `make axe` installs it) run inside the page.
+AXE_JS = Path(__file__).resolve().parent / "node_modules" / "axe-core" / "axe.min.js"
+#: The impacts that count: axe's "serious" and "critical" (its "minor" and "moderate" are advice).
+AXE_IMPACTS = ("serious", "critical")
+
+_AXE_RUN_JS = """async (exclude) => {
+  const result = await axe.run(exclude.length ? {exclude: exclude.map(s => [s])} : document,
+                               {resultTypes: ['violations']});
+  return result.violations.flatMap(v => v.nodes.map(n => ({
+      rule: v.id, impact: n.impact || v.impact, help: v.help, target: n.target.join(' '),
+      why: (n.failureSummary || '').split('\\n').slice(1).join(' ').trim()})));
+}"""
+
+
+def draw_figures(page) -> None:
+    """Every figure drawn, as a reader scrolling past each would see it (figures draw when near)."""
+    page.evaluate(_READY_JS)
+    _scroll_through_figures(page)
+
+
+def open_everything(page) -> None:
+    """What a reader can bring on screen: collapsed blocks opened, every figure drawn."""
+    _reveal_hidden_content(page)
+    draw_figures(page)
+
+
+def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...] = AXE_IMPACTS) -> list[str]:
+    """axe-core's violations of the given impacts on the page as it is now, one line per element.
+
+    ``exclude``: CSS selectors of parts axe should not look into.
+    """
+    if not AXE_JS.is_file():
+        raise FileNotFoundError(f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it.")
+    page.add_script_tag(path=str(AXE_JS))
+    return [
+        f"{v['impact']} {v['rule']} ({v['help']}): {v['target']}" + (f" - {v['why']}" if v["why"] else "")
+        for v in page.evaluate(_AXE_RUN_JS, list(exclude))
+        if v["impact"] in impacts
+    ]
+
+
 def visible_search_controls(page) -> list[str]:
     """The search fields and buttons a reader sees on the screen as the page loads (one is enough)."""
     return page.evaluate(
@@ -781,7 +822,7 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 
 
 __all__ = [
-    "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
-    "check_page", "check_search", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
-    "launch_chromium", "page_url_path", "search_from_page", "toc_pages", "visible_search_controls",
+    "AXE_JS", "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
+    "axe_violations", "check_page", "check_search", "draw_figures", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
+    "launch_chromium", "open_everything", "page_url_path", "search_from_page", "toc_pages", "visible_search_controls",
 ]

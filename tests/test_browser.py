@@ -26,17 +26,20 @@ import pytest
 import yaml
 
 from browser_support import (
+    AXE_JS,
     PHONE,
     REPO,
     VIEWPORT,
     LocalServer,
     OfflineContext,
+    axe_violations,
     check_page,
     check_search,
     ensure_build,
     header_icon_problems,
     icon_problems,
     launch_chromium,
+    open_everything,
     page_url_path,
     search_from_page,
     toc_pages,
@@ -146,6 +149,15 @@ def _open(browser, url: str, viewport: dict = VIEWPORT, color_scheme: str = "lig
     return context, page
 
 
+def _problems_on(browser, url, check, viewport: dict = VIEWPORT, color_scheme: str = "light"):
+    """``check(page)`` on the page at ``url``, opened with ``_open``."""
+    context, page = _open(browser, url, viewport, color_scheme)
+    try:
+        return check(page)
+    finally:
+        context.close()
+
+
 @pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
 @pytest.mark.parametrize("page", [PAGES[0], PAGES[len(PAGES) // 2], "search"])
 def test_theme_icons_show(page, screen, site, browser):
@@ -158,6 +170,21 @@ def test_theme_icons_show(page, screen, site, browser):
     finally:
         context.close()
     assert not problems, "\n".join(problems)
+
+
+@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
+@pytest.mark.parametrize("page", PAGES + ["search"])
+def test_no_serious_accessibility_violations(page, screen, site, browser):
+    """axe-core finds nothing serious or critical: every collapsed block opened, every figure drawn."""
+    assert AXE_JS.is_file(), f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it"
+    viewport, scheme = screen
+    context, tab = _open(browser, site.url + page_url_path(page), viewport, scheme)
+    try:
+        open_everything(tab)
+        violations = axe_violations(tab)
+    finally:
+        context.close()
+    assert not violations, "\n".join(violations)
 
 
 @pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
@@ -311,7 +338,8 @@ THEME_STATIC = Path(__import__("pydata_sphinx_theme").__file__).parent / "theme"
 
 @pytest.fixture(scope="module")
 def broken_shell(tmp_path_factory):
-    """Small pages with the theme's icons, each broken in one way (and one that works)."""
+    """Small pages of the page shell (icons, search, axe, description, print), each broken in one way,
+    and some that work."""
     from fontTools import subset
 
     root = tmp_path_factory.mktemp("broken-shell")
@@ -326,28 +354,36 @@ def broken_shell(tmp_path_factory):
     subsetter.populate(unicodes=[0xF185])
     subsetter.subset(sun)
     subset.save_font(sun, str(font), options)
+    for name in ("quatbook.css", "quatbook.js"):
+        shutil.copy(REPO / "book" / "_static" / name, root)
     css = "<link rel='stylesheet' href='{}/styles/pydata-sphinx-theme.css'>"
     icons = "<p><i class='fa-solid fa-sun'></i> sun, <i class='fa-solid fa-moon'></i> moon</p>"
+    # A page with a language and a title, which axe asks of every page.
+    titled = "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>A page</title>{}</head><body><main>{}</main></body></html>"
+    # A collapsed code cell whose code scrolls sideways once opened.
+    closed_cell = "<details><summary>Show code</summary><pre style='overflow-x: auto'>" + "code_" * 80 + "</pre></details>"
     pages = {
+        # icons
         "icons.html": _page(css.format("theme"), icons),
         "icons-without-css.html": _page("", icons),
         "icons-missing-glyph.html": _page(css.format("sun-only"), icons),
         "icons-invisible.html": _page(css.format("theme"), "<p><i class='fa-solid fa-sun' style='color: #fff'></i></p>"),
         "fontawesome-js.html": _page(css.format("theme") + "<script src='theme/scripts/fontawesome.js'></script>", icons),
+        # search
         "two-search-fields.html": _page(css.format("theme"), 2 * "<button class='btn search-button__button'>Search</button>"),
+        # axe
+        "axe-accessible.html": titled.format("", "<h1>Rotations</h1><p>Readable text.</p>"),
+        "axe-faint-text.html": titled.format("", "<p style='color: #aaa'>Faint text</p>"),
+        "axe-unnamed-button.html": titled.format(css.format("theme"), "<button><i class='fa-solid fa-sun'></i></button>"),
+        "axe-label-not-in-name.html": titled.format(
+            "", "<details><summary aria-label='Toggle hidden content'>Show code cell content</summary>Code</details>"),
+        "axe-scroller-in-a-closed-cell.html": titled.format("", closed_cell),
+        "axe-scroller-with-book-js.html": titled.format("<script src='quatbook.js'></script>", closed_cell),
     }
     for name, text in pages.items():
         (root / name).write_text(text, encoding="utf-8")
     with LocalServer(root) as server:
         yield server
-
-
-def _problems_on(browser, url, check):
-    context, page = _open(browser, url)
-    try:
-        return check(page)
-    finally:
-        context.close()
 
 
 def test_search_check_catches_a_search_page_that_fetches_from_disk(book_build, tmp_path, offline):
@@ -364,6 +400,35 @@ def test_search_check_catches_a_search_page_that_fetches_from_disk(book_build, t
 def test_search_check_catches_two_search_fields(broken_shell, browser):
     controls = _problems_on(browser, broken_shell.url + "two-search-fields.html", visible_search_controls)
     assert len(controls) == 2, controls
+
+
+@pytest.mark.parametrize(
+    "name, rule",
+    [
+        ("axe-faint-text.html", "color-contrast"),
+        ("axe-unnamed-button.html", "button-name"),
+        ("axe-label-not-in-name.html", "label-content-name-mismatch"),
+    ],
+)
+def test_axe_check_catches_what_it_should(broken_shell, browser, name, rule):
+    violations = _problems_on(browser, broken_shell.url + name, axe_violations)
+    assert [v for v in violations if f" {rule} " in v], violations
+
+
+def test_code_opened_in_a_collapsed_cell_can_be_scrolled_with_the_keyboard(broken_shell, browser):
+    """book/_static/quatbook.js makes a code block a tab stop when it turns out to scroll, once opened."""
+    def opened(page):
+        page.click("summary")
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        return axe_violations(page)
+
+    without = _problems_on(browser, broken_shell.url + "axe-scroller-in-a-closed-cell.html", opened)
+    assert [v for v in without if " scrollable-region-focusable " in v], without
+    assert _problems_on(browser, broken_shell.url + "axe-scroller-with-book-js.html", opened) == []
+
+
+def test_axe_check_passes_an_accessible_page(broken_shell, browser):
+    assert _problems_on(browser, broken_shell.url + "axe-accessible.html", axe_violations) == []
 
 
 def test_icon_check_passes_the_theme_icons(broken_shell, browser):
