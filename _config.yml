@@ -50,6 +50,7 @@ sphinx:
     lean_theme: book/_ext           # no fontawesome.js, a subset icon font, search scripts on search.html only
     search_from_disk: book/_ext     # search.html opened from disk: result titles, no fetch errors
     a11y_fixes: book/_ext           # hidden code cells' toggles named by their visible text (axe)
+    meta_description: book/_ext     # <meta name="description"> from each page's first paragraph
   extra_extensions:
     - sphinx_exercise
   config:

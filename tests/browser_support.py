@@ -806,6 +806,21 @@ def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...]
     ]
 
 
+def description_problems(page) -> list[str]:
+    """What is wrong with the page's <meta name="description"> (what search engines show under its title)."""
+    found = page.evaluate("Array.from(document.querySelectorAll('meta[name=\"description\"]')).map(m => m.content)")
+    if len(found) != 1:
+        return [f"{len(found)} meta descriptions (one is wanted)"]
+    text, problems = found[0], []
+    if len(text) < 40:
+        problems.append(f"description too short to say what the page is about: {text!r}")
+    if len(text) > 170:
+        problems.append(f"description longer than a search result shows ({len(text)} characters)")
+    if re.search(r"\\[A-Za-z]|\$", text):
+        problems.append(f"TeX in the description: {text!r}")
+    return problems
+
+
 def visible_search_controls(page) -> list[str]:
     """The search fields and buttons a reader sees on the screen as the page loads (one is enough)."""
     return page.evaluate(
@@ -823,6 +838,6 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 
 __all__ = [
     "AXE_JS", "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
-    "axe_violations", "check_page", "check_search", "draw_figures", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
+    "axe_violations", "check_page", "check_search", "description_problems", "draw_figures", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
     "launch_chromium", "open_everything", "page_url_path", "search_from_page", "toc_pages", "visible_search_controls",
 ]

@@ -35,6 +35,7 @@ from browser_support import (
     axe_violations,
     check_page,
     check_search,
+    description_problems,
     ensure_build,
     header_icon_problems,
     icon_problems,
@@ -185,6 +186,12 @@ def test_no_serious_accessibility_violations(page, screen, site, browser):
     finally:
         context.close()
     assert not violations, "\n".join(violations)
+
+
+@pytest.mark.parametrize("page", PAGES + ["search"])
+def test_page_has_a_description(page, site, browser):
+    """Each page's <meta name="description"> says what it is about, in words (Lighthouse SEO)."""
+    assert _problems_on(browser, site.url + page_url_path(page), description_problems) == []
 
 
 @pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
@@ -379,6 +386,10 @@ def broken_shell(tmp_path_factory):
             "", "<details><summary aria-label='Toggle hidden content'>Show code cell content</summary>Code</details>"),
         "axe-scroller-in-a-closed-cell.html": titled.format("", closed_cell),
         "axe-scroller-with-book-js.html": titled.format("<script src='quatbook.js'></script>", closed_cell),
+        # meta description
+        "no-description.html": titled.format("", "<p>Text</p>"),
+        "tex-description.html": titled.format(
+            "<meta name='description' content='The rotor \\cos\\theta + i\\sin\\theta turns the plane by an angle.'>", ""),
     }
     for name, text in pages.items():
         (root / name).write_text(text, encoding="utf-8")
@@ -429,6 +440,15 @@ def test_code_opened_in_a_collapsed_cell_can_be_scrolled_with_the_keyboard(broke
 
 def test_axe_check_passes_an_accessible_page(broken_shell, browser):
     assert _problems_on(browser, broken_shell.url + "axe-accessible.html", axe_violations) == []
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [("no-description.html", "0 meta descriptions"), ("tex-description.html", "TeX in the description")],
+)
+def test_description_check_catches_a_missing_or_raw_description(broken_shell, browser, name, expected):
+    problems = _problems_on(browser, broken_shell.url + name, description_problems)
+    assert any(expected in p for p in problems), problems
 
 
 def test_icon_check_passes_the_theme_icons(broken_shell, browser):
