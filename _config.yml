@@ -62,7 +62,7 @@ sphinx:
     # The book works offline: every script, font and style sheet is served by the book itself.
     html_static_path: [book/_static]
     templates_path: [book/_templates]             # layout.html: the theme's page less unused scripts
-    html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones
+    html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones, print
     html_js_files: [quatbook.js]                  # book/_static/quatbook.js: scrolling code blocks are tab stops
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
     html_theme_options:

@@ -821,6 +821,54 @@ def description_problems(page) -> list[str]:
     return problems
 
 
+# Print. A4 paper is about 718 CSS pixels wide inside the default margins: the page is laid out at
+# that width in print media, as Chrome does when a reader presses Ctrl+P.
+PRINT_WIDTH = 718
+#: What the screen shows and paper must not: each selector, and what it is.
+NOT_PRINTED = {
+    "#pst-primary-sidebar": "the book's sidebar",
+    "#pst-secondary-sidebar": "the page's contents sidebar",
+    ".bd-header-article": "the header buttons (launch, download, fullscreen, mode, search)",
+    ".prev-next-footer": "the previous/next links",
+    "#pst-back-to-top": "the back-to-top button",
+    ".quatbook-controls": "the slider controls under a figure",
+    ".modebar-container": "plotly's toolbar",
+    "button.copybtn": "the copy buttons of code blocks",
+    "button.toggle-button": "the show/hide buttons of solutions",
+    ".notebook-downloads": "the notebook download links",
+    "details.hide > summary": "the show/hide rows of code cells",
+}
+
+_PRINTED_JS = """(notPrinted) => {
+  const shown = e => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+  const problems = [];
+  for (const [selector, what] of Object.entries(notPrinted)) {
+    const n = Array.from(document.querySelectorAll(selector)).filter(shown).length;
+    if (n) problems.push(`prints ${what} (${n} × ${selector})`);
+  }
+  const figures = Array.from(document.querySelectorAll('.quatbook-plotly, .js-plotly-plot'));
+  const gone = figures.filter(f => !shown(f) || f.getBoundingClientRect().height < 50).length;
+  if (gone) problems.push(`${gone} of ${figures.length} figures not printed`);
+  for (const pre of document.querySelectorAll('article pre'))
+    if (shown(pre) && pre.scrollWidth > pre.clientWidth + 1)
+      problems.push(`a code line runs off the paper: ${pre.textContent.trim().split('\\n')[0].slice(0, 60)}`);
+  return problems;
+}"""
+
+
+def printed_page_problems(page) -> list[str]:
+    """What the page would print that it should not, or lose that it should keep (its figures)."""
+    size = page.viewport_size
+    page.set_viewport_size({"width": PRINT_WIDTH, "height": size["height"]})
+    page.emulate_media(media="print")
+    try:
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        return page.evaluate(_PRINTED_JS, NOT_PRINTED)
+    finally:
+        page.emulate_media(media="screen")
+        page.set_viewport_size(size)
+
+
 def visible_search_controls(page) -> list[str]:
     """The search fields and buttons a reader sees on the screen as the page loads (one is enough)."""
     return page.evaluate(
@@ -839,5 +887,5 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 __all__ = [
     "AXE_JS", "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
     "axe_violations", "check_page", "check_search", "description_problems", "draw_figures", "ensure_build", "header_icon_problems", "icon_problems", "is_fresh",
-    "launch_chromium", "open_everything", "page_url_path", "search_from_page", "toc_pages", "visible_search_controls",
+    "launch_chromium", "open_everything", "page_url_path", "printed_page_problems", "search_from_page", "toc_pages", "visible_search_controls",
 ]

@@ -36,12 +36,14 @@ from browser_support import (
     check_page,
     check_search,
     description_problems,
+    draw_figures,
     ensure_build,
     header_icon_problems,
     icon_problems,
     launch_chromium,
     open_everything,
     page_url_path,
+    printed_page_problems,
     search_from_page,
     toc_pages,
     visible_search_controls,
@@ -192,6 +194,16 @@ def test_no_serious_accessibility_violations(page, screen, site, browser):
 def test_page_has_a_description(page, site, browser):
     """Each page's <meta name="description"> says what it is about, in words (Lighthouse SEO)."""
     assert _problems_on(browser, site.url + page_url_path(page), description_problems) == []
+
+
+@pytest.mark.parametrize("page", [PAGES[0], PAGES[len(PAGES) // 2]])
+def test_printed_page_is_the_chapter_alone(page, site, browser):
+    """Ctrl+P: no sidebars, buttons, toolbars or slider controls; the figures stay; code fits the paper."""
+    def printed(tab):
+        draw_figures(tab)
+        return printed_page_problems(tab)
+
+    assert _problems_on(browser, site.url + page_url_path(page), printed) == []
 
 
 @pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
@@ -369,6 +381,13 @@ def broken_shell(tmp_path_factory):
     titled = "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>A page</title>{}</head><body><main>{}</main></body></html>"
     # A collapsed code cell whose code scrolls sideways once opened.
     closed_cell = "<details><summary>Show code</summary><pre style='overflow-x: auto'>" + "code_" * 80 + "</pre></details>"
+    # An explorable figure (plotly's toolbar, a row of sliders) and a long code line, to print.
+    explorable = (
+        "<div class='quatbook-explorable'><div class='js-plotly-plot' style='height: 300px'>"
+        "<div class='modebar-container'>zoom</div>a figure</div>"
+        "<div class='quatbook-controls'><input type='range' aria-label='angle'></div></div>"
+        "<article><pre>" + "long_code_line_" * 20 + "</pre></article>"
+    )
     pages = {
         # icons
         "icons.html": _page(css.format("theme"), icons),
@@ -390,6 +409,9 @@ def broken_shell(tmp_path_factory):
         "no-description.html": titled.format("", "<p>Text</p>"),
         "tex-description.html": titled.format(
             "<meta name='description' content='The rotor \\cos\\theta + i\\sin\\theta turns the plane by an angle.'>", ""),
+        # print
+        "print-without-book-css.html": _page("", explorable),
+        "print-with-book-css.html": _page("<link rel='stylesheet' href='quatbook.css'>", explorable),
     }
     for name, text in pages.items():
         (root / name).write_text(text, encoding="utf-8")
@@ -449,6 +471,14 @@ def test_axe_check_passes_an_accessible_page(broken_shell, browser):
 def test_description_check_catches_a_missing_or_raw_description(broken_shell, browser, name, expected):
     problems = _problems_on(browser, broken_shell.url + name, description_problems)
     assert any(expected in p for p in problems), problems
+
+
+def test_print_check_catches_controls_on_paper(broken_shell, browser):
+    """The page without the book's style sheet prints its controls and cuts its code; with it, neither."""
+    problems = _problems_on(browser, broken_shell.url + "print-without-book-css.html", printed_page_problems)
+    assert any("slider controls" in p for p in problems) and any("toolbar" in p for p in problems), problems
+    assert any("runs off the paper" in p for p in problems), problems
+    assert _problems_on(browser, broken_shell.url + "print-with-book-css.html", printed_page_problems) == []
 
 
 def test_icon_check_passes_the_theme_icons(broken_shell, browser):
