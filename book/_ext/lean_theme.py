@@ -7,12 +7,16 @@ pydata-sphinx-theme (under sphinx-book-theme) puts on every page:
   icons from its icon font, so the script goes: ``book/_templates/layout.html`` drops its
   ``<script>`` tag with the ``without_scripts`` filter registered here;
 * that icon font, ``fa-solid-900.woff2`` (156 kB, some 1,400 icons), of which the book shows
-  a few dozen. At the end of each build the font in the output is replaced by a subset that
-  keeps the icons named in the pages' HTML and the theme's scripts, and every icon the theme's
-  CSS draws by itself (admonition titles, external links, breadcrumbs, ...): a few kB;
+  a few dozen, and a CSS rule for each of some 1,900 icon names (86 kB of the theme's CSS). At
+  the end of each build both are cut to the icons named in the pages' HTML and the theme's
+  scripts, and every icon the theme's CSS draws by itself (admonition titles, external links,
+  breadcrumbs, ...): a font of a few kB;
 * ``searchtools.js``, ``language_data.js`` and ``searchindex.js`` (100 kB, loaded before the page
   is shown) for search-as-you-type, which this theme has turned off: its search field sends the
   reader to ``search.html``, which loads them itself. The template drops them from other pages.
+
+and Jupyter Book adds sphinx-design's style sheet and script (62 kB) to every page: a page that
+uses none of sphinx-design's components (none does today) goes without them.
 
 A browser test (``tests/test_browser.py``) checks that every visible icon is drawn from the
 icon font, in light and dark mode, and that no page loads fontawesome.js.
@@ -29,7 +33,8 @@ from sphinx.util import logging
 
 logger = logging.getLogger(__name__)
 
-#: The solid icon font, as the output's theme CSS names it (its @font-face: woff2, then ttf).
+#: The theme's CSS, and its solid icon font as that CSS names it (its @font-face: woff2, then ttf).
+THEME_CSS = Path("_static/styles/pydata-sphinx-theme.css")
 FONT_DIR = Path("_static/vendor/fontawesome/webfonts")
 SOLID = "fa-solid-900"
 
@@ -52,6 +57,21 @@ def without_scripts(html: str, *names: str) -> Markup:
     return Markup(tag.sub("", str(html)))
 
 
+#: sphinx-design's files, and the mark of its components in a page (their classes begin with sd-).
+_SPHINX_DESIGN = ("sphinx-design.min.css", "design-tabs.js")
+_SPHINX_DESIGN_CLASS = re.compile(r'class="(?:[^"]*\s)?sd-')
+
+
+def without_unused_sphinx_design(app: Sphinx, pagename: str, templatename: str, context: dict, doctree) -> None:
+    """Drop sphinx-design's style sheet and script from a page that uses none of its components."""
+    if _SPHINX_DESIGN_CLASS.search(context.get("body", "") or ""):
+        return
+    for key in ("css_files", "script_files"):
+        files = context.get(key)
+        if isinstance(files, list):  # the builder restores the full lists after each page
+            files[:] = [f for f in files if not str(getattr(f, "filename", f) or "").endswith(_SPHINX_DESIGN)]
+
+
 def register_filter(app: Sphinx) -> None:
     if hasattr(app.builder, "templates"):
         app.builder.templates.environment.filters["without_scripts"] = without_scripts
@@ -63,45 +83,52 @@ def _private_use(text: str) -> set[int]:
     return {ord(c) for c in text if 0xE000 <= ord(c) <= 0xF8FF}
 
 
-def icons_in_use(outdir: Path) -> set[int]:
-    """The code points of every icon the built book can show.
+def _icon_class_names(selectors: str) -> set[str] | None:
+    """The names of a rule that gives icon classes their glyph (``.fa-sun:before``), else None."""
+    names = [_ICON_SELECTOR.fullmatch(s.strip()) for s in selectors.split(",")]
+    return {name.group(1) for name in names} if all(names) else None
 
-    From the theme's CSS: ``.fa-NAME:before {content: "\\f185"}`` maps class names to code points,
-    and every other rule's icons (``--pst-icon-…`` variables, admonition titles) are always kept.
-    A class name counts when it appears in an HTML page or a script of the output.
-    """
-    by_name: dict[str, set[int]] = {}
-    always: set[int] = set()
-    for css in (outdir / "_static").rglob("*.css"):
-        for selectors, body in _RULE.findall(css.read_text(encoding="utf-8", errors="replace")):
-            points = _private_use(body)
-            if not points:
-                continue
-            names = [_ICON_SELECTOR.fullmatch(s.strip()) for s in selectors.split(",")]
-            if all(names):
-                for name in names:
-                    by_name.setdefault(name.group(1), set()).update(points)
-            else:
-                always |= points
+
+def names_in_use(outdir: Path) -> set[str]:
+    """Every icon class (``fa-NAME``) named in an HTML page or a script of the output."""
     used = set()
     for path in list(outdir.rglob("*.html")) + list((outdir / "_static").rglob("*.js")):
         used |= set(_FA_NAME.findall(path.read_text(encoding="utf-8", errors="replace")))
-    return always.union(*(by_name.get(name, set()) for name in used))
+    return used
 
 
-def subset_icon_font(app: Sphinx, exception) -> None:
-    """Replace the output's solid icon font (woff2 and ttf) by the icons the book uses."""
+def trim_icons(app: Sphinx, exception) -> None:
+    """Keep only the icons the book shows, in the theme's CSS and in its solid icon font.
+
+    A rule ``.fa-NAME:before {content: "\\f185"}`` stays in the theme's CSS when a page or a script
+    names ``fa-NAME``; every other rule that draws an icon (``--pst-icon-…`` variables, admonition
+    titles) stays too. The font keeps the glyphs of the rules that stay. Sphinx copies the theme's
+    files afresh on every build, so this always starts from the full CSS and font.
+    """
     if exception is not None or app.builder is None or app.builder.format != "html":
         return
     from fontTools import subset
 
     outdir = Path(app.outdir)
+    used, points = names_in_use(outdir), set()
+
+    def keep(rule: re.Match) -> str:
+        names = _icon_class_names(rule.group(1))
+        if names is not None and not names & used:
+            return ""
+        points.update(_private_use(rule.group(2)))
+        return rule.group(0)
+
+    for css in (outdir / "_static").rglob("*.css"):
+        trimmed = _RULE.sub(keep, css.read_text(encoding="utf-8"))
+        if css == outdir / THEME_CSS:
+            css.write_text(trimmed, encoding="utf-8")
+
     fonts = [Path(d) / "static" / FONT_DIR.relative_to("_static") / f"{SOLID}.ttf" for d in app.builder.theme.get_theme_dirs()]
     source = next((font for font in fonts if font.is_file()), None)
     if source is None:
         logger.warning(f"the theme has no {SOLID}.ttf: the pages keep its full icon font", type="lean_theme")
         return
-    points = icons_in_use(outdir)
     options = subset.Options()
     options.layout_features = []  # no ligatures: the pages name icons by code point, not by word
     font = subset.load_font(str(source), options)
@@ -111,10 +138,11 @@ def subset_icon_font(app: Sphinx, exception) -> None:
     for flavor, suffix in (("woff2", ".woff2"), (None, ".ttf")):
         options.flavor = flavor
         subset.save_font(font, str(outdir / FONT_DIR / f"{SOLID}{suffix}"), options)
-    logger.info(f"icon font: {len(points)} icons kept in {FONT_DIR / SOLID}.woff2")
+    logger.info(f"icons: {len(points)} kept in {THEME_CSS} and {FONT_DIR / SOLID}.woff2")
 
 
 def setup(app: Sphinx) -> dict:
     app.connect("builder-inited", register_filter)
-    app.connect("build-finished", subset_icon_font)
+    app.connect("html-page-context", without_unused_sphinx_design)
+    app.connect("build-finished", trim_icons)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
