@@ -5,7 +5,7 @@ PYTHON ?= python3
 PIP    ?= $(PYTHON) -m pip
 STAMP  := .make
 
-.PHONY: install browser axe book test notebooks browser-test page-weight clean
+.PHONY: install browser axe book test notebooks browser-test page-weight lighthouse clean
 
 $(STAMP)/installed: requirements.txt pyproject.toml
 	$(PIP) install -q -r requirements.txt
@@ -52,6 +52,11 @@ browser-test: install browser axe
 
 page-weight: install browser
 	$(PYTHON) benchmarks/page_weight.py --runs 3
+
+# The same table, then Lighthouse's scores per page (Lighthouse pinned in benchmarks/package-lock.json).
+lighthouse: install browser
+	npm ci --prefix benchmarks --ignore-scripts --no-audit --no-fund
+	$(PYTHON) benchmarks/page_weight.py --lighthouse
 
 clean:
 	rm -rf _build $(STAMP)
