@@ -5,7 +5,7 @@ copyright: "2026"
 logo: ""
 only_build_toc_files: true
 exclude_patterns: [_build, README.md, .ci, tests, benchmarks, src, "**.ipynb_checkpoints", .pytest_cache, .hypothesis,
-                   .benchmarks, .make, book/_static, book/_ext]
+                   .benchmarks, .make, book/_static, book/_ext, book/_templates]
 
 execute:
   execute_notebooks: cache
@@ -41,11 +41,16 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  recursive_update: true   # config: below adds to Jupyter Book's settings (html_theme_options) instead of replacing them
   # book/_ext/offline_assets.py: one shared local plotly.js, and a build warning for anything remote.
   local_extensions:
     offline_assets: book/_ext
     notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
     equation_index: book/_ext       # a build error for any equation the index does not truthfully cover (issue 11)
+    lean_theme: book/_ext           # no fontawesome.js, a subset icon font, search scripts on search.html only
+    search_from_disk: book/_ext     # search.html opened from disk: result titles, no fetch errors
+    a11y_fixes: book/_ext           # hidden code cells' toggles named by their visible text (axe)
+    meta_description: book/_ext     # <meta name="description"> from each page's first paragraph
   extra_extensions:
     - sphinx_exercise
   config:
@@ -56,12 +61,29 @@ sphinx:
     numfig_secnum_depth: 0   # equations keep the article's numbers, (1) … (103), book-wide
     # The book works offline: every script, font and style sheet is served by the book itself.
     html_static_path: [book/_static]
-    html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones
+    templates_path: [book/_templates]             # layout.html: the theme's page less unused scripts
+    html_css_files: [quatbook.css]                # book/_static/quatbook.css: wide tables scroll on phones, print
+    html_js_files: [quatbook.js]                  # book/_static/quatbook.js: scrolling code blocks are tab stops
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
-    mathjax_path: vendor/mathjax/tex-chtml.js   # MathJax 3.2.2, vendored (see its SOURCE.txt)
-    mathjax3_config:                             # typeset maths as it nears the screen: long
-      loader: {load: [ui/lazy]}                  # chapters open in half the time; 2000 px ahead of
-      options: {lazyMargin: 2000px, lazyAlwaysTypeset: [".bd-article > section > :not(section)", ".bd-article > section > section:first-of-type"]}
+    html_theme_options:
+      navbar_persistent: []   # the theme's top bar held a second search field (the sidebar has one)
+    # MathJax 3.2.2, vendored (see its SOURCE.txt), as separate components rather than the
+    # tex-chtml.js bundle, whose 426 kB context menu the book does not need: TeX with only the
+    # packages the chapters use (a macro from any other is a TeX error, which the browser tests
+    # catch: add its package here and to the vendored copy), CommonHTML output, lazy typesetting
+    # (maths is typeset as it nears the screen: long chapters open in half the time) and hidden
+    # MathML beside each formula for screen readers.
+    mathjax_path: vendor/mathjax/startup.js
+    mathjax3_config:
+      loader:
+        load: [input/tex-base, "[tex]/ams", "[tex]/boldsymbol", output/chtml, ui/lazy, a11y/assistive-mml]
+      tex:
+        packages: {"[+]": [ams, boldsymbol]}
+      # Lazy typesetting runs 2000 px ahead of the reader, and a page's opening (its text before the
+      # first section, and that section) is typeset at once: no line moves on the screen (layout shift).
+      options:
+        lazyMargin: 2000px
+        lazyAlwaysTypeset: [".bd-article > section > :not(section)", ".bd-article > section > section:first-of-type"]
     nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
                                                  # live widgets are notebook-only (remove-cell)
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book

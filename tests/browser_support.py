@@ -167,7 +167,7 @@ def launch_chromium(playwright):
 # ----------------------------------------------------------------------------- offline guard
 def is_local(url: str) -> bool:
     parts = urlsplit(url)
-    if parts.scheme in ("data", "blob", "about", "javascript"):
+    if parts.scheme in ("data", "blob", "about", "javascript", "file"):
         return True
     return parts.hostname in LOCAL_HOSTS
 
@@ -210,10 +210,14 @@ def layout_shift_while_scrolling(page, pixels_per_step: int = 300, pause_ms: int
 
 
 class OfflineContext:
-    """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted."""
+    """A browser context in which only 127.0.0.1 answers; everything else is aborted and counted.
 
-    def __init__(self, browser):
-        self.context = browser.new_context(viewport=VIEWPORT, service_workers="block")
+    ``viewport`` and ``color_scheme`` ("light" or "dark": what the reader's system prefers, which
+    the theme's default "auto" mode follows) set the screen the pages are seen on.
+    """
+
+    def __init__(self, browser, viewport: dict = VIEWPORT, color_scheme: str = "light"):
+        self.context = browser.new_context(viewport=viewport, color_scheme=color_scheme, service_workers="block")
         self.context.add_init_script(_LAYOUT_SHIFT_OBSERVER)
         self.blocked: list[str] = []
         self.requested_elsewhere: list[str] = []
@@ -274,6 +278,8 @@ class PageReport:
     math_elements: int = 0
     math_rendered: int = 0
     math_errors: int = 0
+    math_without_mathml: int = 0  # typeset formulas a screen reader cannot read (no hidden MathML)
+    mathjax_components: list[str] = field(default_factory=list)  # what MathJax's loader loaded
     raw_tex: list[str] = field(default_factory=list)
     figures: int = 0
     figures_drawn: int = 0
@@ -305,6 +311,12 @@ class PageReport:
             out.append(f"MathJax rendered {self.math_rendered} of {self.math_elements} maths elements")
         if self.math_errors:
             out.append(f"{self.math_errors} MathJax TeX error(s) (mjx-merror)")
+        if "ui/menu" in self.mathjax_components:
+            out.append("MathJax loads its context menu (ui/menu, 426 kB): load its components without it (_config.yml)")
+        if self.math_elements and "ui/lazy" not in self.mathjax_components:
+            out.append("MathJax typesets every formula at once: load ui/lazy")
+        if self.math_without_mathml:
+            out.append(f"{self.math_without_mathml} formula(s) without MathML for screen readers: load a11y/assistive-mml")
         out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
         out += [f"inline formula wider than a 390 px phone (make it display maths or split it): {w}"
                 for w in self.wide_on_phone]
@@ -362,6 +374,10 @@ _INSPECT_JS = r"""
     math_elements: maths.length,
     math_rendered: maths.filter(m => m.querySelector('mjx-container')).length,
     math_errors: article.querySelectorAll('mjx-merror').length,
+    math_without_mathml: Array.from(article.querySelectorAll('mjx-container'))
+        .filter(c => c.getBoundingClientRect().width > 0 && !c.querySelector('mjx-assistive-mml math')).length,
+    mathjax_components: window.MathJax && MathJax._ && MathJax._.components
+        ? Array.from(MathJax._.components.package.Package.packages.keys()) : [],
     text: clone.textContent,
     figures: figures.length,
     figures_drawn: figures.filter(d => d._fullLayout && d.querySelector('.main-svg')).length,
@@ -613,7 +629,8 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         _typeset_all_maths(page)
         _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
-        for key in ("math_elements", "math_rendered", "math_errors", "figures", "figures_drawn", "broken_images", "dead_widgets"):
+        for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_components",
+                    "figures", "figures_drawn", "broken_images", "dead_widgets"):
             setattr(report, key, seen[key])
         report.raw_tex = sorted(set(m.group(0)[:60] for m in RAW_TEX.finditer(seen["text"])))
         if move_sliders:
@@ -805,25 +822,286 @@ def figures_on_a_phone(offline: OfflineContext, url: str, theme: str | None = No
     return figures
 
 
-def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:
-    """Search the book for ``query``; return the number of results and the page errors."""
+def _collect_errors(page) -> list[str]:
+    """Page errors and console errors of ``page`` from now on (kept across its navigations)."""
     errors: list[str] = []
-    page = offline.context.new_page()
     page.on("pageerror", lambda error: errors.append(str(error)))
     page.on("console", lambda msg: errors.append(f"console {msg.type}: {msg.text}") if msg.type == "error" else None)
+    return errors
+
+
+def _search_results(page) -> int:
+    """The number of results on a search page, once Sphinx has listed them all."""
+    try:  # Sphinx lists the results one by one, then writes its summary line
+        page.wait_for_function(
+            "/finished|did not match/.test((document.querySelector('#search-results .search-summary') || {}).innerText)",
+            timeout=20_000,
+        )
+    except Exception:  # noqa: BLE001 - zero results is reported, not raised
+        pass
+    return page.evaluate("document.querySelectorAll('#search-results li').length")
+
+
+def check_search(offline: OfflineContext, base_url: str, query: str = "quaternion") -> tuple[int, list[str]]:
+    """Search the book for ``query``; return the number of results and the page errors.
+
+    ``base_url`` is the book's root, served (http://…/) or on disk (file:///…/).
+    """
+    page = offline.context.new_page()
+    errors = _collect_errors(page)
     try:
         page.goto(f"{base_url}search.html?q={query}", wait_until="load")
-        try:  # Sphinx lists the results one by one, then writes its summary line
-            page.wait_for_function(
-                "/finished|did not match/.test((document.querySelector('#search-results .search-summary') || {}).innerText)",
-                timeout=20_000,
-            )
-        except Exception:  # noqa: BLE001 - zero results is reported, not raised
-            pass
-        count = page.evaluate("document.querySelectorAll('#search-results li').length")
+        count = _search_results(page)
+        page.wait_for_timeout(200)  # errors of the results' excerpts (fetched after the list) arrive
     finally:
         page.close()
     return count, errors
+
+
+def search_from_page(offline: OfflineContext, url: str, query: str) -> tuple[str, int, list[str]]:
+    """A reader's search from ``url``: click the search button on screen, type ``query``, press Enter.
+
+    Returns where the browser landed, the number of results there, and the errors on both pages.
+    """
+    page = offline.context.new_page()
+    errors = _collect_errors(page)
+    try:
+        page.goto(url, wait_until="load")
+        page.locator(".search-button__button:visible").first.click()
+        page.keyboard.type(query)
+        with page.expect_navigation(wait_until="load"):
+            page.keyboard.press("Enter")
+        count = _search_results(page)
+        page.wait_for_timeout(200)
+        return page.url, count, errors
+    finally:
+        page.close()
+
+
+# ----------------------------------------------------------------------------- the page shell
+# Icons. The theme's icons are glyphs of an icon font (Font Awesome), put in by its CSS: an
+# <i class="fa-solid fa-sun"> gets a ::before whose content is the sun's code point, and some rules
+# draw icons by themselves (an admonition title's ::after). Each visible icon must be drawn from the
+# icon font (not a fallback font: the CSS did not apply or the font did not load), with a glyph the
+# served font really has (a missing one is drawn as the font's empty .notdef), and, for the icon
+# elements, with pixels that stand out from the background (light and dark mode alike).
+_ICONS_JS = r"""() => {
+  const icons = [];
+  const visible = e => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+  const codePoint = content => Array.from(content).map(c => c.codePointAt(0))
+      .find(c => c >= 0xE000 && c <= 0xF8FF);
+  for (const e of document.querySelectorAll('body *')) {
+    if (e.tagName.startsWith('MJX-') || !visible(e)) continue;  // MathJax draws its glyphs with ::before too
+    const element = /(^|\s)fa-/.test(e.getAttribute('class') || '');
+    for (const pseudo of ['before', 'after']) {
+      const point = codePoint(getComputedStyle(e, '::' + pseudo).content);
+      if (point === undefined && !(element && pseudo === 'before')) continue;
+      const r = e.getBoundingClientRect();
+      e.setAttribute('data-quatbook-icon', icons.length);
+      icons.push({index: icons.length, pseudo, point: point === undefined ? null : point, element,
+                  name: e.tagName.toLowerCase() + '.' + Array.from(e.classList).join('.'),
+                  // on the first screen: its pixels are looked at
+                  box: r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight && r.right <= innerWidth
+                      ? [r.left, r.top, r.right, r.bottom] : null});
+      break;
+    }
+  }
+  return icons;
+}"""
+
+
+def _fonts_of_pseudo_elements(page) -> dict[tuple[int, str], list[str]]:
+    """For each element marked data-quatbook-icon: the fonts Chromium drew its ::before/::after with."""
+    cdp = page.context.new_cdp_session(page)
+    try:
+        cdp.send("DOM.enable")
+        cdp.send("CSS.enable")
+        fonts = {}
+        root = cdp.send("DOM.getDocument", {"depth": 0})["root"]["nodeId"]
+        for node_id in cdp.send("DOM.querySelectorAll", {"nodeId": root, "selector": "[data-quatbook-icon]"})["nodeIds"]:
+            node = cdp.send("DOM.describeNode", {"nodeId": node_id, "depth": 1})["node"]
+            attributes = dict(zip(node["attributes"][::2], node["attributes"][1::2]))
+            for pseudo in node.get("pseudoElements", []):
+                used = cdp.send("CSS.getPlatformFontsForNode", {"nodeId": pseudo["nodeId"]})["fonts"]
+                fonts[(int(attributes["data-quatbook-icon"]), pseudo.get("pseudoType"))] = [
+                    f["postScriptName"] for f in used if f["glyphCount"]]
+        return fonts
+    finally:
+        cdp.detach()
+
+
+def _icon_fonts_loaded(page) -> dict[str, set[int]]:
+    """PostScript name → code points, for every icon font file (woff2/ttf) the page loaded."""
+    from fontTools.ttLib import TTFont
+
+    urls = page.evaluate(
+        "performance.getEntriesByType('resource').map(r => r.name).filter(u => /fontawesome.*\\.(woff2|ttf)/.test(u))")
+    fonts = {}
+    for url in urls:
+        font = TTFont(io.BytesIO(page.request.get(url).body()))
+        fonts[font["name"].getDebugName(6)] = set(font.getBestCmap())
+    return fonts
+
+
+def _has_ink(image) -> bool:
+    """Whether a small picture shows something besides its background (its commonest colour)."""
+    colours = image.getcolors(image.width * image.height)
+    background = max(colours)[1]
+    ink = sum(count for count, colour in colours if max(abs(a - b) for a, b in zip(colour, background)) > 60)
+    return ink >= 6
+
+
+def icon_problems(page) -> list[str]:
+    """Every visible icon on the page that a reader would not see (empty when all show).
+
+    Icon elements on the first screen are also looked at: the screen is taken as it is, unscrolled.
+    """
+    from PIL import Image
+
+    problems = [f"page loads {u} (1.5 MB; the theme's CSS draws the icons)" for u in
+                page.evaluate("performance.getEntriesByType('resource').map(r => r.name)") if "/fontawesome.js" in u]
+    icons = page.evaluate(_ICONS_JS)
+    fonts = _fonts_of_pseudo_elements(page)
+    glyphs = _icon_fonts_loaded(page)
+    screen = Image.open(io.BytesIO(page.screenshot(animations="disabled"))).convert("RGB")
+    for icon in icons:
+        where = f"{icon['name']}::{icon['pseudo']}"
+        drawn_with = fonts.get((icon["index"], icon["pseudo"]), [])
+        if icon["point"] is None:
+            problems.append(f"{where}: no icon (the icon font's CSS did not apply)")
+        elif not drawn_with or not all(name in glyphs for name in drawn_with):
+            problems.append(f"{where}: U+{icon['point']:04X} drawn with {drawn_with or 'nothing'}, not the icon font")
+        elif not all(icon["point"] in glyphs[name] for name in drawn_with):
+            problems.append(f"{where}: the icon font has no glyph for U+{icon['point']:04X} (blank)")
+        elif icon["element"] and icon["box"]:
+            if not _has_ink(screen.crop([round(x) for x in icon["box"]])):
+                problems.append(f"{where}: U+{icon['point']:04X} does not stand out from its background")
+    return problems
+
+
+def header_icon_problems(page) -> list[str]:
+    """icon_problems on the page as it loads, then with each header menu (launch, download) open."""
+    problems = icon_problems(page)
+    toggles = page.locator(".bd-header-article .dropdown-toggle")
+    for i in range(toggles.count()):
+        if toggles.nth(i).is_visible():
+            toggles.nth(i).click()
+            problems += [f"menu {i + 1} open: {p}" for p in icon_problems(page)]
+            page.keyboard.press("Escape")
+    return sorted(set(problems))
+
+
+# Accessibility: axe-core (tests/package.json; `make axe` installs it) run inside the page.
+AXE_JS = Path(__file__).resolve().parent / "node_modules" / "axe-core" / "axe.min.js"
+#: The impacts that count: axe's "serious" and "critical" (its "minor" and "moderate" are advice).
+AXE_IMPACTS = ("serious", "critical")
+
+_AXE_RUN_JS = """async (exclude) => {
+  const result = await axe.run(exclude.length ? {exclude: exclude.map(s => [s])} : document,
+                               {resultTypes: ['violations']});
+  return result.violations.flatMap(v => v.nodes.map(n => ({
+      rule: v.id, impact: n.impact || v.impact, help: v.help, target: n.target.join(' '),
+      why: (n.failureSummary || '').split('\\n').slice(1).join(' ').trim()})));
+}"""
+
+
+def draw_figures(page) -> None:
+    """Every figure drawn, as a reader scrolling past each would see it (figures draw when near)."""
+    page.evaluate(_READY_JS)
+    _scroll_through_figures(page)
+
+
+def open_everything(page) -> None:
+    """What a reader can bring on screen: collapsed blocks opened, every figure drawn."""
+    _reveal_hidden_content(page)
+    draw_figures(page)
+
+
+def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...] = AXE_IMPACTS) -> list[str]:
+    """axe-core's violations of the given impacts on the page as it is now, one line per element.
+
+    ``exclude``: CSS selectors of parts axe should not look into.
+    """
+    if not AXE_JS.is_file():
+        raise FileNotFoundError(f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it.")
+    page.add_script_tag(path=str(AXE_JS))
+    return [
+        f"{v['impact']} {v['rule']} ({v['help']}): {v['target']}" + (f" - {v['why']}" if v["why"] else "")
+        for v in page.evaluate(_AXE_RUN_JS, list(exclude))
+        if v["impact"] in impacts
+    ]
+
+
+def description_problems(page) -> list[str]:
+    """What is wrong with the page's <meta name="description"> (what search engines show under its title)."""
+    found = page.evaluate("Array.from(document.querySelectorAll('meta[name=\"description\"]')).map(m => m.content)")
+    if len(found) != 1:
+        return [f"{len(found)} meta descriptions (one is wanted)"]
+    text, problems = found[0], []
+    if len(text) < 40:
+        problems.append(f"description too short to say what the page is about: {text!r}")
+    if len(text) > 170:
+        problems.append(f"description longer than a search result shows ({len(text)} characters)")
+    if re.search(r"\\[A-Za-z]|\$", text):
+        problems.append(f"TeX in the description: {text!r}")
+    return problems
+
+
+# Print. A4 paper is about 718 CSS pixels wide inside the default margins: the page is laid out at
+# that width in print media, as Chrome does when a reader presses Ctrl+P.
+PRINT_WIDTH = 718
+#: What the screen shows and paper must not: each selector, and what it is.
+NOT_PRINTED = {
+    "#pst-primary-sidebar": "the book's sidebar",
+    "#pst-secondary-sidebar": "the page's contents sidebar",
+    ".bd-header-article": "the header buttons (launch, download, fullscreen, mode, search)",
+    ".prev-next-footer": "the previous/next links",
+    "#pst-back-to-top": "the back-to-top button",
+    ".quatbook-controls": "the slider controls under a figure",
+    ".modebar-container": "plotly's toolbar",
+    "button.copybtn": "the copy buttons of code blocks",
+    "button.toggle-button": "the show/hide buttons of solutions",
+    ".notebook-downloads": "the notebook download links",
+    "details.hide > summary": "the show/hide rows of code cells",
+}
+
+_PRINTED_JS = """(notPrinted) => {
+  const shown = e => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+  const problems = [];
+  for (const [selector, what] of Object.entries(notPrinted)) {
+    const n = Array.from(document.querySelectorAll(selector)).filter(shown).length;
+    if (n) problems.push(`prints ${what} (${n} × ${selector})`);
+  }
+  const figures = Array.from(document.querySelectorAll('.quatbook-plotly, .js-plotly-plot'));
+  const gone = figures.filter(f => !shown(f) || f.getBoundingClientRect().height < 50).length;
+  if (gone) problems.push(`${gone} of ${figures.length} figures not printed`);
+  for (const pre of document.querySelectorAll('article pre'))
+    if (shown(pre) && pre.scrollWidth > pre.clientWidth + 1)
+      problems.push(`a code line runs off the paper: ${pre.textContent.trim().split('\\n')[0].slice(0, 60)}`);
+  return problems;
+}"""
+
+
+def printed_page_problems(page) -> list[str]:
+    """What the page would print that it should not, or lose that it should keep (its figures)."""
+    size = page.viewport_size
+    page.set_viewport_size({"width": PRINT_WIDTH, "height": size["height"]})
+    page.emulate_media(media="print")
+    try:
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        return page.evaluate(_PRINTED_JS, NOT_PRINTED)
+    finally:
+        page.emulate_media(media="screen")
+        page.set_viewport_size(size)
+
+
+def visible_search_controls(page) -> list[str]:
+    """The search fields and buttons a reader sees on the screen as the page loads (one is enough)."""
+    return page.evaluate(
+        """() => Array.from(document.querySelectorAll('.search-button__button, form.bd-search'))
+             .filter(e => !e.closest('dialog') && e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden')
+             .map(e => e.tagName.toLowerCase() + '.' + Array.from(e.classList).join('.'))"""
+    )
 
 
 def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
@@ -833,8 +1111,8 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 
 
 __all__ = [
-    "MIN_FIGURE_TEXT_PX", "REPO", "Build", "LocalServer", "OfflineContext", "PageReport", "SliderResult",
-    "StaticFigure", "check_page", "check_search", "ensure_build", "figures_on_a_phone", "is_fresh",
-    "launch_chromium", "page_url_path",
-    "toc_pages",
+    "AXE_JS", "MIN_FIGURE_TEXT_PX", "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport",
+    "SliderResult", "StaticFigure", "axe_violations", "check_page", "check_search", "description_problems", "draw_figures",
+    "ensure_build", "figures_on_a_phone", "header_icon_problems", "icon_problems", "is_fresh", "launch_chromium",
+    "open_everything", "page_url_path", "printed_page_problems", "search_from_page", "toc_pages", "visible_search_controls",
 ]

@@ -17,6 +17,7 @@ purpose, so that a check which cannot fail would show up here.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 from pathlib import Path
@@ -24,19 +25,32 @@ from pathlib import Path
 import numpy as np
 import plotly.graph_objects as go
 import pytest
+import yaml
 
 from browser_support import (
     MIN_FIGURE_TEXT_PX,
+    AXE_JS,
+    PHONE,
     REPO,
+    VIEWPORT,
     LocalServer,
     OfflineContext,
+    axe_violations,
     check_page,
     check_search,
+    description_problems,
+    draw_figures,
     ensure_build,
     figures_on_a_phone,
+    header_icon_problems,
+    icon_problems,
     launch_chromium,
+    open_everything,
     page_url_path,
+    printed_page_problems,
+    search_from_page,
     toc_pages,
+    visible_search_controls,
 )
 
 BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
@@ -118,6 +132,23 @@ def test_search_page_finds_nothing_for_a_word_not_in_the_book(site, offline):
     assert (results, errors) == (0, [])
 
 
+def test_search_page_works_from_disk(book_build, offline):
+    """search.html opened as a file (no server): results, and no "Failed to fetch" for their excerpts."""
+    results, errors = check_search(offline, Path(book_build.html).as_uri() + "/", "slerp")
+    assert errors == []
+    assert results > 0, "search.html?q=slerp from disk found nothing"
+
+
+@pytest.mark.parametrize("where", ["served", "disk"])
+def test_search_field_of_a_chapter_page(where, book_build, site, offline):
+    """A reader on a chapter clicks the search button, types slerp, presses Enter: the results page."""
+    page = page_url_path(PAGES[len(PAGES) // 2])
+    base = site.url if where == "served" else Path(book_build.html).as_uri() + "/"
+    landed, results, errors = search_from_page(offline, base + page, "slerp")
+    assert errors == []
+    assert landed.startswith(base + "search.html?q=slerp") and results > 0, (landed, results)
+
+
 def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
     """Pages with figures share one plotly.js bundle per kind, made for their trace types; none is inlined."""
     import re
@@ -142,9 +173,101 @@ def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
     assert set(chosen.values()) == {"basic", "gl3d"}, chosen  # 2D chapters take the lighter bundle
 
 
+# ------------------------------------------------------------- the page shell
+#: The screens a reader may have: a desktop and a phone, each in light and in dark mode.
+SCREENS = [(VIEWPORT, "light"), (VIEWPORT, "dark"), (PHONE, "light"), (PHONE, "dark")]
+SCREEN_IDS = [f"{v['width']}px-{scheme}" for v, scheme in SCREENS]
+
+
+def _open(browser, url: str, viewport: dict = VIEWPORT, color_scheme: str = "light"):
+    """A page loaded offline on the given screen, fonts ready (close its .context when done)."""
+    context = OfflineContext(browser, viewport=viewport, color_scheme=color_scheme)
+    page = context.context.new_page()
+    page.goto(url, wait_until="load")
+    page.evaluate("document.fonts.ready.then(() => true)")
+    return context, page
+
+
+def _problems_on(browser, url, check, viewport: dict = VIEWPORT, color_scheme: str = "light"):
+    """``check(page)`` on the page at ``url``, opened with ``_open``."""
+    context, page = _open(browser, url, viewport, color_scheme)
+    try:
+        return check(page)
+    finally:
+        context.close()
+
+
+@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
+@pytest.mark.parametrize("page", [PAGES[0], PAGES[len(PAGES) // 2], "search"])
+def test_theme_icons_show(page, screen, site, browser):
+    """Search, mode, sidebar, launch, download and fullscreen icons, without fontawesome.js."""
+    viewport, scheme = screen
+    context, tab = _open(browser, site.url + page_url_path(page), viewport, scheme)
+    try:
+        assert tab.evaluate("document.documentElement.dataset.theme") == scheme
+        problems = header_icon_problems(tab)
+    finally:
+        context.close()
+    assert not problems, "\n".join(problems)
+
+
+@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
+@pytest.mark.parametrize("page", PAGES + ["search"])
+def test_no_serious_accessibility_violations(page, screen, site, browser):
+    """axe-core finds nothing serious or critical: every collapsed block opened, every figure drawn."""
+    assert AXE_JS.is_file(), f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it"
+    viewport, scheme = screen
+    context, tab = _open(browser, site.url + page_url_path(page), viewport, scheme)
+    try:
+        open_everything(tab)
+        violations = axe_violations(tab)
+    finally:
+        context.close()
+    assert not violations, "\n".join(violations)
+
+
+@pytest.mark.parametrize("page", PAGES + ["search"])
+def test_page_has_a_description(page, site, browser):
+    """Each page's <meta name="description"> says what it is about, in words (Lighthouse SEO)."""
+    assert _problems_on(browser, site.url + page_url_path(page), description_problems) == []
+
+
+@pytest.mark.parametrize("page", [PAGES[0], PAGES[len(PAGES) // 2]])
+def test_printed_page_is_the_chapter_alone(page, site, browser):
+    """Ctrl+P: no sidebars, buttons, toolbars or slider controls; the figures stay; code fits the paper."""
+    def printed(tab):
+        draw_figures(tab)
+        return printed_page_problems(tab)
+
+    assert _problems_on(browser, site.url + page_url_path(page), printed) == []
+
+
+@pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
+def test_one_search_field_on_screen(viewport, site, browser):
+    """The theme's top bar repeated the sidebar's search field at 1280 px; one is enough."""
+    context, tab = _open(browser, site.url + page_url_path(PAGES[len(PAGES) // 2]), viewport)
+    try:
+        controls = visible_search_controls(tab)
+    finally:
+        context.close()
+    assert len(controls) == 1, controls
+
+
 # ------------------------------------------------------------- the checks can fail
 PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotly.min.js"
 MATHJAX = REPO / "book" / "_static" / "vendor" / "mathjax"
+
+
+BOOK_CONFIG = yaml.safe_load((REPO / "_config.yml").read_text(encoding="utf-8"))["sphinx"]["config"]
+MATHJAX_LOAD = BOOK_CONFIG["mathjax3_config"]["loader"]["load"]
+
+
+def _mathjax_head(load: list[str] = MATHJAX_LOAD) -> str:
+    """MathJax as the book configures it (_config.yml), from the copy in ./mathjax, loading ``load``."""
+    config = BOOK_CONFIG["mathjax3_config"]
+    mathjax = dict(config, loader=dict(config["loader"], load=load))
+    script = Path(BOOK_CONFIG["mathjax_path"]).relative_to("vendor/mathjax").as_posix()
+    return f"<script>window.MathJax = {json.dumps(mathjax)};</script><script defer src='mathjax/{script}'></script>"
 
 
 def _page(head: str, body: str) -> str:
@@ -178,7 +301,9 @@ def broken_site(tmp_path_factory):
     root = tmp_path_factory.mktemp("broken-site")
     shutil.copy(PLOTLY_JS, root / "plotly.min.js")
     shutil.copytree(MATHJAX, root / "mathjax")
+    (root / "mathjax" / "ui" / "menu.js").write_text("/* stands in for MathJax's context menu, which the book does not ship */")
     plotly = "<script src='plotly.min.js'></script>"
+    formula = "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>"
     angles = np.radians(np.arange(0, 361, 30))
     label = lambda t: f"{np.degrees(t):.0f}°"  # noqa: E731
     turning = slider_figure(lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
@@ -190,18 +315,18 @@ def broken_site(tmp_path_factory):
         "cdn.html": _page("<script src='https://cdn.invalid/lib.js'></script>", "<p>hello</p>"),
         "font.html": _page("<link rel='stylesheet' href='https://fonts.invalid/css?family=Lato'>", "<p>hi</p>"),
         "raw-tex.html": _page("", "<p>The maths $$q p q^{-1}$$ stayed as text, and so did $\\theta$.</p>"),
-        "mathjax.html": _page(
-            "<script defer src='mathjax/tex-chtml.js'></script>",
-            "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>",
-        ),
+        "mathjax.html": _page(_mathjax_head(), formula),
+        "mathjax-menu.html": _page(_mathjax_head(MATHJAX_LOAD + ["ui/menu"]), formula),
+        "mathjax-eager.html": _page(_mathjax_head([c for c in MATHJAX_LOAD if c != "ui/lazy"]), formula),
+        "mathjax-no-mathml.html": _page(_mathjax_head([c for c in MATHJAX_LOAD if c != "a11y/assistive-mml"]), formula),
         "error.html": _page("", "<script>undefinedFunction();</script>"),
         "wide-formula.html": _page(
-            "<script defer src='mathjax/tex-chtml.js'></script>",
+            _mathjax_head(),
             "<p>Short: <span class='math'>\\(q\\)</span>. Too long for a phone: <span class='math'>\\("
             + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\)</span></p>",
         ),
         "wide-display.html": _page(
-            "<script defer src='mathjax/tex-chtml.js'></script>",
+            _mathjax_head(),
             "<div class='math'>\\[" + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\]</div>"
             "<div class='math'>\\[q p q^{-1}\\]</div>",
         ),
@@ -266,6 +391,16 @@ def test_vendored_mathjax_renders_offline(broken_site, offline):
     assert report.math_elements == report.math_rendered == 1
 
 
+@pytest.mark.parametrize(
+    "name, expected",
+    [("mathjax-menu.html", "context menu"), ("mathjax-eager.html", "ui/lazy"), ("mathjax-no-mathml.html", "screen readers")],
+)
+def test_checks_catch_mathjax_loaded_otherwise(broken_site, offline, name, expected):
+    report = check_page(offline, broken_site.url + name)
+    assert report.math_rendered == report.math_elements == 1
+    assert [p for p in report.problems() if expected in p], report.problems()
+
+
 def test_checks_catch_an_inline_formula_wider_than_a_phone(broken_site, offline):
     report = check_page(offline, broken_site.url + "wide-formula.html")
     assert len(report.wide_on_phone) == 1 and "x" in report.wide_on_phone[0], report.wide_on_phone
@@ -321,6 +456,154 @@ def test_figure_check_estimates_a_png_and_catches_one_too_coarse_for_a_2x_screen
     assert [p.split(":")[1][:10] for p in wide.problems()] == [" 1 text(s)"], wide.problems()
     assert narrow.smallest_text()[1] >= MIN_FIGURE_TEXT_PX
     assert len(narrow.problems()) == 1 and "blurry on a 2× screen" in narrow.problems()[0], narrow.problems()
+
+
+# ------------------------------------------------------- the shell checks can fail
+THEME_STATIC = Path(__import__("pydata_sphinx_theme").__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
+
+
+@pytest.fixture(scope="module")
+def broken_shell(tmp_path_factory):
+    """Small pages of the page shell (icons, search, axe, description, print), each broken in one way,
+    and some that work."""
+    from fontTools import subset
+
+    root = tmp_path_factory.mktemp("broken-shell")
+    for name in ("styles", "vendor", "scripts"):
+        shutil.copytree(THEME_STATIC / name, root / "theme" / name)
+    # A copy of the theme whose icon font has the sun and nothing else.
+    shutil.copytree(root / "theme", root / "sun-only")
+    font = root / "sun-only" / "vendor" / "fontawesome" / "webfonts" / "fa-solid-900.woff2"
+    options = subset.Options(flavor="woff2")
+    sun = subset.load_font(str(font), options)
+    subsetter = subset.Subsetter(options)
+    subsetter.populate(unicodes=[0xF185])
+    subsetter.subset(sun)
+    subset.save_font(sun, str(font), options)
+    for name in ("quatbook.css", "quatbook.js"):
+        shutil.copy(REPO / "book" / "_static" / name, root)
+    css = "<link rel='stylesheet' href='{}/styles/pydata-sphinx-theme.css'>"
+    icons = "<p><i class='fa-solid fa-sun'></i> sun, <i class='fa-solid fa-moon'></i> moon</p>"
+    # A page with a language and a title, which axe asks of every page.
+    titled = "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>A page</title>{}</head><body><main>{}</main></body></html>"
+    # A collapsed code cell whose code scrolls sideways once opened.
+    closed_cell = "<details><summary>Show code</summary><pre style='overflow-x: auto'>" + "code_" * 80 + "</pre></details>"
+    # An explorable figure (plotly's toolbar, a row of sliders) and a long code line, to print.
+    explorable = (
+        "<div class='quatbook-explorable'><div class='js-plotly-plot' style='height: 300px'>"
+        "<div class='modebar-container'>zoom</div>a figure</div>"
+        "<div class='quatbook-controls'><input type='range' aria-label='angle'></div></div>"
+        "<article><pre>" + "long_code_line_" * 20 + "</pre></article>"
+    )
+    pages = {
+        # icons
+        "icons.html": _page(css.format("theme"), icons),
+        "icons-without-css.html": _page("", icons),
+        "icons-missing-glyph.html": _page(css.format("sun-only"), icons),
+        "icons-invisible.html": _page(css.format("theme"), "<p><i class='fa-solid fa-sun' style='color: #fff'></i></p>"),
+        "fontawesome-js.html": _page(css.format("theme") + "<script src='theme/scripts/fontawesome.js'></script>", icons),
+        # search
+        "two-search-fields.html": _page(css.format("theme"), 2 * "<button class='btn search-button__button'>Search</button>"),
+        # axe
+        "axe-accessible.html": titled.format("", "<h1>Rotations</h1><p>Readable text.</p>"),
+        "axe-faint-text.html": titled.format("", "<p style='color: #aaa'>Faint text</p>"),
+        "axe-unnamed-button.html": titled.format(css.format("theme"), "<button><i class='fa-solid fa-sun'></i></button>"),
+        "axe-label-not-in-name.html": titled.format(
+            "", "<details><summary aria-label='Toggle hidden content'>Show code cell content</summary>Code</details>"),
+        "axe-scroller-in-a-closed-cell.html": titled.format("", closed_cell),
+        "axe-scroller-with-book-js.html": titled.format("<script src='quatbook.js'></script>", closed_cell),
+        # meta description
+        "no-description.html": titled.format("", "<p>Text</p>"),
+        "tex-description.html": titled.format(
+            "<meta name='description' content='The rotor \\cos\\theta + i\\sin\\theta turns the plane by an angle.'>", ""),
+        # print
+        "print-without-book-css.html": _page("", explorable),
+        "print-with-book-css.html": _page("<link rel='stylesheet' href='quatbook.css'>", explorable),
+    }
+    for name, text in pages.items():
+        (root / name).write_text(text, encoding="utf-8")
+    with LocalServer(root) as server:
+        yield server
+
+
+def test_search_check_catches_a_search_page_that_fetches_from_disk(book_build, tmp_path, offline):
+    """The built search page without search_from_disk.py's line: from disk, every excerpt fails."""
+    html = Path(book_build.html)
+    shutil.copytree(html / "_static", tmp_path / "_static", ignore=shutil.ignore_patterns("plotly"))
+    shutil.copy(html / "searchindex.js", tmp_path)
+    search = (html / "search.html").read_text(encoding="utf-8")
+    (tmp_path / "search.html").write_text(search.replace("SHOW_SEARCH_SUMMARY = false", "SHOW_SEARCH_SUMMARY"), encoding="utf-8")
+    results, errors = check_search(offline, tmp_path.as_uri() + "/", "slerp")
+    assert results > 0 and any("Failed to fetch" in e for e in errors), errors
+
+
+def test_search_check_catches_two_search_fields(broken_shell, browser):
+    controls = _problems_on(browser, broken_shell.url + "two-search-fields.html", visible_search_controls)
+    assert len(controls) == 2, controls
+
+
+@pytest.mark.parametrize(
+    "name, rule",
+    [
+        ("axe-faint-text.html", "color-contrast"),
+        ("axe-unnamed-button.html", "button-name"),
+        ("axe-label-not-in-name.html", "label-content-name-mismatch"),
+    ],
+)
+def test_axe_check_catches_what_it_should(broken_shell, browser, name, rule):
+    violations = _problems_on(browser, broken_shell.url + name, axe_violations)
+    assert [v for v in violations if f" {rule} " in v], violations
+
+
+def test_code_opened_in_a_collapsed_cell_can_be_scrolled_with_the_keyboard(broken_shell, browser):
+    """book/_static/quatbook.js makes a code block a tab stop when it turns out to scroll, once opened."""
+    def opened(page):
+        page.click("summary")
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        return axe_violations(page)
+
+    without = _problems_on(browser, broken_shell.url + "axe-scroller-in-a-closed-cell.html", opened)
+    assert [v for v in without if " scrollable-region-focusable " in v], without
+    assert _problems_on(browser, broken_shell.url + "axe-scroller-with-book-js.html", opened) == []
+
+
+def test_axe_check_passes_an_accessible_page(broken_shell, browser):
+    assert _problems_on(browser, broken_shell.url + "axe-accessible.html", axe_violations) == []
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [("no-description.html", "0 meta descriptions"), ("tex-description.html", "TeX in the description")],
+)
+def test_description_check_catches_a_missing_or_raw_description(broken_shell, browser, name, expected):
+    problems = _problems_on(browser, broken_shell.url + name, description_problems)
+    assert any(expected in p for p in problems), problems
+
+
+def test_print_check_catches_controls_on_paper(broken_shell, browser):
+    """The page without the book's style sheet prints its controls and cuts its code; with it, neither."""
+    problems = _problems_on(browser, broken_shell.url + "print-without-book-css.html", printed_page_problems)
+    assert any("slider controls" in p for p in problems) and any("toolbar" in p for p in problems), problems
+    assert any("runs off the paper" in p for p in problems), problems
+    assert _problems_on(browser, broken_shell.url + "print-with-book-css.html", printed_page_problems) == []
+
+
+def test_icon_check_passes_the_theme_icons(broken_shell, browser):
+    assert _problems_on(browser, broken_shell.url + "icons.html", icon_problems) == []
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [
+        ("icons-without-css.html", "no icon"),
+        ("icons-missing-glyph.html", "no glyph for U+F186"),
+        ("icons-invisible.html", "does not stand out"),
+        ("fontawesome-js.html", "fontawesome.js"),
+    ],
+)
+def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, name, expected):
+    problems = _problems_on(browser, broken_shell.url + name, icon_problems)
+    assert any(expected in p for p in problems), problems
 
 
 # ------------------------------------------------------- show(fig) for both readers
