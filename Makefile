@@ -18,8 +18,9 @@ browser:
 	@test -x /usr/bin/chromium || (apt-get update -qq && apt-get install -y -qq chromium)
 
 # The execution cache is keyed on the cells' code only, so a change to src/quatbook would leave
-# stale outputs behind: when the core's source changes, the cache and doctrees are dropped first.
-CORE_HASH = $(shell cat $$(find src/quatbook -name '*.py' | sort) | sha256sum | cut -c1-16)
+# stale outputs behind: when the core's source (its .py and the figures' .js) changes, the cache and
+# doctrees are dropped first.
+CORE_HASH = $(shell cat $$(find src/quatbook -name '*.py' -o -name '*.js' | sort) | sha256sum | cut -c1-16)
 
 # axe-core, the accessibility checker the browser tests load into each page, at the version
 # pinned in tests/package-lock.json (npm comes with Debian's npm package when it is missing).
