@@ -80,10 +80,12 @@ sphinx:
       tex:
         packages: {"[+]": [ams, boldsymbol]}
       # Lazy typesetting runs 2000 px ahead of the reader, and a page's opening (its text before the
-      # first section, and that section) is typeset at once: no line moves on the screen (layout shift).
+      # first section, and that section) is typeset at once, so that lines do not move on the screen
+      # as the formulas arrive (layout shift). "head" is there because MathJax 3.2.2 throws when
+      # lazyAlwaysTypeset matches no element at all (a page without sections); it holds no maths.
       options:
         lazyMargin: 2000px
-        lazyAlwaysTypeset: [".bd-article > section > :not(section)", ".bd-article > section > section:first-of-type"]
+        lazyAlwaysTypeset: [head, ".bd-article > section > :not(section)", ".bd-article > section > section:first-of-type"]
     nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
                                                  # live widgets are notebook-only (remove-cell)
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book

@@ -13,4 +13,14 @@ document.addEventListener("DOMContentLoaded", () => {
   });
   document.querySelectorAll("pre, .cell_output > .output, .pst-scrollable-table-container")
     .forEach((block) => tabStops.observe(block));
+  /* A display formula too wide for the column (on a phone) scrolls inside its MathJax container,
+     which MathJax makes later, as the formula nears the screen: its block's size changes then. */
+  const wideFormulas = new ResizeObserver((entries) => {
+    for (const { target } of entries) {
+      for (const formula of target.querySelectorAll('mjx-container[display="true"]')) {
+        formula.tabIndex = formula.scrollWidth > formula.clientWidth + 1 ? 0 : -1;
+      }
+    }
+  });
+  document.querySelectorAll("div.math, .text_latex").forEach((block) => wideFormulas.observe(block));
 });
