@@ -267,5 +267,6 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
                              "xanchor": "left", "yanchor": "bottom", "showactive": True}],
         },
     )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 40, "b": 10})
+    # Room for the tick labels (s, x (i), …, and −0.5) on a phone's narrow plot.
+    figure.update_layout(margin={"l": 45, "r": 10, "t": 40, "b": 45})
     return figure
