@@ -636,6 +636,16 @@ def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
     assert '"__DATA__"' in html  # text that looks like a placeholder stays text
 
 
+def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():
+    from quatbook.interactive import PLOTLY_JSON_LIMIT, show
+    from quatbook.plots.rotation import half_angle_figure
+
+    figure = half_angle_figure()
+    assert len(figure.to_json()) > PLOTLY_JSON_LIMIT  # 361 steps of plotly's own slider
+    bundle = show(figure)._repr_mimebundle_()
+    assert set(bundle) == {"text/html"}
+
+
 def test_show_rejects_what_is_not_a_plotly_figure():
     from quatbook.interactive import show
 

@@ -104,6 +104,10 @@ class PlotlyHTML:
       (e.g. Colab) gets plotly.js from its CDN as a last resort; in the book
       that branch never runs, and the browser tests check that no request
       leaves the machine.
+
+    A figure whose plotly JSON would pass :data:`PLOTLY_JSON_LIMIT` (the book's sliders, 91 to 401
+    steps, 0.5 to 3 MB each) is offered as ``text/html`` only, which JupyterLab shows too: a saved
+    notebook, and the book's ".ipynb" download of a chapter, stays small.
     """
 
     def __init__(self, figure: go.Figure):
@@ -118,6 +122,8 @@ class PlotlyHTML:
         figure = self._figure_dict()
         html = self._html(figure)
         figure["config"] = dict(PLOTLY_CONFIG)
+        if len(json.dumps(figure, separators=(",", ":"))) > PLOTLY_JSON_LIMIT:
+            return {"text/html": html}
         return {"application/vnd.plotly.v1+json": figure, "text/html": html}
 
     def _repr_html_(self) -> str:
@@ -141,6 +147,9 @@ class PlotlyHTML:
 #: Version of the figure HTML above. The book's Sphinx extension warns about pages whose
 #: figures carry another version: their outputs come from a stale execution cache.
 FIGURE_FORMAT = 4
+
+#: The largest plotly JSON (bytes) that :class:`PlotlyHTML` offers beside its HTML.
+PLOTLY_JSON_LIMIT = 200_000
 
 #: The plotly config of every book figure: no plotly logo, no link to plotly's cloud.
 PLOTLY_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False}
