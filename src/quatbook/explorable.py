@@ -29,6 +29,8 @@ from importlib import resources
 
 import numpy as np
 
+from .interactive import _numeric
+
 #: Keys of a trace that a slider step may change (the ones :func:`slider_figure` restyles).
 STEP_KEYS = ("x", "y", "z", "text", "u", "v", "w", "i", "j", "k")
 #: The largest stored integer: numbers are quantised to 0 … LEVELS over their stream's range.
@@ -92,14 +94,6 @@ def readout_html(text: str) -> str:
 
 def _is_readout(trace: dict) -> bool:
     return trace.get("meta") == "readout"
-
-
-def _numeric(values) -> bool:
-    try:
-        array = np.asarray(values, dtype=float)
-    except (TypeError, ValueError):
-        return False
-    return array.dtype.kind == "f"
 
 
 def _scene_names(layout: dict) -> list[str]:
