@@ -7,11 +7,20 @@ STAMP  := .make
 
 .PHONY: install browser axe book test notebooks browser-test page-weight lighthouse clean
 
+# MathJax, which typesets the book's maths at build time (book/_ext/static_maths.py), runs in Node:
+# the version pinned in book/_ext/mathjax/package-lock.json (Debian's npm, with Node, when missing).
+MATHJAX_NODE := book/_ext/mathjax/node_modules/mathjax-full/package.json
+
 $(STAMP)/installed: requirements.txt pyproject.toml
 	$(PIP) install -q -r requirements.txt
 	@mkdir -p $(STAMP) && touch $@
 
-install: $(STAMP)/installed
+$(MATHJAX_NODE): book/_ext/mathjax/package.json book/_ext/mathjax/package-lock.json
+	@command -v npm >/dev/null || (apt-get update -qq && apt-get install -y -qq npm)
+	npm ci --prefix book/_ext/mathjax --ignore-scripts --no-audit --no-fund
+	@touch $@
+
+install: $(STAMP)/installed $(MATHJAX_NODE)
 
 # Debian's Chromium, driven by Playwright's Python package (its own browser download cannot work here).
 browser:
@@ -32,7 +41,8 @@ $(AXE): tests/package.json tests/package-lock.json
 
 axe: $(AXE)
 
-book: install
+# The build photographs each explorable figure for its poster picture in Chromium (book/_ext/figure_posters.py).
+book: install browser
 	@if [ "$$(cat $(STAMP)/core-hash 2>/dev/null)" != "$(CORE_HASH)" ]; then \
 		echo "src/quatbook changed since the last build: re-executing every chapter"; \
 		rm -rf _build/.jupyter_cache _build/.doctrees; fi

@@ -51,6 +51,8 @@ sphinx:
     search_from_disk: book/_ext     # search.html opened from disk: result titles, no fetch errors
     a11y_fixes: book/_ext           # hidden code cells' toggles named by their visible text (axe)
     meta_description: book/_ext     # <meta name="description"> from each page's first paragraph
+    static_maths: book/_ext         # maths typeset at build time: no MathJax script in the pages
+    figure_posters: book/_ext       # a picture of each explorable figure until plotly.js draws it, and in print
   extra_extensions:
     - sphinx_exercise
   config:
@@ -67,25 +69,10 @@ sphinx:
     html_context: {default_mode: auto}           # light/dark/auto; empty is a console error
     html_theme_options:
       navbar_persistent: []   # the theme's top bar held a second search field (the sidebar has one)
-    # MathJax 3.2.2, vendored (see its SOURCE.txt), as separate components rather than the
-    # tex-chtml.js bundle, whose 426 kB context menu the book does not need: TeX with only the
-    # packages the chapters use (a macro from any other is a TeX error, which the browser tests
-    # catch: add its package here and to the vendored copy), CommonHTML output, lazy typesetting
-    # (maths is typeset as it nears the screen: long chapters open in half the time) and hidden
-    # MathML beside each formula for screen readers.
-    mathjax_path: vendor/mathjax/startup.js
-    mathjax3_config:
-      loader:
-        load: [input/tex-base, "[tex]/ams", "[tex]/boldsymbol", output/chtml, ui/lazy, a11y/assistive-mml]
-      tex:
-        packages: {"[+]": [ams, boldsymbol]}
-      # Lazy typesetting runs 2000 px ahead of the reader, and a page's opening (its text before the
-      # first section, and that section) is typeset at once, so that lines do not move on the screen
-      # as the formulas arrive (layout shift). "head" is there because MathJax 3.2.2 throws when
-      # lazyAlwaysTypeset matches no element at all (a page without sections); it holds no maths.
-      options:
-        lazyMargin: 2000px
-        lazyAlwaysTypeset: [head, ".bd-article > section > :not(section)", ".bd-article > section > section:first-of-type"]
+    # The maths is typeset when the book is built (book/_ext/static_maths.py runs MathJax 3.2.2 in
+    # Node: TeX with the ams and boldsymbol packages, CommonHTML output, hidden MathML for screen
+    # readers), so pages load no MathJax script and their text does not move as formulas arrive.
+    html_math_renderer: static_mathjax
     nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
                                                  # live widgets are notebook-only (remove-cell)
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book

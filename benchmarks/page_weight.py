@@ -212,9 +212,9 @@ def main(argv=None) -> int:
         + f", HTML pages {page_bytes / 1e6:.2f} MB)"
     )
     plotly_js = html / "_static" / "vendor" / "plotly" / "plotly.min.js"
-    mathjax = html / "_static" / "vendor" / "mathjax"
+    mathjax = html / "_static" / "mathjax"
     if plotly_js.is_file():
-        print(f"shared plotly.js {plotly_js.stat().st_size / 1e6:.2f} MB, MathJax {folder_size(mathjax) / 1e6:.2f} MB (loaded once, cached)")
+        print(f"shared plotly.js {plotly_js.stat().st_size / 1e6:.2f} MB, MathJax's fonts {folder_size(mathjax) / 1e6:.2f} MB (a page loads those it uses; cached)")
     if missed:
         print("\nGoals missed:")
         for page, flags, problems in missed:
@@ -230,11 +230,15 @@ def main(argv=None) -> int:
 
 
 def print_lighthouse(html: Path, pages: list[str]) -> None:
-    """One Lighthouse run per page (mobile preset: a mid-range phone on a slow 4G line, simulated)."""
+    """One Lighthouse run per page (mobile preset: a mid-range phone on a slow 4G line, simulated).
+
+    The pages are served gzip-compressed, as a static host (GitHub Pages) serves them: Lighthouse
+    simulates the line from the bytes that actually arrive.
+    """
     header = f"{'Lighthouse, mobile':<44}" + "".join(f"{name:>16}" for name in LIGHTHOUSE_CATEGORIES)
     print("\n" + header)
     print("-" * len(header))
-    with LocalServer(html) as server:
+    with LocalServer(html, compress=True) as server:
         for page in pages:
             scores = lighthouse_scores(server.url + page_url_path(page))
             print(f"{page:<44}" + "".join(f"{scores[name]:>16.0f}" for name in LIGHTHOUSE_CATEGORIES))

@@ -16,6 +16,7 @@ QUATBOOK_HTML
 from __future__ import annotations
 
 import functools
+import gzip
 import http.server
 import io
 import os
@@ -132,6 +133,32 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
+class _CompressingHandler(_QuietHandler):
+    """Sends text files gzip-compressed to a browser that accepts it, as static hosts such as
+    GitHub Pages do; what Lighthouse times then matches what a reader of the published book waits for."""
+
+    COMPRESSED_TYPES = (".html", ".js", ".css", ".svg", ".json", ".txt", ".map")
+
+    def do_GET(self):  # noqa: N802 - the base class's name
+        path = Path(self.translate_path(self.path))
+        if path.is_dir():
+            path = path / "index.html"
+        if "gzip" not in self.headers.get("Accept-Encoding", "") or path.suffix not in self.COMPRESSED_TYPES or not path.is_file():
+            return super().do_GET()
+        body = _gzipped(path, path.stat().st_mtime)
+        self.send_response(200)
+        self.send_header("Content-Type", self.guess_type(str(path)))
+        self.send_header("Content-Encoding", "gzip")
+        self.send_header("Content-Length", str(len(body)))
+        self.end_headers()
+        self.wfile.write(body)
+
+
+@functools.lru_cache(maxsize=512)
+def _gzipped(path: Path, mtime: float) -> bytes:
+    return gzip.compress(path.read_bytes(), compresslevel=6)
+
+
 class _Server(http.server.ThreadingHTTPServer):
     def handle_error(self, request, client_address):
         """A page closed while it still loads (plotly.js, say) breaks its connection: not a server error."""
@@ -140,10 +167,13 @@ class _Server(http.server.ThreadingHTTPServer):
 
 
 class LocalServer:
-    """Serve a folder on 127.0.0.1 (a free port) from a daemon thread; use as a context manager."""
+    """Serve a folder on 127.0.0.1 (a free port) from a daemon thread; use as a context manager.
 
-    def __init__(self, directory: Path):
-        handler = functools.partial(_QuietHandler, directory=str(directory))
+    With ``compress=True`` text files go out gzip-compressed, as a static host sends them.
+    """
+
+    def __init__(self, directory: Path, compress: bool = False):
+        handler = functools.partial(_CompressingHandler if compress else _QuietHandler, directory=str(directory))
         self.httpd = _Server(("127.0.0.1", 0), handler)
         self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/"
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
@@ -281,7 +311,7 @@ class PageReport:
     math_rendered: int = 0
     math_errors: int = 0
     math_without_mathml: int = 0  # typeset formulas a screen reader cannot read (no hidden MathML)
-    mathjax_components: list[str] = field(default_factory=list)  # what MathJax's loader loaded
+    mathjax_in_browser: bool = False  # a MathJax script runs in the page (the book's maths is typeset at build time)
     raw_tex: list[str] = field(default_factory=list)
     figures: int = 0
     figures_drawn: int = 0
@@ -310,15 +340,13 @@ class PageReport:
         out += [f"request left the machine: {u}" for u in self.external]
         out += [f"local request failed: {u}" for u in self.failed_local]
         if self.math_rendered < self.math_elements:
-            out.append(f"MathJax rendered {self.math_rendered} of {self.math_elements} maths elements")
+            out.append(f"typeset {self.math_rendered} of {self.math_elements} maths elements (book/_ext/static_maths.py)")
         if self.math_errors:
-            out.append(f"{self.math_errors} MathJax TeX error(s) (mjx-merror)")
-        if "ui/menu" in self.mathjax_components:
-            out.append("MathJax loads its context menu (ui/menu, 426 kB): load its components without it (_config.yml)")
-        if self.math_elements and "ui/lazy" not in self.mathjax_components:
-            out.append("MathJax typesets every formula at once: load ui/lazy")
+            out.append(f"{self.math_errors} TeX error(s) (mjx-merror)")
+        if self.mathjax_in_browser:
+            out.append("the page runs MathJax in the browser: its maths is typeset at build time (book/_ext/static_maths.py)")
         if self.math_without_mathml:
-            out.append(f"{self.math_without_mathml} formula(s) without MathML for screen readers: load a11y/assistive-mml")
+            out.append(f"{self.math_without_mathml} formula(s) without MathML for screen readers (typeset.js: AssistiveMmlHandler)")
         out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
         out += [f"inline formula wider than a 390 px phone (make it display maths or split it): {w}"
                 for w in self.wide_on_phone]
@@ -378,12 +406,12 @@ _INSPECT_JS = r"""
     math_errors: article.querySelectorAll('mjx-merror').length,
     math_without_mathml: Array.from(article.querySelectorAll('mjx-container'))
         .filter(c => c.getBoundingClientRect().width > 0 && !c.querySelector('mjx-assistive-mml math')).length,
-    mathjax_components: window.MathJax && MathJax._ && MathJax._.components
-        ? Array.from(MathJax._.components.package.Package.packages.keys()) : [],
+    mathjax_in_browser: !!window.MathJax || !!document.querySelector('script[src*="mathjax" i]'),
     text: clone.textContent,
     figures: figures.length,
     figures_drawn: figures.filter(d => d._fullLayout && d.querySelector('.main-svg')).length,
     broken_images: Array.from(article.querySelectorAll('img'))
+        .filter(i => !(i.classList.contains('quatbook-poster') && i.getClientRects().length === 0))  // the other mode's, not fetched
         .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src')),
     dead_widgets: document.querySelectorAll(
         'script[type="application/vnd.jupyter.widget-view+json"], script[type="application/vnd.jupyter.widget-state+json"], .jupyter-widgets').length,
@@ -448,11 +476,20 @@ def _typeset_all_maths(page, timeout_ms: int = 20_000) -> None:
     page.evaluate("window.scrollTo(0, 0)")
 
 
+def scroll_to(locator) -> None:
+    """Scroll an element to the middle of the screen, as a link to it or a page's script would.
+
+    That also makes the browser draw the section it is in (the book's sections far from the screen
+    are skipped: content-visibility in quatbook.css); Playwright's own scrolling does not always.
+    """
+    locator.evaluate("e => e.scrollIntoView({block: 'center'})")
+
+
 def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
     """Bring every plotly figure on screen in turn, so that it draws (figures draw when near)."""
     figures = page.locator(".quatbook-plotly, .plotly-graph-div")
     for i in range(figures.count()):
-        figures.nth(i).scroll_into_view_if_needed()
+        scroll_to(figures.nth(i))
         try:
             page.wait_for_function(
                 """(i) => { const d = document.querySelectorAll('.quatbook-plotly, .plotly-graph-div')[i];
@@ -543,7 +580,7 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict, reachabl
     if info["steps"] < 2:
         problems.append("fewer than two steps")
     slider = page.locator(f"#{info['id']}")
-    slider.scroll_into_view_if_needed()
+    scroll_to(slider)
     page.wait_for_function(
         "(f) => { const d = document.querySelector(`[data-quatbook-plot=\"${f}\"]`); return d.hasAttribute('data-quatbook-drawn') || d.hasAttribute('data-quatbook-error'); }",
         arg=figure_index, timeout=15_000,
@@ -588,7 +625,7 @@ def press_buttons(page, figure_index: int, buttons: list[dict], reachable: set[s
         if info["pressed"] == "true" and not info["play"]:
             continue  # the choice already shown: pressing it again changes nothing, by design
         button = box.locator(".quatbook-controls button").nth(b)
-        button.scroll_into_view_if_needed()
+        scroll_to(button)
         page.mouse.move(0, 0)
         before = _figure_pixels(page, figure_index)
         button.focus()
@@ -634,7 +671,7 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         _typeset_all_maths(page)
         _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
-        for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_components",
+        for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_in_browser",
                     "figures", "figures_drawn", "broken_images", "dead_widgets"):
             setattr(report, key, seen[key])
         report.raw_tex = sorted(set(m.group(0)[:60] for m in RAW_TEX.finditer(seen["text"])))
@@ -753,7 +790,7 @@ _FIGURE_TEXT_JS = f"""async ([glyphUnits]) => {{
   // from those units to CSS px (getScreenCTM includes the viewBox and the element's own transforms).
   const scale = e => {{ const m = e.getScreenCTM(); return Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)); }};
   const figures = [];
-  for (const img of {_ARTICLE}.querySelectorAll('.cell_output img')) {{
+  for (const img of {_ARTICLE}.querySelectorAll('.cell_output img:not(.quatbook-poster)')) {{  // a poster stands in for a live figure
     // The picture's own box: the img's box less any padding and border (the dark theme's card has some).
     const style = getComputedStyle(img), px = name => parseFloat(style[name]) || 0;
     const outer = img.getBoundingClientRect();
@@ -958,6 +995,16 @@ def _has_ink(image) -> bool:
     return ink >= 6
 
 
+def render_every_section(page) -> None:
+    """Lay out and paint the whole page at once, as a reader scrolling to each part gets it.
+
+    The book's CSS lets the browser skip the sections far from the screen (content-visibility),
+    and a skipped section has no fonts or paint to check. Scroll positions do not change.
+    """
+    page.add_style_tag(content=".bd-article section { content-visibility: visible !important; }")
+    page.evaluate("document.fonts.ready.then(() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r))))")
+
+
 def icon_problems(page) -> list[str]:
     """Every visible icon on the page that a reader would not see (empty when all show).
 
@@ -965,6 +1012,7 @@ def icon_problems(page) -> list[str]:
     """
     from PIL import Image
 
+    render_every_section(page)
     problems = [f"page loads {u} (1.5 MB; the theme's CSS draws the icons)" for u in
                 page.evaluate("performance.getEntriesByType('resource').map(r => r.name)") if "/fontawesome.js" in u]
     icons = page.evaluate(_ICONS_JS)
@@ -1019,7 +1067,8 @@ def draw_figures(page) -> None:
 
 
 def open_everything(page) -> None:
-    """What a reader can bring on screen: collapsed blocks opened, every figure drawn."""
+    """What a reader can bring on screen: every section drawn, collapsed blocks opened, every figure drawn."""
+    render_every_section(page)
     _reveal_hidden_content(page)
     draw_figures(page)
 
@@ -1082,6 +1131,11 @@ _PRINTED_JS = """(notPrinted) => {
   const figures = Array.from(document.querySelectorAll('.quatbook-plotly, .js-plotly-plot'));
   const gone = figures.filter(f => !shown(f) || f.getBoundingClientRect().height < 50).length;
   if (gone) problems.push(`${gone} of ${figures.length} figures not printed`);
+  // WebGL does not print: a 3D figure prints its poster (book/_ext/figure_posters.py).
+  for (const f of document.querySelectorAll('.quatbook-plotly[data-quatbook-bundle="gl3d"]')) {
+    const poster = Array.from(f.querySelectorAll('img.quatbook-poster')).find(shown);
+    if (!poster || !poster.complete || !poster.naturalWidth) problems.push(`a 3D figure (#${f.id}) prints no picture: WebGL does not print, its poster should`);
+  }
   for (const pre of document.querySelectorAll('article pre'))
     if (shown(pre) && pre.scrollWidth > pre.clientWidth + 1)
       problems.push(`a code line runs off the paper: ${pre.textContent.trim().split('\\n')[0].slice(0, 60)}`);

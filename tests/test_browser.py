@@ -17,15 +17,17 @@ purpose, so that a check which cannot fail would show up here.
 
 from __future__ import annotations
 
+import io
 import json
 import os
+import re
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
 import plotly.graph_objects as go
 import pytest
-import yaml
 
 from browser_support import (
     MIN_FIGURE_TEXT_PX,
@@ -48,6 +50,7 @@ from browser_support import (
     open_everything,
     page_url_path,
     printed_page_problems,
+    scroll_to,
     search_from_page,
     toc_pages,
     visible_search_controls,
@@ -102,9 +105,11 @@ def test_page_works_offline(page, site, offline):
 def test_static_figures_are_readable_on_a_phone(page, site, offline, book_build):
     """At 390 px no static figure shows text under 9 CSS px, and none is a PNG too coarse for a 2× screen."""
     figures = figures_on_a_phone(offline, site.url + page_url_path(page))
-    # The only images in a chapter's _images/ are its code cells' figures: the browser must find them all.
+    # The only images in a chapter's _images/ are its code cells' figures and, in _images/posters/, the
+    # posters of its live figures (book/_ext/figure_posters.py): the browser must find every figure.
     html = (Path(book_build.html) / page_url_path(page)).read_text(encoding="utf-8")
-    assert len(figures) == html.count('src="../_images/'), f"{page}: found {len(figures)} figures in the page"
+    static = html.count('src="../_images/') - html.count('src="../_images/posters/')
+    assert len(figures) == static, f"{page}: found {len(figures)} figures in the page"
     problems = [problem for figure in figures for problem in figure.problems()]
     assert not problems, f"{page}:\n  " + "\n  ".join(problems)
 
@@ -255,19 +260,16 @@ def test_one_search_field_on_screen(viewport, site, browser):
 
 # ------------------------------------------------------------- the checks can fail
 PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotly.min.js"
-MATHJAX = REPO / "book" / "_static" / "vendor" / "mathjax"
+sys.path.insert(0, str(REPO / "book" / "_ext"))
+import static_maths  # noqa: E402 - the book's build-time MathJax (book/_ext/static_maths.py)
 
 
-BOOK_CONFIG = yaml.safe_load((REPO / "_config.yml").read_text(encoding="utf-8"))["sphinx"]["config"]
-MATHJAX_LOAD = BOOK_CONFIG["mathjax3_config"]["loader"]["load"]
-
-
-def _mathjax_head(load: list[str] = MATHJAX_LOAD) -> str:
-    """MathJax as the book configures it (_config.yml), from the copy in ./mathjax, loading ``load``."""
-    config = BOOK_CONFIG["mathjax3_config"]
-    mathjax = dict(config, loader=dict(config["loader"], load=load))
-    script = Path(BOOK_CONFIG["mathjax_path"]).relative_to("vendor/mathjax").as_posix()
-    return f"<script>window.MathJax = {json.dumps(mathjax)};</script><script defer src='mathjax/{script}'></script>"
+def _typeset(body: str, head: str = "") -> str:
+    """A page with its maths typeset as the book's build typesets it (fonts in ./fonts)."""
+    page = _page(head, body)
+    [result] = static_maths.typeset([static_maths.formulas_of(page)])
+    css = result["css"].replace(static_maths.FONT_URL_PLACEHOLDER, "fonts")
+    return static_maths.with_typeset_maths(page, result["html"], css)
 
 
 def _page(head: str, body: str) -> str:
@@ -300,8 +302,7 @@ def broken_site(tmp_path_factory):
 
     root = tmp_path_factory.mktemp("broken-site")
     shutil.copy(PLOTLY_JS, root / "plotly.min.js")
-    shutil.copytree(MATHJAX, root / "mathjax")
-    (root / "mathjax" / "ui" / "menu.js").write_text("/* stands in for MathJax's context menu, which the book does not ship */")
+    shutil.copytree(static_maths.FONT_SOURCE, root / "fonts")
     plotly = "<script src='plotly.min.js'></script>"
     formula = "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>"
     angles = np.radians(np.arange(0, 361, 30))
@@ -315,18 +316,17 @@ def broken_site(tmp_path_factory):
         "cdn.html": _page("<script src='https://cdn.invalid/lib.js'></script>", "<p>hello</p>"),
         "font.html": _page("<link rel='stylesheet' href='https://fonts.invalid/css?family=Lato'>", "<p>hi</p>"),
         "raw-tex.html": _page("", "<p>The maths $$q p q^{-1}$$ stayed as text, and so did $\\theta$.</p>"),
-        "mathjax.html": _page(_mathjax_head(), formula),
-        "mathjax-menu.html": _page(_mathjax_head(MATHJAX_LOAD + ["ui/menu"]), formula),
-        "mathjax-eager.html": _page(_mathjax_head([c for c in MATHJAX_LOAD if c != "ui/lazy"]), formula),
-        "mathjax-no-mathml.html": _page(_mathjax_head([c for c in MATHJAX_LOAD if c != "a11y/assistive-mml"]), formula),
+        "maths.html": _typeset(formula),
+        "maths-in-browser.html": _typeset(formula, head="<script>window.MathJax = {startup: {typeset: false}};</script>"),
+        "maths-untypeset.html": _page("", formula),
+        "maths-no-mathml.html": re.sub(r"<mjx-assistive-mml.*?</mjx-assistive-mml>", "", _typeset(formula), flags=re.S),
+        "maths-tex-error.html": _typeset("<p><span class='math'>\\(\\undefinedmacro x\\)</span></p>"),
         "error.html": _page("", "<script>undefinedFunction();</script>"),
-        "wide-formula.html": _page(
-            _mathjax_head(),
+        "wide-formula.html": _typeset(
             "<p>Short: <span class='math'>\\(q\\)</span>. Too long for a phone: <span class='math'>\\("
             + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\)</span></p>",
         ),
-        "wide-display.html": _page(
-            _mathjax_head(),
+        "wide-display.html": _typeset(
             "<div class='math'>\\[" + " + ".join(f"x_{{{n}}} y_{{{n}}}" for n in range(30)) + "\\]</div>"
             "<div class='math'>\\[q p q^{-1}\\]</div>",
         ),
@@ -385,19 +385,19 @@ def test_checks_catch_raw_tex(broken_site, offline):
     assert "$$" in report.raw_tex and "$\\theta$" in report.raw_tex
 
 
-def test_vendored_mathjax_renders_offline(broken_site, offline):
-    report = check_page(offline, broken_site.url + "mathjax.html")
+def test_build_time_maths_renders_offline(broken_site, offline):
+    report = check_page(offline, broken_site.url + "maths.html")
     assert report.problems() == []
     assert report.math_elements == report.math_rendered == 1
 
 
 @pytest.mark.parametrize(
     "name, expected",
-    [("mathjax-menu.html", "context menu"), ("mathjax-eager.html", "ui/lazy"), ("mathjax-no-mathml.html", "screen readers")],
+    [("maths-in-browser.html", "MathJax in the browser"), ("maths-untypeset.html", "typeset 0 of 1"),
+     ("maths-no-mathml.html", "screen readers"), ("maths-tex-error.html", "TeX error")],
 )
-def test_checks_catch_mathjax_loaded_otherwise(broken_site, offline, name, expected):
+def test_checks_catch_maths_typeset_otherwise(broken_site, offline, name, expected):
     report = check_page(offline, broken_site.url + name)
-    assert report.math_rendered == report.math_elements == 1
     assert [p for p in report.problems() if expected in p], report.problems()
 
 
@@ -417,7 +417,7 @@ def test_checks_catch_a_layout_shift(broken_site, offline):
     report = check_page(offline, broken_site.url + "shifting.html")
     assert report.layout_shift > 0.1 and report.layout_shift_on_phone > 0.1, report
     assert any("layout shift" in p for p in report.problems())
-    calm = check_page(offline, broken_site.url + "mathjax.html")
+    calm = check_page(offline, broken_site.url + "maths.html")
     assert calm.layout_shift < 0.1
 
 
@@ -668,7 +668,7 @@ def test_the_half_angle_figure_draws_the_cores_numbers_at_each_step(site, offlin
     try:
         page.goto(site.url + "book/05-rotations.html", wait_until="load")
         box = page.locator(".quatbook-explorable").first
-        box.scroll_into_view_if_needed()
+        scroll_to(box)
         page.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-drawn')", timeout=15_000)
         for target in (0, 1, 45, 180, 359, 360):
             box.locator("input[type=range]").evaluate(
@@ -716,7 +716,7 @@ def test_figures_follow_dark_mode_and_switch_live(page, site, browser):
         assert tab.evaluate("document.documentElement.dataset.theme") == "dark"
         figures = tab.locator(".quatbook-plotly")
         for i in range(figures.count()):
-            figures.nth(i).scroll_into_view_if_needed()
+            scroll_to(figures.nth(i))
             tab.wait_for_function("(i) => document.querySelectorAll('.quatbook-plotly')[i].hasAttribute('data-quatbook-drawn')", arg=i, timeout=15_000)
         dark = tab.evaluate(look)
         assert dark, f"{page}: no figure"
@@ -733,3 +733,44 @@ def test_figures_follow_dark_mode_and_switch_live(page, site, browser):
             assert _luminance(figure["background"]) > 0.5 and _luminance(figure["font"]) < 0.2, (page, n, figure)
     finally:
         context.close()
+
+
+FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "06", "07", "08"}]
+
+_POSTERS_JS = """() => Array.from(document.querySelectorAll('.quatbook-plotly')).map(box => {
+    const shown = Array.from(box.querySelectorAll('img.quatbook-poster')).filter(i => i.getClientRects().length > 0);
+    const b = box.getBoundingClientRect(), p = shown.length ? shown[0].getBoundingClientRect() : {};
+    return {id: box.id, shown: shown.map(i => i.classList[1]), loaded: shown.every(i => i.complete && i.naturalWidth > 0),
+            fills: shown.length === 1 && Math.abs(p.width - b.width) < 1 && Math.abs(p.height - b.height) < 1,
+            drawn: box.hasAttribute('data-quatbook-drawn')};
+  })"""
+
+
+@pytest.mark.parametrize("scheme", ["light", "dark"])
+@pytest.mark.parametrize("page", FIGURE_PAGES)
+def test_figures_show_their_poster_until_plotly_draws(page, scheme, site, browser):
+    """With plotly.js held back, each figure's box shows its poster in the mode shown: loaded, filling the box, light or dark."""
+    from PIL import Image, ImageStat
+
+    context = OfflineContext(browser, color_scheme=scheme)
+    context.context.route("**/vendor/plotly/**", lambda route: route.abort())  # the newest route is tried first
+    try:
+        tab = context.context.new_page()
+        tab.goto(site.url + page_url_path(page), wait_until="load")
+        boxes = tab.locator(".quatbook-plotly")
+        brightness = []
+        for i in range(boxes.count()):
+            scroll_to(boxes.nth(i))
+            tab.wait_for_function(
+                """(i) => Array.from(document.querySelectorAll('.quatbook-plotly')[i].querySelectorAll('img.quatbook-poster'))
+                             .some(p => p.getClientRects().length > 0 && p.complete && p.naturalWidth > 0)""", arg=i, timeout=10_000)
+            picture = Image.open(io.BytesIO(boxes.nth(i).screenshot())).convert("L")
+            brightness.append(ImageStat.Stat(picture).mean[0])
+        posters = tab.evaluate(_POSTERS_JS)
+    finally:
+        context.close()
+    assert posters, f"{page}: no figure"
+    for poster, mean in zip(posters, brightness):
+        assert poster["shown"] == [f"quatbook-poster-{scheme}"] and poster["loaded"] and poster["fills"], poster
+        assert not poster["drawn"], poster
+        assert (mean > 150) if scheme == "light" else (mean < 100), (poster["id"], scheme, mean)

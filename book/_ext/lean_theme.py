@@ -15,6 +15,12 @@ pydata-sphinx-theme (under sphinx-book-theme) puts on every page:
   is shown) for search-as-you-type, which this theme has turned off: its search field sends the
   reader to ``search.html``, which loads them itself. The template drops them from other pages.
 
+* a pass over every code block, output and table that reads its size and sets its tab stop,
+  block by block, so that the browser lays the whole page out again for each: seconds of a
+  phone's time on a chapter, while the reader cannot scroll. ``book/_static/quatbook.js`` does
+  the same job on the same blocks, reading every size before it sets any tab stop, and the
+  theme's pass is turned off at the end of each build (``without_theme_tab_stops``);
+
 and Jupyter Book adds sphinx-design's style sheet and script (62 kB) to every page: a page that
 uses none of sphinx-design's components (none does today) goes without them.
 
@@ -37,6 +43,12 @@ logger = logging.getLogger(__name__)
 THEME_CSS = Path("_static/styles/pydata-sphinx-theme.css")
 FONT_DIR = Path("_static/vendor/fontawesome/webfonts")
 SOLID = "fa-solid-900"
+
+#: The theme's script, its tab-stop pass as it starts (pydata-sphinx-theme 0.17, minified: the
+#: blocks it looks at), and what replaces that: a selector that matches nothing.
+THEME_JS = Path("_static/scripts/pydata-sphinx-theme.js")
+_THEME_TAB_STOPS = 'document.querySelectorAll(["pre",".nboutput > .output_area",".cell_output > .output",".jp-RenderedHTMLCommon",".pst-scrollable-table-container"].join(", "))'
+_NO_BLOCKS = 'document.querySelectorAll("quatbook-tab-stops-in-quatbook-js")'
 
 #: One CSS rule: its selectors and its declarations (the theme's CSS is minified, with no nesting
 #: left but @media/@supports wrappers, whose inner rules this still finds).
@@ -141,8 +153,26 @@ def trim_icons(app: Sphinx, exception) -> None:
     logger.info(f"icons: {len(points)} kept in {THEME_CSS} and {FONT_DIR / SOLID}.woff2")
 
 
+def without_theme_tab_stops(app: Sphinx, exception) -> None:
+    """Turn off the theme script's own tab-stop pass (quatbook.js makes the same tab stops).
+
+    The pass is found by the exact list of blocks it looks at, in the theme's minified script;
+    a theme whose script no longer has it is a build warning, so that a new version is looked at.
+    """
+    if exception is not None or app.builder is None or app.builder.format != "html":
+        return
+    script = Path(app.outdir) / THEME_JS
+    text = script.read_text(encoding="utf-8") if script.is_file() else ""
+    if _THEME_TAB_STOPS in text:
+        script.write_text(text.replace(_THEME_TAB_STOPS, _NO_BLOCKS), encoding="utf-8")
+    elif _NO_BLOCKS not in text:
+        logger.warning(f"{THEME_JS}: the theme's tab-stop pass was not found; check lean_theme.py and "
+                       "book/_static/quatbook.js against this version of pydata-sphinx-theme", type="lean_theme")
+
+
 def setup(app: Sphinx) -> dict:
     app.connect("builder-inited", register_filter)
     app.connect("html-page-context", without_unused_sphinx_design)
     app.connect("build-finished", trim_icons)
+    app.connect("build-finished", without_theme_tab_stops)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

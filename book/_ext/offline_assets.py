@@ -1,9 +1,9 @@
 """Sphinx extension: every asset of the HTML book is served by the book itself.
 
 A default Jupyter Book build loads MathJax, require.js and the ipywidgets
-manager from CDNs. ``_config.yml`` points MathJax at the vendored copy in
-``book/_static/vendor/mathjax`` and turns the widget scripts off. This
-extension does the rest:
+manager from CDNs. The book typesets its maths at build time instead
+(``book/_ext/static_maths.py``), and ``_config.yml`` turns the widget scripts
+off. This extension does the rest:
 
 * it tells each page that draws a plotly figure which shared plotly.js to load
   (``window.quatbookPlotlyJs``): the smallest bundle that draws the trace types of the page's

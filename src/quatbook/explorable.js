@@ -217,16 +217,18 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
       script.addEventListener("error", function () { plot.setAttribute("data-quatbook-error", "plotly.js did not load"); });
     }
 
-    // Draw when the figure nears the screen; in the book, fetch plotly.js once the page is idle.
+    // Draw when the figure nears the screen. In the book, plotly.js is downloaded (not run: running
+    // 1.2-1.8 MB of script would hold up a phone's reader) once the page has loaded.
     if (!("IntersectionObserver" in window)) { withPlotly(draw); return; }
     var watch = new IntersectionObserver(function (entries) {
       if (entries.some(function (e) { return e.isIntersecting; })) { watch.disconnect(); withPlotly(draw); }
     }, {rootMargin: "400px 0px"});
     watch.observe(plot);
-    if (window.quatbookPlotlyJs) {
-      window.addEventListener("load", function () {
-        (window.requestIdleCallback || setTimeout)(function () { withPlotly(function () {}); });
-      });
+    if (window.quatbookPlotlyJs && !window.quatbookPlotlyHinted) {
+      window.quatbookPlotlyHinted = true;
+      var hint = document.createElement("link");
+      hint.rel = "prefetch"; hint.as = "script"; hint.href = window.quatbookPlotlyJs;
+      window.addEventListener("load", function () { document.head.appendChild(hint); });
     }
   }
   return init;

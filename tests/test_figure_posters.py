@@ -1,0 +1,51 @@
+"""The posters of the explorable figures (book/_ext/figure_posters.py): where they go, how they are named.
+
+The browser tests check the built book: every figure shows its poster until it is drawn, and a
+3D figure prints it.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "book" / "_ext"))
+
+import figure_posters  # noqa: E402
+
+
+def _figure(figure_id: str, data: str) -> str:
+    return (f'<figure class="quatbook-explorable" id="{figure_id}-box"><div class="quatbook-controls"></div>'
+            f'<div id="{figure_id}" class="quatbook-plotly" data-quatbook-bundle="gl3d" style="height:450px"></div>'
+            f'<div class="quatbook-readouts"></div><script type="application/json" class="quatbook-spec">{data}</script>'
+            f'<script>quatbookExplorable(document.getElementById("{figure_id}"));</script></figure>')
+
+
+PAGE = "<p>text</p>" + _figure("fig-a", '{"steps": 1}') + "<p>more</p>" + _figure("fig-b", '{"steps": 2}')
+
+
+def test_each_figure_gets_a_light_and_a_dark_poster_inside_its_plot_box():
+    page = figure_posters.with_posters(PAGE, "../_images/posters")
+    for figure_id in ("fig-a", "fig-b"):
+        box = page.index(f'<div id="{figure_id}" class="quatbook-plotly"')
+        end = page.index("</div>", box)
+        inside = page[box:end]
+        assert inside.count("<img ") == 2, inside
+        assert 'class="quatbook-poster quatbook-poster-light" src="../_images/posters/' in inside
+        assert 'class="quatbook-poster quatbook-poster-dark" src="../_images/posters/' in inside and 'alt=""' in inside
+        assert inside.count('loading="lazy"') == 1  # the dark one: the light one also prints
+    assert page.startswith("<p>text</p>") and page.endswith("</figure>")
+
+
+def test_posters_are_added_once():
+    once = figure_posters.with_posters(PAGE, "p")
+    assert figure_posters.with_posters(once, "p") == once
+    assert figure_posters.figures_of(once) == [] and len(figure_posters.figures_of(PAGE)) == 2
+
+
+def test_a_poster_is_named_by_the_figure_and_mode_not_by_its_random_id():
+    same, other = _figure("id-1", '{"steps": 1}'), _figure("id-2", '{"steps": 1}')
+    assert figure_posters.poster_name(same, "light") == figure_posters.poster_name(other, "light")
+    assert figure_posters.poster_name(same, "light") != figure_posters.poster_name(same, "dark")
+    assert figure_posters.poster_name(same, "light") != figure_posters.poster_name(_figure("id-1", '{"steps": 2}'), "light")
