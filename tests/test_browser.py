@@ -740,19 +740,21 @@ FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "
 _POSTERS_JS = """() => Array.from(document.querySelectorAll('.quatbook-plotly')).map(box => {
     const shown = Array.from(box.querySelectorAll('img.quatbook-poster')).filter(i => i.getClientRects().length > 0);
     const b = box.getBoundingClientRect(), p = shown.length ? shown[0].getBoundingClientRect() : {};
-    return {id: box.id, shown: shown.map(i => i.classList[1]), loaded: shown.every(i => i.complete && i.naturalWidth > 0),
+    return {id: box.id, shown: shown.map(i => i.className), loaded: shown.every(i => i.complete && i.naturalWidth > 0),
             fills: shown.length === 1 && Math.abs(p.width - b.width) < 1 && Math.abs(p.height - b.height) < 1,
             drawn: box.hasAttribute('data-quatbook-drawn')};
   })"""
 
 
-@pytest.mark.parametrize("scheme", ["light", "dark"])
+@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
 @pytest.mark.parametrize("page", FIGURE_PAGES)
-def test_figures_show_their_poster_until_plotly_draws(page, scheme, site, browser):
-    """With plotly.js held back, each figure's box shows its poster in the mode shown: loaded, filling the box, light or dark."""
+def test_figures_show_their_poster_until_plotly_draws(page, screen, site, browser):
+    """With plotly.js held back, each figure's box shows its poster for the screen and mode: loaded, filling the box, light or dark."""
     from PIL import Image, ImageStat
 
-    context = OfflineContext(browser, color_scheme=scheme)
+    viewport, scheme = screen
+    layout = "narrow" if viewport["width"] <= 600 else "wide"
+    context = OfflineContext(browser, viewport=viewport, color_scheme=scheme)
     context.context.route("**/vendor/plotly/**", lambda route: route.abort())  # the newest route is tried first
     try:
         tab = context.context.new_page()
@@ -771,6 +773,7 @@ def test_figures_show_their_poster_until_plotly_draws(page, scheme, site, browse
         context.close()
     assert posters, f"{page}: no figure"
     for poster, mean in zip(posters, brightness):
-        assert poster["shown"] == [f"quatbook-poster-{scheme}"] and poster["loaded"] and poster["fills"], poster
+        assert poster["shown"] == [f"quatbook-poster quatbook-poster-{scheme} quatbook-poster-{layout}"], poster
+        assert poster["loaded"] and poster["fills"], poster
         assert not poster["drawn"], poster
         assert (mean > 150) if scheme == "light" else (mean < 100), (poster["id"], scheme, mean)

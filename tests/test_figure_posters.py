@@ -1,7 +1,7 @@
 """The posters of the explorable figures (book/_ext/figure_posters.py): where they go, how they are named.
 
-The browser tests check the built book: every figure shows its poster until it is drawn, and a
-3D figure prints it.
+The browser tests check the built book: every figure shows its poster until it is drawn, on a
+desktop and a phone, light and dark, and a 3D figure prints it.
 """
 
 from __future__ import annotations
@@ -25,16 +25,17 @@ def _figure(figure_id: str, data: str) -> str:
 PAGE = "<p>text</p>" + _figure("fig-a", '{"steps": 1}') + "<p>more</p>" + _figure("fig-b", '{"steps": 2}')
 
 
-def test_each_figure_gets_a_light_and_a_dark_poster_inside_its_plot_box():
+def test_each_figure_gets_light_and_dark_posters_for_a_desktop_and_a_phone_inside_its_plot_box():
     page = figure_posters.with_posters(PAGE, "../_images/posters")
     for figure_id in ("fig-a", "fig-b"):
         box = page.index(f'<div id="{figure_id}" class="quatbook-plotly"')
         end = page.index("</div>", box)
         inside = page[box:end]
-        assert inside.count("<img ") == 2, inside
-        assert 'class="quatbook-poster quatbook-poster-light" src="../_images/posters/' in inside
-        assert 'class="quatbook-poster quatbook-poster-dark" src="../_images/posters/' in inside and 'alt=""' in inside
-        assert inside.count('loading="lazy"') == 1  # the dark one: the light one also prints
+        assert inside.count("<img ") == 4 and inside.count('alt=""') == 4, inside
+        for screen in ("wide", "narrow"):
+            for mode in ("light", "dark"):
+                assert f'class="quatbook-poster quatbook-poster-{mode} quatbook-poster-{screen}" src="../_images/posters/' in inside
+        assert inside.count('loading="lazy"') == 3  # all but the wide light one, which also prints
     assert page.startswith("<p>text</p>") and page.endswith("</figure>")
 
 
@@ -46,6 +47,7 @@ def test_posters_are_added_once():
 
 def test_a_poster_is_named_by_the_figure_and_mode_not_by_its_random_id():
     same, other = _figure("id-1", '{"steps": 1}'), _figure("id-2", '{"steps": 1}')
-    assert figure_posters.poster_name(same, "light") == figure_posters.poster_name(other, "light")
-    assert figure_posters.poster_name(same, "light") != figure_posters.poster_name(same, "dark")
-    assert figure_posters.poster_name(same, "light") != figure_posters.poster_name(_figure("id-1", '{"steps": 2}'), "light")
+    name = figure_posters.poster_name
+    assert name(same, "wide", "light") == name(other, "wide", "light")
+    assert len({name(same, screen, mode) for screen in ("wide", "narrow") for mode in ("light", "dark")}) == 4
+    assert name(same, "wide", "light") != name(_figure("id-1", '{"steps": 2}'), "wide", "light")

@@ -2,16 +2,17 @@
 
 An explorable figure (:mod:`quatbook.explorable`) is drawn by plotly.js, which the page fetches
 and runs when the figure nears the screen. Until then its reserved box shows the poster: a
-picture of the very figure at its first step, in the reader's light or dark mode. A printed
+picture of the very figure at its first step, in the reader's light or dark mode, laid out for a
+desktop or for a phone. A printed
 page shows the poster of a 3D figure too, as WebGL drawings do not print.
 
 Posters are made at the end of each build, from the built pages: each page with a figure is
 opened in headless Chromium (the browser the tests use, through Playwright) at the book's desktop
-width, once in light and once in dark mode; every figure is drawn and its box photographed, and
-the picture saved as WebP in ``_images/posters``, named by a hash of the figure's data and mode
-(an unchanged figure is not photographed again). Both posters go into the figure's box as
-``<img>``: the light one is fetched with the page (it is also the printed one), the dark one only
-when dark mode shows it.
+width and at a phone's, in light and in dark mode; every figure is drawn and its box photographed, and
+the picture saved as WebP in ``_images/posters``, named by a hash of the figure's data, screen and
+mode (an unchanged figure is not photographed again). The four posters go into the figure's box
+as ``<img>``: the desktop light one is fetched with the page (it is also the printed one), the
+others only when the reader's screen and mode show them.
 Without Chromium the build warns, and ``-W`` makes that an error (``make book`` installs it).
 """
 
@@ -31,8 +32,10 @@ logger = logging.getLogger(__name__)
 CHROMIUM = "/usr/bin/chromium"
 POSTERS = "_images/posters"
 MODES = ("light", "dark")
-#: The book's desktop width, where a figure has its wide layout.
-VIEWPORT = {"width": 1280, "height": 900}
+#: The screens a figure is photographed on: the book's desktop width, where it has its wide
+#: layout, and a phone's, where paired scenes stack (quatbook.explorable.NARROW_PX).
+SCREENS = {"wide": {"width": 1280, "height": 900}, "narrow": {"width": 390, "height": 844}}
+POSTERS_OF_A_FIGURE = [(screen, mode) for screen in SCREENS for mode in MODES]
 WEBP_QUALITY = 80
 DRAW_TIMEOUT_MS = 60_000
 
@@ -41,11 +44,11 @@ _FIGURE = re.compile(r'<figure class="quatbook-explorable" id="(?P<id>[^"]+)-box
 _PLOT_DIV = '<div id="{id}" class="quatbook-plotly"'
 
 
-def poster_name(figure_html: str, mode: str) -> str:
-    """The poster's file name: a hash of the figure's HTML (its data and script, not its random id) and the mode."""
+def poster_name(figure_html: str, screen: str, mode: str) -> str:
+    """The poster's file name: a hash of the figure's HTML (its data and script, not its random id), the screen and the mode."""
     figure_id = _FIGURE.match(figure_html).group("id")
     digest = hashlib.sha256(figure_html.replace(figure_id, "").encode("utf-8")).hexdigest()[:16]
-    return f"{digest}-{mode}.webp"
+    return f"{digest}-{screen}-{mode}.webp"
 
 
 def figures_of(page_html: str) -> list[tuple[str, str]]:
@@ -62,21 +65,20 @@ def with_posters(page_html: str, posters_url: str) -> str:
             return html
         start = html.index(_PLOT_DIV.format(id=figure.group("id")))
         box_end = html.index("></div>", start) + 1
-        # The light poster is fetched with the page (a few kB): a printed page shows it, and a
-        # printer does not wait for a picture to load. The dark one only when dark mode shows it.
-        lazy = {"light": "", "dark": ' loading="lazy"'}
-        images = "".join(
-            f'<img class="quatbook-poster quatbook-poster-{mode}" src="{posters_url}/{poster_name(html, mode)}" '
-            f'alt=""{lazy[mode]} decoding="async">'
-            for mode in MODES
-        )
+        # The wide light poster is fetched with the page (a few kB): a printed page shows it, and a
+        # printer does not wait for a picture to load. The others only when the screen shows them.
+        images = ""
+        for screen, mode in POSTERS_OF_A_FIGURE:
+            lazy = "" if (screen, mode) == ("wide", "light") else ' loading="lazy"'
+            images += (f'<img class="quatbook-poster quatbook-poster-{mode} quatbook-poster-{screen}" '
+                       f'src="{posters_url}/{poster_name(html, screen, mode)}" alt=""{lazy} decoding="async">')
         return html[:box_end] + images + html[box_end:]
 
     return _FIGURE.sub(add, page_html)
 
 
 def photograph(pages: dict[Path, list[tuple[str, str]]], target: Path) -> int:
-    """Draw every figure of these pages in headless Chromium, light and dark; save the missing posters."""
+    """Draw every figure of these pages in headless Chromium on each screen, light and dark; save the missing posters."""
     from PIL import Image
     from playwright.sync_api import sync_playwright
 
@@ -84,12 +86,12 @@ def photograph(pages: dict[Path, list[tuple[str, str]]], target: Path) -> int:
     with sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
         try:
-            for mode in MODES:
-                context = browser.new_context(viewport=VIEWPORT, color_scheme=mode)
+            for screen, mode in POSTERS_OF_A_FIGURE:
+                context = browser.new_context(viewport=SCREENS[screen], color_scheme=mode)
                 # Nothing leaves the machine while posters are made (the book is offline anyway).
                 context.route("**/*", lambda route: route.continue_() if route.request.url.startswith("file:") else route.abort())
                 for path, figures in pages.items():
-                    wanted = [(div_id, html) for div_id, html in figures if not (target / poster_name(html, mode)).is_file()]
+                    wanted = [(div_id, html) for div_id, html in figures if not (target / poster_name(html, screen, mode)).is_file()]
                     if not wanted:
                         continue
                     page = context.new_page()
@@ -101,7 +103,7 @@ def photograph(pages: dict[Path, list[tuple[str, str]]], target: Path) -> int:
                         page.mouse.move(0, 0)  # no hover label or toolbar in the picture
                         page.wait_for_timeout(300)
                         picture = Image.open(io.BytesIO(box.screenshot(type="png")))
-                        picture.save(target / poster_name(html, mode), "WEBP", quality=WEBP_QUALITY, method=6)
+                        picture.save(target / poster_name(html, screen, mode), "WEBP", quality=WEBP_QUALITY, method=6)
                         made += 1
                     page.close()
                 context.close()
