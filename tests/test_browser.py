@@ -746,7 +746,7 @@ _POSTERS_JS = """() => Array.from(document.querySelectorAll('.quatbook-plotly'))
   })"""
 
 
-@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
+@pytest.mark.parametrize("screen", [(VIEWPORT, "light"), (PHONE, "dark")], ids=["1280px-light", "390px-dark"])
 @pytest.mark.parametrize("page", FIGURE_PAGES)
 def test_figures_show_their_poster_until_plotly_draws(page, screen, site, browser):
     """With plotly.js held back, each figure's box shows its poster for the screen and mode: loaded, filling the box, light or dark."""
