@@ -24,7 +24,6 @@ import re
 import subprocess
 import sys
 import threading
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -46,7 +45,7 @@ CHROMIUM_ARGS = [
 LOCAL_HOSTS = {"127.0.0.1"}
 VIEWPORT = {"width": 1280, "height": 900}
 
-#: TeX that MathJax should have replaced; found in a page's text it means the maths did not render.
+#: TeX that the build (book/_ext/static_maths.py) should have typeset; found in a page's text it means the maths did not render.
 RAW_TEX = re.compile(r"\$\$|\\\(|\\\)|\\\[|\\\]|\\begin\{|\$[^$\n]*\\[A-Za-z]+[^$\n]*\$")
 
 
@@ -380,7 +379,6 @@ _ARTICLE = "(document.querySelector('article.bd-article') || document.querySelec
 _READY_JS = """
 async () => {
   await document.fonts.ready;
-  if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
   const deadline = performance.now() + 10000;
   // Figures are drawn when they come near the screen: wait for those on the first screen
   // (a figure whose plotly.js failed to load is settled too: it is reported undrawn).
@@ -450,29 +448,13 @@ def _reveal_hidden_content(page) -> int:
     return page.evaluate("document.querySelectorAll('.toggle-hidden, details:not([open])').length")
 
 
-def _typeset_all_maths(page, timeout_ms: int = 20_000) -> None:
-    """Scroll through the page until MathJax (which typesets maths as it nears the screen) has done it all."""
-    deadline = time.monotonic() + timeout_ms / 1000
+def _scroll_through_page(page) -> None:
+    """Scroll through the page a screen at a time, as a reader would, and back to the top: the
+    browser draws each section it passes (content-visibility) and fetches the lazy pictures there."""
     height, step = page.evaluate("[document.body.scrollHeight, window.innerHeight]")
-    for y in range(0, height, step):  # a reader's scroll through the page: MathJax fills what it passes
+    for y in range(0, height, step):
         page.evaluate(f"window.scrollTo(0, {y})")
         page.wait_for_timeout(30)
-    while time.monotonic() < deadline:  # then whatever is still empty, one by one
-        left = page.evaluate(
-            f"""() => {{
-              // MathJax's lazy typesetting puts an empty mjx-container in place at once and fills it
-              // when it nears the screen: a formula is done when its container has a size.
-              const done = m => {{ const c = m.querySelector('mjx-container');
-                                   return c && c.getBoundingClientRect().width > 0; }};
-              const todo = Array.from({_ARTICLE}.querySelectorAll('.math'))
-                  .filter(m => m.offsetParent !== null && !done(m));
-              if (todo.length) todo[0].scrollIntoView({{block: 'start'}});
-              return todo.length;
-            }}"""
-        )
-        if not left:
-            break
-        page.wait_for_timeout(80)
     page.evaluate("window.scrollTo(0, 0)")
 
 
@@ -668,7 +650,7 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         report.layout_shift, cause = layout_shift_while_scrolling(page)  # before any click opens a block
         report.layout_shift_cause = f"{cause} at 1280 px" if report.layout_shift > LAYOUT_SHIFT_LIMIT else ""
         report.hidden_left = _reveal_hidden_content(page)
-        _typeset_all_maths(page)
+        _scroll_through_page(page)
         _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
         for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_in_browser",
@@ -725,9 +707,8 @@ _WIDE_DISPLAY_JS = f"""() => {{
 
 
 def _on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str], float, str]:
-    """The page loaded afresh at 390 px (MathJax lays out numbered equations for the width it typesets
-    at, so resizing a desktop page would not show what a phone shows): its layout shift while
-    scrolling, then (every block opened) its too-wide inline and display maths."""
+    """The page loaded afresh at 390 px, as a phone loads it: its layout shift while scrolling, then
+    (every block opened) its too-wide inline and display maths."""
     page = offline.context.new_page()
     try:
         page.set_viewport_size(PHONE)
@@ -735,7 +716,7 @@ def _on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str]
         page.evaluate(_READY_JS)
         shift, cause = layout_shift_while_scrolling(page)
         _reveal_hidden_content(page)
-        _typeset_all_maths(page)
+        _scroll_through_page(page)
         return page.evaluate(_WIDE_INLINE_JS), page.evaluate(_WIDE_DISPLAY_JS), shift, cause
     finally:
         page.close()
