@@ -51,9 +51,13 @@ def poster_name(figure_html: str, screen: str, mode: str) -> str:
     return f"{digest}-{screen}-{mode}.webp"
 
 
+def _has_posters(figure_html: str) -> bool:
+    return 'class="quatbook-poster' in figure_html
+
+
 def figures_of(page_html: str) -> list[tuple[str, str]]:
-    """(id, name stem) of each explorable figure on a page that has no poster yet."""
-    return [(m.group("id"), m.group(0)) for m in _FIGURE.finditer(page_html) if 'class="quatbook-poster' not in m.group(0)]
+    """(id, HTML) of each explorable figure on a page that has no poster yet."""
+    return [(m.group("id"), m.group(0)) for m in _FIGURE.finditer(page_html) if not _has_posters(m.group(0))]
 
 
 def with_posters(page_html: str, posters_url: str) -> str:
@@ -61,7 +65,7 @@ def with_posters(page_html: str, posters_url: str) -> str:
 
     def add(figure: re.Match) -> str:
         html = figure.group(0)
-        if 'class="quatbook-poster' in html:
+        if _has_posters(html):
             return html
         start = html.index(_PLOT_DIV.format(id=figure.group("id")))
         box_end = html.index("></div>", start) + 1
@@ -120,12 +124,13 @@ def add_posters(app: Sphinx, exception) -> None:
     """After the build: photograph the figures of every page written in it, and give them their posters."""
     if exception is not None or app.builder.format != "html":
         return
-    pages = {}
+    pages, texts = {}, {}
     for pagename in sorted(app.quatbook_poster_pages):
         path = Path(app.builder.get_outfilename(pagename))
-        figures = figures_of(path.read_text(encoding="utf-8")) if path.is_file() else []
+        text = path.read_text(encoding="utf-8") if path.is_file() else ""
+        figures = figures_of(text)
         if figures:
-            pages[path] = figures
+            pages[path], texts[path] = figures, text
     app.quatbook_poster_pages.clear()
     if not pages:
         return
@@ -138,7 +143,7 @@ def add_posters(app: Sphinx, exception) -> None:
     made = photograph(pages, target)
     for path in pages:
         posters_url = os.path.relpath(target, path.parent).replace(os.sep, "/")
-        path.write_text(with_posters(path.read_text(encoding="utf-8"), posters_url), encoding="utf-8")
+        path.write_text(with_posters(texts[path], posters_url), encoding="utf-8")
     logger.info(f"figure_posters: {sum(map(len, pages.values()))} figures on {len(pages)} pages, {made} posters made")
 
 
