@@ -4,7 +4,7 @@ author: The Understanding Quaternions team
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, README.md, .ci, tests, benchmarks, src, "**.ipynb_checkpoints", .pytest_cache, .hypothesis,
+exclude_patterns: [_build, .venv, README.md, .ci, tests, benchmarks, src, "**.ipynb_checkpoints", .pytest_cache, .hypothesis,
                    .benchmarks, .make, book/_static, book/_ext, book/_templates]
 
 execute:
@@ -26,6 +26,9 @@ repository:
   branch: main
 
 html:
+  # The published site's address (GitHub Pages of the repository above). Set it once here: the
+  # notebooks' first cell installs quatbook from <baseurl>/python/, and pages name it as canonical.
+  baseurl: https://understanding-quaternions.github.io/book/
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false

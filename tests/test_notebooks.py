@@ -1,8 +1,8 @@
 """Teacher and student notebooks: how they are made, and that every one of them runs.
 
 The notebooks are made from the chapters in ``_toc.yml`` with
-:mod:`quatbook.notebooks` (the code behind ``python -m quatbook.notebooks`` and
-the book's download links), then executed top to bottom with nbclient in a
+``book/_ext/notebook_editions.py`` (the code behind ``make notebooks`` and the
+book's download links), then executed top to bottom with nbclient in a
 fresh kernel, in an empty folder, as a downloaded notebook would be.
 
 * A teacher notebook must run without error, and each of its ``check("id", ...)``
@@ -28,9 +28,11 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
-from quatbook import notebooks
-
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "book" / "_ext"))
+import notebook_editions as notebooks  # noqa: E402  (book tooling, not part of quatbook)
+
+WHEEL = "https://example.org/book/python/quatbook-9.9.9-py3-none-any.whl"
 CHAPTERS = [p for p in notebooks.toc_sources(REPO) if notebooks.is_notebook_source(p)]
 ONLY = [w for w in os.environ.get("QUATBOOK_NOTEBOOKS", "").split(",") if w]
 
@@ -127,7 +129,7 @@ def _text(notebook) -> str:
 # ------------------------------------------------------------------ conversion
 def test_student_edition_has_no_solutions_but_keeps_the_exercise(sample):
     chapter = jupytext.read(sample)
-    student = notebooks.make_edition(chapter, "student", "https://github.com/o/r", "main")
+    student = notebooks.make_edition(chapter, "student", WHEEL, "9.9.9")
     text = _text(student)
     for leftover in ("SOLUTION", "{solution", "HTML ONLY", "BOOK ONLY"):
         assert leftover not in text
@@ -138,7 +140,7 @@ def test_student_edition_has_no_solutions_but_keeps_the_exercise(sample):
 
 
 def test_teacher_edition_has_everything_but_the_html_only_cells(sample):
-    teacher = notebooks.make_edition(jupytext.read(sample), "teacher", "https://github.com/o/r", "main")
+    teacher = notebooks.make_edition(jupytext.read(sample), "teacher", WHEEL, "9.9.9")
     text = _text(teacher)
     for kept in ("SOLUTION TEXT", "SOLUTION WORDS", "SOLUTION CODE", "SOLUTION TAGGED", "<details>"):
         assert kept in text
@@ -146,7 +148,7 @@ def test_teacher_edition_has_everything_but_the_html_only_cells(sample):
 
 
 def test_myst_becomes_markdown_that_jupyter_renders(sample):
-    text = _text(notebooks.make_edition(jupytext.read(sample), "teacher"))
+    text = _text(notebooks.make_edition(jupytext.read(sample), "teacher", WHEEL, "9.9.9"))
     assert "Equation (88) and the intro." in text
     assert "\\tag{88} $$" in text and "(eq-88)" not in text
     assert "(sec-sample)=" not in text and "{eq}" not in text and "{ref}" not in text
@@ -155,11 +157,10 @@ def test_myst_becomes_markdown_that_jupyter_renders(sample):
 
 def test_both_editions_start_with_the_setup_cell(sample):
     for edition in notebooks.EDITIONS:
-        notebook = notebooks.make_edition(jupytext.read(sample), edition, "https://github.com/o/r", "dev")
+        notebook = notebooks.make_edition(jupytext.read(sample), edition, WHEEL, "9.9.9")
         first = notebook.cells[0]
         assert first.cell_type == "code" and notebooks.SETUP_TAG in first.metadata["tags"]
-        assert 'find_spec("quatbook") is None' in first.source
-        assert "quatbook @ git+https://github.com/o/r.git@dev" in first.source
+        assert f'QUATBOOK_WHEEL = "{WHEEL}"' in first.source and 'QUATBOOK_VERSION = "9.9.9"' in first.source
         assert "%matplotlib inline" in first.source and "from quatbook.exercises import check" in first.source
         assert "ipympl" not in first.source.replace("no ipympl needed", "")
         assert notebook.metadata["kernelspec"]["name"] == "python3" and "jupytext" not in notebook.metadata
@@ -174,9 +175,14 @@ def test_cli_writes_both_notebooks_for_the_chapters_asked_for(tmp_path, capsys):
     assert notebooks.main(["--book", "/"]) == 2 and "no _toc.yml" in capsys.readouterr().err
 
 
-def test_repository_and_toc_come_from_the_config():
-    url, branch = notebooks.repository(REPO)
-    assert url.startswith("https://") and branch
+def test_site_version_and_toc_come_from_the_book(tmp_path):
+    site = notebooks.site_url(REPO)
+    assert site.startswith("https://") and site.endswith("/")
+    version = notebooks.book_version(REPO)
+    assert notebooks.wheel_url(site, version) == f"{site}python/quatbook-{version}-py3-none-any.whl"
+    (tmp_path / "_config.yml").write_text("title: no address\n")
+    with pytest.raises(ValueError, match="html.baseurl"):
+        notebooks.site_url(tmp_path)
     assert [p.name for p in notebooks.toc_sources(REPO)][0] == "intro.md"
     with pytest.raises(ValueError, match="edition"):
         notebooks.notebook_name("x.md", "parent")
@@ -206,7 +212,8 @@ RUN = [(c, e) for c in CHAPTERS for e in notebooks.EDITIONS if not ONLY or any(w
 
 @pytest.mark.parametrize("chapter, edition", RUN, ids=[f"{c.stem}-{e}" for c, e in RUN])
 def test_notebook_runs_top_to_bottom(chapter, edition, tmp_path):
-    notebook = notebooks.make_edition(jupytext.read(chapter), edition, *notebooks.repository(REPO))
+    version = notebooks.book_version(REPO)
+    notebook = notebooks.make_edition(jupytext.read(chapter), edition, notebooks.wheel_url(notebooks.site_url(REPO), version), version)
     executed = _execute(notebook, tmp_path)  # an empty folder, like a downloaded notebook
     checks = [c for c in executed.cells if c.cell_type == "code" and CHECK.search(c.source)]
     unanswered = [c for c in checks if UNANSWERED.search(c.source)]
@@ -279,7 +286,8 @@ def _fake_page(chapter: Path, hub: str):
     env = SimpleNamespace(all_docs={docname: 0}, found_docs={docname}, metadata={docname: {"kernelspec": {}}},
                           doc2path=lambda name: str(REPO / f"{name}.md"))
     config = SimpleNamespace(notebook_downloads_launch="student", notebook_downloads_site_branch="gh-pages",
-                             html_theme_options={"launch_buttons": {"notebook_interface": "jupyterlab"}})
+                             html_theme_options={"launch_buttons": {"notebook_interface": "jupyterlab"},
+                                                 "repository_url": "https://github.com/o/r"})
     app = SimpleNamespace(env=env, config=config, srcdir=str(REPO))
     buttons = [
         {"type": "group", "label": "launch-buttons", "buttons": [
@@ -308,8 +316,7 @@ def test_extension_adds_download_links_and_points_launch_buttons_at_the_notebook
     assert f'href="../notebooks/{teacher}" download' in body and f'href="../notebooks/{student}" download' in body
     launch, download = context["header_buttons"]
     urls = {b["text"]: b["url"] for b in launch["buttons"]}
-    repo_url, _ = notebooks.repository(REPO)
-    owner_repo = repo_url.split("github.com/")[-1]
+    owner_repo = "o/r"
     assert urls["Colab"] == f"https://colab.research.google.com/github/{owner_repo}/blob/gh-pages/notebooks/{student}"
     assert urls["JupyterHub"].startswith("https://hub.example.edu/hub/user-redirect/git-pull?")
     assert "branch=gh-pages" in urls["JupyterHub"] and f"notebooks/{student}" in urls["JupyterHub"]
@@ -341,23 +348,74 @@ def test_pages_without_a_notebook_get_no_links_and_no_launch_buttons():
     assert [g["label"] for g in context["header_buttons"]] == ["download-buttons"]
 
 
-def test_setup_cell_installs_quatbook_from_the_repository_when_it_is_missing(monkeypatch):
-    import importlib.util
+def _run_setup_cell(monkeypatch, installed: dict, pip_returncode: int, pip_error: str = "") -> tuple[list, str]:
+    """Run the setup cell's Python (its magics left out) with faked package versions and pip."""
+    import importlib.metadata
     import subprocess
 
+    def version(name):
+        if installed.get(name) is None:
+            raise importlib.metadata.PackageNotFoundError(name)
+        return installed[name]
+
     calls = []
-    real_find_spec = importlib.util.find_spec
-    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "quatbook" else real_find_spec(name, *a))
-    monkeypatch.setattr(subprocess, "run", lambda args, check: calls.append(args))
-    url, branch = notebooks.repository(REPO)
-    source = notebooks.setup_source(url, branch)
-    python = "\n".join(line for line in source.splitlines() if not line.startswith("%"))  # IPython magics
-    exec(compile(python, "setup-cell", "exec"), {})
-    assert calls == [[sys.executable, "-m", "pip", "install", "--quiet", f"quatbook @ git+{url}.git@{branch}"]]
-    calls.clear()
-    monkeypatch.setattr(importlib.util, "find_spec", real_find_spec)
-    exec(compile(python, "setup-cell", "exec"), {})
-    assert calls == []  # already installed: nothing to do
+
+    def pip(args, **kwargs):
+        calls.append(args)
+        if pip_returncode == 0:  # quatbook and its dependencies
+            installed.update(quatbook="9.9.9", ipywidgets=installed.get("ipywidgets") or "8.1.5")
+        return subprocess.CompletedProcess(args, pip_returncode, stdout="", stderr=pip_error)
+
+    monkeypatch.setattr(importlib.metadata, "version", version)
+    monkeypatch.setattr(subprocess, "run", pip)
+    source = notebooks.setup_source(WHEEL, "9.9.9")
+    python = "\n".join(line for line in source.splitlines() if not line.lstrip().startswith("%"))
+    python = python.replace("    import quatbook\n", "    quatbook = __import__('types').SimpleNamespace(__version__='9.9.9')\n")
+    printed = []
+    exec(compile(python, "setup-cell", "exec"), {"print": lambda *a, **k: printed.append(" ".join(map(str, a)))})
+    return calls, "\n".join(printed)
+
+
+def test_setup_cell_installs_the_books_wheel_only_when_the_kernel_lacks_that_version(monkeypatch):
+    install = [sys.executable, "-m", "pip", "install", "--quiet", WHEEL]
+    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": "8.1.0"}, 0)
+    assert calls == [install] and "quatbook 9.9.9 is ready" in printed and "reload" not in printed
+    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": "0.1.0", "ipywidgets": "8.1.0"}, 0)
+    assert calls == [install] and "is ready" in printed  # another version is replaced by the book's
+    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": "9.9.9", "ipywidgets": "8.1.0"}, 0)
+    assert calls == [] and "is ready" in printed  # already there: nothing to do
+
+
+def test_setup_cell_says_plainly_when_the_install_fails_or_a_reload_is_needed(monkeypatch):
+    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": None}, 1, "ERROR: Could not install: Network is unreachable")
+    assert "quatbook could not be installed (pip said: ERROR: Could not install: Network is unreachable)" in printed
+    assert f"pip install {WHEEL}" in printed and "is ready" not in printed
+    _, printed = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": None}, 0)
+    assert "is ready" in printed  # pip brought ipywidgets with quatbook, but the page must load its script:
+    assert "ipywidgets, which draws the sliders, was just installed: reload this page" in printed
+
+
+def test_the_wheel_is_built_from_the_books_sources_into_the_site(tmp_path):
+    """The extension's build-finished step: quatbook's wheel in <site>/python, with quatbook's modules
+    only (the book tooling stays out), rebuilt when a source changes and skipped otherwise."""
+    import zipfile
+    from types import SimpleNamespace
+
+    extension = _extension()
+    (tmp_path / "doctrees").mkdir()
+    app = SimpleNamespace(srcdir=str(REPO), outdir=str(tmp_path / "html"), doctreedir=str(tmp_path / "doctrees"),
+                          builder=SimpleNamespace(format="html"))
+    (tmp_path / "html" / "python").mkdir(parents=True)
+    (tmp_path / "html" / "python" / "quatbook-0.0.1-py3-none-any.whl").write_text("an old version")
+    extension.publish_wheel(app, None)
+    wheels = list((tmp_path / "html" / "python").iterdir())
+    assert [w.name for w in wheels] == [notebooks.wheel_name(notebooks.book_version(REPO))]
+    names = zipfile.ZipFile(wheels[0]).namelist()
+    assert "quatbook/quaternion.py" in names and "quatbook/explorable.js" in names
+    assert not [n for n in names if "notebook" in n or "__pycache__" in n]
+    built = wheels[0].stat().st_mtime_ns
+    extension.publish_wheel(app, None)
+    assert wheels[0].stat().st_mtime_ns == built  # unchanged sources: not built again
 
 
 # ------------------------------------------------------------- in the browser

@@ -2,8 +2,10 @@
 
 At build time, for every page whose source is a MyST Markdown notebook, it
 writes ``notebooks/<chapter>-teacher.ipynb`` and ``notebooks/<chapter>-student.ipynb``
-into the built site (with :mod:`quatbook.notebooks`, the same code as
-``python -m quatbook.notebooks``). Each such page gets
+into the built site (with :mod:`notebook_editions`, the same code as
+``make notebooks``), and quatbook's wheel into ``python/``, where the notebooks'
+setup cell installs it from (``html.baseurl`` in ``_config.yml`` is the site's
+address). Each chapter page gets
 
 * a box under its title with two plain download links (``<a download>``);
 * the same two entries in the theme's download menu (in place of the theme's
@@ -34,7 +36,7 @@ from urllib.parse import urlencode
 from sphinx.application import Sphinx
 from sphinx.util import logging
 
-from quatbook import notebooks
+import notebook_editions as notebooks
 
 LOGGER = logging.getLogger(__name__)
 FOLDER = "notebooks"
@@ -98,7 +100,7 @@ def add_download_links(app: Sphinx, pagename: str, templatename: str, context: d
             ]
             group["buttons"] = ours + kept
         if group.get("label") == "launch-buttons":
-            repo_url, _branch = notebooks.repository(app.srcdir)
+            repo_url = app.config.html_theme_options.get("repository_url", "")  # repository.url in _config.yml
             owner_repo = repo_url.rstrip("/").split("github.com/")[-1]
             edition = app.config.notebook_downloads_launch
             name = notebooks.notebook_name(source, edition)
@@ -124,16 +126,32 @@ def write_notebooks(app: Sphinx, exception) -> None:
     """build-finished: write both notebooks of every chapter page into <outdir>/notebooks."""
     if exception is not None or app.builder.format != "html":
         return
-    repo_url, branch = notebooks.repository(app.srcdir)
+    version = notebooks.book_version(app.srcdir)
+    wheel = notebooks.wheel_url(notebooks.site_url(app.srcdir), version)
     out = Path(app.outdir) / FOLDER
     written = set()
     for pagename in sorted(app.env.found_docs):
         source = _chapter_source(app, pagename)
         if source is not None:
-            written.update(notebooks.write_notebooks(source, out, repo_url, branch))
+            written.update(notebooks.write_notebooks(source, out, wheel, version))
     for stale in set(out.glob("*.ipynb")) - written:  # a page that is no longer a notebook
         stale.unlink()
     LOGGER.info(f"notebook_downloads: wrote {len(written)} notebooks to {out}")
+
+
+def publish_wheel(app: Sphinx, exception) -> None:
+    """build-finished: quatbook's wheel into <outdir>/python, rebuilt only when its sources changed."""
+    if exception is not None or app.builder.format != "html":
+        return
+    root, out = Path(app.srcdir), Path(app.outdir) / notebooks.WHEEL_FOLDER
+    wheel = out / notebooks.wheel_name(notebooks.book_version(root))
+    stamp = Path(app.doctreedir) / "quatbook-wheel.digest"
+    digest = notebooks.wheel_digest(root)
+    if wheel.is_file() and stamp.is_file() and stamp.read_text() == digest:
+        return
+    notebooks.build_wheel(root, out)
+    stamp.write_text(digest)
+    LOGGER.info(f"notebook_downloads: built {wheel.relative_to(app.outdir)}")
 
 
 def setup(app: Sphinx) -> dict:
@@ -141,4 +159,5 @@ def setup(app: Sphinx) -> dict:
     app.add_config_value("notebook_downloads_site_branch", "gh-pages", "html", types=[str])
     app.connect("html-page-context", add_download_links, priority=600)  # after the theme's buttons (501)
     app.connect("build-finished", write_notebooks)
+    app.connect("build-finished", publish_wheel)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,19 +1,22 @@
 """Teacher and student notebooks (.ipynb) from the book's MyST Markdown chapters.
 
-Run ``python -m quatbook.notebooks`` at the root of the book (where ``_toc.yml`` is).
-For every chapter listed in ``_toc.yml`` it writes two notebooks into
-``_build/notebooks`` (or ``--out DIR``):
+This is book tooling, not part of the ``quatbook`` package that students install.
+Run ``python book/_ext/notebook_editions.py`` at the root of the book (where
+``_toc.yml`` is), or ``make notebooks``. For every chapter listed in ``_toc.yml``
+it writes two notebooks into ``_build/notebooks`` (or ``--out DIR``):
 
 * ``<chapter>-teacher.ipynb``: every cell, the solutions included;
 * ``<chapter>-student.ipynb``: the same without the solutions. Each exercise stays
   in place, with its cell ``answer = ...  # your answer here`` and ``check(...)``.
 
-Both start with a setup cell that installs ``quatbook`` when it is missing (on
-Colab, Binder or a fresh JupyterHub, from the repository in ``_config.yml``),
-selects the inline matplotlib backend (the sliders need no ipympl) and imports
-the checker. Jupyter does not understand MyST's directives and roles, so they
-become plain Markdown: an ``{exercise}`` becomes a bold heading, a
-``{solution}`` a ``<details>`` block, ``{eq}`eq-38``` the text (38).
+Both start with a setup cell that installs the book's own ``quatbook`` when the
+kernel lacks it (on Colab, Binder or a fresh JupyterHub account): the wheel the
+build puts into the site, at ``<html.baseurl>/python/quatbook-<version>-py3-none-any.whl``,
+where ``html.baseurl`` is the site's address in ``_config.yml``. It then selects the
+inline matplotlib backend (the sliders need no ipympl) and imports the checker.
+Jupyter does not understand MyST's directives and roles, so they become plain
+Markdown: an ``{exercise}`` becomes a bold heading, a ``{solution}`` a
+``<details>`` block, ``{eq}`eq-38``` the text (38).
 
 Cells tagged ``html-slider`` are left out: they are the HTML book's kernel-free
 copies of the live sliders, which the notebook has. Cells tagged ``book-only``
@@ -29,8 +32,13 @@ from __future__ import annotations
 
 import argparse
 import copy
+import hashlib
 import re
+import shutil
+import subprocess
 import sys
+import tempfile
+import tomllib
 from pathlib import Path
 
 import jupytext
@@ -39,7 +47,7 @@ import yaml
 
 SETUP_TAG = "quatbook-setup"
 EDITIONS = ("teacher", "student")
-DEFAULT_REPOSITORY = "https://github.com/understanding-quaternions/book"
+WHEEL_FOLDER = "python"   # <site>/python/quatbook-<version>-py3-none-any.whl
 
 # An opening fence of a MyST directive: ```{name} argument  or  :::{name} argument
 _OPEN = re.compile(r"^(?P<indent> {0,3})(?P<fence>`{3,}|:{3,})\{(?P<name>[a-zA-Z0-9_:-]+)\}\s*(?P<arg>.*)$")
@@ -99,12 +107,41 @@ def toc_sources(root: Path | str) -> list[Path]:
     return sources
 
 
-def repository(root: Path | str) -> tuple[str, str]:
-    """The repository URL and branch from ``_config.yml`` (``repository.url`` and ``.branch``)."""
+def site_url(root: Path | str) -> str:
+    """The published site's address, ``html.baseurl`` in ``_config.yml``, ending in ``/``.
+
+    The notebooks' setup cell installs quatbook from there, so it is set in this one place.
+
+    Raises
+    ------
+    ValueError
+        If ``_config.yml`` has no ``html.baseurl``, or it is not an http(s) address.
+    """
     config_file = Path(root) / "_config.yml"
     config = yaml.safe_load(config_file.read_text(encoding="utf-8")) if config_file.is_file() else {}
-    repo = (config or {}).get("repository") or {}
-    return repo.get("url") or DEFAULT_REPOSITORY, repo.get("branch") or "main"
+    url = str(((config or {}).get("html") or {}).get("baseurl") or "")
+    if not re.match(r"https?://[^/\s]+", url):
+        raise ValueError(
+            f"{config_file}: html.baseurl is {url!r}; set it to the address where the built site is published "
+            "(e.g. https://<user>.github.io/<repository>/): the notebooks install quatbook from there."
+        )
+    return url.rstrip("/") + "/"
+
+
+def book_version(root: Path | str) -> str:
+    """The version of quatbook in the book's ``pyproject.toml`` (the wheel the site serves)."""
+    pyproject = tomllib.loads((Path(root) / "pyproject.toml").read_text(encoding="utf-8"))
+    return pyproject["project"]["version"]
+
+
+def wheel_name(version: str) -> str:
+    """``0.2.0`` → ``quatbook-0.2.0-py3-none-any.whl`` (quatbook is pure Python)."""
+    return f"quatbook-{version}-py3-none-any.whl"
+
+
+def wheel_url(site: str, version: str) -> str:
+    """Where the site serves the wheel of quatbook ``version``."""
+    return f"{site.rstrip('/')}/{WHEEL_FOLDER}/{wheel_name(version)}"
 
 
 def notebook_name(source: Path | str, edition: str) -> str:
@@ -138,26 +175,104 @@ def checked_exercises(source: Path | str) -> list[str]:
     return list(dict.fromkeys(found))
 
 
+# ============================================================== the wheel
+WHEEL_SOURCES = ("pyproject.toml", "README.md", "src/quatbook")
+
+
+def wheel_digest(root: Path | str) -> str:
+    """A hash of everything the wheel is built from (the package's files and pyproject.toml)."""
+    root, digest = Path(root), hashlib.sha256()
+    for name in WHEEL_SOURCES:
+        paths = [root / name] if (root / name).is_file() else sorted((root / name).rglob("*"))
+        for path in paths:
+            if path.is_file() and "__pycache__" not in path.parts:
+                digest.update(str(path.relative_to(root)).encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def build_wheel(root: Path | str, out_dir: Path | str) -> Path:
+    """Build quatbook's wheel from the book at ``root`` into ``out_dir``; return its path.
+
+    pip builds it (no network: ``--no-build-isolation`` uses the installed setuptools and
+    wheel) from a copy of the sources in a temporary folder, so nothing is written into the
+    repository. Other versions' wheels in ``out_dir`` are removed.
+
+    Raises
+    ------
+    RuntimeError
+        With pip's message, if the build fails.
+    """
+    root, out_dir = Path(root), Path(out_dir)
+    name = wheel_name(book_version(root))
+    with tempfile.TemporaryDirectory() as scratch:
+        copy_of_book = Path(scratch) / "book"
+        for source in WHEEL_SOURCES:
+            if (root / source).is_dir():
+                shutil.copytree(root / source, copy_of_book / source, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+            else:
+                (copy_of_book / source).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy2(root / source, copy_of_book / source)
+        built = Path(scratch) / "wheel"
+        pip = subprocess.run(
+            [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
+             "--wheel-dir", str(built), str(copy_of_book)],
+            capture_output=True, text=True,
+        )
+        if pip.returncode != 0 or not (built / name).is_file():
+            raise RuntimeError(f"pip could not build {name}: {(pip.stderr or pip.stdout).strip()}")
+        out_dir.mkdir(parents=True, exist_ok=True)
+        for stale in out_dir.glob("quatbook-*.whl"):
+            stale.unlink()
+        shutil.copy2(built / name, out_dir / name)
+    return out_dir / name
+
+
 # ============================================================ the setup cell
-def setup_source(repo_url: str, branch: str = "main") -> str:
-    """The first cell of every notebook: install quatbook if missing, inline plots, import the checker."""
-    base = repo_url.rstrip("/").removesuffix(".git")
-    requirement = f"quatbook @ git+{base}.git@{branch}"
-    return f'''# Run this cell first. It installs quatbook when it is missing (on Colab, Binder or a new JupyterHub).
-import importlib, importlib.util, subprocess, sys
+def setup_source(wheel: str, version: str) -> str:
+    """The first cell of every notebook: install the book's quatbook if this kernel lacks it,
+    inline plots, import the checker. Any failure is one plain message, never a traceback."""
+    return f'''# Run this cell first. If this kernel lacks quatbook {version}, the book's Python package, the cell
+# installs it from the book's site (on Colab, Binder or a new JupyterHub account), then imports it.
+QUATBOOK_VERSION = "{version}"
+QUATBOOK_WHEEL = "{wheel}"
 
-if importlib.util.find_spec("quatbook") is None:
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "{requirement}"], check=True)
+import importlib, importlib.metadata, subprocess, sys
+
+def installed_version(package):
+    try:
+        return importlib.metadata.version(package)
+    except importlib.metadata.PackageNotFoundError:
+        return None
+
+had_widgets = installed_version("ipywidgets") is not None
+ready = installed_version("quatbook") == QUATBOOK_VERSION
+if not ready:
+    print(f"Installing quatbook {{QUATBOOK_VERSION}} from {{QUATBOOK_WHEEL}} ...")
+    pip = subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", QUATBOOK_WHEEL],
+                         capture_output=True, text=True)
+    import site  # on a read-only hub pip installs for the user only: make that folder importable now
+    if site.ENABLE_USER_SITE and site.getusersitepackages() not in sys.path:
+        site.addsitedir(site.getusersitepackages())
     importlib.invalidate_caches()
-if "google.colab" in sys.modules:  # Colab shows ipywidgets 8 sliders with its custom widget manager
-    from google.colab import output
-    output.enable_custom_widget_manager()
+    ready = pip.returncode == 0 and installed_version("quatbook") == QUATBOOK_VERSION
+    if not ready:
+        said = (pip.stderr or pip.stdout).strip().splitlines() or ["nothing"]
+        print(f"quatbook could not be installed (pip said: {{said[-1]}}).\\n"
+              "The cells below need it. Check that this computer can open the address above in a browser, "
+              f"or install it in a terminal with: pip install {{QUATBOOK_WHEEL}}\\n"
+              "(on a class hub, ask whoever runs it to add quatbook for everyone). Then run this cell again.")
 
-%matplotlib inline
-import quatbook
-from quatbook.exercises import check
-
-print(f"quatbook {{quatbook.__version__}} is ready. The sliders redraw with plain inline matplotlib (no ipympl needed).")'''
+if ready:
+    if "google.colab" in sys.modules:  # Colab shows ipywidgets 8 sliders with its custom widget manager
+        from google.colab import output
+        output.enable_custom_widget_manager()
+    %matplotlib inline
+    import quatbook
+    from quatbook.exercises import check
+    print(f"quatbook {{quatbook.__version__}} is ready. The sliders redraw with plain inline matplotlib (no ipympl needed).")
+    if not had_widgets and installed_version("ipywidgets"):
+        print("ipywidgets, which draws the sliders, was just installed: reload this page in the browser once "
+              "(the kernel keeps running). If the sliders still show as text, the Jupyter server needs ipywidgets too.")'''
 
 
 # ======================================================= MyST → Markdown
@@ -311,7 +426,7 @@ def _clean_metadata(notebook) -> None:
     notebook.metadata["language_info"] = {"name": "python", "pygments_lexer": "ipython3"}
 
 
-def make_edition(notebook, edition: str, repo_url: str = DEFAULT_REPOSITORY, branch: str = "main", title: str = ""):
+def make_edition(notebook, edition: str, wheel: str, version: str, title: str = ""):
     """The teacher or student notebook made from a chapter read by jupytext.
 
     Parameters
@@ -320,8 +435,9 @@ def make_edition(notebook, edition: str, repo_url: str = DEFAULT_REPOSITORY, bra
         The chapter, as ``jupytext.read("book/05-rotations.md")`` returns it.
     edition : {"teacher", "student"}
         Teachers get everything; students get no solutions.
-    repo_url, branch : str
-        Where the setup cell installs quatbook from when it is missing.
+    wheel, version : str
+        The address of quatbook's wheel (:func:`wheel_url`) and its version: the setup cell
+        installs it when the kernel does not have that version.
 
     Returns
     -------
@@ -351,7 +467,7 @@ def make_edition(notebook, edition: str, repo_url: str = DEFAULT_REPOSITORY, bra
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
         cells.append(cell)
-    setup = nbformat.v4.new_code_cell(setup_source(repo_url, branch), metadata={"tags": [SETUP_TAG]})
+    setup = nbformat.v4.new_code_cell(setup_source(wheel, version), metadata={"tags": [SETUP_TAG]})
     if edition == "student":
         note = (
             f"*Student notebook{': ' + title if title else ''}.* The solutions are not in this notebook. In each "
@@ -393,7 +509,7 @@ def expand_includes(text: str, folder: Path) -> str:
     return _INCLUDE.sub(lambda m: (folder / m["path"]).read_text(encoding="utf-8").strip("\n"), text)
 
 
-def write_notebooks(source: Path | str, out_dir: Path | str, repo_url: str = DEFAULT_REPOSITORY, branch: str = "main") -> list[Path]:
+def write_notebooks(source: Path | str, out_dir: Path | str, wheel: str, version: str) -> list[Path]:
     """Write ``<chapter>-teacher.ipynb`` and ``<chapter>-student.ipynb`` for one chapter; return their paths."""
     source, out_dir = Path(source), Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -402,7 +518,7 @@ def write_notebooks(source: Path | str, out_dir: Path | str, repo_url: str = DEF
     written = []
     for edition in EDITIONS:
         path = out_dir / notebook_name(source, edition)
-        nbformat.write(make_edition(chapter, edition, repo_url, branch, title), path)
+        nbformat.write(make_edition(chapter, edition, wheel, version, title), path)
         written.append(path)
     return written
 
@@ -411,20 +527,21 @@ def build_all(root: Path | str = ".", out_dir: Path | str | None = None, only: l
     """Write both notebooks for every notebook chapter in ``_toc.yml`` (or those whose name contains one of ``only``)."""
     root = find_book_root(root)
     out_dir = Path(out_dir) if out_dir else root / "_build" / "notebooks"
-    repo_url, branch = repository(root)
+    version = book_version(root)
+    wheel = wheel_url(site_url(root), version)
     written = []
     for source in toc_sources(root):
         if not is_notebook_source(source):
             continue
         if only and not any(o in source.stem for o in only):
             continue
-        written += write_notebooks(source, out_dir, repo_url, branch)
+        written += write_notebooks(source, out_dir, wheel, version)
     return written
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m quatbook.notebooks",
+        prog="python book/_ext/notebook_editions.py",
         description="Write teacher (.ipynb with solutions) and student (.ipynb without) notebooks for every chapter in _toc.yml.",
     )
     parser.add_argument("chapters", nargs="*", help="only chapters whose file name contains one of these, e.g. 05 slerp")
