@@ -1,17 +1,35 @@
 # The two commands a fresh machine needs (see README.md):
 #   make book   installs everything, then builds the HTML book into _build/html
 #   make test   installs everything (Chromium included), then runs the whole test suite
-PYTHON ?= python3
-PIP    ?= $(PYTHON) -m pip
+#   make lab    opens the chapters in JupyterLab (they open as notebooks: jupytext)
 STAMP  := .make
 
-.PHONY: install browser axe book test notebooks browser-test page-weight lighthouse clean
+# Where the packages go: the active virtual environment (or conda environment) if there is one;
+# otherwise the project's own .venv, made here: Debian's and Ubuntu's Python refuse pip installs
+# outside one (PEP 668). Its bin/ comes first on PATH for every command below, so jupyter-book,
+# jupyter lab and the notebooks' kernels all run with the .venv's Python and its quatbook.
+ifeq ($(VIRTUAL_ENV)$(CONDA_PREFIX),)
+VENV   := .venv
+PYTHON := $(VENV)/bin/python
+export PATH := $(abspath $(VENV))/bin:$(PATH)
+export VIRTUAL_ENV := $(abspath $(VENV))
+else
+PYTHON ?= python
+endif
+PIP    := $(PYTHON) -m pip
+
+.PHONY: install browser axe book test notebooks lab browser-test page-weight lighthouse clean
+
+# python3-venv is a separate Debian package; install it when venv cannot make a pip (as root).
+.venv/pyvenv.cfg:
+	python3 -m venv .venv || \
+		(rm -rf .venv && apt-get update -qq && apt-get install -y -qq python3-venv && python3 -m venv .venv)
 
 # MathJax, which typesets the book's maths at build time (book/_ext/static_maths.py), runs in Node:
 # the version pinned in book/_ext/mathjax/package-lock.json (Debian's npm, with Node, when missing).
 MATHJAX_NODE := book/_ext/mathjax/node_modules/mathjax-full/package.json
 
-$(STAMP)/installed: requirements.txt pyproject.toml
+$(STAMP)/installed: requirements.txt pyproject.toml $(VENV:%=%/pyvenv.cfg)
 	$(PIP) install -q -r requirements.txt
 	@mkdir -p $(STAMP) && touch $@
 
@@ -51,7 +69,12 @@ book: install browser
 
 # Teacher (with solutions) and student (without) .ipynb of every chapter, into _build/notebooks
 notebooks: install
-	$(PYTHON) -m quatbook.notebooks --out _build/notebooks
+	$(PYTHON) book/_ext/notebook_editions.py --out _build/notebooks
+
+# JupyterLab on the chapters: right-click one → Open With → Jupytext Notebook. (Jupyter refuses
+# to run as root, as in a container, unless told: --allow-root then.)
+lab: install
+	jupyter lab book/ $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
 test: install browser axe
 	$(PYTHON) -m pytest

@@ -1,0 +1,122 @@
+"""The README's way to open a chapter in class: ``make lab``, then right-click a chapter →
+Open With → Jupytext Notebook, then run it.
+
+This starts JupyterLab 4 (as ``make lab`` does, on ``book/``, with a token) and drives it in
+headless Chromium, as a teacher would: open chapter 5 from the file browser's context menu, run
+all cells, and look at the page. It checks that the chapter opened as a notebook, that no cell
+showed an error, and that the live sliders drew as sliders (ipywidgets' JupyterLab extension is
+there) and redraw the figure when a value is typed into one.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import secrets
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "tests"))
+from browser_support import launch_chromium  # noqa: E402
+
+playwright_api = pytest.importorskip("playwright.sync_api")
+CHAPTER = "05-rotations.md"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def jupyterlab(tmp_path_factory):
+    """A JupyterLab server on book/, like ``make lab``; yields its address with the token."""
+    port, token = _free_port(), secrets.token_hex(16)
+    home = tmp_path_factory.mktemp("lab-home")  # no settings or workspace from an earlier session
+    env = {**os.environ, "JUPYTER_CONFIG_DIR": str(home / "config"), "JUPYTERLAB_WORKSPACES_DIR": str(home / "ws")}
+    settings = home / "config" / "lab" / "user-settings" / "@jupyterlab"
+    for extension, name, values in [
+        ("notebook-extension", "tracker", {"windowingMode": "none"}),  # every cell in the page, to be read
+        ("apputils-extension", "notification", {"fetchNews": "false"}),  # no news pop-up over the notebook
+    ]:
+        (settings / extension).mkdir(parents=True, exist_ok=True)
+        (settings / extension / f"{name}.jupyterlab-settings").write_text(json.dumps(values))
+    command = [sys.executable, "-m", "jupyterlab", "--no-browser", f"--port={port}", "--ip=127.0.0.1",
+               f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={REPO / 'book'}", "--allow-root"]
+    server = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    url = f"http://127.0.0.1:{port}/"
+    try:
+        for _ in range(120):
+            try:
+                urllib.request.urlopen(f"{url}api/status?token={token}", timeout=1)
+                break
+            except OSError:
+                if server.poll() is not None:
+                    pytest.fail(f"JupyterLab did not start:\n{server.stdout.read()[-3000:]}")
+                time.sleep(0.5)
+        else:
+            pytest.fail("JupyterLab did not answer within a minute")
+        yield f"{url}lab?token={token}"
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+
+
+def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
+    with playwright_api.sync_playwright() as playwright:
+        browser = launch_chromium(playwright)
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        try:
+            page.goto(jupyterlab)
+            chapter = page.locator(".jp-DirListing-item", has_text=CHAPTER).first
+            chapter.wait_for(timeout=60_000)
+            chapter.click(button="right")
+            page.locator(".lm-Menu-item", has_text="Open With").first.hover()
+            page.locator(".lm-Menu-item", has_text="Jupytext Notebook").first.click()
+            notebook = page.locator(".jp-NotebookPanel:visible")
+            page.wait_for_function(  # the chapter's text, as notebook cells
+                "() => document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-MarkdownCell').length > 10",
+                timeout=60_000)
+            page.wait_for_function(
+                "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')"
+                "?.getAttribute('data-status') === 'idle'", timeout=60_000)
+            page.locator(".lm-MenuBar-itemLabel", has_text="Run").click()
+            page.locator(".lm-Menu-item", has_text="Run All Cells").first.click()
+            code_cells = notebook.locator(".jp-CodeCell")
+            last = code_cells.nth(code_cells.count() - 1)
+            last.locator(".jp-InputPrompt").filter(has_text="[").wait_for(timeout=10_000)
+            page.wait_for_function(
+                "() => { const prompts = [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell .jp-InputPrompt')];"
+                " return prompts.length && prompts.every(p => /\\[\\d+\\]/.test(p.textContent)); }", timeout=240_000)
+            errors = notebook.locator('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], .jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]')
+            tracebacks = [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
+            assert tracebacks == [], tracebacks
+            sliders = notebook.locator(".widget-slider")
+            assert sliders.count() >= 2, "the live sliders did not draw (ipywidgets' JupyterLab extension?)"
+            assert "Error displaying widget" not in notebook.inner_text()
+            box = sliders.first.locator("xpath=ancestor::div[contains(@class,'jp-OutputArea-output')][1]")
+            before = box.screenshot()
+            readout = sliders.first.locator(".widget-readout")  # type a value, as the teacher's guide says
+            readout.click()
+            page.keyboard.press("Control+A")
+            page.keyboard.type("120")
+            page.keyboard.press("Enter")
+            page.wait_for_timeout(2000)
+            assert readout.inner_text().strip().startswith("120"), readout.inner_text()
+            assert box.screenshot() != before, "typing a value into the first slider did not change its figure"
+        except Exception:
+            page.screenshot(path=str(REPO / "_build" / "jupyterlab-failure.png"))
+            raise
+        finally:
+            browser.close()
