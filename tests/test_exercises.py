@@ -74,8 +74,10 @@ def test_registry_rejects_duplicates_bad_ids_and_unknown_exercises(registered):
     for bad in ("", "two words", None, "-leading"):
         with pytest.raises(ValueError, match="exercise id"):
             checker(bad)
-    with pytest.raises(ValueError, match="there is no exercise 'nope'.*test-once"):
-        check("nope", 1)
+    unknown = check("nope", 1)  # a mistyped id is feedback, not a traceback
+    assert not unknown and "there is no exercise 'nope'" in unknown.message and "test-once" in unknown.message
+    typo = check("test-onse", 1)
+    assert not typo and "did you mean 'test-once'?" in typo.message
     assert "test-once" in exercise_ids() and exercise_ids("test-on") == ["test-once"]
 
 
@@ -224,3 +226,56 @@ def test_every_exercise_in_the_book_has_a_checker():
 def test_every_chapter_has_two_checked_exercises(chapter):
     ids = set(CHECK_CALL.findall(chapter.read_text(encoding="utf-8"))) & set(exercise_ids())
     assert len(ids) >= 2, f"{chapter.name} has {len(ids)} checked exercise(s): {sorted(ids)}"
+
+
+# ------------------------------------------------------- the tolerance policy, on the real checkers
+from quatbook.exercises import ROUNDED_WITHIN, RIGHT_WITHIN, exercise_ids  # noqa: E402
+
+ROUNDED_NOTE = "Right to about 3 significant digits"
+
+
+@pytest.mark.parametrize("exercise, exact, rounded", [
+    ("complex-plane-and-rotors-2", (2 + 1j) * complex(0.5, np.sqrt(3) / 2), 0.134 + 2.232j),  # the solution's printout
+    ("quaternion-algebra-3", np.pi / 3, 1.047),
+    ("rotations-1", [np.sqrt(0.5), 0, np.sqrt(0.5), 0], [0.707, 0, 0.707, 0]),
+    ("slerp-1", [np.cos(np.pi / 12), 0, 0, np.sin(np.pi / 12)], [0.966, 0, 0, 0.259]),
+])
+def test_exact_answers_are_right_and_rounded_ones_are_accepted_with_a_nudge(exercise, exact, rounded):
+    right = check(exercise, exact)
+    assert right and ROUNDED_NOTE not in right.message
+    nudged = check(exercise, rounded)
+    assert nudged and ROUNDED_NOTE in nudged.message
+
+
+def test_the_policy_is_one_pair_of_tolerances():
+    assert RIGHT_WITHIN == 1e-9 and ROUNDED_WITHIN == 5e-3
+    assert check("quaternion-algebra-3", np.pi / 3 + 0.02).correct is False  # 2 significant digits: not yet
+
+
+def test_rotations_1_wants_a_unit_quaternion_and_diagnoses_degrees_and_order():
+    assert not check("rotations-1", [1, 0, 1, 0])  # the right direction, but not unit
+    assert "length is |q| = 1.414" in check("rotations-1", [1, 0, 1, 0]).message
+    assert "in degrees" in check("rotations-1", [np.cos(45), 0, np.sin(45), 0]).message
+    assert "scalar is written last" in check("rotations-1", [0, np.sqrt(0.5), 0, np.sqrt(0.5)]).message
+    matrix = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]  # 90° about y
+    assert check("rotations-1", matrix)
+    assert check("rotations-1", [-np.sqrt(0.5), 0, -np.sqrt(0.5), 0])  # −q
+
+
+def test_slerp_1_names_the_mistake_of_t_two_thirds_and_of_lerp():
+    two_thirds = [np.cos(np.pi / 6), 0, 0, np.sin(np.pi / 6)]  # slerp at t = 2/3: 60° about z
+    message = check("slerp-1", two_thirds).message
+    assert "1 − t" in message and "half angle" not in message
+    lerp = [1 - 1 / 3 * (1 - np.sqrt(0.5)), 0, 0, np.sqrt(0.5) / 3]
+    assert "lerp" in check("slerp-1", lerp).message
+    rounded_two_thirds = [0.866, 0, 0, 0.5]
+    assert "1 − t" in check("slerp-1", rounded_two_thirds).message  # a rounded mistake is still named
+
+
+@pytest.mark.parametrize("exercise", exercise_ids())
+@pytest.mark.parametrize("answer", [None, "0.5", float("nan"), complex(float("nan"), 1), [1, 2], [[1, 2], [3, 4]],
+                                    np.inf, True])
+def test_every_exercise_meets_odd_answers_with_a_plain_message(exercise, answer):
+    feedback = check(exercise, answer)
+    assert feedback.correct is False and feedback.message
+    assert "could not be checked" not in feedback.message, feedback.message  # an explained refusal, not a crash

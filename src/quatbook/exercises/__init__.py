@@ -36,11 +36,23 @@ Every helper takes ``mistakes=[(wrong_value, "what went wrong"), ...]`` for the
 mistakes specific to one exercise; they are compared the same way as the answer.
 An answer that cannot be read raises :class:`AnswerError`, which :func:`check`
 turns into feedback: a student's cell never stops the notebook with a traceback.
+
+**One tolerance policy** for every exercise, applied by :func:`check`. It runs the
+checker twice if need be: first with numbers compared to within :data:`RIGHT_WITHIN`
+(1e-9: round-off), then to within :data:`ROUNDED_WITHIN` (5e-3: what rounding numbers
+of size about 1 to 3 significant digits leaves, as in ``0.134 + 2.232j`` or ``1.047``
+for π/3). Right in the first run is right; right only in the second is accepted, with a
+nudge to keep more digits; otherwise the second run's diagnosis is shown, so that a
+rounded answer with a typical mistake is still recognised. Every comparison in the
+checkers reads the tolerance of the run from :func:`tolerance`.
 """
 
 from __future__ import annotations
 
 import cmath
+import contextlib
+import contextvars
+import difflib
 import importlib
 import math
 import numbers
@@ -59,8 +71,29 @@ _CHECKERS: dict[str, Callable] = {}
 _ID_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 _NOT_ANSWERED = "replace the ... with your answer, then run the cell again."
 
-#: The default tolerance of every numeric comparison.
-ATOL = 1e-6
+#: Numbers this close to the right ones are right (round-off).
+RIGHT_WITHIN = 1e-9
+#: Numbers this close are right to about 3 significant digits: accepted, with a nudge.
+ROUNDED_WITHIN = 5e-3
+_ROUNDED_NOTE = (" (Right to about 3 significant digits. Keep more digits, or an exact form such as "
+                 "np.pi / 3 or np.sqrt(2) / 2, and the answer is exact.)")
+_TOLERANCE = contextvars.ContextVar("tolerance", default=RIGHT_WITHIN)
+#: The tolerance of the helpers' comparisons outside :func:`check` (and their ``atol`` default).
+ATOL = RIGHT_WITHIN
+
+
+def tolerance() -> float:
+    """The tolerance of the current run of a checker: :data:`RIGHT_WITHIN`, then :data:`ROUNDED_WITHIN`."""
+    return _TOLERANCE.get()
+
+
+@contextlib.contextmanager
+def _compared_within(atol: float):
+    token = _TOLERANCE.set(atol)
+    try:
+        yield
+    finally:
+        _TOLERANCE.reset(token)
 
 
 # ======================================================================== registry
@@ -125,22 +158,32 @@ def exercise_ids(prefix: str = "") -> list[str]:
 
 
 def check(exercise_id: str, answer) -> Feedback:
-    """Check a student's answer to an exercise and explain the verdict.
+    """Check a student's answer to an exercise and explain the verdict, under the tolerance policy.
 
-    An unanswered exercise (``answer = ...``) and an answer that cannot be read
-    give a "not yet" :class:`Feedback`, never an exception, so that a student
-    notebook runs from top to bottom before any exercise is done.
-
-    Raises
-    ------
-    ValueError
-        If no exercise has that id (the message lists the ids that exist).
+    An unanswered exercise (``answer = ...``), an answer that cannot be read and an
+    exercise id that does not exist give a "not yet" :class:`Feedback` that says why,
+    never an exception, so that a student notebook runs from top to bottom.
     """
     _load_all()
     if exercise_id not in _CHECKERS:
-        raise ValueError(f"there is no exercise {exercise_id!r}; the exercises are: {', '.join(sorted(_CHECKERS))}.")
+        near = difflib.get_close_matches(str(exercise_id), list(_CHECKERS), n=1)
+        hint = f"did you mean {near[0]!r}?" if near else f"the exercises are: {', '.join(sorted(_CHECKERS))}."
+        return Feedback(str(exercise_id), False, f"there is no exercise {exercise_id!r}; {hint}")
     if _contains_ellipsis(answer):
         return Feedback(exercise_id, False, _NOT_ANSWERED)
+    with _compared_within(RIGHT_WITHIN):
+        verdict = _run(exercise_id, answer)
+    if verdict.correct:
+        return verdict
+    with _compared_within(ROUNDED_WITHIN):
+        rounded = _run(exercise_id, answer)
+    if rounded.correct:
+        return Feedback(exercise_id, True, rounded.message + _ROUNDED_NOTE)
+    return rounded
+
+
+def _run(exercise_id: str, answer) -> Feedback:
+    """One run of a checker, its verdict as :class:`Feedback` (an unreadable answer is a "not yet")."""
     try:
         verdict = _CHECKERS[exercise_id](answer)
     except ValueError as error:  # AnswerError, or a checker's own "this is not a quaternion" message
@@ -313,7 +356,7 @@ def as_vector_answer(answer, size: int = 3) -> np.ndarray:
     _reject_odd(answer, f"a vector of {size} numbers")
     if isinstance(answer, Quaternion) or (size == 3 and np.size(answer) == 4 and not isinstance(answer, sympy.Basic)):
         q = as_quaternion_answer(answer)
-        if size != 3 or abs(float(q.s)) > ATOL:
+        if size != 3 or abs(float(q.s)) > tolerance():
             raise AnswerError(f"your answer is a quaternion with scalar part {_num(q.s)}; the exercise asks for a vector.")
         return np.array([q.x, q.y, q.z], dtype=float)
     try:
@@ -360,12 +403,13 @@ def _close(a, b, atol: float) -> bool:
     return bool(np.allclose(a, b, rtol=0, atol=atol))
 
 
-def same_number(answer, expected, *, atol: float = ATOL, what: str = "the value", mistakes: Iterable = ()):
+def same_number(answer, expected, *, atol: float | None = None, what: str = "the value", mistakes: Iterable = ()):
     """Is the answer the real number ``expected`` (within ``atol``)?
 
     Diagnoses a wrong sign, a factor of 2 or ½ (often the half angle), and an
     angle given in degrees instead of radians or back.
     """
+    atol = tolerance() if atol is None else atol
     value = as_number_answer(answer)
     expected = float(expected)
     if _close(value, expected, atol):
@@ -400,16 +444,16 @@ def same_angle(answer, expected, *, degrees: bool = False, what: str = "the angl
     shown = _deg
 
     def same(radians):
-        return _close(value, unit(radians), ATOL * (100 if degrees else 1))
+        return _close(value, unit(radians), tolerance() * (100 if degrees else 1))
 
     if same(expected):
         return True, f"{what} is {shown(expected)}" + ("." if degrees else f" = {_num(expected)} rad.")
     message = _matches(lambda w: same(float(w)), mistakes)
     if message:
         return False, message
-    if not degrees and _close(value, math.degrees(expected), 1e-4):
+    if not degrees and _close(value, math.degrees(expected), max(1e-4, 100 * tolerance())):
         return False, f"you gave {what} in degrees ({_num(value)}); the exercise asks for radians: np.radians({_num(value)})."
-    if degrees and _close(value, expected, 1e-6) and expected != 0:
+    if degrees and _close(value, expected, tolerance()) and expected != 0:
         return False, f"you gave {what} in radians ({_num(value)}); the exercise asks for degrees: np.degrees({_num(value)})."
     shown_value = f"{_num(value)}°" if degrees else f"{_num(value)} rad = {_deg(value)}"
     if expected != 0:
@@ -424,13 +468,14 @@ def same_angle(answer, expected, *, degrees: bool = False, what: str = "the angl
     return False, f"you have {shown_value}; the exercise asks for a different angle."
 
 
-def same_complex(answer, expected, *, atol: float = ATOL, mistakes: Iterable = ()):
+def same_complex(answer, expected, *, atol: float | None = None, mistakes: Iterable = ()):
     """Is the answer the complex number ``expected``?
 
     Accepts ``complex`` (3 + 4j), ComplexNumber, a pair (a, b) or a sympy
     number. Diagnoses the conjugate, the sign, a turn by ±90° (a factor ±i) and
     swapped real and imaginary parts.
     """
+    atol = tolerance() if atol is None else atol
     z = as_complex_answer(answer)
     e = complex(expected.re, expected.im) if isinstance(expected, ComplexNumber) else complex(expected)
 
@@ -457,8 +502,9 @@ def same_complex(answer, expected, *, atol: float = ATOL, mistakes: Iterable = (
     return False, f"you have {_cplx(z)}; that is not the answer."
 
 
-def same_vector(answer, expected, *, atol: float = ATOL, what: str = "the vector", mistakes: Iterable = ()):
+def same_vector(answer, expected, *, atol: float | None = None, what: str = "the vector", mistakes: Iterable = ()):
     """Is the answer the vector ``expected`` (a pure quaternion [0, v] is accepted)? Diagnoses −v and the length."""
+    atol = tolerance() if atol is None else atol
     expected = np.asarray(expected, dtype=float)
     v = as_vector_answer(answer, expected.size)
     if _close(v, expected, atol):
@@ -501,12 +547,13 @@ def _describe(q: Quaternion) -> str:
     return f"a turn of {_deg(angle)} about {_vec(axis)}"
 
 
-def same_quaternion(answer, expected, *, atol: float = ATOL, what: str = "the quaternion", mistakes: Iterable = ()):
+def same_quaternion(answer, expected, *, atol: float | None = None, what: str = "the quaternion", mistakes: Iterable = ()):
     """Is the answer exactly the quaternion ``expected`` (the sign matters)?
 
     For algebra exercises (products, conjugates, inverses). Diagnoses −q, the
     conjugate q*, and a scalar written last.
     """
+    atol = tolerance() if atol is None else atol
     q = as_quaternion_answer(answer)
     e = expected if isinstance(expected, Quaternion) else Quaternion.from_array(expected)
     if _qclose(q, e, atol):
@@ -523,12 +570,13 @@ def same_quaternion(answer, expected, *, atol: float = ATOL, what: str = "the qu
     return False, f"you have {_quat(q)}; that is not {what}."
 
 
-def same_product(answer, a, b, *, atol: float = ATOL, mistakes: Iterable = ()):
+def same_product(answer, a, b, *, atol: float | None = None, mistakes: Iterable = ()):
     """Is the answer the Hamilton product a b (eq. 31, eq. 38)?
 
     Diagnoses b a (the product does not commute), the cross product a × b
     left out, and +a·b in place of −a·b in the scalar part.
     """
+    atol = tolerance() if atol is None else atol
     a = a if isinstance(a, Quaternion) else Quaternion.from_array(a)
     b = b if isinstance(b, Quaternion) else Quaternion.from_array(b)
     va, vb = np.asarray(a.vector, dtype=float), np.asarray(b.vector, dtype=float)
@@ -553,7 +601,7 @@ def _rotation_from_answer(answer) -> Quaternion:
     return as_quaternion_answer(answer)
 
 
-def same_rotation(answer, expected, *, atol: float = ATOL, require_unit: bool = True, mistakes: Iterable = ()):
+def same_rotation(answer, expected, *, atol: float | None = None, require_unit: bool = True, mistakes: Iterable = ()):
     """Does the answer describe the same rotation as the unit quaternion ``expected``?
 
     q and −q are both right (the double cover: −q turns the long way round to
@@ -571,11 +619,12 @@ def same_rotation(answer, expected, *, atol: float = ATOL, require_unit: bool = 
     require_unit : bool
         If True (the default), a non-unit answer is wrong, with a hint to normalise it.
     """
+    atol = tolerance() if atol is None else atol
     q = _rotation_from_answer(answer)
     e = expected if isinstance(expected, Quaternion) else Quaternion.from_array(expected)
     e = e.normalized()
     norm = float(q.norm())
-    if norm < ATOL:
+    if norm < atol:
         return False, "the zero quaternion is not a rotation; a rotation quaternion has length 1."
     unit = q / norm
     right_way = _same_turn(unit, e, atol)
@@ -629,12 +678,13 @@ def same_rotation(answer, expected, *, atol: float = ATOL, require_unit: bool = 
     return False, f"your quaternion is {_describe(unit)}; the exercise asks for {_describe(e)}." + length_note
 
 
-def same_composition(answer, first, second, *, atol: float = ATOL, mistakes: Iterable = ()):
+def same_composition(answer, first, second, *, atol: float | None = None, mistakes: Iterable = ()):
     """Is the answer the rotation "``first``, then ``second``", i.e. the product q₂ q₁?
 
     Since p′ = q₂ (q₁ p q₁⁻¹) q₂⁻¹ = (q₂q₁) p (q₂q₁)⁻¹, the rotation applied
     first stands on the right. Diagnoses q₁ q₂, the wrong order of multiplication.
     """
+    atol = tolerance() if atol is None else atol
     first = first if isinstance(first, Quaternion) else Quaternion.from_array(first)
     second = second if isinstance(second, Quaternion) else Quaternion.from_array(second)
     wrong_order = (
@@ -645,12 +695,13 @@ def same_composition(answer, first, second, *, atol: float = ATOL, mistakes: Ite
     return same_rotation(answer, second * first, atol=atol, mistakes=[*mistakes, wrong_order])
 
 
-def same_rotated_vector(answer, q, p, *, atol: float = ATOL, mistakes: Iterable = ()):
+def same_rotated_vector(answer, q, p, *, atol: float | None = None, mistakes: Iterable = ()):
     """Is the answer p′ = q p q⁻¹ (eq. 86), the vector p rotated by q?
 
     Diagnoses q⁻¹ p q (the other way), the vector part of q p (the sandwich
     without q⁻¹) and a rotation by twice the angle (q built without the half angle).
     """
+    atol = tolerance() if atol is None else atol
     q = q if isinstance(q, Quaternion) else Quaternion.from_array(q)
     p = np.asarray(p, dtype=float)
     qp = (q * Quaternion.pure(p)).vector
@@ -662,12 +713,13 @@ def same_rotated_vector(answer, q, p, *, atol: float = ATOL, mistakes: Iterable 
     return same_vector(answer, q.rotate(p), atol=atol, what="the rotated vector", mistakes=[*mistakes, *known])
 
 
-def same_slerp(answer, q1, q2, t, *, atol: float = ATOL, mistakes: Iterable = ()):
+def same_slerp(answer, q1, q2, t, *, atol: float | None = None, mistakes: Iterable = ()):
     """Is the answer the orientation slerp(q₁, q₂, t) (eq. 98), up to sign?
 
     Diagnoses the long way round (no flip of q₂ when q₁·q₂ < 0), swapped ends
     (or 1 − t), and the plain linear interpolation (lerp), which is not unit length.
     """
+    atol = tolerance() if atol is None else atol
     from ..interpolation import lerp, nlerp, slerp
 
     q1 = q1 if isinstance(q1, Quaternion) else Quaternion.from_array(q1)
@@ -792,7 +844,7 @@ def same_choice(answer, expected, *, explanations: dict | None = None):
 
 
 __all__ = [
-    "ATOL", "AnswerError", "Feedback", "check", "checker", "exercise_ids",
+    "ATOL", "RIGHT_WITHIN", "ROUNDED_WITHIN", "tolerance", "AnswerError", "Feedback", "check", "checker", "exercise_ids",
     "as_quaternion_answer", "as_number_answer", "as_complex_answer", "as_vector_answer", "as_expression_answer",
     "same_number", "same_angle", "same_complex", "same_vector", "same_quaternion", "same_product",
     "same_rotation", "same_composition", "same_rotated_vector", "same_slerp", "same_expression", "same_choice",

@@ -17,34 +17,21 @@ import sympy
 
 from .. import complex_plane as cp
 from ..quaternion import ONE, I, J, K, Quaternion
-from . import checker
-
-TOLERANCE = 1e-9
-
+from . import AnswerError, as_complex_answer, as_number_answer, as_quaternion_answer, checker
+from . import tolerance as current_tolerance
 
 # ------------------------------------------------------------------ reading answers
+# The package's readers, so that every exercise reads answers alike (NaN, None, text, shapes).
 
 def as_python_complex(answer) -> complex:
     """Read an answer as a Python complex: ComplexNumber, complex, (a, b), a real number or a sympy number.
 
     Raises
     ------
-    ValueError
-        If the answer is not a single complex number (e.g. it still holds symbols).
+    AnswerError
+        If the answer is not a single finite complex number (e.g. it still holds symbols).
     """
-    if isinstance(answer, sympy.Basic):
-        if answer.free_symbols:
-            raise ValueError(f"the answer {answer} still contains the symbols {sorted(map(str, answer.free_symbols))}.")
-        return complex(sympy.N(answer))
-    if isinstance(answer, (cp.ComplexNumber, tuple)):
-        if len(answer) != 2:
-            raise ValueError("a complex number as a tuple needs two parts, (real part, imaginary part).")
-        return complex(as_real(answer[0]), as_real(answer[1]))
-    if isinstance(answer, (numbers.Number, np.number)) and not isinstance(answer, bool):
-        return complex(answer)
-    raise ValueError(
-        f"expected a complex number (for example 3 - 2j, ComplexNumber(3, -2) or (3, -2)); got {type(answer).__name__}."
-    )
+    return as_complex_answer(answer)
 
 
 def as_real(answer) -> float:
@@ -52,52 +39,35 @@ def as_real(answer) -> float:
 
     Raises
     ------
-    ValueError
-        If the answer is not a real number.
+    AnswerError
+        If the answer is not a single finite real number.
     """
-    if isinstance(answer, sympy.Basic):
-        if answer.free_symbols:
-            raise ValueError(f"the answer {answer} still contains symbols.")
-        value = complex(sympy.N(answer))
-    elif isinstance(answer, (numbers.Number, np.number)) and not isinstance(answer, bool):
-        value = complex(answer)
-    elif isinstance(answer, np.ndarray) and answer.shape == ():
-        value = complex(answer.item())
-    else:
-        raise ValueError(f"expected a real number; got {type(answer).__name__}.")
-    if abs(value.imag) > TOLERANCE:
-        raise ValueError(f"expected a real number; got {value}.")
-    return value.real
+    if isinstance(answer, (bool, np.bool_)):
+        raise AnswerError(f"your answer is {answer}, a truth value; the exercise asks for a number.")
+    return as_number_answer(answer)
 
 
 def as_components(answer) -> np.ndarray:
     """Read an answer as the four numbers [s, x, y, z] of a quaternion.
 
-    Accepts a :class:`~quatbook.Quaternion` (numeric or with sympy numbers), a sequence or
-    array of four numbers (scalar first), sympy's ``Quaternion``, or a real number λ = [λ, 0].
+    Accepts what :func:`~quatbook.exercises.as_quaternion_answer` accepts, and a real
+    number λ, the quaternion [λ, 0].
 
     Raises
     ------
-    ValueError
+    AnswerError
         If the answer is not one quaternion.
     """
-    if isinstance(answer, Quaternion):
-        if answer.shape:
-            raise ValueError("expected one quaternion, not a batch of them.")
-        return np.array([as_real(c) for c in answer.components])
-    if type(answer).__name__ == "Quaternion" and hasattr(answer, "a"):  # sympy.algebras.quaternion.Quaternion
-        return np.array([as_real(c) for c in (answer.a, answer.b, answer.c, answer.d)])
-    if isinstance(answer, (list, tuple, np.ndarray)):
-        values = np.asarray(answer, dtype=object).ravel()
-        if values.size != 4:
-            raise ValueError(f"a quaternion has 4 components [s, x, y, z]; got {values.size}.")
-        return np.array([as_real(v) for v in values])
-    return np.array([as_real(answer), 0.0, 0.0, 0.0])
+    if isinstance(answer, (numbers.Real, np.number, sympy.Number)) and not isinstance(answer, (bool, np.bool_)):
+        return np.array([as_real(answer), 0.0, 0.0, 0.0])
+    return np.asarray(as_quaternion_answer(answer).as_array(), dtype=float)
 
 
-def close(a, b, tolerance: float = TOLERANCE) -> bool:
-    """True when two numbers or arrays agree up to round-off."""
-    return bool(np.allclose(np.asarray(a, dtype=complex), np.asarray(b, dtype=complex), atol=tolerance, rtol=tolerance))
+def close(a, b, tolerance: float | None = None) -> bool:
+    """True when two numbers or arrays agree within the tolerance of the checker's run
+    (:func:`quatbook.exercises.tolerance`)."""
+    atol = current_tolerance() if tolerance is None else tolerance
+    return bool(np.allclose(np.asarray(a, dtype=complex), np.asarray(b, dtype=complex), atol=atol, rtol=0))
 
 
 def _c(z) -> complex:

@@ -12,13 +12,11 @@ from __future__ import annotations
 import numpy as np
 import sympy
 
-from ..interpolation import make_continuous, nlerp, slerp, squad_control_points
+from ..interpolation import make_continuous, slerp, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
 from ..rotation import from_axis_angle, from_matrix, to_axis_angle, to_matrix
-from . import checker
-
-TOLERANCE = 1e-6
+from . import as_quaternion_answer, checker, same_rotation, same_slerp, tolerance
 
 
 # ------------------------------------------------------------------ reading answers
@@ -42,14 +40,14 @@ def _numbers(answer, size: int, what: str) -> np.ndarray:
 
 
 def _quaternion(answer) -> Quaternion:
-    return Quaternion.from_array(_numbers(answer, 4, "a quaternion [s, x, y, z]"))
+    return as_quaternion_answer(answer)
 
 
 def _vector(answer):
     """A 3-vector from a 3-component answer or from a pure quaternion; ``(None, why)`` if it is not pure."""
     if isinstance(answer, Quaternion) or np.size(np.asarray(answer, dtype=object)) == 4:
         q = _quaternion(answer)
-        if abs(q.s) > TOLERANCE:
+        if abs(q.s) > tolerance():
             return None, (
                 f"your answer is the quaternion {_show(q)}, with real part {q.s:+.4f}: a rotated vector "
                 "is a pure quaternion. Did you compute qp instead of the sandwich q p q⁻¹?"
@@ -63,45 +61,13 @@ def _show(q: Quaternion) -> str:
 
 
 def _same_rotation(a: Quaternion, b: Quaternion) -> bool:
-    """True when a and b are the same rotation: equal up to sign once normalised."""
-    return abs(float(a.normalized().dot(b.normalized()))) > 1 - TOLERANCE
+    """True when a and b are the same rotation: equal up to sign once normalised (within the run's tolerance)."""
+    a, b = a.normalized().as_array().astype(float), b.normalized().as_array().astype(float)
+    return _close(a, b) or _close(a, -b)
 
 
 def _close(a, b) -> bool:
-    return bool(np.allclose(a, b, atol=1e-6))
-
-
-def _diagnose_rotation(answer: Quaternion, axis, angle: float) -> str:
-    """Explain how a wrong rotation quaternion differs from the one for ``angle`` about ``axis``."""
-    if answer.norm_squared() < 1e-12:
-        return "your quaternion is zero, which is no rotation at all."
-    expected_axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    given_axis, given_angle = to_axis_angle(answer)
-    given_degrees, expected_degrees = np.degrees(given_angle), np.degrees(angle)
-    along = float(np.dot(given_axis, expected_axis))
-    if abs(abs(along) - 1) < 1e-6:
-        signed = given_degrees if along > 0 else -given_degrees
-        signed = (signed + 180) % 360 - 180
-        wanted = (expected_degrees + 180) % 360 - 180
-        if np.isclose(signed, (2 * wanted + 180) % 360 - 180, atol=1e-4):
-            return (f"your quaternion rotates by {abs(signed):.0f}°, twice the {abs(wanted):.0f}° asked for: "
-                    "did you forget the half angle? Use [cos θ/2, sin θ/2 v̂] (eq. 88).")
-        if np.isclose(signed, -wanted, atol=1e-4):
-            return (f"your quaternion turns by {abs(wanted):.0f}° the other way round: "
-                    "the sign of the vector part (or of the axis) is flipped.")
-        return (f"the axis is right, but your quaternion turns by {signed:.1f}° instead of {wanted:.0f}°. "
-                "Check cos θ/2 and sin θ/2, in radians.")
-    return (f"your quaternion turns about the axis ({given_axis[0]:.3f}, {given_axis[1]:.3f}, {given_axis[2]:.3f}), "
-            f"not about ({expected_axis[0]:.3f}, {expected_axis[1]:.3f}, {expected_axis[2]:.3f}). "
-            "The vector part must point along the (normalised) axis.")
-
-
-def _unit_note(answer: Quaternion) -> str:
-    norm = float(answer.norm())
-    if abs(norm - 1) > 1e-6:
-        return (f" Note: your quaternion has norm {norm:.4f}. It still rotates correctly in q p q⁻¹, "
-                "but a rotation quaternion is usually kept unit, so that q⁻¹ = q*.")
-    return ""
+    return bool(np.allclose(a, b, rtol=0, atol=tolerance()))
 
 
 # ------------------------------------------------------------------ rotations (chapter 5)
@@ -111,12 +77,8 @@ ROTATIONS_1 = {"axis": (0.0, 1.0, 0.0), "angle": np.pi / 2}
 
 @checker("rotations-1")
 def _rotations_1(answer):
-    q = _quaternion(answer)
-    expected = from_axis_angle(ROTATIONS_1["axis"], ROTATIONS_1["angle"])
-    if _same_rotation(q, expected):
-        sign = "" if q.dot(expected) > 0 else " (you gave −q, which is the same rotation as q)"
-        return True, f"q = [cos 45°, sin 45° j] turns by 90° about y{sign}.{_unit_note(q)}"
-    return False, _diagnose_rotation(q, ROTATIONS_1["axis"], ROTATIONS_1["angle"])
+    """A unit quaternion (or a rotation matrix) for 90° about y; q and −q are both right (eq. 88)."""
+    return same_rotation(answer, from_axis_angle(ROTATIONS_1["axis"], ROTATIONS_1["angle"]))
 
 
 #: rotations-2: p = (1, 0, 0) turned by 120° about (1, 1, 1).
@@ -170,19 +132,8 @@ SLERP_1 = {"q1": Quaternion(1.0, 0.0, 0.0, 0.0), "q2": from_axis_angle((0.0, 0.0
 
 @checker("slerp-1")
 def _slerp_1(answer):
-    q = _quaternion(answer)
-    q1, q2, t = SLERP_1["q1"], SLERP_1["q2"], SLERP_1["t"]
-    expected = slerp(q1, q2, t)
-    if _same_rotation(q, expected) and abs(float(q.norm()) - 1) < 1e-6:
-        return True, "a third of 90° is 30° about z: slerp moves at constant angular speed."
-    if _close(q.as_array(), ((1 - t) * q1 + t * q2).as_array()):
-        return False, "that is plain lerp: it leaves the unit sphere and does not turn at constant speed."
-    if _same_rotation(q, nlerp(q1, q2, t)):
-        return False, ("that is nlerp, the normalised straight line: close, but it turns by "
-                       f"{np.degrees(to_axis_angle(q)[1]):.2f}°, not 30°. Use the sine weights of eq. 98.")
-    if _same_rotation(q, expected):
-        return False, f"the right direction, but your quaternion has norm {float(q.norm()):.4f}: slerp stays on the unit sphere."
-    return False, _diagnose_rotation(q, (0.0, 0.0, 1.0), np.pi / 6)
+    """slerp(1, 90° about z, 1/3) = 30° about z (eq. 98); lerp, nlerp, swapped ends diagnosed."""
+    return same_slerp(answer, SLERP_1["q1"], SLERP_1["q2"], SLERP_1["t"])
 
 
 #: slerp-2: the halfway orientation between two quaternions whose dot product is negative.
@@ -212,7 +163,7 @@ def _slerp_3(answer):
     expected = SLERP_3["q"].log()
     if _close(q.as_array(), expected.as_array()):
         return True, "log [cos 60°, sin 60° k] = [0, (π/3) k]: the half angle, in radians, along the axis."
-    if abs(q.s) > 1e-6:
+    if abs(q.s) > tolerance():
         return False, "the logarithm of a unit quaternion is pure: its real part is ln|q| = 0 (eq. 93)."
     if _close(q.as_array(), 2 * expected.as_array()):
         return False, "that is the full rotation angle 2π/3; the logarithm holds the angle α of q = [cos α, sin α v̂], i.e. half of it."
