@@ -1,5 +1,6 @@
 # The two commands a fresh machine needs (see README.md):
-#   make book   installs everything, then builds the HTML book into _build/html
+#   make book   installs everything, then builds the HTML book into _build/html (teacher edition)
+#               and _build/student/_build/html (student edition: no solutions)
 #   make test   installs everything (Chromium included), then runs the whole test suite
 #   make lab    opens the chapters in JupyterLab (they open as notebooks: jupytext)
 STAMP  := .make
@@ -66,6 +67,7 @@ book: install browser
 		rm -rf _build/.jupyter_cache _build/.doctrees; fi
 	jupyter-book build . -W -n --keep-going
 	@echo $(CORE_HASH) > $(STAMP)/core-hash
+	$(PYTHON) book/_ext/student_edition.py   # the student edition, no solutions: _build/student/_build/html
 
 # Teacher (with solutions) and student (without) .ipynb of every chapter, into _build/notebooks
 notebooks: install

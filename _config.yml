@@ -56,6 +56,7 @@ sphinx:
     meta_description: book/_ext     # <meta name="description"> from each page's first paragraph
     static_maths: book/_ext         # maths typeset at build time: no MathJax script in the pages
     figure_posters: book/_ext       # a picture of each explorable figure until plotly.js draws it, and in print
+    student_edition: book/_ext      # quatbook_edition: student leaves the solutions out (make book builds both)
   extra_extensions:
     - sphinx_exercise
   config:

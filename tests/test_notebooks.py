@@ -325,6 +325,19 @@ def test_extension_adds_download_links_and_points_launch_buttons_at_the_notebook
     assert labels == ["download-teacher-notebook-button", "download-student-notebook-button", "download-source-button"]
 
 
+def test_the_student_edition_offers_the_student_notebook_only():
+    extension = _extension()
+    chapter = CHAPTERS[1]
+    app, docname, context = _fake_page(chapter, "https://hub.example.edu")
+    app.config.quatbook_edition = "student"
+    extension.add_download_links(app, docname, "page.html", context, None)
+    student = notebooks.notebook_name(chapter, "student")
+    assert f'href="../notebooks/{student}" download' in context["body"] and "teacher" not in context["body"]
+    launch, download = context["header_buttons"]
+    assert [b["label"] for b in download["buttons"]] == ["download-student-notebook-button"]  # no source: it has the solutions
+    assert all(student in b["url"] for b in launch["buttons"] if b["text"] in ("Colab", "JupyterHub"))
+
+
 def test_extension_writes_both_notebooks_and_removes_stale_ones(tmp_path):
     extension = _extension()
     app, docname, _context = _fake_page(CHAPTERS[1], "")

@@ -52,20 +52,33 @@ def _chapter_source(app: Sphinx, pagename: str) -> Path | None:
     return source if notebooks.is_notebook_source(source) else None
 
 
-def _links(pathto, source: Path) -> dict[str, str]:
-    return {edition: pathto(f"{FOLDER}/{notebooks.notebook_name(source, edition)}", 1) for edition in notebooks.EDITIONS}
+def _is_student_edition(app: Sphinx) -> bool:
+    return getattr(app.config, "quatbook_edition", "teacher") == "student"   # student_edition.py
+
+
+def _editions(app: Sphinx) -> tuple[str, ...]:
+    """The notebooks this edition of the book offers: both, or only the student's."""
+    return ("student",) if _is_student_edition(app) else notebooks.EDITIONS
+
+
+def _links(pathto, source: Path, editions: tuple[str, ...]) -> dict[str, str]:
+    return {edition: pathto(f"{FOLDER}/{notebooks.notebook_name(source, edition)}", 1) for edition in editions}
+
+
+_WHAT = {"teacher": "with the solutions", "student": "exercises with feedback, no solutions"}
 
 
 def _box(links: dict[str, str]) -> str:
-    teacher, student = (html.escape(links[e], quote=True) for e in notebooks.EDITIONS)
+    offered = " · ".join(
+        f'<a class="reference download notebook-download-{edition}" href="{html.escape(url, quote=True)}" download>'
+        f"{edition} notebook</a> ({_WHAT[edition]})"
+        for edition, url in links.items()
+    )
+    runs = "They run" if len(links) > 1 else "It runs"
     return (
         '<div class="notebook-downloads admonition tip"><p>'
-        "<strong>Run this chapter as a notebook:</strong> "
-        f'<a class="reference download notebook-download-teacher" href="{teacher}" download>teacher notebook</a> '
-        "(with the solutions) · "
-        f'<a class="reference download notebook-download-student" href="{student}" download>student notebook</a> '
-        "(exercises with feedback, no solutions). They run in JupyterLab, Jupyter Notebook and Colab; "
-        "the first cell installs <code>quatbook</code> when it is missing.</p></div>"
+        f"<strong>Run this chapter as a notebook:</strong> {offered}. {runs} in JupyterLab, Jupyter Notebook "
+        "and Colab; the first cell installs <code>quatbook</code> when it is missing.</p></div>"
     )
 
 
@@ -79,14 +92,17 @@ def add_download_links(app: Sphinx, pagename: str, templatename: str, context: d
         return
     if "body" not in context:
         return
-    links = _links(context["pathto"], source)
+    links = _links(context["pathto"], source, _editions(app))
     body = context["body"]
     at = body.find("</h1>")
     context["body"] = body[: at + 5] + _box(links) + body[at + 5:] if at >= 0 else _box(links) + body
 
     for group in context.get("header_buttons", []):
         if group.get("label") == "download-buttons":
-            kept = [b for b in group["buttons"] if b.get("label") != "download-notebook-button"]
+            replaced = {"download-notebook-button"}
+            if _is_student_edition(app):  # it copies no sources (they hold the solutions)
+                replaced.add("download-source-button")
+            kept = [b for b in group["buttons"] if b.get("label") not in replaced]
             ours = [
                 {
                     "type": "link",
@@ -96,13 +112,13 @@ def add_download_links(app: Sphinx, pagename: str, templatename: str, context: d
                     "icon": "fas fa-code",
                     "label": f"download-{edition}-notebook-button",
                 }
-                for edition in notebooks.EDITIONS
+                for edition in links
             ]
             group["buttons"] = ours + kept
         if group.get("label") == "launch-buttons":
             repo_url = app.config.html_theme_options.get("repository_url", "")  # repository.url in _config.yml
             owner_repo = repo_url.rstrip("/").split("github.com/")[-1]
-            edition = app.config.notebook_downloads_launch
+            edition = "student" if _is_student_edition(app) else app.config.notebook_downloads_launch
             name = notebooks.notebook_name(source, edition)
             site_branch = app.config.notebook_downloads_site_branch
             launch = app.config.html_theme_options.get("launch_buttons", {})
@@ -133,7 +149,7 @@ def write_notebooks(app: Sphinx, exception) -> None:
     for pagename in sorted(app.env.found_docs):
         source = _chapter_source(app, pagename)
         if source is not None:
-            written.update(notebooks.write_notebooks(source, out, wheel, version))
+            written.update(notebooks.write_notebooks(source, out, wheel, version, _editions(app)))
     for stale in set(out.glob("*.ipynb")) - written:  # a page that is no longer a notebook
         stale.unlink()
     LOGGER.info(f"notebook_downloads: wrote {len(written)} notebooks to {out}")

@@ -509,14 +509,16 @@ def expand_includes(text: str, folder: Path) -> str:
     return _INCLUDE.sub(lambda m: (folder / m["path"]).read_text(encoding="utf-8").strip("\n"), text)
 
 
-def write_notebooks(source: Path | str, out_dir: Path | str, wheel: str, version: str) -> list[Path]:
-    """Write ``<chapter>-teacher.ipynb`` and ``<chapter>-student.ipynb`` for one chapter; return their paths."""
+def write_notebooks(source: Path | str, out_dir: Path | str, wheel: str, version: str,
+                    editions: tuple[str, ...] = EDITIONS) -> list[Path]:
+    """Write ``<chapter>-teacher.ipynb`` and ``<chapter>-student.ipynb`` (or only the ``editions``
+    given) for one chapter; return their paths."""
     source, out_dir = Path(source), Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     chapter = jupytext.reads(expand_includes(source.read_text(encoding="utf-8"), source.parent), fmt="md:myst")
     title = _title(chapter)
     written = []
-    for edition in EDITIONS:
+    for edition in editions:
         path = out_dir / notebook_name(source, edition)
         nbformat.write(make_edition(chapter, edition, wheel, version, title), path)
         written.append(path)

@@ -1,0 +1,72 @@
+"""The student edition of the HTML book (``book/_ext/student_edition.py``): the same chapters,
+with the exercises and their checkers, and without solutions, notes for the teacher, the
+teacher's guide, teacher notebooks or the pages' sources.
+
+The build test builds the student edition next to the teacher build that the browser tests use
+(``_build/html``, built first when stale), sharing its execution cache, and compares the two.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "book" / "_ext"))
+sys.path.insert(0, str(REPO / "tests"))
+import student_edition  # noqa: E402
+from browser_support import ensure_build  # noqa: E402
+
+SOLUTION = re.compile(r'class="[^"]*\bsolution\b')
+
+
+def test_the_student_config_differs_from_the_teachers_only_where_it_must():
+    config, toc = student_edition.student_config(REPO)
+    assert config["sphinx"]["config"]["quatbook_edition"] == "student"
+    assert all(Path(p).is_absolute() for p in config["sphinx"]["local_extensions"].values())
+    assert Path(config["execute"]["cache"]) == REPO / "_build" / ".jupyter_cache"  # chapters are not run again
+    files = re.findall(r"'file': '([^']+)'", str(toc))
+    assert "book/teachers-guide" not in files and "book/05-rotations" in files
+
+
+def test_a_toc_entry_is_removed_with_its_subtree_wherever_it_is():
+    toc = {"root": "intro", "parts": [{"caption": "A", "chapters": [
+        {"file": "a", "sections": [{"file": "guide"}, {"file": "b"}]}, {"file": "guide", "sections": [{"file": "c"}]}]}]}
+    assert student_edition._without_pages(toc, ("guide",)) == {
+        "root": "intro", "parts": [{"caption": "A", "chapters": [{"file": "a", "sections": [{"file": "b"}]}]}]}
+
+
+@pytest.fixture(scope="module")
+def editions():
+    teacher = ensure_build(REPO).html
+    if teacher != REPO / "_build" / "html":
+        pytest.skip("the student edition is built from the repository's own _build (QUATBOOK_HTML points elsewhere)")
+    assert student_edition.build(REPO) == 0, "the student edition did not build without warnings"
+    return teacher, REPO / student_edition.STUDENT_FOLDER / "_build" / "html"
+
+
+def test_the_student_edition_has_the_exercises_but_no_solutions(editions):
+    teacher, student = editions
+    chapters = sorted(p.name for p in (teacher / "book").glob("0*.html"))
+    assert chapters and chapters == sorted(p.name for p in (student / "book").glob("0*.html"))
+    for name in chapters:
+        mine, theirs = (student / "book" / name).read_text(), (teacher / "book" / name).read_text()
+        assert mine.count('class="exercise') == theirs.count('class="exercise') > 0, name
+        assert SOLUTION.search(theirs) and not SOLUTION.search(mine), f"{name}: a solution is left"
+        assert "teacher-only" not in mine and "teacher notebook" not in mine and "Teacher .ipynb" not in mine, name
+        assert "_sources/" not in mine, name
+
+
+def test_the_student_edition_has_no_teacher_files_or_pages(editions):
+    teacher, student = editions
+    assert (teacher / "book" / "teachers-guide.html").is_file() and not (student / "book" / "teachers-guide.html").exists()
+    assert not (student / "_sources").exists()
+    notebooks = sorted(p.name for p in (student / "notebooks").iterdir())
+    assert notebooks and all(n.endswith("-student.ipynb") for n in notebooks)
+    assert sorted(p.name for p in (student / "python").iterdir()) == sorted(p.name for p in (teacher / "python").iterdir())
+    index_teacher, index_student = ((e / "searchindex.js").read_text() for e in (teacher, student))
+    assert "Solution to Exercise" in index_teacher and "Solution to Exercise" not in index_student
+    assert "teachers-guide" in index_teacher and "teachers-guide" not in index_student
