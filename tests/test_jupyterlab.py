@@ -1,7 +1,7 @@
 """The README's way to open a chapter in class: ``make lab``, then right-click a chapter →
 Open With → Jupytext Notebook, then run it.
 
-This starts JupyterLab 4 (as ``make lab`` does, on ``book/``, with a token) and drives it in
+This starts JupyterLab 4 (as ``make lab`` does, on a copy of ``book/``, with a token) and drives it in
 headless Chromium, as a teacher would: open chapter 5 from the file browser's context menu, run
 all cells, and look at the page. It checks that the chapter opened as a notebook, that no cell
 showed an error, and that the live sliders drew as sliders (ipywidgets' JupyterLab extension is
@@ -10,9 +10,11 @@ there) and redraw the figure when a value is typed into one.
 
 from __future__ import annotations
 
+import concurrent.futures
 import json
 import os
 import secrets
+import shutil
 import socket
 import subprocess
 import sys
@@ -41,16 +43,21 @@ def jupyterlab(tmp_path_factory):
     """A JupyterLab server on book/, like ``make lab``; yields its address with the token."""
     port, token = _free_port(), secrets.token_hex(16)
     home = tmp_path_factory.mktemp("lab-home")  # no settings or workspace from an earlier session
+    # A copy of the book: JupyterLab saves an open notebook, and jupytext would write it into the chapter.
+    shutil.copytree(REPO / "book", home / "book", ignore=shutil.ignore_patterns("_static", "_templates", "_build"))
+    for name in ("_toc.yml", "_config.yml"):
+        shutil.copy2(REPO / name, home / name)
     env = {**os.environ, "JUPYTER_CONFIG_DIR": str(home / "config"), "JUPYTERLAB_WORKSPACES_DIR": str(home / "ws")}
     settings = home / "config" / "lab" / "user-settings" / "@jupyterlab"
     for extension, name, values in [
         ("notebook-extension", "tracker", {"windowingMode": "none"}),  # every cell in the page, to be read
         ("apputils-extension", "notification", {"fetchNews": "false"}),  # no news pop-up over the notebook
+        ("docmanager-extension", "plugin", {"autosave": False}),
     ]:
         (settings / extension).mkdir(parents=True, exist_ok=True)
         (settings / extension / f"{name}.jupyterlab-settings").write_text(json.dumps(values))
     command = [sys.executable, "-m", "jupyterlab", "--no-browser", f"--port={port}", "--ip=127.0.0.1",
-               f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={REPO / 'book'}", "--allow-root"]
+               f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={home / 'book'}", "--allow-root"]
     server = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     url = f"http://127.0.0.1:{port}/"
     try:
@@ -74,6 +81,13 @@ def jupyterlab(tmp_path_factory):
 
 
 def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
+    # nbclient, run by other tests, can leave an asyncio loop behind in this thread, and Playwright's
+    # sync API refuses to run inside one: browse from a fresh thread instead.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        pool.submit(_open_run_and_move_a_slider, jupyterlab).result()
+
+
+def _open_run_and_move_a_slider(jupyterlab: str) -> None:
     with playwright_api.sync_playwright() as playwright:
         browser = launch_chromium(playwright)
         page = browser.new_page(viewport={"width": 1280, "height": 900})
