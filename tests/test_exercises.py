@@ -279,3 +279,14 @@ def test_every_exercise_meets_odd_answers_with_a_plain_message(exercise, answer)
     feedback = check(exercise, answer)
     assert feedback.correct is False and feedback.message
     assert "could not be checked" not in feedback.message, feedback.message  # an explained refusal, not a crash
+
+
+def test_part_one_checkers_add_the_general_diagnoses_to_their_own_hints():
+    turned_30 = (2 + 1j) * complex(np.sqrt(3) / 2, 0.5)  # p turned by 30° instead of 60°
+    message = check("complex-plane-and-rotors-2", turned_30).message
+    assert "right length" in message and "turned by -30°" in message and "eq. 22" in message
+    assert "the conjugate of the answer" in check("complex-numbers-1", 11 + 10j).message
+    inverse = [1 / 49, -4 / 49, -4 / 49, 4 / 49]  # q⁻¹ of eq. 59's q = [1, 4i + 4j − 4k], for quaternion-algebra-2
+    assert check("quaternion-algebra-2", inverse)
+    minus = [-c for c in inverse]  # not one of the exercise's own slips: the general diagnosis names it
+    assert "minus the answer" in check("quaternion-algebra-2", minus).message

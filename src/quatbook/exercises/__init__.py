@@ -485,21 +485,35 @@ def same_complex(answer, expected, *, atol: float | None = None, mistakes: Itera
 
     if same(e):
         return True, f"the number is {_cplx(e)}."
-    message = _matches(same, mistakes)
+    message = _matches(same, mistakes) or complex_mistake(z, e, atol)
     if message:
         return False, message
+    return False, f"you have {_cplx(z)}; that is not the answer."
+
+
+def complex_mistake(z: complex, e: complex, atol: float | None = None) -> str | None:
+    """What a wrong complex number ``z`` says about the mistake, when ``e`` is right (or None):
+    the conjugate, the sign, a factor ±i, swapped parts, or the right length in the wrong direction."""
+    atol = tolerance() if atol is None else atol
+    z, e = complex(z), complex(e)
+
+    def same(w):
+        return abs(z - w) <= atol
+
     if e != 0:
         if same(e.conjugate()):
-            return False, f"you have {_cplx(z)}, the conjugate of the answer: check the sign of the imaginary part (i² = −1)."
+            return f"you have {_cplx(z)}, the conjugate of the answer: check the sign of the imaginary part (i² = −1)."
         if same(-e):
-            return False, f"you have {_cplx(z)}: the right size, the wrong sign (a half turn away)."
+            return f"you have {_cplx(z)}: the right size, the wrong sign (a half turn away)."
         if same(1j * e) or same(-1j * e):
-            return False, f"you have {_cplx(z)}: a quarter turn (a factor ±i) away from the answer; count the powers of i again."
+            return f"you have {_cplx(z)}: a quarter turn (a factor ±i) away from the answer; count the powers of i again."
         if same(complex(e.imag, e.real)):
-            return False, f"you have {_cplx(z)}: the real and imaginary parts are swapped."
-    if abs(abs(z) - abs(e)) <= atol:
-        return False, f"you have {_cplx(z)}: the right length |z| = {_num(abs(e))}, but the wrong direction."
-    return False, f"you have {_cplx(z)}; that is not the answer."
+            return f"you have {_cplx(z)}: the real and imaginary parts are swapped."
+        if abs(abs(z) - abs(e)) <= atol:
+            turn = math.degrees(cmath.phase(z / e))
+            return (f"you have {_cplx(z)}: the right length |z| = {_num(abs(e))}, but turned by {_num(turn)}° "
+                    "from the answer.")
+    return None
 
 
 def same_vector(answer, expected, *, atol: float | None = None, what: str = "the vector", mistakes: Iterable = ()):
@@ -558,16 +572,23 @@ def same_quaternion(answer, expected, *, atol: float | None = None, what: str = 
     e = expected if isinstance(expected, Quaternion) else Quaternion.from_array(expected)
     if _qclose(q, e, atol):
         return True, f"{what} is {_quat(e)}."
-    message = _matches(lambda w: _qclose(q, as_quaternion_answer(w), atol), mistakes)
+    message = _matches(lambda w: _qclose(q, as_quaternion_answer(w), atol), mistakes) or quaternion_mistake(q, e, atol)
     if message:
         return False, message
-    if _qclose(q, -e, atol):
-        return False, f"you have {_quat(q)}, which is minus the answer: look for a sign error."
-    if _qclose(q, e.conjugate(), atol):
-        return False, f"you have {_quat(q)}, the conjugate of the answer: the vector part has the wrong sign."
-    if _qclose(q, _scalar_last(e), atol):
-        return False, f"you have {_quat(q)}: the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]."
     return False, f"you have {_quat(q)}; that is not {what}."
+
+
+def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) -> str | None:
+    """What a wrong quaternion ``q`` says about the mistake, when ``e`` is right exactly (or None):
+    −q, the conjugate q*, or the scalar written last."""
+    atol = tolerance() if atol is None else atol
+    if _qclose(q, -e, atol):
+        return f"you have {_quat(q)}, which is minus the answer: look for a sign error."
+    if _qclose(q, e.conjugate(), atol):
+        return f"you have {_quat(q)}, the conjugate of the answer: the vector part has the wrong sign."
+    if _qclose(q, _scalar_last(e), atol):
+        return f"you have {_quat(q)}: the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]."
+    return None
 
 
 def same_product(answer, a, b, *, atol: float | None = None, mistakes: Iterable = ()):
@@ -844,7 +865,7 @@ def same_choice(answer, expected, *, explanations: dict | None = None):
 
 
 __all__ = [
-    "ATOL", "RIGHT_WITHIN", "ROUNDED_WITHIN", "tolerance", "AnswerError", "Feedback", "check", "checker", "exercise_ids",
+    "ATOL", "RIGHT_WITHIN", "ROUNDED_WITHIN", "tolerance", "complex_mistake", "quaternion_mistake", "AnswerError", "Feedback", "check", "checker", "exercise_ids",
     "as_quaternion_answer", "as_number_answer", "as_complex_answer", "as_vector_answer", "as_expression_answer",
     "same_number", "same_angle", "same_complex", "same_vector", "same_quaternion", "same_product",
     "same_rotation", "same_composition", "same_rotated_vector", "same_slerp", "same_expression", "same_choice",

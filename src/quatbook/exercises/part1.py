@@ -17,7 +17,8 @@ import sympy
 
 from .. import complex_plane as cp
 from ..quaternion import ONE, I, J, K, Quaternion
-from . import AnswerError, as_complex_answer, as_number_answer, as_quaternion_answer, checker
+from . import (AnswerError, as_complex_answer, as_number_answer, as_quaternion_answer, checker, complex_mistake,
+               quaternion_mistake)
 from . import tolerance as current_tolerance
 
 # ------------------------------------------------------------------ reading answers
@@ -83,13 +84,20 @@ def _fmt_q(values) -> str:
 
 
 def _diagnose(value, expected, slips, right: str, fallback: str):
-    """Compare with the right answer, then with each (wrong answer, explanation) in ``slips``."""
+    """Compare with the right answer, then with each (wrong answer, explanation) in ``slips``, then
+    with the package's general mistakes for complex numbers and quaternions (a sign, the conjugate,
+    a factor ±i, a turn, the scalar written last): their diagnosis comes before the ``fallback`` hint."""
     if close(value, expected):
         return True, right
     for wrong, why in slips:
         if close(value, wrong):
             return False, why
-    return False, fallback
+    general = None
+    if np.ndim(value) == 0 and np.iscomplexobj(expected):
+        general = complex_mistake(complex(value), complex(expected))
+    elif np.shape(value) == (4,) and np.shape(expected) == (4,):
+        general = quaternion_mistake(Quaternion.from_array(value), Quaternion.from_array(expected))
+    return False, f"{general} {fallback}" if general else fallback
 
 
 # ------------------------------------------------------------------ the introduction
