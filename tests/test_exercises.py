@@ -15,7 +15,7 @@ import sympy
 from quatbook import Quaternion, from_axis_angle, slerp
 from quatbook import exercises as ex
 from quatbook.complex_plane import ComplexNumber
-from quatbook.exercises import AnswerError, Feedback, check, checker, exercise_ids
+from quatbook.exercises import RIGHT_WITHIN, ROUNDED_WITHIN, AnswerError, Feedback, check, checker, exercise_ids
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 Q45 = from_axis_angle([0, 0, 1], np.pi / 4)
@@ -229,7 +229,6 @@ def test_every_chapter_has_two_checked_exercises(chapter):
 
 
 # ------------------------------------------------------- the tolerance policy, on the real checkers
-from quatbook.exercises import ROUNDED_WITHIN, RIGHT_WITHIN, exercise_ids  # noqa: E402
 
 ROUNDED_NOTE = "Right to about 3 significant digits"
 

@@ -78,7 +78,7 @@ ROUNDED_WITHIN = 5e-3
 _ROUNDED_NOTE = (" (Right to about 3 significant digits. Keep more digits, or an exact form such as "
                  "np.pi / 3 or np.sqrt(2) / 2, and the answer is exact.)")
 _TOLERANCE = contextvars.ContextVar("tolerance", default=RIGHT_WITHIN)
-#: The tolerance of the helpers' comparisons outside :func:`check` (and their ``atol`` default).
+#: The name the tolerance had before the policy (code written for it keeps working): :data:`RIGHT_WITHIN`.
 ATOL = RIGHT_WITHIN
 
 

@@ -15,8 +15,8 @@ import sympy
 from ..interpolation import make_continuous, slerp, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
-from ..rotation import from_axis_angle, from_matrix, to_axis_angle, to_matrix
-from . import as_quaternion_answer, checker, same_rotation, same_slerp, tolerance
+from ..rotation import from_axis_angle, from_matrix, to_matrix
+from . import _close as _close_within, _same_turn, as_quaternion_answer, checker, same_rotation, same_slerp, tolerance
 
 
 # ------------------------------------------------------------------ reading answers
@@ -39,14 +39,10 @@ def _numbers(answer, size: int, what: str) -> np.ndarray:
     return array
 
 
-def _quaternion(answer) -> Quaternion:
-    return as_quaternion_answer(answer)
-
-
 def _vector(answer):
     """A 3-vector from a 3-component answer or from a pure quaternion; ``(None, why)`` if it is not pure."""
     if isinstance(answer, Quaternion) or np.size(np.asarray(answer, dtype=object)) == 4:
-        q = _quaternion(answer)
+        q = as_quaternion_answer(answer)
         if abs(q.s) > tolerance():
             return None, (
                 f"your answer is the quaternion {_show(q)}, with real part {q.s:+.4f}: a rotated vector "
@@ -62,12 +58,12 @@ def _show(q: Quaternion) -> str:
 
 def _same_rotation(a: Quaternion, b: Quaternion) -> bool:
     """True when a and b are the same rotation: equal up to sign once normalised (within the run's tolerance)."""
-    a, b = a.normalized().as_array().astype(float), b.normalized().as_array().astype(float)
-    return _close(a, b) or _close(a, -b)
+    return _same_turn(a.normalized(), b.normalized(), tolerance())
 
 
 def _close(a, b) -> bool:
-    return bool(np.allclose(a, b, rtol=0, atol=tolerance()))
+    """The package's comparison, within the run's tolerance."""
+    return _close_within(a, b, tolerance())
 
 
 # ------------------------------------------------------------------ rotations (chapter 5)
@@ -111,7 +107,7 @@ ROTATIONS_4 = {"first": ((1.0, 0.0, 0.0), np.pi / 2), "second": ((0.0, 1.0, 0.0)
 
 @checker("rotations-4")
 def _rotations_4(answer):
-    q = _quaternion(answer)
+    q = as_quaternion_answer(answer)
     first = from_axis_angle(*ROTATIONS_4["first"])
     second = from_axis_angle(*ROTATIONS_4["second"])
     if _same_rotation(q, second * first):
@@ -143,7 +139,7 @@ SLERP_2 = {"q1": from_axis_angle((1.0, 0.0, 0.0), np.radians(10.0)),
 
 @checker("slerp-2")
 def _slerp_2(answer):
-    q = _quaternion(answer)
+    q = as_quaternion_answer(answer)
     q1, q2 = SLERP_2["q1"], SLERP_2["q2"]
     if _same_rotation(q, slerp(q1, q2, 0.5)):
         return True, "halfway along the short way: you flipped q₂ to −q₂ because q₁·q₂ < 0."
@@ -159,7 +155,7 @@ SLERP_3 = {"q": from_axis_angle((0.0, 0.0, 1.0), 2 * np.pi / 3)}
 
 @checker("slerp-3")
 def _slerp_3(answer):
-    q = _quaternion(answer)
+    q = as_quaternion_answer(answer)
     expected = SLERP_3["q"].log()
     if _close(q.as_array(), expected.as_array()):
         return True, "log [cos 60°, sin 60° k] = [0, (π/3) k]: the half angle, in radians, along the axis."
@@ -183,7 +179,7 @@ SQUAD_KEYS = Quaternion.from_array(np.array([
 
 @checker("squad-1")
 def _squad_1(answer):
-    q = _quaternion(answer)
+    q = as_quaternion_answer(answer)
     keys = SQUAD_KEYS
     expected = Quaternion.from_array(squad_control_points(keys).as_array()[1])
     if _same_rotation(q, expected):
@@ -271,7 +267,7 @@ COMPARISON_3 = {"matrix": to_matrix(from_axis_angle((1.0, 1.0, 0.0), np.radians(
 
 @checker("comparison-3")
 def _comparison_3(answer):
-    q = _quaternion(answer)
+    q = as_quaternion_answer(answer)
     expected = from_matrix(COMPARISON_3["matrix"])
     if _same_rotation(q, expected):
         return True, "60° about (1, 1, 0)/√2; q and −q are both right."
