@@ -80,10 +80,9 @@ def _errors(notebook) -> list[str]:
 
 def test_a_student_notebook_installs_quatbook_from_the_site_and_runs(kernel_without_quatbook, tmp_path):
     build = ensure_build(REPO)
-    version = notebooks.book_version(REPO)
+    published, version = notebooks.published_wheel(REPO)
     assert (build.html / notebooks.WHEEL_FOLDER / notebooks.wheel_name(version)).is_file()
     offered = nbformat.read(build.html / "notebooks" / f"{CHAPTER}-student.ipynb", as_version=4)
-    published = notebooks.wheel_url(notebooks.site_url(REPO), version)
     assert offered.cells[0].source == notebooks.setup_source(published, version)  # the site's notebook
 
     with LocalServer(build.html) as server:

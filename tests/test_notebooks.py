@@ -180,6 +180,7 @@ def test_site_version_and_toc_come_from_the_book(tmp_path):
     assert site.startswith("https://") and site.endswith("/")
     version = notebooks.book_version(REPO)
     assert notebooks.wheel_url(site, version) == f"{site}python/quatbook-{version}-py3-none-any.whl"
+    assert notebooks.published_wheel(REPO) == (notebooks.wheel_url(site, version), version)
     (tmp_path / "_config.yml").write_text("title: no address\n")
     with pytest.raises(ValueError, match="html.baseurl"):
         notebooks.site_url(tmp_path)
@@ -212,8 +213,7 @@ RUN = [(c, e) for c in CHAPTERS for e in notebooks.EDITIONS if not ONLY or any(w
 
 @pytest.mark.parametrize("chapter, edition", RUN, ids=[f"{c.stem}-{e}" for c, e in RUN])
 def test_notebook_runs_top_to_bottom(chapter, edition, tmp_path):
-    version = notebooks.book_version(REPO)
-    notebook = notebooks.make_edition(jupytext.read(chapter), edition, notebooks.wheel_url(notebooks.site_url(REPO), version), version)
+    notebook = notebooks.make_edition(jupytext.read(chapter), edition, *notebooks.published_wheel(REPO))
     executed = _execute(notebook, tmp_path)  # an empty folder, like a downloaded notebook
     checks = [c for c in executed.cells if c.cell_type == "code" and CHECK.search(c.source)]
     unanswered = [c for c in checks if UNANSWERED.search(c.source)]

@@ -142,8 +142,7 @@ def write_notebooks(app: Sphinx, exception) -> None:
     """build-finished: write both notebooks of every chapter page into <outdir>/notebooks."""
     if exception is not None or app.builder.format != "html":
         return
-    version = notebooks.book_version(app.srcdir)
-    wheel = notebooks.wheel_url(notebooks.site_url(app.srcdir), version)
+    wheel, version = notebooks.published_wheel(app.srcdir)
     out = Path(app.outdir) / FOLDER
     written = set()
     for pagename in sorted(app.env.found_docs):

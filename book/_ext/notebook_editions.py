@@ -144,6 +144,12 @@ def wheel_url(site: str, version: str) -> str:
     return f"{site.rstrip('/')}/{WHEEL_FOLDER}/{wheel_name(version)}"
 
 
+def published_wheel(root: Path | str) -> tuple[str, str]:
+    """The address of the book's wheel on its published site (``html.baseurl``), and its version."""
+    version = book_version(root)
+    return wheel_url(site_url(root), version), version
+
+
 def notebook_name(source: Path | str, edition: str) -> str:
     """``book/05-rotations.md`` → ``05-rotations-student.ipynb``."""
     if edition not in EDITIONS:
@@ -529,8 +535,7 @@ def build_all(root: Path | str = ".", out_dir: Path | str | None = None, only: l
     """Write both notebooks for every notebook chapter in ``_toc.yml`` (or those whose name contains one of ``only``)."""
     root = find_book_root(root)
     out_dir = Path(out_dir) if out_dir else root / "_build" / "notebooks"
-    version = book_version(root)
-    wheel = wheel_url(site_url(root), version)
+    wheel, version = published_wheel(root)
     written = []
     for source in toc_sources(root):
         if not is_notebook_source(source):
