@@ -19,7 +19,7 @@ PYTHON ?= python
 endif
 PIP    := $(PYTHON) -m pip
 
-.PHONY: install browser axe book test notebooks lab browser-test page-weight lighthouse clean
+.PHONY: install browser axe book test notebooks assignments lab browser-test page-weight lighthouse clean
 
 # python3-venv is a separate Debian package; install it when venv cannot make a pip (as root).
 .venv/pyvenv.cfg:
@@ -72,6 +72,12 @@ book: install browser
 # Teacher (with solutions) and student (without) .ipynb of every chapter, into _build/notebooks
 notebooks: install
 	$(PYTHON) book/_ext/notebook_editions.py --out _build/notebooks
+
+# Autograded assignments (otter-grader) of every chapter with checked exercises, into _build/assignments:
+# a student notebook, a solutions notebook and an autograder zip each. Grade a folder of submissions:
+#   python book/_ext/otter_assignments.py grade 05-rotations submissions/*.ipynb --csv grades.csv
+assignments: install
+	$(PYTHON) book/_ext/otter_assignments.py assign --out _build/assignments
 
 # JupyterLab on the chapters: right-click one → Open With → Jupytext Notebook. (Jupyter refuses
 # to run as root, as in a container, unless told: --allow-root then.)

@@ -1,0 +1,366 @@
+"""Autograded assignments (otter-grader) made from the book's chapters, and a CSV of grades.
+
+This is book tooling, not part of the ``quatbook`` package that students install.
+Run at the root of the book (or ``make assignments``)::
+
+    python book/_ext/otter_assignments.py assign            # every chapter with checked exercises
+    python book/_ext/otter_assignments.py grade 05-rotations submissions/*.ipynb --csv grades.csv
+
+``assign`` writes, for each chapter, ``_build/assignments/<chapter>/``:
+
+* ``<chapter>.ipynb``, the source in otter-grader's "Otter Assign" format,
+  which a teacher may edit (points, wording) and run ``otter assign`` on again;
+* ``dist/student/<chapter>.ipynb``, the notebook to hand out;
+* ``dist/autograder/<chapter>.ipynb``, the solutions, and the autograder zip file
+  that ``grade`` (or ``otter run``, or Gradescope) uses.
+
+Every exercise that the chapter checks with ``check("id", answer)`` becomes a graded
+question worth one point, with two tests:
+
+* a public one, worth 0 points: the question has been answered (its ``...`` is gone);
+* a hidden one, worth the point: ``check("id", answer)`` says it is right, under the
+  book's tolerance policy. If not, the grade report gives the checker's own message.
+
+The student's answer goes into ``answer_<id>`` (``answer_rotations_1``), so that the
+answers of one notebook do not overwrite each other. With ``--exam`` the student
+notebook has no ``check(...)`` lines, so students cannot see whether they are right
+before grading; without it (the default, for homework), each answer cell ends with
+``check(...)``, as in the book.
+
+The solutions come from the chapter too: each exercise's solution code calls
+``check("id", <expression>)``, and that expression (with the solution's other lines)
+becomes the solution. ``otter assign`` runs the tests against the solutions, so a
+solution that the checker rejects stops the assignment.
+
+Grading runs the notebooks on this machine, in this Python environment, without
+Docker (``otter.api.grade_submission``), and writes the grades as ``otter grade``
+would (``final_grades.csv``: one row per submission, one column per question).
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import re
+import shutil
+import subprocess
+import sys
+import textwrap
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import jupytext
+import nbformat
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from notebook_editions import (_OPEN, _parse_directive, find_book_root, myst_to_markdown,  # noqa: E402
+                               published_wheel, setup_source, toc_sources)
+
+POINTS_PER_QUESTION = 1
+_ANSWERED_CALL = re.compile(r"""^check\(\s*["'](?P<id>[^"']+)["']\s*,\s*answer\s*\)\s*$""", re.MULTILINE)
+_INLINE_CHECK = re.compile(r"""`(check\(\s*["'][^"']+["']\s*,.*?\))`""")
+_ANSWER = re.compile(r"(?<![\w.])answer(?!\w)")
+
+
+def answer_name(exercise_id: str) -> str:
+    """The variable that holds a question's answer: ``answer_rotations_1`` for ``rotations-1``."""
+    return "answer_" + re.sub(r"\W", "_", exercise_id)
+
+
+@dataclass
+class Solution:
+    """What a chapter's solution to one checked exercise computes: its other lines and its answer."""
+
+    lines: list[str] = field(default_factory=list)
+    expression: str = ""
+
+
+def _check_calls(code: str):
+    """The ``check("id", expression)`` statements of a cell: (statement, id, expression source)."""
+    source = "\n".join("" if line.lstrip().startswith(("%", "!")) else line for line in code.split("\n"))
+    for statement in ast.parse(source).body:
+        call = statement.value if isinstance(statement, ast.Expr) else None
+        if (isinstance(call, ast.Call) and isinstance(call.func, ast.Name) and call.func.id == "check"
+                and len(call.args) == 2 and isinstance(call.args[0], ast.Constant)):
+            yield statement, call.args[0].value, ast.get_source_segment(source, call.args[1])
+
+
+def _solution_of(cells: list[str]) -> dict[str, Solution]:
+    """The solutions that one solution block's code cells give (usually one exercise's)."""
+    found: dict[str, Solution] = {}
+    lines: list[str] = []
+    for code in cells:
+        calls = {statement.lineno: (exercise, expression) for statement, exercise, expression in _check_calls(code)}
+        for number, line in enumerate(code.split("\n"), start=1):
+            if number in calls:
+                exercise, expression = calls[number]
+                found[exercise] = Solution(list(lines), expression)
+            elif not line.lstrip().startswith("%"):
+                lines.append(line)
+    return found
+
+
+def chapter_solutions(notebook) -> dict[str, Solution]:
+    """Every checked exercise's solution in a chapter (read by jupytext), by exercise id.
+
+    A gated solution (``{solution-start}`` … ``{solution-end}``) gives its code cells; a
+    ``{solution}`` directive gives the ``check("id", …)`` written as inline code in its text.
+    """
+    solutions: dict[str, Solution] = {}
+    gated: list[str] | None = None
+    for cell in notebook.cells:
+        if cell.cell_type == "code":
+            if gated is not None:
+                gated.append(cell.source)
+            continue
+        lines = cell.source.split("\n")
+        i = 0
+        while i < len(lines):
+            opening = _OPEN.match(lines[i])
+            if not opening:
+                i += 1
+                continue
+            name, _, _, body, i = _parse_directive(lines, i)
+            if name == "solution-start":
+                gated = []
+            elif name == "solution-end" and gated is not None:
+                solutions.update(_solution_of(gated))
+                gated = None
+            elif name == "solution":
+                inline = [m[1] for m in _INLINE_CHECK.finditer("\n".join(body))]
+                solutions.update(_solution_of(["\n".join(inline)]) if inline else {})
+    return solutions
+
+
+def _raw(text: str):
+    return nbformat.v4.new_raw_cell(text)
+
+
+def _code(text: str):
+    return nbformat.v4.new_code_cell(text)
+
+
+def _test(header: dict, function: str):
+    config = "\n".join(f"{key}: {value}" for key, value in header.items())
+    return _code(f'""" # BEGIN TEST CONFIG\n{config}\n""" # END TEST CONFIG\n{function}')
+
+
+def question_cells(exercise_id: str, given: list[str], solution: Solution, exam: bool) -> list:
+    """One graded question in Otter Assign's format: answer cell, public and hidden tests."""
+    name = answer_name(exercise_id)
+    rename = lambda text: _ANSWER.sub(name, text)  # noqa: E731 - one line, used four times
+    answer_cell = [rename(line) for line in given]
+    if solution.lines:
+        answer_cell += ["# BEGIN SOLUTION NO PROMPT", *map(rename, solution.lines), "# END SOLUTION"]
+    answer_cell.append(f"{name} = {rename(solution.expression)}  # SOLUTION")
+    if not exam:
+        answer_cell.append(f'check("{exercise_id}", {name})')
+    answered = textwrap.dedent(f"""\
+        def test_answered({name}):
+            assert {name} is not ..., "{exercise_id} has no answer yet: replace the ... by your answer."
+        """)
+    right = textwrap.dedent(f"""\
+        def test_right({name}):
+            from quatbook.exercises import check
+            feedback = check("{exercise_id}", {name})
+            assert feedback.correct, feedback.message
+        """)
+    config = {"name": exercise_id, "points": POINTS_PER_QUESTION, "check_cell": "false"}
+    return [
+        _raw("# BEGIN QUESTION\n" + "\n".join(f"{k}: {v}" for k, v in config.items())),
+        _raw("# BEGIN SOLUTION"),
+        _code("\n".join(answer_cell)),
+        _raw("# END SOLUTION"),
+        _raw("# BEGIN TESTS"),
+        _test({"hidden": "false", "points": 0}, answered),
+        _test({"hidden": "true", "points": POINTS_PER_QUESTION}, right),
+        _raw("# END TESTS"),
+        _raw("# END QUESTION"),
+    ]
+
+
+_HEADING = re.compile(r"^(?P<level>#{1,6})\s+(?P<title>.*)$")
+
+
+def _exercises_section(notebook) -> list:
+    """The cells of the chapter's exercise sections: from each heading that starts with
+    "Exercises" (``## Exercises``, ``### Exercises for lesson 4A``) to the next heading of
+    the same or a higher level."""
+    cells, inside, level = [], False, 0
+    for cell in notebook.cells:
+        if cell.cell_type != "markdown":
+            if inside:
+                cells.append(cell)
+            continue
+        kept = []
+        for line in cell.source.split("\n"):
+            heading = _HEADING.match(line)
+            if heading and heading["title"].startswith("Exercises"):
+                inside, level = True, len(heading["level"])
+            elif heading and len(heading["level"]) <= level:
+                inside, level = False, 0
+            if inside:
+                kept.append(line)
+        if kept:
+            cells.append(nbformat.v4.new_markdown_cell("\n".join(kept)))
+    return cells
+
+
+def _assignment_config(name: str, wheel: str) -> str:
+    return "\n".join([
+        "# ASSIGNMENT CONFIG",
+        f"name: {name}",
+        "init_cell: false",          # students check with the book's check(), not with otter
+        "check_all_cell: false",
+        "export_cell: false",
+        "run_tests: true",           # the solutions must pass their own tests
+        "solutions_pdf: false",
+        "requirements:",             # for otter grade or Gradescope, which build a grading image
+        f"  - {wheel}",
+        "tests:",
+        "  files: false",
+        "  ok_format: false",
+        "generate:",
+        "  pdf: false",
+    ])
+
+
+def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = False):
+    """The Otter Assign source notebook of one chapter, or None if it has no checked exercise.
+
+    Raises
+    ------
+    ValueError
+        If a checked exercise has no solution that calls ``check("id", …)``.
+    """
+    source = Path(source)
+    notebook = jupytext.read(source)
+    solutions = chapter_solutions(notebook)
+    section = _exercises_section(notebook)
+    if not any(_ANSWERED_CALL.search(c.source) for c in section if c.cell_type == "code"):
+        return None
+    title = next((m[1] for c in notebook.cells if c.cell_type == "markdown"
+                  for m in [re.search(r"^#\s+(.+)$", c.source, re.M)] if m), source.stem)
+    imports = next(c.source for c in notebook.cells if c.cell_type == "code")
+    kind = "test: the answer cells do not say whether you are right" if exam else "homework"
+    cells = [
+        _raw(_assignment_config(source.stem, wheel)),
+        nbformat.v4.new_markdown_cell(
+            f"# Exercises: {title}\n\nAn autograded {kind}. Replace each `...` in `answer_… = ...` by your "
+            "answer and run the cell. Run every cell from the top before you hand the notebook in: "
+            "Kernel → Restart Kernel and Run All Cells."),
+        _code(setup_source(wheel, version)),
+        _code(imports),
+    ]
+    state = {"in_solution": False}
+    for cell in section:
+        if cell.cell_type == "markdown":
+            text = myst_to_markdown(cell.source, "student", state)
+            if text.strip():
+                cells.append(nbformat.v4.new_markdown_cell(text))
+            continue
+        if state["in_solution"] or "solution" in cell.metadata.get("tags", []):
+            continue
+        asked = _ANSWERED_CALL.search(cell.source)
+        if not asked:
+            cells.append(_code(cell.source))
+            continue
+        exercise_id = asked["id"]
+        if exercise_id not in solutions:
+            raise ValueError(
+                f"{source.name}: exercise {exercise_id!r} has no solution that calls check({exercise_id!r}, …); "
+                "the autograder needs one to test its tests.")
+        given = [line for line in cell.source.split("\n")
+                 if not line.startswith("answer = ...") and not _ANSWERED_CALL.match(line)]
+        cells += question_cells(exercise_id, given, solutions[exercise_id], exam)
+    master = nbformat.v4.new_notebook(cells=cells)
+    master.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    master.metadata["language_info"] = {"name": "python"}
+    return master
+
+
+def assign(source: Path | str, out_dir: Path | str, wheel: str, version: str, exam: bool = False) -> Path | None:
+    """Write one chapter's Otter Assign source and run ``otter assign`` on it; return ``dist/``.
+
+    ``otter assign`` runs the solutions against the tests and stops with an error if one fails.
+    """
+    master = master_notebook(source, wheel, version, exam)
+    if master is None:
+        return None
+    folder = Path(out_dir) / Path(source).stem
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{Path(source).stem}.ipynb"
+    nbformat.write(master, path)
+    dist = folder / "dist"
+    shutil.rmtree(dist, ignore_errors=True)  # no stale autograder zip of an earlier run
+    done = subprocess.run([sys.executable, "-m", "otter", "assign", "--no-pdfs", path.name, "dist"],
+                          cwd=folder, capture_output=True, text=True)
+    if done.returncode != 0:
+        # otter's own message, without the traceback above it
+        message = done.stderr.split("RuntimeError: ", 1)[-1] if "RuntimeError: " in done.stderr else done.stderr
+        raise RuntimeError(f"otter assign failed for {Path(source).name}: {message}")
+    return dist
+
+
+def autograder_zip(dist: Path | str) -> Path:
+    """The autograder zip file that ``otter assign`` wrote into ``dist/autograder``."""
+    found = sorted(Path(dist, "autograder").glob("*-autograder_*.zip"))
+    if not found:
+        raise FileNotFoundError(f"no autograder zip in {Path(dist, 'autograder')}: run the assign step first.")
+    return found[-1]
+
+
+def grade(zip_path: Path | str, submissions: list[Path | str], csv_path: Path | str,
+          reports: Path | str | None = None):
+    """Grade notebooks locally (no Docker) and write ``otter grade``'s CSV; return the table.
+
+    Each notebook runs from the top in this Python environment, in a temporary folder.
+    With ``reports``, each submission's report (every test, with the checker's message
+    where an answer is wrong) is written there as ``<submission>.txt``.
+    """
+    from otter.api import grade_submission
+    from otter.grade.utils import merge_scores_to_df
+
+    results = []
+    for submission in submissions:
+        result = grade_submission(str(submission), str(zip_path), quiet=True)
+        result.file = Path(submission).name
+        results.append(result)
+        if reports is not None:
+            Path(reports).mkdir(parents=True, exist_ok=True)
+            Path(reports, Path(submission).stem + ".txt").write_text(result.summary(), encoding="utf-8")
+    table = merge_scores_to_df(results)
+    table.to_csv(csv_path, index=False)
+    return table
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    make = commands.add_parser("assign", help="write the assignments of every chapter with checked exercises")
+    make.add_argument("chapters", nargs="*", help="chapter files (default: every chapter in _toc.yml)")
+    make.add_argument("--out", default="_build/assignments")
+    make.add_argument("--exam", action="store_true", help="leave the check(...) lines out of the student notebook")
+    marking = commands.add_parser("grade", help="grade submissions and write a CSV of grades")
+    marking.add_argument("chapter", help="the chapter's name, e.g. 05-rotations")
+    marking.add_argument("submissions", nargs="+")
+    marking.add_argument("--out", default="_build/assignments")
+    marking.add_argument("--csv", default="final_grades.csv")
+    marking.add_argument("--reports", help="a folder for one report per submission (the checkers' messages)")
+    args = parser.parse_args(argv)
+    root = find_book_root()
+    if args.command == "assign":
+        wheel, version = published_wheel(root)
+        chapters = [Path(c) for c in args.chapters] or toc_sources(root)
+        for chapter in chapters:
+            dist = assign(chapter, root / args.out, wheel, version, args.exam)
+            if dist is not None:
+                print(f"{chapter.name}: {dist.relative_to(root)}")
+    else:
+        table = grade(autograder_zip(root / args.out / args.chapter / "dist"), args.submissions, args.csv, args.reports)
+        print(table.to_string(index=False))
+        print(f"wrote {args.csv}")
+
+
+if __name__ == "__main__":
+    main()
