@@ -13,6 +13,7 @@ from __future__ import annotations
 import concurrent.futures
 import json
 import os
+import re
 import secrets
 import shutil
 import socket
@@ -22,6 +23,7 @@ import time
 import urllib.request
 from pathlib import Path
 
+import nbformat
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
@@ -30,12 +32,38 @@ from browser_support import launch_chromium  # noqa: E402
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"
+SAVED = "saved-sliders.ipynb"
 
 
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def _save_a_run_notebook(path: Path) -> None:
+    """A notebook with a live slider as JupyterLab saves it after a run: its outputs, no widget state.
+
+    The outputs are the ones the cell displays in a kernel: :class:`RerunNote`, then the sliders'
+    box (a reference to a widget model, which is gone once the kernel stops). Running a kernel
+    here, just before JupyterLab starts, would leave JupyterLab's own kernel unable to run cells.
+    """
+    from quatbook.interactive import RerunNote, live_widget
+    from quatbook.plots.rotation import SLIDERS
+
+    box = live_widget(SLIDERS["axis-angle"], figsize=(6, 5))
+    note = RerunNote(re.search(r"\.(quatbook-rerun-\w+)", box.children[-1].value)[1])
+    cell = nbformat.v4.new_code_cell('live_widget(SLIDERS["axis-angle"], figsize=(6, 5))', execution_count=2, outputs=[
+        nbformat.v4.new_output("display_data", data={"text/html": note._repr_html_(), "text/plain": repr(note)}),
+        nbformat.v4.new_output("execute_result", data=box._repr_mimebundle_(), execution_count=2),
+    ])
+    notebook = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_code_cell("from quatbook.interactive import live_widget\nfrom quatbook.plots.rotation import SLIDERS",
+                                  execution_count=1),
+        cell,
+    ])
+    notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    nbformat.write(notebook, path)
 
 
 @pytest.fixture(scope="module")
@@ -47,6 +75,7 @@ def jupyterlab(tmp_path_factory):
     shutil.copytree(REPO / "book", home / "book", ignore=shutil.ignore_patterns("_static", "_templates", "_build"))
     for name in ("_toc.yml", "_config.yml"):
         shutil.copy2(REPO / name, home / name)
+    _save_a_run_notebook(home / "book" / SAVED)
     env = {**os.environ, "JUPYTER_CONFIG_DIR": str(home / "config"), "JUPYTERLAB_WORKSPACES_DIR": str(home / "ws")}
     settings = home / "config" / "lab" / "user-settings" / "@jupyterlab"
     for extension, name, values in [
@@ -87,6 +116,33 @@ def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
         pool.submit(_open_run_and_move_a_slider, jupyterlab).result()
 
 
+def test_a_saved_notebook_opened_again_says_how_to_bring_its_sliders_back(jupyterlab):
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        pool.submit(_open_saved_notebook, jupyterlab).result()
+
+
+def _open_saved_notebook(jupyterlab: str) -> None:
+    from quatbook.interactive import RERUN_NOTE
+
+    with playwright_api.sync_playwright() as playwright:
+        browser = launch_chromium(playwright)
+        page = browser.new_page(viewport={"width": 1280, "height": 900})
+        try:
+            page.goto(jupyterlab)
+            saved = page.locator(".jp-DirListing-item", has_text=SAVED).first
+            saved.wait_for(timeout=60_000)
+            saved.dblclick()
+            note = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .quatbook-rerun-note")
+            note.wait_for(state="visible", timeout=60_000)
+            assert note.inner_text().strip() == RERUN_NOTE
+            assert page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .widget-slider").count() == 0
+        except Exception:
+            page.screenshot(path=str(REPO / "_build" / "jupyterlab-saved-failure.png"))
+            raise
+        finally:
+            browser.close()
+
+
 def _open_run_and_move_a_slider(jupyterlab: str) -> None:
     with playwright_api.sync_playwright() as playwright:
         browser = launch_chromium(playwright)
@@ -119,6 +175,9 @@ def _open_run_and_move_a_slider(jupyterlab: str) -> None:
             sliders = notebook.locator(".widget-slider")
             assert sliders.count() >= 2, "the live sliders did not draw (ipywidgets' JupyterLab extension?)"
             assert "Error displaying widget" not in notebook.inner_text()
+            notes = notebook.locator(".quatbook-rerun-note")
+            assert notes.count() >= 2 and not any(n.is_visible() for n in notes.all()), \
+                "the live sliders did not hide the note for a reopened notebook"
             box = sliders.first.locator("xpath=ancestor::div[contains(@class,'jp-OutputArea-output')][1]")
             before = box.screenshot()
             readout = sliders.first.locator(".widget-readout")  # type a value, as the teacher's guide says

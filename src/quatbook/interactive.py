@@ -257,6 +257,24 @@ def render_png(fig) -> bytes:
     return buffer.getvalue()
 
 
+#: Shown where the sliders were when a saved notebook is opened again (its widgets are gone).
+RERUN_NOTE = ("No sliders here? Run the notebook's cells again, from the top, to bring them back: "
+              "a saved notebook does not keep its live sliders.")
+
+
+class RerunNote:
+    """The :data:`RERUN_NOTE` as a notebook output, with a class that the live sliders hide."""
+
+    def __init__(self, css_class: str):
+        self.css_class = css_class
+
+    def _repr_html_(self) -> str:
+        return f'<div class="quatbook-rerun-note {self.css_class}"><em>{RERUN_NOTE}</em></div>'
+
+    def __repr__(self) -> str:
+        return RERUN_NOTE
+
+
 def live_widget(slider: LiveSlider, figsize=(6, 4)):
     """The ipywidgets UI of a :class:`LiveSlider`: sliders, and a figure redrawn on each move.
 
@@ -264,8 +282,17 @@ def live_widget(slider: LiveSlider, figsize=(6, 4)):
     persistent figure (not cleared: the draw function keeps its axes, see
     :func:`reuse_figure`) and shows it as a PNG in an ``ipywidgets.Image``
     (:func:`render_png`), which replaces the picture in place without flicker.
+
+    In a notebook it also shows :data:`RERUN_NOTE` just above the sliders, and the
+    sliders carry a style rule that hides it while they live. A saved notebook opened
+    again has lost its widgets (JupyterLab says "Error displaying widget: model not
+    found"), so the note shows there, saying how to bring them back.
     """
+    import uuid
+
     import ipywidgets as widgets
+    from IPython import get_ipython
+    from IPython.display import display
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -286,4 +313,9 @@ def live_widget(slider: LiveSlider, figsize=(6, 4)):
     for w in sliders.values():
         w.observe(redraw, names="value")
     redraw()
-    return widgets.VBox([*sliders.values(), image])
+    note = RerunNote(f"quatbook-rerun-{uuid.uuid4().hex[:12]}")
+    if get_ipython() is not None:
+        display(note)
+    hide_note = widgets.HTML(f"<style>.{note.css_class} {{ display: none; }}</style>",
+                             layout=widgets.Layout(display="none"))
+    return widgets.VBox([*sliders.values(), image, hide_note])
