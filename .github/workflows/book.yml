@@ -1,0 +1,75 @@
+# Build both editions of the book, run the tests, and publish the teacher edition to GitHub Pages.
+#
+# The jobs run in Debian's Python image, like the project's own CI (.ci/run, on Debian): make installs
+# Debian's chromium (for the figures' posters and the browser tests) with apt-get, which needs root,
+# and the image runs as root.
+# The student edition (no solutions) is kept as an artifact, "student-edition", for whoever
+# publishes it elsewhere (see the teacher's guide, "Publishing your own copy of the book").
+name: Book
+
+on:
+  push:
+    branches: [main]
+  pull_request:
+  workflow_dispatch:
+
+permissions:
+  contents: read
+
+concurrency:
+  group: pages-${{ github.ref }}
+  cancel-in-progress: true
+
+jobs:
+  build:
+    runs-on: ubuntu-latest
+    container: python:3.11-bookworm
+    timeout-minutes: 60
+    steps:
+      - uses: actions/checkout@v4
+      - uses: actions/setup-node@v4   # Debian's own Node is 18; MathJax and the workflow parser want 20
+        with:
+          node-version: 20
+      - name: Build the teacher and student editions (make book)
+        run: make book
+      - name: Make the autograded assignments (make assignments)
+        run: make assignments
+      - uses: actions/upload-pages-artifact@v3
+        with:
+          path: _build/html
+      - uses: actions/upload-artifact@v4
+        with:
+          name: student-edition
+          path: _build/student/_build/html
+      - uses: actions/upload-artifact@v4
+        with:
+          name: assignments
+          path: _build/assignments
+
+  test:
+    runs-on: ubuntu-latest
+    container: python:3.11-bookworm
+    timeout-minutes: 90
+    steps:
+      - uses: actions/checkout@v4
+      - uses: actions/setup-node@v4
+        with:
+          node-version: 20
+      - name: Run every test (make test)
+        run: make test
+        env:
+          CI: "true"
+
+  deploy:
+    if: github.event_name != 'pull_request' && github.ref == 'refs/heads/main'
+    needs: [build, test]
+    runs-on: ubuntu-latest
+    permissions:
+      pages: write
+      id-token: write
+    environment:
+      name: github-pages
+      url: ${{ steps.deployment.outputs.page_url }}
+    steps:
+      - id: deployment
+        uses: actions/deploy-pages@v4
