@@ -16,7 +16,8 @@ from ..interpolation import make_continuous, slerp, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
 from ..rotation import from_axis_angle, from_matrix, to_matrix
-from . import _close as _close_within, _same_turn, as_quaternion_answer, checker, same_rotation, same_slerp, tolerance
+from . import (_close as _close_within, _same_turn, as_quaternion_answer, checker, same_composition,
+               same_rotated_vector, same_rotation, same_slerp, tolerance)
 
 
 # ------------------------------------------------------------------ reading answers
@@ -83,22 +84,22 @@ ROTATIONS_2 = {"axis": (1.0, 1.0, 1.0), "angle": 2 * np.pi / 3, "p": (1.0, 0.0, 
 
 @checker("rotations-2")
 def _rotations_2(answer):
+    """p = (1, 0, 0) turned by 120° about (1, 1, 1) (eq. 86), through :func:`same_rotated_vector`."""
     p = np.array(ROTATIONS_2["p"])
     q = from_axis_angle(ROTATIONS_2["axis"], ROTATIONS_2["angle"])
     v, why = _vector(answer)
     if v is None:
         return False, why
-    expected = q.rotate(p)
-    if _close(v, expected):
-        return True, f"120° about (1, 1, 1) cycles the axes: i goes to j, so p′ = {np.round(expected, 6) + 0.0}."
-    full_angle = from_axis_angle(ROTATIONS_2["axis"], 2 * ROTATIONS_2["angle"])
-    if _close(v, full_angle.rotate(p)):
-        return False, ("that is p turned by 240° (or by −120°: the same here). Either the angle was not halved "
-                       "in q = [cos θ/2, sin θ/2 v̂], or you computed q⁻¹ p q, which turns the other way.")
+    twice = (from_axis_angle(ROTATIONS_2["axis"], 2 * ROTATIONS_2["angle"]).rotate(p),
+             "that is p turned by 240° (or by −120°: the same here). Either the angle was not halved "
+             "in q = [cos θ/2, sin θ/2 v̂], or you computed q⁻¹ p q, which turns the other way.")
+    verdict = same_rotated_vector(v, q, p, mistakes=[twice])
+    if verdict[0]:
+        return True, f"120° about (1, 1, 1) cycles the axes: i goes to j, so p′ = {np.round(q.rotate(p), 6) + 0.0}."
     if not _close(np.linalg.norm(v), np.linalg.norm(p)):
         return False, (f"your vector has length {np.linalg.norm(v):.4f}, but a rotation keeps the length 1 of p. "
                        "Did you normalise the axis (1, 1, 1) to v̂ = (1, 1, 1)/√3?")
-    return False, "not the rotated vector: compute q [0, p] q⁻¹ with q = [cos 60°, sin 60° (1, 1, 1)/√3]."
+    return verdict
 
 
 #: rotations-4: first 90° about x, then 90° about the fixed y axis, as one quaternion.
@@ -107,18 +108,19 @@ ROTATIONS_4 = {"first": ((1.0, 0.0, 0.0), np.pi / 2), "second": ((0.0, 1.0, 0.0)
 
 @checker("rotations-4")
 def _rotations_4(answer):
-    q = as_quaternion_answer(answer)
+    """First 90° about x, then 90° about the fixed y: q_y q_x, through :func:`same_composition`."""
     first = from_axis_angle(*ROTATIONS_4["first"])
     second = from_axis_angle(*ROTATIONS_4["second"])
-    if _same_rotation(q, second * first):
+    mistakes = [
+        (first * second, "that is q_x q_y, which turns about the fixed y axis first and then about x (or about x first "
+                         "and then about the object's own, turned y axis): wrong multiplication order for two turns "
+                         "about fixed axes. In q₂ q₁ p q₁⁻¹ q₂⁻¹ the first rotation sits next to p."),
+        (second * from_axis_angle((1.0, 0.0, 0.0), np.pi), "check the half angles: each factor should be [cos 45°, sin 45° axis]."),
+    ]
+    verdict = same_composition(answer, first, second, mistakes=mistakes)
+    if verdict[0]:
         return True, "q = q_y q_x: the rotation applied first stands on the right, next to p."
-    if _same_rotation(q, first * second):
-        return False, ("that is q_x q_y, which turns about the fixed y axis first and then about x (or about x first "
-                       "and then about the object's own, turned y axis): wrong multiplication order for two turns "
-                       "about fixed axes. In q₂ q₁ p q₁⁻¹ q₂⁻¹ the first rotation sits next to p.")
-    if _same_rotation(q, from_axis_angle(*ROTATIONS_4["second"]) * from_axis_angle((1.0, 0.0, 0.0), np.pi)):
-        return False, "check the half angles: each factor should be [cos 45°, sin 45° axis]."
-    return False, "compose the two rotation quaternions with a Hamilton product: q = q_y q_x."
+    return verdict
 
 
 # ------------------------------------------------------------------ slerp (chapter 6)
@@ -139,14 +141,15 @@ SLERP_2 = {"q1": from_axis_angle((1.0, 0.0, 0.0), np.radians(10.0)),
 
 @checker("slerp-2")
 def _slerp_2(answer):
-    q = as_quaternion_answer(answer)
+    """Halfway between q₁ and q₂ with q₁·q₂ < 0: the short way (eq. 98), through :func:`same_slerp`."""
     q1, q2 = SLERP_2["q1"], SLERP_2["q2"]
-    if _same_rotation(q, slerp(q1, q2, 0.5)):
+    long_way = (slerp(q1, q2, 0.5, shortest=False),
+                "that is halfway along the long way round: q₁·q₂ is negative, so replace q₂ by −q₂ first "
+                "(the same orientation) and slerp again (§7.1.4).")
+    verdict = same_slerp(answer, q1, q2, 0.5, mistakes=[long_way])
+    if verdict[0]:
         return True, "halfway along the short way: you flipped q₂ to −q₂ because q₁·q₂ < 0."
-    if _same_rotation(q, slerp(q1, q2, 0.5, shortest=False)):
-        return False, ("that is halfway along the long way round: q₁·q₂ is negative, so replace q₂ by −q₂ first "
-                       "(the same orientation) and slerp again (§7.1.4).")
-    return False, "compute slerp(q₁, q₂, 1/2) after making q₁·q₂ ≥ 0."
+    return verdict
 
 
 #: slerp-3: the logarithm of the rotation by 120° about z.
@@ -179,21 +182,21 @@ SQUAD_KEYS = Quaternion.from_array(np.array([
 
 @checker("squad-1")
 def _squad_1(answer):
-    q = as_quaternion_answer(answer)
+    """The control point s₁ of three keys (eq. 101), through :func:`same_rotation`."""
     keys = SQUAD_KEYS
     expected = Quaternion.from_array(squad_control_points(keys).as_array()[1])
-    if _same_rotation(q, expected):
-        return True, "s₁ = exp(−(log(q₂q₁⁻¹) + log(q₀q₁⁻¹))/4) q₁ (eq. 101)."
     q0, q1, q2 = keys[0], keys[1], keys[2]
     inverse = q1.inverse()
     tangent = (q2 * inverse).log() + (q0 * inverse).log()
-    if _same_rotation(q, (tangent * 0.25).exp() * q1):
-        return False, "the sign: eq. 101 has exp(−(…)/4), a minus in front."
-    if _same_rotation(q, (tangent * -0.5).exp() * q1):
-        return False, "divide the sum of the logarithms by 4, not by 2."
-    if _same_rotation(q, (tangent * -0.25).exp()):
-        return False, "you forgot the final factor q₁: s₁ = exp(…) q₁."
-    return False, "compute s₁ = exp(−(log(q₂ q₁⁻¹) + log(q₀ q₁⁻¹))/4) q₁ with the core's log and exp."
+    mistakes = [
+        ((tangent * 0.25).exp() * q1, "the sign: eq. 101 has exp(−(…)/4), a minus in front."),
+        ((tangent * -0.5).exp() * q1, "divide the sum of the logarithms by 4, not by 2."),
+        ((tangent * -0.25).exp(), "you forgot the final factor q₁: s₁ = exp(…) q₁."),
+    ]
+    verdict = same_rotation(answer, expected, mistakes=mistakes)
+    if verdict[0]:
+        return True, "s₁ = exp(−(log(q₂q₁⁻¹) + log(q₀q₁⁻¹))/4) q₁ (eq. 101)."
+    return verdict
 
 
 #: squad-2: make a list of keys sign-consistent.
