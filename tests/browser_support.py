@@ -317,7 +317,7 @@ class PageReport:
     broken_images: list[str] = field(default_factory=list)
     dead_widgets: int = 0
     hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
-    wide_on_phone: list[str] = field(default_factory=list)  # inline formulas clipped at 390 px
+    wide_on_phone: list[str] = field(default_factory=list)  # inline formulas or code clipped at 390 px
     wide_displays_on_phone: list[str] = field(default_factory=list)  # display equations wider than the column
     layout_shift: float = 0.0  # CLS while scrolling through the page at 1280 px
     layout_shift_on_phone: float = 0.0  # the same at 390 px
@@ -347,7 +347,7 @@ class PageReport:
         if self.math_without_mathml:
             out.append(f"{self.math_without_mathml} formula(s) without MathML for screen readers (typeset.js: AssistiveMmlHandler)")
         out += [f"raw TeX left in the text: {t!r}" for t in self.raw_tex]
-        out += [f"inline formula wider than a 390 px phone (make it display maths or split it): {w}"
+        out += [f"inline formula or code wider than a 390 px phone (split it; code wraps with book/_static/quatbook.css): {w}"
                 for w in self.wide_on_phone]
         out += [f"display equation wider than the column on a 390 px phone (break it with aligned): {w}"
                 for w in self.wide_displays_on_phone]
@@ -678,12 +678,14 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
 
 PHONE = {"width": 390, "height": 844}
 
-# Inline formulas that run past the right edge of the screen. MathJax 3 does not break inline maths
-# across lines, so a long $…$ is clipped on a phone; display maths and tables scroll sideways.
+# Inline formulas and inline code that run past the right edge of the screen. MathJax 3 does not
+# break inline maths across lines, so a long $…$ is clipped on a phone, and Sphinx keeps inline code
+# on one line (span.pre is nowrap) unless the book's style sheet lets it wrap; display maths, code
+# blocks and tables scroll sideways.
 _WIDE_INLINE_JS = f"""() => {{
   const limit = document.documentElement.clientWidth, wide = [];
-  for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"])')) {{
-    if (m.closest('table, pre, .cell_output, .pst-scrollable-table-container')) continue;
+  for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"]), code')) {{
+    if (m.closest('table, pre, .cell_output, .pst-scrollable-table-container, .highlight')) continue;
     const box = m.getBoundingClientRect();
     if (box.width > 0 && box.right > limit + 1)
       wide.push(`${{Math.round(box.width)}} px: ${{(m.getAttribute('aria-label') || m.textContent).slice(0, 70)}}`);
