@@ -16,28 +16,20 @@ from ..interpolation import make_continuous, slerp, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
 from ..rotation import from_axis_angle, from_matrix, to_matrix
-from . import (_close as _close_within, _same_turn, as_quaternion_answer, checker, same_composition,
-               same_rotated_vector, same_rotation, same_slerp, tolerance)
+from . import (AnswerError, _close as _close_within, _same_turn, as_quaternion_answer, as_vector_answer, checker,
+               same_composition, same_quaternion, same_rotated_vector, same_rotation, same_slerp, tolerance)
 
 
 # ------------------------------------------------------------------ reading answers
 def _numbers(answer, size: int, what: str) -> np.ndarray:
-    """The answer as a float array of ``size`` numbers; sympy numbers are evaluated."""
-    if isinstance(answer, Quaternion):
-        values = answer.components
-    elif isinstance(answer, sympy.MatrixBase):
-        values = list(answer)
-    else:
-        values = np.asarray(answer, dtype=object).ravel().tolist()
-    try:
-        array = np.array([float(sympy.N(v)) if isinstance(v, sympy.Basic) else float(v) for v in values])
-    except (TypeError, ValueError):
-        raise ValueError(f"{what} must contain numbers only.") from None
-    if array.size != size:
-        raise ValueError(f"{what} must have {size} numbers; yours has {array.size}.")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{what} contains NaN or infinity.")
-    return array
+    """The answer as ``size`` floats, read by the package's reader
+    (:func:`~quatbook.exercises.as_vector_answer`: sympy numbers evaluated, NaN, text and None refused)."""
+    if isinstance(answer, sympy.MatrixBase):
+        answer = list(answer)
+    count = np.size(np.asarray(answer.components if isinstance(answer, Quaternion) else answer, dtype=object))
+    if count != size and not isinstance(answer, (str, bytes)) and answer is not None:
+        raise AnswerError(f"the exercise asks for {what} ({size} numbers); yours has {count}.")
+    return as_vector_answer(answer, size)
 
 
 def _vector(answer):
@@ -158,17 +150,19 @@ SLERP_3 = {"q": from_axis_angle((0.0, 0.0, 1.0), 2 * np.pi / 3)}
 
 @checker("slerp-3")
 def _slerp_3(answer):
-    q = as_quaternion_answer(answer)
+    """log q of 120° about z (eq. 93), through :func:`same_quaternion`."""
     expected = SLERP_3["q"].log()
-    if _close(q.as_array(), expected.as_array()):
+    mistakes = [
+        (2 * expected.as_array(), "that is the full rotation angle 2π/3; the logarithm holds the angle α of "
+                                  "q = [cos α, sin α v̂], i.e. half of it."),
+        (np.degrees(expected.as_array()), "the angle must be in radians: 60° is π/3."),
+    ]
+    verdict = same_quaternion(answer, expected, what="log q", mistakes=mistakes)
+    if verdict[0]:
         return True, "log [cos 60°, sin 60° k] = [0, (π/3) k]: the half angle, in radians, along the axis."
-    if abs(q.s) > tolerance():
+    if abs(as_quaternion_answer(answer).s) > tolerance():
         return False, "the logarithm of a unit quaternion is pure: its real part is ln|q| = 0 (eq. 93)."
-    if _close(q.as_array(), 2 * expected.as_array()):
-        return False, "that is the full rotation angle 2π/3; the logarithm holds the angle α of q = [cos α, sin α v̂], i.e. half of it."
-    if _close(q.as_array(), np.degrees(expected.as_array())):
-        return False, "the angle must be in radians: 60° is π/3."
-    return False, "write q as [cos α, sin α v̂] and read off log q = [0, α v̂] (eq. 93)."
+    return verdict
 
 
 # ------------------------------------------------------------------ squad (chapter 7)
@@ -270,10 +264,13 @@ COMPARISON_3 = {"matrix": to_matrix(from_axis_angle((1.0, 1.0, 0.0), np.radians(
 
 @checker("comparison-3")
 def _comparison_3(answer):
-    q = as_quaternion_answer(answer)
+    """The quaternion of a rotation matrix, through :func:`same_rotation` (q or −q; the matrix itself is refused
+    below, since the exercise asks to leave matrix form)."""
     expected = from_matrix(COMPARISON_3["matrix"])
-    if _same_rotation(q, expected):
+    if np.size(np.asarray(answer, dtype=object)) == 9:
+        return False, "that is the matrix itself: the exercise asks for its quaternion [s, x, y, z]."
+    inverse = (expected.conjugate(), "that is the inverse rotation (the conjugate): did you read the matrix transposed?")
+    verdict = same_rotation(answer, expected, mistakes=[inverse])
+    if verdict[0]:
         return True, "60° about (1, 1, 0)/√2; q and −q are both right."
-    if _same_rotation(q, expected.conjugate()):
-        return False, "that is the inverse rotation (the conjugate): did you read the matrix transposed?"
-    return False, "read s from the trace, 4s² = 1 + R₀₀ + R₁₁ + R₂₂, then x, y, z from the off-diagonal differences."
+    return verdict
