@@ -87,7 +87,8 @@ def jupyterlab(tmp_path_factory):
         (settings / extension / f"{name}.jupyterlab-settings").write_text(json.dumps(values))
     command = [sys.executable, "-m", "jupyterlab", "--no-browser", f"--port={port}", "--ip=127.0.0.1",
                f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={home / 'book'}", "--allow-root"]
-    server = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log = open(REPO / "_build" / "jupyterlab-server.log", "w")  # what the server said, for a failure's diagnosis
+    server = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, text=True)
     url = f"http://127.0.0.1:{port}/"
     try:
         for _ in range(120):
@@ -96,7 +97,7 @@ def jupyterlab(tmp_path_factory):
                 break
             except OSError:
                 if server.poll() is not None:
-                    pytest.fail(f"JupyterLab did not start:\n{server.stdout.read()[-3000:]}")
+                    pytest.fail(f"JupyterLab did not start:\n{(REPO / '_build' / 'jupyterlab-server.log').read_text()[-3000:]}")
                 time.sleep(0.5)
         else:
             pytest.fail("JupyterLab did not answer within a minute")
@@ -107,6 +108,7 @@ def jupyterlab(tmp_path_factory):
             server.wait(timeout=10)
         except subprocess.TimeoutExpired:
             server.kill()
+        log.close()
 
 
 def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
@@ -161,15 +163,22 @@ def _open_run_and_move_a_slider(jupyterlab: str) -> None:
             page.wait_for_function(
                 "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')"
                 "?.getAttribute('data-status') === 'idle'", timeout=60_000)
-            page.locator(".lm-MenuBar-itemLabel", has_text="Run").click()
-            page.locator(".lm-Menu-item", has_text="Run All Cells").first.click()
-            code_cells = notebook.locator(".jp-CodeCell")
-            last = code_cells.nth(code_cells.count() - 1)
-            last.locator(".jp-InputPrompt").filter(has_text="[").wait_for(timeout=10_000)
-            page.wait_for_function(
-                "() => { const prompts = [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell .jp-InputPrompt')];"
-                " return prompts.length && prompts.every(p => /\\[\\d+\\]/.test(p.textContent)); }", timeout=240_000)
             errors = notebook.locator('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], .jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]')
+            for attempt in (1, 2):
+                page.locator(".lm-MenuBar-itemLabel", has_text="Run").click()
+                page.locator(".lm-Menu-item", has_text="Run All Cells").first.click()
+                try:
+                    page.wait_for_function(
+                        "() => { const prompts = [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell .jp-InputPrompt')];"
+                        " return prompts.length && prompts.every(p => /\\[\\d+\\]/.test(p.textContent)); }", timeout=180_000)
+                    break
+                except playwright_api.TimeoutError:
+                    tracebacks = [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
+                    assert tracebacks == [], tracebacks
+                    # Once in CI (not again in 9 local runs) Run All stopped after the first cell, with
+                    # no error and the kernel idle. Run all again, once; a second stop is a failure.
+                    if attempt == 2:
+                        raise
             tracebacks = [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
             assert tracebacks == [], tracebacks
             sliders = notebook.locator(".widget-slider")
@@ -190,6 +199,9 @@ def _open_run_and_move_a_slider(jupyterlab: str) -> None:
             assert box.screenshot() != before, "typing a value into the first slider did not change its figure"
         except Exception:
             page.screenshot(path=str(REPO / "_build" / "jupyterlab-failure.png"))
+            cells = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell")
+            print("first cells:", [cells.nth(i).inner_text()[:300] for i in range(min(cells.count(), 3))])
+            print("server log:", (REPO / "_build" / "jupyterlab-server.log").read_text()[-4000:])
             raise
         finally:
             browser.close()

@@ -4,6 +4,9 @@ teacher's guide, teacher notebooks or the pages' sources.
 
 The build test builds the student edition next to the teacher build that the browser tests use
 (``_build/html``, built first when stale), sharing its execution cache, and compares the two.
+The browser tests then read three of its pages as the teacher edition's pages are read
+(test_browser.py): offline, every figure drawn and every slider moved, no maths or phone-width
+faults, and axe-core finding nothing serious on a dark phone screen with everything opened.
 """
 
 from __future__ import annotations
@@ -18,7 +21,8 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "book" / "_ext"))
 sys.path.insert(0, str(REPO / "tests"))
 import student_edition  # noqa: E402
-from browser_support import ensure_build  # noqa: E402
+from browser_support import (PHONE, LocalServer, OfflineContext, axe_violations, check_page, ensure_build,  # noqa: E402
+                             launch_chromium, open_everything, page_url_path)
 
 SOLUTION = re.compile(r'class="[^"]*\bsolution\b')
 
@@ -70,3 +74,47 @@ def test_the_student_edition_has_no_teacher_files_or_pages(editions):
     index_teacher, index_student = ((e / "searchindex.js").read_text() for e in (teacher, student))
     assert "Solution to Exercise" in index_teacher and "Solution to Exercise" not in index_student
     assert "teachers-guide" in index_teacher and "teachers-guide" not in index_student
+
+
+#: The student pages read in the browser: the start, a chapter whose solutions hold code cells and
+#: figures (5), and one whose exercises come with given data (6).
+STUDENT_PAGES = ["book/intro", "book/05-rotations", "book/06-slerp"]
+
+
+@pytest.fixture(scope="module")
+def student_site(editions):
+    with LocalServer(editions[1]) as server:
+        yield server
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    playwright_api = pytest.importorskip("playwright.sync_api")
+    with playwright_api.sync_playwright() as playwright:
+        browser = launch_chromium(playwright)
+        yield browser
+        browser.close()
+
+
+@pytest.mark.parametrize("page", STUDENT_PAGES)
+def test_a_student_page_works_offline_like_the_teachers(page, student_site, chromium):
+    context = OfflineContext(chromium)
+    try:
+        report = check_page(context, student_site.url + page_url_path(page))
+    finally:
+        context.close()
+    assert not report.problems(), f"{page}:\n  " + "\n  ".join(report.problems())
+    assert report.math_elements > 0
+
+
+@pytest.mark.parametrize("page", STUDENT_PAGES)
+def test_a_student_page_has_no_serious_accessibility_violation_on_a_dark_phone(page, student_site, chromium):
+    context = OfflineContext(chromium, viewport=PHONE, color_scheme="dark")
+    try:
+        tab = context.context.new_page()
+        tab.goto(student_site.url + page_url_path(page), wait_until="load")
+        open_everything(tab)
+        violations = axe_violations(tab)
+    finally:
+        context.close()
+    assert not violations, "\n".join(violations)
