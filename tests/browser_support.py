@@ -193,6 +193,28 @@ def launch_chromium(playwright):
     return playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
 
 
+def in_chromium(work, *args):
+    """``work(browser, *args)`` with a Chromium of its own, in a fresh thread; returns what it returns.
+
+    nbclient, run by earlier tests, can leave an asyncio loop behind in the main thread, and
+    Playwright's sync API refuses to start inside one.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    from playwright.sync_api import sync_playwright
+
+    def run():
+        with sync_playwright() as playwright:
+            browser = launch_chromium(playwright)
+            try:
+                return work(browser, *args)
+            finally:
+                browser.close()
+
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(run).result()
+
+
 # ----------------------------------------------------------------------------- offline guard
 def is_local(url: str) -> bool:
     parts = urlsplit(url)
@@ -1157,6 +1179,6 @@ def print_problems(reports: list[PageReport], file=sys.stdout) -> None:
 __all__ = [
     "AXE_JS", "MIN_FIGURE_TEXT_PX", "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport",
     "SliderResult", "StaticFigure", "axe_violations", "check_page", "check_search", "description_problems", "draw_figures",
-    "ensure_build", "figures_on_a_phone", "header_icon_problems", "icon_problems", "is_fresh", "launch_chromium",
+    "ensure_build", "figures_on_a_phone", "header_icon_problems", "icon_problems", "in_chromium", "is_fresh", "launch_chromium",
     "open_everything", "page_url_path", "printed_page_problems", "search_from_page", "toc_pages", "visible_search_controls",
 ]

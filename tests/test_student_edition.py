@@ -22,7 +22,7 @@ sys.path.insert(0, str(REPO / "book" / "_ext"))
 sys.path.insert(0, str(REPO / "tests"))
 import student_edition  # noqa: E402
 from browser_support import (PHONE, LocalServer, OfflineContext, axe_violations, check_page, ensure_build,  # noqa: E402
-                             launch_chromium, open_everything, page_url_path)
+                             in_chromium, open_everything, page_url_path)
 
 SOLUTION = re.compile(r'class="[^"]*\bsolution\b')
 
@@ -87,34 +87,34 @@ def student_site(editions):
         yield server
 
 
-@pytest.fixture(scope="module")
-def chromium():
-    playwright_api = pytest.importorskip("playwright.sync_api")
-    with playwright_api.sync_playwright() as playwright:
-        browser = launch_chromium(playwright)
-        yield browser
-        browser.close()
-
-
-@pytest.mark.parametrize("page", STUDENT_PAGES)
-def test_a_student_page_works_offline_like_the_teachers(page, student_site, chromium):
-    context = OfflineContext(chromium)
+def _offline_problems(browser, url):
+    context = OfflineContext(browser)
     try:
-        report = check_page(context, student_site.url + page_url_path(page))
+        report = check_page(context, url)
     finally:
         context.close()
-    assert not report.problems(), f"{page}:\n  " + "\n  ".join(report.problems())
-    assert report.math_elements > 0
+    return report.problems(), report.math_elements
 
 
-@pytest.mark.parametrize("page", STUDENT_PAGES)
-def test_a_student_page_has_no_serious_accessibility_violation_on_a_dark_phone(page, student_site, chromium):
-    context = OfflineContext(chromium, viewport=PHONE, color_scheme="dark")
+def _axe_on_a_dark_phone(browser, url):
+    context = OfflineContext(browser, viewport=PHONE, color_scheme="dark")
     try:
         tab = context.context.new_page()
-        tab.goto(student_site.url + page_url_path(page), wait_until="load")
+        tab.goto(url, wait_until="load")
         open_everything(tab)
-        violations = axe_violations(tab)
+        return axe_violations(tab)
     finally:
         context.close()
+
+
+@pytest.mark.parametrize("page", STUDENT_PAGES)
+def test_a_student_page_works_offline_like_the_teachers(page, student_site):
+    problems, maths = in_chromium(_offline_problems, student_site.url + page_url_path(page))
+    assert not problems, f"{page}:\n  " + "\n  ".join(problems)
+    assert maths > 0
+
+
+@pytest.mark.parametrize("page", STUDENT_PAGES)
+def test_a_student_page_has_no_serious_accessibility_violation_on_a_dark_phone(page, student_site):
+    violations = in_chromium(_axe_on_a_dark_phone, student_site.url + page_url_path(page))
     assert not violations, "\n".join(violations)
