@@ -140,6 +140,8 @@ def test_grading_gives_each_submission_the_score_its_answers_deserve(rotations, 
     report = (tmp_path / "reports" / "ada.txt").read_text(encoding="utf-8")
     assert "wrong multiplication order" in report          # the checker's own diagnosis reaches the teacher
     assert "no answer yet" in (tmp_path / "reports" / "blank.txt").read_text(encoding="utf-8")
+    assert "answer_rotations_2 was never set: its cell raised an error" in (tmp_path / "reports" / "bo.txt").read_text(encoding="utf-8")
+    assert "that is p itself" in report
 
 
 def test_a_solution_its_checker_rejects_stops_otter_assign(tmp_path):

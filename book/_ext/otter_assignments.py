@@ -155,14 +155,18 @@ def question_cells(exercise_id: str, given: list[str], solution: Solution, exam:
     answer_cell.append(f"{name} = {rename(solution.expression)}  # SOLUTION")
     if not exam:
         answer_cell.append(f'check("{exercise_id}", {name})')
+    # ``env`` is the notebook's global variables, after it has run from the top (otter passes them in).
+    never_set = f"{name} was never set: its cell raised an error, or was not run."
     answered = textwrap.dedent(f"""\
-        def test_answered({name}):
-            assert {name} is not ..., "{exercise_id} has no answer yet: replace the ... by your answer."
+        def test_answered(env):
+            assert "{name}" in env, "{never_set}"
+            assert env["{name}"] is not ..., "{exercise_id} has no answer yet: replace the ... by your answer."
         """)
     right = textwrap.dedent(f"""\
-        def test_right({name}):
+        def test_right(env):
             from quatbook.exercises import check
-            feedback = check("{exercise_id}", {name})
+            assert "{name}" in env, "{never_set}"
+            feedback = check("{exercise_id}", env["{name}"])
             assert feedback.correct, feedback.message
         """)
     config = {"name": exercise_id, "points": POINTS_PER_QUESTION, "check_cell": "false"}

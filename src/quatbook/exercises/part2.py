@@ -85,7 +85,8 @@ def _rotations_2(answer):
     twice = (from_axis_angle(ROTATIONS_2["axis"], 2 * ROTATIONS_2["angle"]).rotate(p),
              "that is p turned by 240° (or by −120°: the same here). Either the angle was not halved "
              "in q = [cos θ/2, sin θ/2 v̂], or you computed q⁻¹ p q, which turns the other way.")
-    verdict = same_rotated_vector(v, q, p, mistakes=[twice])
+    unturned = (p, "that is p itself, not turned: compute q [0, p] q⁻¹ (eq. 86).")
+    verdict = same_rotated_vector(v, q, p, mistakes=[unturned, twice])
     if verdict[0]:
         return True, f"120° about (1, 1, 1) cycles the axes: i goes to j, so p′ = {np.round(q.rotate(p), 6) + 0.0}."
     if not _close(np.linalg.norm(v), np.linalg.norm(p)):
