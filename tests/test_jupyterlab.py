@@ -175,7 +175,7 @@ def _open_run_and_move_a_slider(jupyterlab: str) -> None:
                 except playwright_api.TimeoutError:
                     tracebacks = [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
                     assert tracebacks == [], tracebacks
-                    # Once in CI (not again in 9 local runs) Run All stopped after the first cell, with
+                    # Once in CI (and in 4 local runs, none since) Run All stopped after the first cell, with
                     # no error and the kernel idle. Run all again, once; a second stop is a failure.
                     if attempt == 2:
                         raise
