@@ -10,7 +10,6 @@ there) and redraw the figure when a value is typed into one.
 
 from __future__ import annotations
 
-import concurrent.futures
 import json
 import os
 import re
@@ -28,7 +27,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
-from browser_support import launch_chromium  # noqa: E402
+from browser_support import in_chromium  # noqa: E402
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"
@@ -112,96 +111,89 @@ def jupyterlab(tmp_path_factory):
 
 
 def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
-    # nbclient, run by other tests, can leave an asyncio loop behind in this thread, and Playwright's
-    # sync API refuses to run inside one: browse from a fresh thread instead.
-    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
-        pool.submit(_open_run_and_move_a_slider, jupyterlab).result()
+    _in_lab(jupyterlab, _open_run_and_move_a_slider, "jupyterlab-failure.png")
 
 
 def test_a_saved_notebook_opened_again_says_how_to_bring_its_sliders_back(jupyterlab):
-    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
-        pool.submit(_open_saved_notebook, jupyterlab).result()
+    _in_lab(jupyterlab, _open_saved_notebook, "jupyterlab-saved-failure.png")
 
 
-def _open_saved_notebook(jupyterlab: str) -> None:
-    from quatbook.interactive import RERUN_NOTE
-
-    with playwright_api.sync_playwright() as playwright:
-        browser = launch_chromium(playwright)
+def _in_lab(jupyterlab: str, work, failure_picture: str) -> None:
+    """``work(page)`` on JupyterLab in Chromium (a fresh thread: browser_support.in_chromium); on a
+    failure, a screenshot into _build, the notebook's first cells and the server's log."""
+    def browse(browser):
         page = browser.new_page(viewport={"width": 1280, "height": 900})
         try:
             page.goto(jupyterlab)
-            saved = page.locator(".jp-DirListing-item", has_text=SAVED).first
-            saved.wait_for(timeout=60_000)
-            saved.dblclick()
-            note = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .quatbook-rerun-note")
-            note.wait_for(state="visible", timeout=60_000)
-            assert note.inner_text().strip() == RERUN_NOTE
-            assert page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .widget-slider").count() == 0
+            work(page)
         except Exception:
-            page.screenshot(path=str(REPO / "_build" / "jupyterlab-saved-failure.png"))
-            raise
-        finally:
-            browser.close()
-
-
-def _open_run_and_move_a_slider(jupyterlab: str) -> None:
-    with playwright_api.sync_playwright() as playwright:
-        browser = launch_chromium(playwright)
-        page = browser.new_page(viewport={"width": 1280, "height": 900})
-        try:
-            page.goto(jupyterlab)
-            chapter = page.locator(".jp-DirListing-item", has_text=CHAPTER).first
-            chapter.wait_for(timeout=60_000)
-            chapter.click(button="right")
-            page.locator(".lm-Menu-item", has_text="Open With").first.hover()
-            page.locator(".lm-Menu-item", has_text="Jupytext Notebook").first.click()
-            notebook = page.locator(".jp-NotebookPanel:visible")
-            page.wait_for_function(  # the chapter's text, as notebook cells
-                "() => document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-MarkdownCell').length > 10",
-                timeout=60_000)
-            page.wait_for_function(
-                "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')"
-                "?.getAttribute('data-status') === 'idle'", timeout=60_000)
-            errors = notebook.locator('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], .jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]')
-            for attempt in (1, 2):
-                page.locator(".lm-MenuBar-itemLabel", has_text="Run").click()
-                page.locator(".lm-Menu-item", has_text="Run All Cells").first.click()
-                try:
-                    page.wait_for_function(
-                        "() => { const prompts = [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell .jp-InputPrompt')];"
-                        " return prompts.length && prompts.every(p => /\\[\\d+\\]/.test(p.textContent)); }", timeout=180_000)
-                    break
-                except playwright_api.TimeoutError:
-                    tracebacks = [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
-                    assert tracebacks == [], tracebacks
-                    # Once in CI (and in 4 local runs, none since) Run All stopped after the first cell, with
-                    # no error and the kernel idle. Run all again, once; a second stop is a failure.
-                    if attempt == 2:
-                        raise
-            tracebacks = [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
-            assert tracebacks == [], tracebacks
-            sliders = notebook.locator(".widget-slider")
-            assert sliders.count() >= 2, "the live sliders did not draw (ipywidgets' JupyterLab extension?)"
-            assert "Error displaying widget" not in notebook.inner_text()
-            notes = notebook.locator(".quatbook-rerun-note")
-            assert notes.count() >= 2 and not any(n.is_visible() for n in notes.all()), \
-                "the live sliders did not hide the note for a reopened notebook"
-            box = sliders.first.locator("xpath=ancestor::div[contains(@class,'jp-OutputArea-output')][1]")
-            before = box.screenshot()
-            readout = sliders.first.locator(".widget-readout")  # type a value, as the teacher's guide says
-            readout.click()
-            page.keyboard.press("Control+A")
-            page.keyboard.type("120")
-            page.keyboard.press("Enter")
-            page.wait_for_timeout(2000)
-            assert readout.inner_text().strip().startswith("120"), readout.inner_text()
-            assert box.screenshot() != before, "typing a value into the first slider did not change its figure"
-        except Exception:
-            page.screenshot(path=str(REPO / "_build" / "jupyterlab-failure.png"))
+            page.screenshot(path=str(REPO / "_build" / failure_picture))
             cells = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell")
             print("first cells:", [cells.nth(i).inner_text()[:300] for i in range(min(cells.count(), 3))])
             print("server log:", (REPO / "_build" / "jupyterlab-server.log").read_text()[-4000:])
             raise
-        finally:
-            browser.close()
+
+    in_chromium(browse)
+
+
+def _open_saved_notebook(page) -> None:
+    from quatbook.interactive import RERUN_NOTE
+
+    saved = page.locator(".jp-DirListing-item", has_text=SAVED).first
+    saved.wait_for(timeout=60_000)
+    saved.dblclick()
+    note = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .quatbook-rerun-note")
+    note.wait_for(state="visible", timeout=60_000)
+    assert note.inner_text().strip() == RERUN_NOTE
+    assert page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .widget-slider").count() == 0
+
+
+def _open_run_and_move_a_slider(page) -> None:
+    chapter = page.locator(".jp-DirListing-item", has_text=CHAPTER).first
+    chapter.wait_for(timeout=60_000)
+    chapter.click(button="right")
+    page.locator(".lm-Menu-item", has_text="Open With").first.hover()
+    page.locator(".lm-Menu-item", has_text="Jupytext Notebook").first.click()
+    notebook = page.locator(".jp-NotebookPanel:visible")
+    page.wait_for_function(  # the chapter's text, as notebook cells
+        "() => document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-MarkdownCell').length > 10",
+        timeout=60_000)
+    page.wait_for_function(
+        "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')"
+        "?.getAttribute('data-status') === 'idle'", timeout=60_000)
+    errors = notebook.locator('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"], .jp-RenderedText[data-mime-type="application/vnd.jupyter.error"]')
+
+    def tracebacks():
+        return [t[:300] for t in errors.all_inner_texts() if "Traceback" in t or "Error" in t]
+
+    for attempt in (1, 2):
+        page.locator(".lm-MenuBar-itemLabel", has_text="Run").click()
+        page.locator(".lm-Menu-item", has_text="Run All Cells").first.click()
+        try:
+            page.wait_for_function(
+                "() => { const prompts = [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell .jp-InputPrompt')];"
+                " return prompts.length && prompts.every(p => /\\[\\d+\\]/.test(p.textContent)); }", timeout=180_000)
+            break
+        except playwright_api.TimeoutError:
+            assert tracebacks() == [], tracebacks()
+            # Once in CI (and in 4 local runs, none since) Run All stopped after the first cell, with
+            # no error and the kernel idle. Run all again, once; a second stop is a failure.
+            if attempt == 2:
+                raise
+    assert tracebacks() == [], tracebacks()
+    sliders = notebook.locator(".widget-slider")
+    assert sliders.count() >= 2, "the live sliders did not draw (ipywidgets' JupyterLab extension?)"
+    assert "Error displaying widget" not in notebook.inner_text()
+    notes = notebook.locator(".quatbook-rerun-note")
+    assert notes.count() >= 2 and not any(n.is_visible() for n in notes.all()), \
+        "the live sliders did not hide the note for a reopened notebook"
+    box = sliders.first.locator("xpath=ancestor::div[contains(@class,'jp-OutputArea-output')][1]")
+    before = box.screenshot()
+    readout = sliders.first.locator(".widget-readout")  # type a value, as the teacher's guide says
+    readout.click()
+    page.keyboard.press("Control+A")
+    page.keyboard.type("120")
+    page.keyboard.press("Enter")
+    page.wait_for_timeout(2000)
+    assert readout.inner_text().strip().startswith("120"), readout.inner_text()
+    assert box.screenshot() != before, "typing a value into the first slider did not change its figure"

@@ -53,8 +53,8 @@ import jupytext
 import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from notebook_editions import (_OPEN, _parse_directive, find_book_root, myst_to_markdown,  # noqa: E402
-                               published_wheel, setup_source, toc_sources)
+from notebook_editions import (_OPEN, _clean_metadata, _parse_directive, _title, find_book_root,  # noqa: E402
+                               myst_to_markdown, published_wheel, setup_source, toc_sources)
 
 POINTS_PER_QUESTION = 1
 _ANSWERED_CALL = re.compile(r"""^check\(\s*["'](?P<id>[^"']+)["']\s*,\s*answer\s*\)\s*$""", re.MULTILINE)
@@ -243,8 +243,7 @@ def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = F
     section = _exercises_section(notebook)
     if not any(_ANSWERED_CALL.search(c.source) for c in section if c.cell_type == "code"):
         return None
-    title = next((m[1] for c in notebook.cells if c.cell_type == "markdown"
-                  for m in [re.search(r"^#\s+(.+)$", c.source, re.M)] if m), source.stem)
+    title = _title(notebook) or source.stem
     imports = next(c.source for c in notebook.cells if c.cell_type == "code")
     kind = "test: the answer cells do not say whether you are right" if exam else "homework"
     cells = [
@@ -278,8 +277,7 @@ def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = F
                  if not line.startswith("answer = ...") and not _ANSWERED_CALL.match(line)]
         cells += question_cells(exercise_id, given, solutions[exercise_id], exam)
     master = nbformat.v4.new_notebook(cells=cells)
-    master.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
-    master.metadata["language_info"] = {"name": "python"}
+    _clean_metadata(master)
     return master
 
 
