@@ -176,10 +176,18 @@ def _open_run_and_move_a_slider(page) -> None:
             break
         except playwright_api.TimeoutError:
             assert tracebacks() == [], tracebacks()
-            # Once in CI (and in 4 local runs, none since) Run All stopped after the first cell, with
-            # no error and the kernel idle. Run all again, once; a second stop is a failure.
+            # Now and then (in CI, and locally while other kernels ran) Run All stops after the first
+            # cell with no error: once, a dialog said the kernel had died. Close the dialog and run
+            # all again, once; a second stop is a failure.
             if attempt == 2:
                 raise
+            dialog = page.locator(".jp-Dialog")  # seen in CI: "the kernel appears to have died", over the page
+            if dialog.count():
+                print("JupyterLab said:", dialog.first.inner_text()[:300])
+                dialog.first.locator(".jp-Dialog-button.jp-mod-accept").first.click()
+            page.wait_for_function(
+                "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')"
+                "?.getAttribute('data-status') === 'idle'", timeout=60_000)
     assert tracebacks() == [], tracebacks()
     sliders = notebook.locator(".widget-slider")
     assert sliders.count() >= 2, "the live sliders did not draw (ipywidgets' JupyterLab extension?)"
