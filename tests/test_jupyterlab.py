@@ -177,11 +177,11 @@ def _open_run_and_move_a_slider(page) -> None:
         except playwright_api.TimeoutError:
             assert tracebacks() == [], tracebacks()
             # Now and then (in CI, and locally while other kernels ran) Run All stops after the first
-            # cell with no error: once, a dialog said the kernel had died. Close the dialog and run
+            # cell with no error: once, a dialog (text not captured) covered the page. Close any dialog and run
             # all again, once; a second stop is a failure.
             if attempt == 2:
                 raise
-            dialog = page.locator(".jp-Dialog")  # seen in CI: "the kernel appears to have died", over the page
+            dialog = page.locator(".jp-Dialog")  # seen once in CI, over the page
             if dialog.count():
                 print("JupyterLab said:", dialog.first.inner_text()[:300])
                 dialog.first.locator(".jp-Dialog-button.jp-mod-accept").first.click()
