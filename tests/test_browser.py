@@ -777,3 +777,25 @@ def test_figures_show_their_poster_until_plotly_draws(page, screen, site, browse
         assert poster["loaded"] and poster["fills"], poster
         assert not poster["drawn"], poster
         assert (mean > 150) if scheme == "light" else (mean < 100), (poster["id"], scheme, mean)
+
+
+def test_a_browser_that_cannot_unpack_the_figures_data_keeps_the_poster_and_says_why(site, browser):
+    """The figures' data are deflated in the page (DecompressionStream: Chrome 80, Firefox 113,
+    Safari 16.4): an older browser keeps each poster, under a message saying why it stays, and
+    its slider, which could move nothing, is disabled."""
+    context = OfflineContext(browser, viewport=VIEWPORT, color_scheme="light")
+    context.context.add_init_script("delete window.DecompressionStream;")
+    try:
+        tab = context.context.new_page()
+        tab.goto(site.url + "book/06-slerp.html", wait_until="load")
+        scroll_to(tab.locator(".quatbook-plotly").first)
+        tab.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-error')", timeout=10_000)
+        message = tab.evaluate("getComputedStyle(document.querySelector('.quatbook-plotly'), '::before').content")
+        posters = tab.evaluate(_POSTERS_JS)
+        enabled = tab.evaluate("[...document.querySelector('.quatbook-explorable').querySelectorAll('input, button')]"
+                               ".filter(c => !c.disabled).length")
+    finally:
+        context.close()
+    assert "cannot unpack the figure's data" in message, message
+    assert enabled == 0, f"{enabled} controls of the first figure are still enabled"
+    assert posters[0]["shown"] and posters[0]["loaded"] and not posters[0]["drawn"], posters[0]

@@ -40,6 +40,33 @@ def test_streams_of_varying_length_and_constant_value_round_trip():
     assert [list(a) for a in decode_stream(stream)] == [[0.25], [0.25] * 3, [0.25] * 2]
 
 
+def test_a_smoothly_moving_point_is_stored_as_small_second_differences():
+    """A point turning round a circle by 1° a step moves up to 572 levels a step; the second
+    differences stored are at most about 10 (the curvature), which deflate shrinks well."""
+    angles = np.radians(np.arange(0, 361, 1))
+    stream = encode_stream([np.array([np.cos(a), np.sin(a)]) for a in angles])
+    levels = np.asarray(stream["levels"]).reshape(2, 361)
+    first = np.cumsum(levels, axis=1)
+    assert np.abs(first[:, 1:]).max() > 500
+    assert np.abs(levels[:, 2:]).max() <= 12, levels[:, :12]
+    back = decode_stream(stream)
+    assert np.abs(np.array(back)[:, 0] - np.cos(angles)).max() <= quantisation_error(-1, 1) + 1e-12
+
+
+def test_the_packed_spec_unpacks_to_the_same_spec_and_is_much_smaller():
+    """The page stores each figure's spec deflated: it must come back exactly, and be worth it."""
+    figure = rotation.half_angle_figure()
+    spec = explorable_spec(_dict(figure))
+    packed = explorable.pack_spec(spec)
+    assert explorable.unpack_spec(packed) == json.loads(json.dumps(spec))
+    assert len(packed) < len(json.dumps(spec, separators=(",", ":"))) / 4
+    html = show(figure)._repr_html_()
+    in_page = explorable.spec_in_html(html)
+    assert {k: in_page[k] for k in spec} == explorable.unpack_spec(packed)  # the page adds its config
+    with pytest.raises(ValueError, match="no figure spec"):
+        explorable.spec_in_html("<p>no figure</p>")
+
+
 def test_a_step_with_nan_is_refused_not_drawn():
     with pytest.raises(ValueError, match="NaN or infinity"):
         encode_stream([np.array([0.0, np.nan])])
@@ -160,7 +187,7 @@ def test_the_html_has_labelled_keyboard_controls_and_no_plotly_slider():
     assert slider.group(2) == "360" and slider.group(4) == "α_q (angle inside q) = 45°"
     assert html.count('class="quatbook-choice"') == len(algebra.P_PRESETS)
     assert 'aria-pressed="true"' in html and 'class="quatbook-play"' in html
-    spec = json.loads(re.search(r'<script type="application/json" class="quatbook-spec">(.*?)</script>', html).group(1))
+    spec = explorable.spec_in_html(html)
     assert "sliders" not in spec["layout"] and "updatemenus" not in spec["layout"]
     assert html.count("</script>") == 2  # the data and the driver; text in the figure cannot end them early
 

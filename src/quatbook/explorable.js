@@ -26,19 +26,36 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
     }};
   }
 
-  // One moving array over all steps: 16-bit levels (little-endian) over [low, low + span].
+  // One moving array over all steps: 16-bit levels over [low, low + span] (quatbook/explorable.py,
+  // encode_stream). With one length for every step, the levels come point by point as second
+  // differences along the point's track: two running sums give the levels back.
   function decode(stream, steps) {
-    var bytes = atob(stream.data), view = new DataView(new ArrayBuffer(bytes.length));
-    for (var b = 0; b < bytes.length; b++) view.setUint8(b, bytes.charCodeAt(b));
-    var lengths = typeof stream.lengths === "number" ? Array(steps).fill(stream.lengths) : stream.lengths;
-    var out = [], offset = 0;
-    for (var s = 0; s < steps; s++) {
-      var values = new Array(lengths[s]);
-      for (var v = 0; v < lengths[s]; v++, offset += 2)
-        values[v] = stream.low + view.getUint16(offset, true) * stream.span / LEVELS;
-      out.push(values);
+    var scale = stream.span / LEVELS, levels = stream.levels, out = [], s, v;
+    if (typeof stream.lengths === "number") {
+      var n = stream.lengths;
+      for (s = 0; s < steps; s++) out.push(new Array(n));
+      for (v = 0; v < n; v++) {
+        var slope = 0, level = 0;
+        for (s = 0; s < steps; s++) {
+          slope += levels[v * steps + s]; level += slope;
+          out[s][v] = stream.low + level * scale;
+        }
+      }
+      return out;
     }
+    var offset = 0;
+    stream.lengths.forEach(function (length) {
+      out.push(levels.slice(offset, offset + length).map(function (l) { return stream.low + l * scale; }));
+      offset += length;
+    });
     return out;
+  }
+
+  // The figure's spec, as stored in the page: JSON, deflated (zlib) and base64-encoded.
+  function unpack(text) {
+    var bytes = Uint8Array.from(atob(text.trim()), function (c) { return c.charCodeAt(0); });
+    var json = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate"));
+    return new Response(json).text().then(JSON.parse);
   }
 
   // Black ink in a trace's line or marker colour, to swap for light ink in dark mode.
@@ -55,7 +72,21 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
 
   function init(plot) {
     var box = plot.closest(".quatbook-explorable");
-    var spec = JSON.parse(box.querySelector("script.quatbook-spec").textContent);
+    if (!("DecompressionStream" in window)) {  // Chrome 80, Firefox 113, Safari 16.4 and later have it
+      withoutData(plot, box, "this browser cannot unpack the figure's data; a newer one can");
+      return;
+    }
+    unpack(box.querySelector("script.quatbook-spec").textContent).then(function (spec) { start(plot, box, spec); },
+      function () { withoutData(plot, box, "its data could not be unpacked"); });
+  }
+
+  // The poster stays, with the reason under it; controls that could not move anything are disabled.
+  function withoutData(plot, box, why) {
+    plot.setAttribute("data-quatbook-error", why);
+    box.querySelectorAll("input, button").forEach(function (control) { control.disabled = true; });
+  }
+
+  function start(plot, box, spec) {
     var slider = spec.slider, range = box.querySelector("input[type=range]");
     var output = box.querySelector(".quatbook-slider output"), play = box.querySelector(".quatbook-play");
     var readouts = Array.prototype.slice.call(box.querySelectorAll(".quatbook-readout"));
@@ -64,7 +95,7 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
     var moving = slider ? slider.streams.map(function (s) {
       return {trace: s.trace, key: s.key, values: decode(s, slider.labels.length)};
     }).concat(slider.texts) : [];
-    var step = slider ? slider.active : 0, row = spec.buttons[0], choice = row ? row.active : 0;
+    var step = range ? Number(range.value) : 0, row = spec.buttons[0], choice = row ? row.active : 0;
     var drawn = false, pending = false, narrowQuery = window.matchMedia("(max-width: " + spec.narrowPx + "px)");
     var wide = {};  // the layout values that the narrow layout replaces
     if (spec.narrow) Object.keys(spec.narrow).forEach(function (key) { wide[key] = valueAt(spec.layout, key); });
@@ -172,6 +203,7 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
     // The controls work at once, before plotly.js has arrived (the readouts follow them).
     if (range) {
       range.addEventListener("input", function () { step = Number(range.value); stop(); showValue(); request(); });
+      if (step !== slider.active) showStep();  // the reader moved it while the data were unpacked
     }
     choices.forEach(function (button) {
       button.addEventListener("click", function () {

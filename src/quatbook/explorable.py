@@ -16,6 +16,9 @@ them, a screen reader cannot name them, and on a phone their labels overlap. For
 The step data are stored compactly: each number that moves is quantised to 16 bits over the range of
 its own stream (its worst error is :func:`quantisation_error`, a few hundred-thousandths of the
 figure's extent, far below a pixel), and numbers that do not move between steps are stored once.
+A point that moves smoothly is stored as the second differences of its track, a few levels where
+its steps are hundreds, and the whole figure's data are then deflated (zlib) into the page, which
+unpacks them with the browser's own ``DecompressionStream``.
 The script that drives the controls is ``explorable.js``, beside this module.
 """
 
@@ -25,6 +28,7 @@ import base64
 import html
 import json
 import re
+import zlib
 from importlib import resources
 
 import numpy as np
@@ -55,10 +59,13 @@ def quantisation_error(low: float, high: float) -> float:
 
 
 def encode_stream(per_step: list[np.ndarray]) -> dict:
-    """One moving array, all steps: 16-bit levels over its range, base64 (little-endian).
+    """One moving array, all steps: 16-bit levels over its range.
 
-    Returns ``{"low", "span", "lengths", "data"}``; ``lengths`` is one number when every step has
-    the same length. Decoding: ``low + level * span / LEVELS``.
+    Returns ``{"low", "span", "lengths", "levels"}``; a value is ``low + level * span / LEVELS``.
+    ``lengths`` is one number when every step has the same length n: then ``levels`` holds the
+    numbers point by point (every step of the first number, then of the second, ...) as second
+    differences along each point's track, which are small for a point that moves smoothly. With
+    steps of different lengths, ``levels`` holds the levels themselves, step by step.
     """
     flat = [np.asarray(a, dtype=float).ravel() for a in per_step]
     every = np.concatenate(flat) if flat else np.zeros(0)
@@ -66,24 +73,58 @@ def encode_stream(per_step: list[np.ndarray]) -> dict:
         raise ValueError("a slider step holds NaN or infinity: the core must give finite values at every step.")
     low = float(every.min()) if every.size else 0.0
     span = float(every.max() - low) if every.size else 0.0
-    levels = np.zeros(every.shape, dtype="<u2") if span == 0 else np.rint((every - low) / span * LEVELS).astype("<u2")
+    levels = np.zeros(every.shape, dtype=np.int64) if span == 0 else np.rint((every - low) / span * LEVELS).astype(np.int64)
     lengths = [a.size for a in flat]
+    if len(set(lengths)) == 1 and flat:
+        tracks = levels.reshape(len(flat), lengths[0]).T  # one row per point, one column per step
+        levels = _second_differences(tracks)
     return {
         "low": low,
         "span": span,
         "lengths": lengths[0] if len(set(lengths)) == 1 else lengths,
-        "data": base64.b64encode(levels.tobytes()).decode("ascii"),
+        "levels": levels.ravel().tolist(),
     }
 
 
-def decode_stream(stream: dict) -> list[np.ndarray]:
-    """The arrays of :func:`encode_stream` again (to within :func:`quantisation_error`)."""
-    levels = np.frombuffer(base64.b64decode(stream["data"]), dtype="<u2").astype(float)
-    values = stream["low"] + levels * stream["span"] / LEVELS
+def _second_differences(tracks: np.ndarray) -> np.ndarray:
+    """Each row's second differences, starting from 0: two running sums give the row back."""
+    first = np.diff(tracks, axis=1, prepend=0)
+    return np.diff(first, axis=1, prepend=0)
+
+
+def decode_stream(stream: dict, steps: int | None = None) -> list[np.ndarray]:
+    """The arrays of :func:`encode_stream` again (to within :func:`quantisation_error`).
+
+    ``steps``, the number of slider steps, is needed only for a stream with no numbers in it.
+    """
+    levels = np.asarray(stream["levels"], dtype=np.int64)
     lengths = stream["lengths"]
     if isinstance(lengths, int):
-        lengths = [lengths] * (values.size // lengths if lengths else 0)
+        count = steps if steps is not None else (levels.size // lengths if lengths else 0)
+        tracks = np.cumsum(np.cumsum(levels.reshape(lengths, count), axis=1), axis=1)
+        values = stream["low"] + tracks.T.astype(float) * stream["span"] / LEVELS
+        return list(values)
+    values = stream["low"] + levels.astype(float) * stream["span"] / LEVELS
     return np.split(values, np.cumsum(lengths)[:-1]) if lengths else []
+
+
+def pack_spec(spec: dict) -> str:
+    """A figure's spec as the page stores it: JSON, deflated (zlib) and base64-encoded."""
+    text = json.dumps(spec, separators=(",", ":"), allow_nan=False)
+    return base64.b64encode(zlib.compress(text.encode("utf-8"), 9)).decode("ascii")
+
+
+def unpack_spec(packed: str) -> dict:
+    """The spec of :func:`pack_spec` again (what the page's script reads)."""
+    return json.loads(zlib.decompress(base64.b64decode(packed)).decode("utf-8"))
+
+
+def spec_in_html(figure_html: str) -> dict:
+    """The spec stored in one figure's HTML (of :func:`explorable_html`)."""
+    found = re.search(r'<script type="text/plain" class="quatbook-spec"[^>]*>([^<]*)</script>', figure_html)
+    if not found:
+        raise ValueError("no figure spec in this HTML")
+    return unpack_spec(found.group(1))
 
 
 def readout_html(text: str) -> str:
@@ -310,10 +351,6 @@ def explorable_html(figure: dict, div_id: str, config: dict, fallback_js: str, f
     height = float(spec["layout"].get("height") or 450)
     narrow_height = float((spec["narrow"] or {}).get("height", height))
 
-    def as_json(value) -> str:
-        # "</" would end the <script> element early inside an HTML page.
-        return json.dumps(value, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
-
     bundle = bundle_for(trace_types(figure))
     return (
         f'<figure class="quatbook-explorable" id="{div_id}-box">'
@@ -322,7 +359,7 @@ def explorable_html(figure: dict, div_id: str, config: dict, fallback_js: str, f
         f'data-quatbook-bundle="{bundle}" data-quatbook-traces="{",".join(sorted(trace_types(figure)))}" role="group" aria-label="{_figure_label(spec)}" style="height:{height:.0f}px; width:100%;"></div>'
         + _readouts_html(spec)
         + f'<style>@media (max-width: {NARROW_PX}px) {{ #{div_id} {{ height: {narrow_height:.0f}px !important; }} }}</style>'
-        + f'<script type="application/json" class="quatbook-spec">{as_json(spec)}</script>'
+        + f'<script type="text/plain" class="quatbook-spec" data-encoding="zlib base64">{pack_spec(spec)}</script>'
         + f"<script>{driver_js()}\nquatbookExplorable(document.getElementById({json.dumps(div_id)}));</script>"
         + "</figure>"
     )
