@@ -39,7 +39,15 @@ $(MATHJAX_NODE): book/_ext/mathjax/package.json book/_ext/mathjax/package-lock.j
 	npm ci --prefix book/_ext/mathjax --ignore-scripts --no-audit --no-fund
 	@touch $@
 
-install: $(STAMP)/installed $(MATHJAX_NODE)
+# PurgeCSS, which trims the theme's style sheets to the rules the book can use (book/_ext/lean_theme.py).
+PURGECSS := book/_ext/trim_css/node_modules/purgecss/package.json
+
+$(PURGECSS): book/_ext/trim_css/package.json book/_ext/trim_css/package-lock.json
+	@command -v npm >/dev/null || (apt-get update -qq && apt-get install -y -qq npm)
+	npm ci --prefix book/_ext/trim_css --ignore-scripts --no-audit --no-fund
+	@touch $@
+
+install: $(STAMP)/installed $(MATHJAX_NODE) $(PURGECSS)
 
 # Debian's Chromium, driven by Playwright's Python package (its own browser download cannot work here).
 browser:

@@ -18,7 +18,6 @@ purpose, so that a check which cannot fail would show up here.
 from __future__ import annotations
 
 import io
-import json
 import os
 import re
 import shutil
@@ -50,11 +49,13 @@ from browser_support import (
     open_everything,
     page_url_path,
     printed_page_problems,
+    render_every_section,
     scroll_to,
     search_from_page,
     toc_pages,
     visible_search_controls,
 )
+from browser_support import _search_results  # noqa: E402 - a private helper, shared with check_search
 
 BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
 PAGES = toc_pages(BOOK)
@@ -176,6 +177,80 @@ def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
         assert (html / "book" / url.group(1)).resolve().is_file()
         chosen[page] = bundle.group(1)
     assert set(chosen.values()) == {"basic", "gl3d"}, chosen  # 2D chapters take the lighter bundle
+
+
+# ------------------------------------------------------------- the trimmed theme CSS
+#: The rules PurgeCSS dropped (lean_theme.trim_unused_css) that some element of the page matches.
+#: Both sheets are parsed by the browser itself; a rule is one selector of a selector list (PurgeCSS
+#: drops a list's selectors one by one), with its declarations and the @media/@supports around it.
+#: A selector is tried with its states (:hover, :focus, ...) and pseudo-elements (::before, ...)
+#: taken off, so a dropped ".menu a:hover" is caught by the ".menu a" that the page has; @media
+#: conditions are ignored, so one screen width stands for all.
+_DROPPED_BUT_MATCHING_JS = r"""([whole, trimmed]) => {
+  const topLevel = (list) => {  // "a, b:is(c, d)" -> ["a", "b:is(c, d)"]
+    const parts = []; let depth = 0, start = 0;
+    for (let i = 0; i < list.length; i++) {
+      const c = list[i];
+      if (c === '(' || c === '[') depth++; else if (c === ')' || c === ']') depth--;
+      else if (c === ',' && depth === 0) { parts.push(list.slice(start, i).trim()); start = i + 1; }
+    }
+    parts.push(list.slice(start).trim());
+    return parts;
+  };
+  const rules = (text) => {
+    const sheet = new CSSStyleSheet(); sheet.replaceSync(text);
+    const out = [];
+    const walk = (list, context) => { for (const r of list) {
+      if (r instanceof CSSStyleRule) topLevel(r.selectorText).forEach(selector =>
+        out.push({selector, key: context + '|' + selector + '{' + r.style.cssText + '}'}));
+      else if (r.cssRules) walk(r.cssRules, context + '@' + (r.conditionText || r.cssText.slice(0, 40)));
+    } };
+    walk(sheet.cssRules, '');
+    return out;
+  };
+  const stateless = s => s.replace(/::?(before|after|placeholder|marker|selection|first-line|first-letter|backdrop|file-selector-button|-webkit-[a-z-]+|-moz-[a-z-]+)\b(\([^)]*\))?/g, '')
+    .replace(/:(hover|focus|focus-visible|focus-within|active|visited|target|checked|disabled|indeterminate|invalid|placeholder-shown)\b/g, '');
+  const kept = new Set(rules(trimmed).map(r => r.key));
+  const dropped = rules(whole).filter(r => !kept.has(r.key));
+  const matching = [], untestable = [];
+  for (const r of dropped) {
+    const selector = stateless(r.selector).replace(/(^|[\s>+~(,])(?=$|[\s>+~),])/g, '$1*');
+    try { if (document.querySelector(selector)) matching.push(r.selector); }
+    catch (e) { untestable.push(r.selector); }
+  }
+  return {whole: rules(whole).length, kept: kept.size, dropped: dropped.length, matching: [...new Set(matching)], untestable};
+}"""
+
+
+@pytest.mark.parametrize("scheme", ["light", "dark"])
+@pytest.mark.parametrize("page", ["book/intro", "book/04-quaternion-algebra", "book/06-slerp", "book/teachers-guide", "search"])
+def test_the_css_rules_trimmed_away_match_no_element(page, scheme, site, browser, book_build):
+    """lean_theme.trim_unused_css drops the theme's rules that nothing can match: no element of the
+    page, every section rendered and every collapsed block opened, may match a rule it dropped.
+    This checks the page as loaded (and opened); elements that the theme's scripts add later keep
+    their rules through PurgeCSS reading the scripts too, which this test does not see."""
+    from lean_theme import TRIMMED_CSS, untrimmed_css_folder  # book/_ext is on the path (see static_maths below)
+
+    html = Path(book_build.html)
+    sheets = [sheet for pattern in TRIMMED_CSS for sheet in html.glob(pattern)]
+    pairs = [((untrimmed_css_folder(html) / sheet.relative_to(html)).read_text(encoding="utf-8"), sheet.read_text(encoding="utf-8"))
+             for sheet in sheets]
+    assert pairs, f"none of {TRIMMED_CSS} in {html}"
+    url = site.url + (page_url_path(page) if page != "search" else "search.html?q=slerp")
+    context, tab = _open(browser, url, VIEWPORT, scheme)
+    try:
+        if page == "search":
+            assert _search_results(tab) > 0, "the search for slerp found nothing"
+        render_every_section(tab)
+        open_everything(tab)
+        results = [tab.evaluate(_DROPPED_BUT_MATCHING_JS, pair) for pair in pairs]
+    finally:
+        context.close()
+    assert sum(result["dropped"] for result in results) > 1000, results  # the trim happened
+    for sheet, result in zip(sheets, results):
+        assert result["kept"] > 0, (sheet.name, result)
+        assert not result["untestable"], f"{sheet.name}: selectors the test cannot try: {result['untestable'][:10]}"
+        assert not result["matching"], f"{sheet.name}: {len(result['matching'])} dropped rules match the page: {result['matching'][:10]}"
 
 
 # ------------------------------------------------------------- the page shell

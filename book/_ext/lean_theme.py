@@ -24,13 +24,26 @@ pydata-sphinx-theme (under sphinx-book-theme) puts on every page:
 and Jupyter Book adds sphinx-design's style sheet and script (62 kB) to every page: a page that
 uses none of sphinx-design's components (none does today) goes without them.
 
+The theme's style sheets also carry all of Bootstrap 5 (forms, cards, carousels, ...) and MyST-NB's
+carries ipywidgets' and jupyter-sphinx's rules: 386 kB of CSS on every page, most of it for things
+the book never shows. At the end of each build PurgeCSS (``book/_ext/trim_css``, pinned in its
+``package-lock.json``) drops every rule whose selector names a class, id or tag that is not a word
+of some page or script of the build (``trim_unused_css``). The scripts count, so a class the
+theme's JavaScript adds later (a menu's ``show``, a ``scrolled`` page) keeps its rules. A browser
+test checks that every element of the pages gets the same computed style from the trimmed CSS as
+from the theme's full CSS, in light and dark mode, on a desktop and a phone.
+
 A browser test (``tests/test_browser.py``) checks that every visible icon is drawn from the
 icon font, in light and dark mode, and that no page loads fontawesome.js.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import re
+import shutil
+import subprocess
 from pathlib import Path
 
 from markupsafe import Markup
@@ -47,6 +60,11 @@ SOLID = "fa-solid-900"
 #: The theme's script, its tab-stop pass as it starts (pydata-sphinx-theme 0.17, minified: the
 #: blocks it looks at), and what replaces that: a selector that matches nothing.
 THEME_JS = Path("_static/scripts/pydata-sphinx-theme.js")
+#: The style sheets trimmed to what the book can use (glob patterns under the output folder).
+TRIMMED_CSS = ("_static/styles/pydata-sphinx-theme.css", "_static/styles/sphinx-book-theme.css",
+               "_static/mystnb.*.css", "_static/basic.css")
+TRIM_JS = Path(__file__).resolve().parent / "trim_css" / "trim.mjs"
+PURGECSS = TRIM_JS.parent / "node_modules" / "purgecss" / "package.json"
 _THEME_TAB_STOPS = 'document.querySelectorAll(["pre",".nboutput > .output_area",".cell_output > .output",".jp-RenderedHTMLCommon",".pst-scrollable-table-container"].join(", "))'
 _NO_BLOCKS = 'document.querySelectorAll("quatbook-tab-stops-in-quatbook-js")'
 
@@ -115,7 +133,9 @@ def trim_icons(app: Sphinx, exception) -> None:
     A rule ``.fa-NAME:before {content: "\\f185"}`` stays in the theme's CSS when a page or a script
     names ``fa-NAME``; every other rule that draws an icon (``--pst-icon-…`` variables, admonition
     titles) stays too. The font keeps the glyphs of the rules that stay. Sphinx copies the theme's
-    files afresh on every build, so this always starts from the full CSS and font.
+    files on every build that writes a page, and ``start_from_whole_css`` puts the whole CSS back
+    on a build that writes none, so this starts from the full CSS (the font trimmed last time keeps
+    the same glyphs).
     """
     if exception is not None or app.builder is None or app.builder.format != "html":
         return
@@ -153,6 +173,66 @@ def trim_icons(app: Sphinx, exception) -> None:
     logger.info(f"icons: {len(points)} kept in {THEME_CSS} and {FONT_DIR / SOLID}.woff2")
 
 
+def untrimmed_css_folder(outdir: Path) -> Path:
+    """Where a build keeps its style sheets as they were before trimming (beside its HTML folder)."""
+    return outdir.parent / "untrimmed-css"
+
+
+def trimmed_hash_file(whole_sheet: Path) -> Path:
+    return whole_sheet.with_name(whole_sheet.name + ".trimmed-sha256")
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def start_from_whole_css(app: Sphinx, exception) -> None:
+    """Keep the theme's whole style sheets beside the output, and put them back before trimming.
+
+    A build with nothing out of date copies no theme file, so the output still holds the sheets
+    trimmed last time (known by their hash); they are put back to whole, so that the trims start
+    from the theme's CSS. The whole sheets are what the browser test compares the trimmed ones with.
+    """
+    if exception is not None or app.builder is None or app.builder.format != "html":
+        return
+    outdir = Path(app.outdir)
+    for sheet in sorted(path for pattern in TRIMMED_CSS for path in outdir.glob(pattern)):
+        whole_sheet = untrimmed_css_folder(outdir) / sheet.relative_to(outdir)
+        hash_file = trimmed_hash_file(whole_sheet)
+        left_from_last_trim = (whole_sheet.is_file() and hash_file.is_file()
+                               and hash_file.read_text().strip() == _sha256(sheet))
+        if left_from_last_trim:
+            shutil.copyfile(whole_sheet, sheet)
+        else:  # Sphinx has just copied it from the theme
+            whole_sheet.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(sheet, whole_sheet)
+            hash_file.unlink(missing_ok=True)
+
+
+def trim_unused_css(app: Sphinx, exception) -> None:
+    """Drop the theme's CSS rules that nothing in the build can match (PurgeCSS; see the module's text)."""
+    if exception is not None or app.builder is None or app.builder.format != "html":
+        return
+    outdir = Path(app.outdir)
+    node = shutil.which("node")
+    if node is None or not PURGECSS.is_file():
+        logger.warning("lean_theme: the theme's CSS is left whole: it needs Node.js and PurgeCSS "
+                       "(npm ci --prefix book/_ext/trim_css; make book does it)", type="lean_theme")
+        return
+    sheets = sorted(str(path) for pattern in TRIMMED_CSS for path in outdir.glob(pattern))
+    content = [str(path) for path in outdir.rglob("*.html")] + [str(path) for path in (outdir / "_static").rglob("*.js")]
+    result = subprocess.run([node, str(TRIM_JS)], input=json.dumps({"css": sheets, "content": content}),
+                            capture_output=True, text=True, encoding="utf-8")
+    if result.returncode != 0:
+        logger.warning(f"lean_theme: PurgeCSS failed, the theme's CSS is left whole: {result.stderr.strip()[-500:]}", type="lean_theme")
+        return
+    report = json.loads(result.stdout)
+    for sheet in sheets:  # what this build wrote, so that the next build knows the sheet if Sphinx leaves it
+        trimmed_hash_file(untrimmed_css_folder(outdir) / Path(sheet).relative_to(outdir)).write_text(_sha256(Path(sheet)))
+    before, after = sum(r["before"] for r in report), sum(r["after"] for r in report)
+    logger.info(f"trimmed CSS: {len(report)} style sheets, {before / 1000:.0f} kB -> {after / 1000:.0f} kB")
+
+
 def without_theme_tab_stops(app: Sphinx, exception) -> None:
     """Turn off the theme script's own tab-stop pass (quatbook.js makes the same tab stops).
 
@@ -173,6 +253,8 @@ def without_theme_tab_stops(app: Sphinx, exception) -> None:
 def setup(app: Sphinx) -> dict:
     app.connect("builder-inited", register_filter)
     app.connect("html-page-context", without_unused_sphinx_design)
+    app.connect("build-finished", start_from_whole_css, priority=400)  # before the two trims
     app.connect("build-finished", trim_icons)
+    app.connect("build-finished", trim_unused_css)  # after trim_icons, which reads the full CSS
     app.connect("build-finished", without_theme_tab_stops)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
