@@ -1057,6 +1057,12 @@ AXE_JS = Path(__file__).resolve().parent / "node_modules" / "axe-core" / "axe.mi
 AXE_IMPACTS = ("serious", "critical")
 
 _AXE_RUN_JS = """async (exclude) => {
+  // The page at rest, as a reader sees it: axe blends a colour with its element's opacity, so a
+  // fade still under way reads as too faint (CI once measured links at about 4.4:1 in colours
+  // like the links' own, blended). Finite transitions and animations are waited for, not skipped.
+  await Promise.all(document.getAnimations()
+    .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity)
+    .map(a => a.finished.catch(() => null)));
   const result = await axe.run(exclude.length ? {exclude: exclude.map(s => [s])} : document,
                                {resultTypes: ['violations']});
   return result.violations.flatMap(v => v.nodes.map(n => ({
