@@ -693,8 +693,11 @@ def _turning_figure():
 
 
 def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
+    import json
+
     import plotly.io as pio
 
+    from quatbook import explorable
     from quatbook.interactive import FIGURE_FORMAT, show
 
     figure = _turning_figure()
@@ -708,7 +711,7 @@ def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
     assert f'data-quatbook-figure="{FIGURE_FORMAT}"' in html
     assert "* plotly.js v" not in html and "<script src" not in html  # plotly.js is never inside
     assert html.count("</script>") == 2  # its data and its script: the figure's text cannot end either early
-    assert '"__DATA__"' in html  # text that looks like a placeholder stays text
+    assert "__DATA__" in json.dumps(explorable.spec_in_html(html))  # text that looks like a placeholder stays text
 
 
 def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():

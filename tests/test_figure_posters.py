@@ -13,16 +13,17 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "book" / "_ext"))
 
 import figure_posters  # noqa: E402
+from quatbook.explorable import pack_spec  # noqa: E402
 
 
-def _figure(figure_id: str, data: str) -> str:
+def _figure(figure_id: str, data: dict) -> str:
     return (f'<figure class="quatbook-explorable" id="{figure_id}-box"><div class="quatbook-controls"></div>'
             f'<div id="{figure_id}" class="quatbook-plotly" data-quatbook-bundle="gl3d" style="height:450px"></div>'
-            f'<div class="quatbook-readouts"></div><script type="application/json" class="quatbook-spec">{data}</script>'
+            f'<div class="quatbook-readouts"></div><script type="text/plain" class="quatbook-spec" data-encoding="zlib base64">{pack_spec(data)}</script>'
             f'<script>quatbookExplorable(document.getElementById("{figure_id}"));</script></figure>')
 
 
-PAGE = "<p>text</p>" + _figure("fig-a", '{"steps": 1}') + "<p>more</p>" + _figure("fig-b", '{"steps": 2}')
+PAGE = "<p>text</p>" + _figure("fig-a", {"steps": 1}) + "<p>more</p>" + _figure("fig-b", {"steps": 2})
 
 
 def test_each_figure_gets_light_and_dark_posters_for_a_desktop_and_a_phone_inside_its_plot_box():
@@ -46,8 +47,8 @@ def test_posters_are_added_once():
 
 
 def test_a_poster_is_named_by_the_figure_and_mode_not_by_its_random_id():
-    same, other = _figure("id-1", '{"steps": 1}'), _figure("id-2", '{"steps": 1}')
+    same, other = _figure("id-1", {"steps": 1}), _figure("id-2", {"steps": 1})
     name = figure_posters.poster_name
     assert name(same, "wide", "light") == name(other, "wide", "light")
     assert len({name(same, screen, mode) for screen in ("wide", "narrow") for mode in ("light", "dark")}) == 4
-    assert name(same, "wide", "light") != name(_figure("id-1", '{"steps": 2}'), "wide", "light")
+    assert name(same, "wide", "light") != name(_figure("id-1", {"steps": 2}), "wide", "light")
