@@ -235,7 +235,7 @@ if (window.PerformanceObserver && PerformanceObserver.supportedEntryTypes.includ
 
 #: The most layout shift a page may have while a reader scrolls through it. Issue 12's goal is 0.1,
 #: Lighthouse's "good"; the pages measure 0.002–0.062 (they were 0.35–0.9), but ch. 2 at 390 px reaches
-#: 0.101 in about one run in five (a section laid out as the reader arrives), so the check holds them
+#: 0.101 in about one run in four (a section laid out as the reader arrives), so the check holds them
 #: under Lighthouse's "poor" line, 0.25, and benchmarks/page_weight.py prints each page's value.
 LAYOUT_SHIFT_LIMIT = 0.25
 
