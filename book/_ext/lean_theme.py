@@ -253,8 +253,11 @@ def without_theme_tab_stops(app: Sphinx, exception) -> None:
 def setup(app: Sphinx) -> dict:
     app.connect("builder-inited", register_filter)
     app.connect("html-page-context", without_unused_sphinx_design)
-    app.connect("build-finished", start_from_whole_css, priority=400)  # before the two trims
-    app.connect("build-finished", trim_icons)
-    app.connect("build-finished", trim_unused_css)  # after trim_icons, which reads the full CSS
+    # The CSS is trimmed last, once every page is written as it will be served (static_maths adds
+    # MathJax's elements, figure_posters the posters) and MyST-NB has copied its sheet (these run at
+    # the default priority, 500): first the whole sheets are kept or put back, then the two trims.
+    app.connect("build-finished", start_from_whole_css, priority=900)
+    app.connect("build-finished", trim_icons, priority=910)
+    app.connect("build-finished", trim_unused_css, priority=920)  # after trim_icons, which reads the full CSS
     app.connect("build-finished", without_theme_tab_stops)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
