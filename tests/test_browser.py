@@ -229,12 +229,11 @@ def test_the_css_rules_trimmed_away_match_no_element(page, scheme, site, browser
     page, every section rendered and every collapsed block opened, may match a rule it dropped.
     This checks the page as loaded (and opened); elements that the theme's scripts add later keep
     their rules through PurgeCSS reading the scripts too, which this test does not see."""
-    from lean_theme import TRIMMED_CSS, untrimmed_css_folder  # book/_ext is on the path (see static_maths below)
+    from lean_theme import TRIMMED_CSS, trimmed_sheets, whole_copy  # book/_ext is on the path (see static_maths below)
 
     html = Path(book_build.html)
-    sheets = [sheet for pattern in TRIMMED_CSS for sheet in html.glob(pattern)]
-    pairs = [((untrimmed_css_folder(html) / sheet.relative_to(html)).read_text(encoding="utf-8"), sheet.read_text(encoding="utf-8"))
-             for sheet in sheets]
+    sheets = trimmed_sheets(html)
+    pairs = [(whole_copy(html, sheet).read_text(encoding="utf-8"), sheet.read_text(encoding="utf-8")) for sheet in sheets]
     assert pairs, f"none of {TRIMMED_CSS} in {html}"
     url = site.url + (page_url_path(page) if page != "search" else "search.html?q=slerp")
     context, tab = _open(browser, url, VIEWPORT, scheme)

@@ -30,8 +30,7 @@ the book never shows. At the end of each build PurgeCSS (``book/_ext/trim_css``,
 ``package-lock.json``) drops every rule whose selector names a class, id or tag that is not a word
 of some page or script of the build (``trim_unused_css``). The scripts count, so a class the
 theme's JavaScript adds later (a menu's ``show``, a ``scrolled`` page) keeps its rules. A browser
-test checks that every element of the pages gets the same computed style from the trimmed CSS as
-from the theme's full CSS, in light and dark mode, on a desktop and a phone.
+test checks, in light and dark mode, that no element of the pages matches a rule the trim dropped.
 
 A browser test (``tests/test_browser.py``) checks that every visible icon is drawn from the
 icon font, in light and dark mode, and that no page loads fontawesome.js.
@@ -178,6 +177,16 @@ def untrimmed_css_folder(outdir: Path) -> Path:
     return outdir.parent / "untrimmed-css"
 
 
+def trimmed_sheets(outdir: Path) -> list[Path]:
+    """The build's style sheets that are trimmed (``TRIMMED_CSS``), in a fixed order."""
+    return sorted(path for pattern in TRIMMED_CSS for path in outdir.glob(pattern))
+
+
+def whole_copy(outdir: Path, sheet: Path) -> Path:
+    """Where the whole (untrimmed) version of one of the build's sheets is kept."""
+    return untrimmed_css_folder(outdir) / sheet.relative_to(outdir)
+
+
 def trimmed_hash_file(whole_sheet: Path) -> Path:
     return whole_sheet.with_name(whole_sheet.name + ".trimmed-sha256")
 
@@ -196,8 +205,8 @@ def start_from_whole_css(app: Sphinx, exception) -> None:
     if exception is not None or app.builder is None or app.builder.format != "html":
         return
     outdir = Path(app.outdir)
-    for sheet in sorted(path for pattern in TRIMMED_CSS for path in outdir.glob(pattern)):
-        whole_sheet = untrimmed_css_folder(outdir) / sheet.relative_to(outdir)
+    for sheet in trimmed_sheets(outdir):
+        whole_sheet = whole_copy(outdir, sheet)
         hash_file = trimmed_hash_file(whole_sheet)
         left_from_last_trim = (whole_sheet.is_file() and hash_file.is_file()
                                and hash_file.read_text().strip() == _sha256(sheet))
@@ -219,16 +228,16 @@ def trim_unused_css(app: Sphinx, exception) -> None:
         logger.warning("lean_theme: the theme's CSS is left whole: it needs Node.js and PurgeCSS "
                        "(npm ci --prefix book/_ext/trim_css; make book does it)", type="lean_theme")
         return
-    sheets = sorted(str(path) for pattern in TRIMMED_CSS for path in outdir.glob(pattern))
+    sheets = trimmed_sheets(outdir)
     content = [str(path) for path in outdir.rglob("*.html")] + [str(path) for path in (outdir / "_static").rglob("*.js")]
-    result = subprocess.run([node, str(TRIM_JS)], input=json.dumps({"css": sheets, "content": content}),
+    result = subprocess.run([node, str(TRIM_JS)], input=json.dumps({"css": [str(sheet) for sheet in sheets], "content": content}),
                             capture_output=True, text=True, encoding="utf-8")
     if result.returncode != 0:
         logger.warning(f"lean_theme: PurgeCSS failed, the theme's CSS is left whole: {result.stderr.strip()[-500:]}", type="lean_theme")
         return
     report = json.loads(result.stdout)
     for sheet in sheets:  # what this build wrote, so that the next build knows the sheet if Sphinx leaves it
-        trimmed_hash_file(untrimmed_css_folder(outdir) / Path(sheet).relative_to(outdir)).write_text(_sha256(Path(sheet)))
+        trimmed_hash_file(whole_copy(outdir, sheet)).write_text(_sha256(sheet))
     before, after = sum(r["before"] for r in report), sum(r["after"] for r in report)
     logger.info(f"trimmed CSS: {len(report)} style sheets, {before / 1000:.0f} kB -> {after / 1000:.0f} kB")
 

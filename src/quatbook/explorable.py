@@ -92,15 +92,12 @@ def _second_differences(tracks: np.ndarray) -> np.ndarray:
     return np.diff(first, axis=1, prepend=0)
 
 
-def decode_stream(stream: dict, steps: int | None = None) -> list[np.ndarray]:
-    """The arrays of :func:`encode_stream` again (to within :func:`quantisation_error`).
-
-    ``steps``, the number of slider steps, is needed only for a stream with no numbers in it.
-    """
+def decode_stream(stream: dict) -> list[np.ndarray]:
+    """The arrays of :func:`encode_stream` again (to within :func:`quantisation_error`)."""
     levels = np.asarray(stream["levels"], dtype=np.int64)
     lengths = stream["lengths"]
     if isinstance(lengths, int):
-        count = steps if steps is not None else (levels.size // lengths if lengths else 0)
+        count = levels.size // lengths if lengths else 0
         tracks = np.cumsum(np.cumsum(levels.reshape(lengths, count), axis=1), axis=1)
         values = stream["low"] + tracks.T.astype(float) * stream["span"] / LEVELS
         return list(values)
