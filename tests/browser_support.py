@@ -233,11 +233,10 @@ if (window.PerformanceObserver && PerformanceObserver.supportedEntryTypes.includ
   }).observe({type: 'layout-shift', buffered: true});
 """
 
-#: The most layout shift a page may have while a reader scrolls through it. Issue 12's goal is 0.1,
-#: Lighthouse's "good"; the pages measure 0.002–0.062 (they were 0.35–0.9), but ch. 2 at 390 px reaches
-#: 0.101 in about one run in four (a section laid out as the reader arrives), so the check holds them
-#: under Lighthouse's "poor" line, 0.25, and benchmarks/page_weight.py prints each page's value.
-LAYOUT_SHIFT_LIMIT = 0.25
+#: The most layout shift a page may have while a reader scrolls through it: issue 12's goal, under
+#: Lighthouse's "good" line of 0.1. The pages measure 0–0.036 (they were 0.35–0.9);
+#: benchmarks/page_weight.py prints each page's value.
+LAYOUT_SHIFT_LIMIT = 0.1
 
 
 def layout_shift_while_scrolling(page, pixels_per_step: int = 600, pause_ms: int = 100) -> tuple[float, str]:
@@ -339,6 +338,9 @@ class PageReport:
     figures_drawn: int = 0
     broken_images: list[str] = field(default_factory=list)
     dead_widgets: int = 0
+    # elements other than the chapter's sections that are laid out only near the screen (content-visibility):
+    # each counts as 800 px tall until drawn, so the page jumps as the reader reaches it
+    lazy_boxes: list[str] = field(default_factory=list)
     hidden_left: int = 0  # collapsed solutions/dropdowns that did not open when clicked
     wide_on_phone: list[str] = field(default_factory=list)  # inline formulas or code clipped at 390 px
     wide_displays_on_phone: list[str] = field(default_factory=list)  # display equations wider than the column
@@ -383,6 +385,8 @@ class PageReport:
         out += [f"image not shown: {src}" for src in self.broken_images]
         if self.hidden_left:
             out.append(f"{self.hidden_left} collapsed block(s) did not open when clicked")
+        out += [f"laid out only near the screen, and 800 px tall until then (content-visibility; "
+                f"book/_static/quatbook.css): {b}" for b in self.lazy_boxes]
         if self.dead_widgets:
             out.append(f"{self.dead_widgets} ipywidgets output(s) shown (dead without a kernel)")
         for s in self.sliders + self.buttons:
@@ -436,6 +440,9 @@ _INSPECT_JS = r"""
         .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src')),
     dead_widgets: document.querySelectorAll(
         'script[type="application/vnd.jupyter.widget-view+json"], script[type="application/vnd.jupyter.widget-state+json"], .jupyter-widgets').length,
+    lazy_boxes: Array.from(article.querySelectorAll('*'))
+        .filter(e => getComputedStyle(e).contentVisibility === 'auto' && !(e.localName === 'section' && e.parentElement.localName === 'section'))
+        .map(e => e.localName + (e.id ? '#' + e.id : '') + ' in ' + e.parentElement.localName + '.' + e.parentElement.classList[0]),
   };
 }
 """
@@ -677,7 +684,7 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
         for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_in_browser",
-                    "figures", "figures_drawn", "broken_images", "dead_widgets"):
+                    "figures", "figures_drawn", "broken_images", "dead_widgets", "lazy_boxes"):
             setattr(report, key, seen[key])
         report.raw_tex = sorted(set(m.group(0)[:60] for m in RAW_TEX.finditer(seen["text"])))
         if move_sliders:

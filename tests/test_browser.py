@@ -409,6 +409,11 @@ def broken_site(tmp_path_factory):
             "<style>* { overflow-anchor: none; }</style>",  # (else Chrome's scroll anchoring may hide the jump)
             "<div id='late'></div>" + "<p>Some text a reader is reading.</p>" * 80
             + "<script>setTimeout(() => { document.getElementById('late').style.height = '500px'; }, 800);</script>"),
+        "lazy-box.html": _page(  # as the book's CSS was: every nested section lazy, the one in an exercise box too
+            "<style>section section { content-visibility: auto; contain-intrinsic-size: auto 800px; }</style>",
+            "<section><h1>A chapter</h1><section id='part'><h2>A part</h2>"
+            "<div class='exercise'><section id='exercise-content'><p>A short exercise.</p></section></div>"
+            "</section></section>"),
     }
     figures = {  # page: (file, width in inches, tick labels in pt, svg.fonttype)
         "readable-figure.html": ("narrow.svg", 4.5, 10, "path"),
@@ -493,6 +498,13 @@ def test_checks_catch_a_layout_shift(broken_site, offline):
     assert any("layout shift" in p for p in report.problems())
     calm = check_page(offline, broken_site.url + "maths.html")
     assert calm.layout_shift < 0.1
+
+
+def test_checks_catch_a_box_laid_out_only_near_the_screen(broken_site, offline):
+    """A lazy section inside an exercise counts as 800 px until drawn; a chapter's own section may be lazy."""
+    report = check_page(offline, broken_site.url + "lazy-box.html")
+    assert report.lazy_boxes == ["section#exercise-content in div.exercise"], report.lazy_boxes
+    assert any("content-visibility" in p for p in report.problems())
 
 
 def test_checks_catch_page_errors_and_dead_widgets(broken_site, offline):
