@@ -103,10 +103,10 @@ browser-test: install browser axe
 page-weight: install browser
 	$(PYTHON) benchmarks/page_weight.py --runs 3
 
-# The same table, then Lighthouse's scores per page (Lighthouse pinned in benchmarks/package-lock.json).
+# The same table, then Lighthouse's scores per page, the median of 3 runs (Lighthouse pinned in benchmarks/package-lock.json).
 lighthouse: install browser
 	npm ci --prefix benchmarks --ignore-scripts --no-audit --no-fund
-	$(PYTHON) benchmarks/page_weight.py --lighthouse
+	$(PYTHON) benchmarks/page_weight.py --lighthouse --runs 3
 
 clean:
 	rm -rf _build $(STAMP)

@@ -19,7 +19,8 @@ and then the size of the whole ``_build/html``. Goals: ``own kB`` under 1.5 MB f
 chapter, ``total kB`` at most 3 MB and ``ready ms`` under 2000 ms for every page.
 
 With ``--lighthouse`` it then runs Lighthouse (mobile preset, the default) on each page and
-prints its four scores, 0-100: performance, accessibility, best practices and SEO. Lighthouse
+prints its four scores, 0-100: performance, accessibility, best practices and SEO (with
+``--runs N``, the median of N runs and their range). Lighthouse
 is not part of the test suite; install it first with ``npm ci --prefix benchmarks``
 (``make lighthouse`` does both).
 
@@ -29,6 +30,7 @@ Usage::
     QUATBOOK_HTML=/tmp/build-html/_build/html python3 benchmarks/page_weight.py --runs 3
     python3 benchmarks/page_weight.py --check             # exit 1 if a goal is missed
     python3 benchmarks/page_weight.py --lighthouse --pages book/intro book/05-rotations
+    python3 benchmarks/page_weight.py --lighthouse --runs 3    # median Lighthouse scores of 3 runs
 """
 
 from __future__ import annotations
@@ -154,7 +156,7 @@ def measure(html: Path, book: Path, pages: list[str], runs: int) -> tuple[list[d
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--book", type=Path, default=Path(os.environ.get("QUATBOOK_BOOK", REPO)), help="book root (its _toc.yml lists the pages)")
-    parser.add_argument("--runs", type=int, default=1, help="page loads per page; the median time is shown")
+    parser.add_argument("--runs", type=int, default=1, help="page loads (and Lighthouse runs) per page; the median is shown")
     parser.add_argument("--check", action="store_true", help="exit 1 if a page misses a goal or has a problem")
     parser.add_argument("--pages", nargs="+", metavar="PAGE", help="only these pages of _toc.yml (e.g. book/intro)")
     parser.add_argument("--lighthouse", action="store_true", help="also print Lighthouse's scores for each page")
@@ -225,23 +227,29 @@ def main(argv=None) -> int:
         print(f"\nAll goals met: every page under {OWN_LIMIT_BYTES / 1e6} MB of its own, {TOTAL_LIMIT_BYTES / 1e6:.0f} MB "
               f"in all, and ready in under {READY_LIMIT_MS:.0f} ms.")
     if args.lighthouse:
-        print_lighthouse(html, pages)
+        print_lighthouse(html, pages, max(1, args.runs))
     return 1 if (args.check and (missed or search_errors or not results)) else 0
 
 
-def print_lighthouse(html: Path, pages: list[str]) -> None:
-    """One Lighthouse run per page (mobile preset: a mid-range phone on a slow 4G line, simulated).
+def print_lighthouse(html: Path, pages: list[str], runs: int) -> None:
+    """Lighthouse's scores per page (mobile preset: a mid-range phone on a slow 4G line, simulated):
+    the median of ``runs`` runs, with the lowest and highest after it when they differ.
 
     The pages are served gzip-compressed, as a static host (GitHub Pages) serves them: Lighthouse
-    simulates the line from the bytes that actually arrive.
+    simulates the line from the bytes that actually arrive. Its performance score moves by several
+    points from run to run on a busy machine, hence the runs.
     """
-    header = f"{'Lighthouse, mobile':<44}" + "".join(f"{name:>16}" for name in LIGHTHOUSE_CATEGORIES)
-    print("\n" + header)
-    print("-" * len(header))
+    header = f"{'Lighthouse, mobile (median, lowest-highest)':<44}" + "".join(f"{name:>16}" for name in LIGHTHOUSE_CATEGORIES)
+    print(f"\n{header}\n{'-' * len(header)}")
     with LocalServer(html, compress=True) as server:
         for page in pages:
-            scores = lighthouse_scores(server.url + page_url_path(page))
-            print(f"{page:<44}" + "".join(f"{scores[name]:>16.0f}" for name in LIGHTHOUSE_CATEGORIES))
+            runs_scores = [lighthouse_scores(server.url + page_url_path(page)) for _ in range(runs)]
+            cells = []
+            for name in LIGHTHOUSE_CATEGORIES:
+                scores = sorted(s[name] for s in runs_scores)
+                spread = f" ({scores[0]:.0f}-{scores[-1]:.0f})" if scores[0] != scores[-1] else ""
+                cells.append(f"{statistics.median(scores):.0f}{spread}")
+            print(f"{page:<44}" + "".join(f"{cell:>16}" for cell in cells))
 
 
 if __name__ == "__main__":
