@@ -31,6 +31,7 @@ from quatbook import (
     from_axis_angle,
     from_euler,
     from_matrix,
+    inverse_stereographic_projection,
     is_gimbal_locked,
     isclose,
     lerp,
@@ -43,12 +44,14 @@ from quatbook import (
     rotation_angle,
     rotation_between,
     rotation_distance,
+    rotations_taking,
     slerp,
     slerp_by_power,
     slerp_path,
     squad,
     squad_control_points,
     squad_path,
+    stereographic_projection,
     to_axis_angle,
     to_euler,
     to_matrix,
@@ -240,6 +243,10 @@ EXACT_CALLS = {
     "exp": (lambda a: a.exp(), (Quaternion(Rational(1, 2), 0, pi / 3, 0),)),
     "log": (lambda a: a.log(), (Quaternion(Integer(1), 1, 0, 0),)),
     "power": (lambda a, t: a ** t, (P_EXACT, Rational(3, 2))),
+    "stereographic_projection": (stereographic_projection, (P_EXACT * R_EXACT,)),
+    "stereographic_projection s < 0": (stereographic_projection, (Quaternion(-sqrt(3), 0, 1, Rational(1, 2)),)),
+    "inverse_stereographic_projection": (inverse_stereographic_projection, ([Rational(1, 2), -2, 3],)),
+    "rotations_taking": (rotations_taking, ([Integer(1), 2, 2], [2, -1, 2], pi / 3)),
 }
 
 
@@ -330,9 +337,12 @@ def test_bools_become_floats():
         (lambda: ONE * 1j, "the scalar"),
         (lambda: from_matrix(np.eye(3, dtype=complex)), "rotation matrix"),
         (lambda: random_rotations(1j), "size"),
+        (lambda: stereographic_projection([1, 0, 1j, 0]), r"\bq\b"),
+        (lambda: inverse_stereographic_projection([1j, 0, 0]), "point p"),
+        (lambda: rotations_taking([1, 0, 0], [0, 1, 0], 1j), "twist"),
     ],
     ids=["s", "x", "z", "sympy I", "1+I", "from_array", "rotate v", "angle", "axis", "slerp t", "euler",
-         "scalar", "from_matrix", "random size"],
+         "scalar", "from_matrix", "random size", "projection q", "lifted p", "twist"],
 )
 def test_complex_numbers_are_refused_by_name(call, name):
     """Complex numbers are not real components: a TypeError names the argument (no complex "rotations")."""
@@ -563,6 +573,11 @@ ARGUMENTS = {
     "q.angle_to": (lambda bad: P.angle_to(_q(bad)), "other quaternion"),
     "q.is_unit atol": (lambda bad: P.is_unit(atol=bad), "atol"),
     "q.isclose atol": (lambda bad: P.isclose(P, atol=bad), "atol"),
+    "stereographic_projection": (lambda bad: stereographic_projection(_q(bad)), r"\bq\b"),
+    "inverse_stereographic_projection": (lambda bad: inverse_stereographic_projection([1, bad, 0]), "point p"),
+    "rotations_taking a": (lambda bad: rotations_taking([1, bad, 0], [0, 1, 0], 1.0), "first direction"),
+    "rotations_taking b": (lambda bad: rotations_taking([1, 0, 0], [0, 1, bad], 1.0), "second direction"),
+    "rotations_taking twist": (lambda bad: rotations_taking([1, 0, 0], [0, 1, 0], bad), "twist"),
     "random_rotations size": (lambda bad: random_rotations(bad), "size"),
     "random_rotations seed": (lambda bad: random_rotations(2, seed=bad), "seed"),
 }

@@ -15,6 +15,7 @@ MODULES = {
     "quatbook.rotation": True,
     "quatbook.euler": True,
     "quatbook.interpolation": True,
+    "quatbook.hypersphere": True,
     "quatbook.symbolic": True,
     "quatbook._kinds": False,
     "quatbook.complex_plane": False,

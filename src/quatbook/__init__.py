@@ -30,12 +30,14 @@ Quaternions are immutable: their components are copied when built and are read-o
 
 Modules: :mod:`~quatbook.complex_plane` (§2–4), :mod:`~quatbook.quaternion` (§5),
 :mod:`~quatbook.rotation` (§6, §8), :mod:`~quatbook.euler` (§8),
-:mod:`~quatbook.interpolation` (§7) and :mod:`~quatbook.symbolic` (sympy helpers);
+:mod:`~quatbook.interpolation` (§7), :mod:`~quatbook.hypersphere` (the unit quaternions as the
+3-sphere, seen by stereographic projection: beyond the article) and :mod:`~quatbook.symbolic` (sympy helpers);
 :mod:`~quatbook._kinds` holds the two kinds and the rule for mixing them.
 """
 
-from . import complex_plane, euler, interpolation, rotation, symbolic
+from . import complex_plane, euler, hypersphere, interpolation, rotation, symbolic
 from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler
+from .hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from .interpolation import (
     angular_speed,
     lerp,
@@ -74,5 +76,6 @@ __all__ = [
     "rotation_angle", "rotation_distance", "isclose", "allclose", "random_rotations", "mean_rotation",
     "lerp", "nlerp", "slerp", "slerp_by_power", "squad", "squad_control_points", "squad_path",
     "slerp_path", "make_continuous", "angular_speed",
-    "complex_plane", "euler", "interpolation", "rotation", "symbolic",
+    "stereographic_projection", "inverse_stereographic_projection", "rotations_taking",
+    "complex_plane", "euler", "hypersphere", "interpolation", "rotation", "symbolic",
 ]
