@@ -28,6 +28,19 @@ def test_slider_figure_has_one_step_per_value_with_computed_data():
     assert steps[0].args[0]["text"] == ["arm"]  # a string label stays one label
 
 
+def test_a_3d_figure_with_a_2d_readout_moves_in_z_too():
+    """A text readout (2D, no z) beside a 3D point: the steps still carry the point's z (None for the readout).
+    Until this was fixed, z was left out of every step of such a figure, so ch. 5's axis-angle object only
+    moved in x and y, and ch. 9's double-cover point never moved."""
+    fig = slider_figure(
+        lambda t: [go.Scatter3d(x=[np.cos(t)], y=[0.0], z=[np.sin(t)]), go.Scatter(x=[0], y=[0], text=[f"t = {t:.1f}"], mode="text")],
+        np.radians([0, 90]),
+    )
+    steps = fig.layout.sliders[0].steps
+    assert steps[1].args[0]["z"] == [[1.0], None]
+    assert steps[1].args[0]["text"] == [None, ["t = 1.6"]]
+
+
 def test_slider_figure_needs_values():
     with pytest.raises(ValueError, match="at least one value"):
         slider_figure(lambda t: [], [])

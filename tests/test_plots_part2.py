@@ -5,7 +5,7 @@ every kernel-free plotly slider is checked step by step: finite data, the right 
 end values included, and a page weight well under 1 MB.
 """
 
-import json
+import re
 
 import matplotlib
 
@@ -133,9 +133,14 @@ FIGURE_HTML_BYTES = 250_000
 
 @pytest.mark.parametrize("name", FIGURES)
 def test_kernel_free_figures(name):
+    check_kernel_free_figure(name, *FIGURES[name])
+
+
+def check_kernel_free_figure(name, build, n_steps, first, last):
+    """The figure has n_steps steps from ``first`` to ``last``, none coarser than 1° (or 0.01), all finite,
+    and adds less than FIGURE_HTML_BYTES to its page."""
     from quatbook.interactive import show
 
-    build, n_steps, first, last = FIGURES[name]
     figure = build()
     steps = steps_of(figure)
     assert len(steps) == n_steps
@@ -146,7 +151,24 @@ def test_kernel_free_figures(name):
     assert np.all(np.diff(values) <= fine_enough + 1e-12), f"{name}: steps of {np.diff(values).max()}"
     html = show(figure)._repr_html_()
     assert len(html.encode()) < FIGURE_HTML_BYTES, f"{name}: {len(html.encode())} bytes in the page"
-    assert "NaN" not in html
+    assert "NaN" not in shown_text(html)
+
+
+def shown_text(figure_html: str) -> str:
+    """A figure's HTML without its packed step data (base64, in which "NaN" may occur by chance; the data
+    themselves cannot hold NaN: quatbook.explorable.pack_spec refuses it)."""
+    return re.sub(r'<script type="text/plain" class="quatbook-spec"[^>]*>[^<]*</script>', "", figure_html)
+
+
+def test_axis_angle_steps_hold_the_cores_box_for_every_axis():
+    """Every step stores the box as the core turns it, all three coordinates, for each preset axis."""
+    figure = rotation.axis_angle_figure()
+    step = steps_of(figure)[90]
+    per_axis = len(figure.data) // len(rotation.PRESET_AXES)
+    for a, axis in enumerate(rotation.PRESET_AXES.values()):
+        box, _fin = rotation.object_vertices(from_axis_angle(axis, np.radians(90.0)))
+        stored = np.array([step.args[0][key][a * per_axis] for key in ("x", "y", "z")]).T
+        assert np.allclose(stored, box, atol=1e-5), axis
 
 
 def test_axis_angle_buttons_switch_whole_groups_of_traces():

@@ -58,8 +58,9 @@ def slider_figure(
     for value, traces in zip(values, per_step):
         restyle = {}
         for key in ("x", "y", "z", "text", "u", "v", "w", "i", "j", "k"):
-            if all(hasattr(t, key) for t in traces) and any(getattr(t, key) is not None for t in traces):
-                restyle[key] = [_plain(getattr(t, key)) for t in traces]
+            # A trace without the key (a 2D readout has no z) gets None: "leave it as it is".
+            if any(getattr(t, key, None) is not None for t in traces):
+                restyle[key] = [_plain(getattr(t, key, None)) for t in traces]
         relayout = {"annotations": annotations_at(value)} if annotations_at else {}
         steps.append({"method": "update", "label": label(value), "args": [restyle, relayout]})
     figure.update_layout(
