@@ -16,6 +16,10 @@ parts:
       - file: book/06-slerp
       - file: book/07-squad
       - file: book/08-quaternions-matrices-euler-angles
+  - caption: "Part III: Beyond the article"
+    numbered: true
+    chapters:
+      - file: book/09-the-3-sphere
   - caption: "Appendices"
     chapters:
       - file: book/appendix-errata-and-equation-index

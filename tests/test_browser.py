@@ -788,7 +788,11 @@ def _luminance(css_colour: str) -> float:
     return 0.2126 * r + 0.7152 * g + 0.0722 * b
 
 
-@pytest.mark.parametrize("page", [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "06", "07", "08"}])
+#: The chapters with plotly figures.
+FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "06", "07", "08", "09"}]
+
+
+@pytest.mark.parametrize("page", FIGURE_PAGES)
 def test_figures_follow_dark_mode_and_switch_live(page, site, browser):
     """In dark mode every figure draws on a dark background with light text and ink; the mode button switches it back."""
     context = OfflineContext(browser)
@@ -823,8 +827,6 @@ def test_figures_follow_dark_mode_and_switch_live(page, site, browser):
     finally:
         context.close()
 
-
-FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "06", "07", "08"}]
 
 _POSTERS_JS = """() => Array.from(document.querySelectorAll('.quatbook-plotly')).map(box => {
     const shown = Array.from(box.querySelectorAll('img.quatbook-poster')).filter(i => i.getClientRects().length > 0);

@@ -233,9 +233,9 @@ def test_live_slider_redraws_with_inline_matplotlib_and_no_ipympl(tmp_path):
 %matplotlib inline
 import sys, matplotlib
 from quatbook.interactive import live_widget
-from quatbook.plots import plane, rotation, interpolation, algebra, euler
+from quatbook.plots import plane, rotation, interpolation, algebra, euler, hypersphere
 images = []
-for module in (plane, rotation, interpolation, algebra, euler):
+for module in (plane, rotation, interpolation, algebra, euler, hypersphere):
     for name, slider in module.SLIDERS.items():
         original = slider.draw
         drawn = []

@@ -1,0 +1,83 @@
+"""Checkers for the exercises of Part III: the unit quaternions as the 3-sphere (chapter 9).
+
+As in Part II, every expected answer is computed by the core (here
+:mod:`quatbook.hypersphere`), never typed in, and each checker names the slips that
+the chapter's pictures make likely: projecting from +1 instead of −1, forgetting to
+divide by 1 + s, the sign of s outside the unit sphere, the half angle taken twice.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
+from ..quaternion import Quaternion
+from ..rotation import from_axis_angle, rotation_between
+from . import _vec, checker, same_angle, same_quaternion, same_rotation, same_vector
+
+#: sphere-1: the point q = [1/2, 1/2, 1/2, 1/2] of S³, to project.
+SPHERE_1 = Quaternion(0.5, 0.5, 0.5, 0.5)
+
+
+@checker("sphere-1")
+def _sphere_1(answer):
+    """The projection v/(1 + s) of [1/2, 1/2, 1/2, 1/2]."""
+    v = SPHERE_1.vector
+    return same_vector(answer, stereographic_projection(SPHERE_1), what="the projected point", mistakes=[
+        (v, "that is the vector part v itself: the projection divides it by 1 + s."),
+        (v / (1 - SPHERE_1.scalar), "that is v/(1 − s), the projection from +1: the book projects from −1, p = v/(1 + s)."),
+    ])
+
+
+#: sphere-2: the point of ℝ³ to lift back onto S³.
+SPHERE_2 = np.array([0.0, 0.0, 2.0])
+
+
+@checker("sphere-2")
+def _sphere_2(answer):
+    """The unit quaternion that projects to (0, 0, 2): the lift [(1 − |p|²)/(1 + |p|²), 2p/(1 + |p|²)]."""
+    expected = inverse_stereographic_projection(SPHERE_2)
+    r2 = float(SPHERE_2 @ SPHERE_2)
+    return same_quaternion(answer, expected, what="the point of S³", mistakes=[
+        (Quaternion(-expected.scalar, *expected.vector),
+         "the sign of s is wrong: a point outside the unit sphere (|p| > 1) comes from the half s < 0 of S³."),
+        (Quaternion(1 - r2, *(2 * SPHERE_2)),
+         "that is (1 + |p|²) q: it points the right way from the origin but is not a unit quaternion; "
+         "divide by 1 + |p|²."),
+        (-expected, f"that is −q, the antipode: it projects to −p/|p|² = {_vec(stereographic_projection(-expected))}, "
+                    "not to p. Here the point of S³ matters, not only the rotation."),
+    ])
+
+
+#: sphere-3: the axis, and the point on it that the rotation's quaternion is to project to.
+SPHERE_3 = {"axis": (0.0, 0.0, 1.0), "point": 1.0}
+
+
+@checker("sphere-3")
+def _sphere_3(answer):
+    """The angle θ ∈ [0°, 360°) of the turn about z whose quaternion projects to (0, 0, 1): tan(θ/4) = 1, θ = 180°."""
+    expected = 4 * np.arctan(SPHERE_3["point"])  # p = tan(θ/4) v̂
+    return same_angle(answer, expected, degrees=True, mistakes=[
+        (2 * np.arctan(SPHERE_3["point"]),
+         "at θ = 90°, q = [cos 45°, sin 45° k] projects to tan 22.5° k: the projection halves the angle inside q "
+         "once more, so the point is tan(θ/4) v̂, not tan(θ/2) v̂."),
+        (2 * np.pi + expected, "540° reaches the unit sphere too, on the far side: its point is (0, 0, −1)."),
+    ])
+
+
+#: sphere-4: the two directions; the exercise asks for the half turn among the rotations taking one to the other.
+SPHERE_4 = {"from": (1.0, 0.0, 0.0), "to": (0.0, 1.0, 0.0)}
+
+
+@checker("sphere-4")
+def _sphere_4(answer):
+    """The half turn (180°) that takes x to y: q(τ) of :func:`~quatbook.rotations_taking` at the τ where the
+    angle is 180°, which is the half turn about (x + y)/√2."""
+    a, b = SPHERE_4["from"], SPHERE_4["to"]
+    circle = rotations_taking(a, b, np.linspace(0, 2 * np.pi, 3601))
+    half_turn = circle[int(np.argmin(np.abs(circle.scalar)))]  # s = cos(θ/2) = 0 for θ = 180°
+    return same_rotation(answer, half_turn, mistakes=[
+        (rotation_between(a, b), "that rotation takes x to y, but it is the shortest one, a 90° turn about z: "
+                                 "the exercise asks for the one on the same circle that turns by 180°."),
+        (from_axis_angle([0, 0, 1], np.pi), "a half turn about z takes x to −x, not to y."),
+    ])
