@@ -71,11 +71,10 @@ SPHERE_4 = {"from": (1.0, 0.0, 0.0), "to": (0.0, 1.0, 0.0)}
 
 @checker("sphere-4")
 def _sphere_4(answer):
-    """The half turn (180°) that takes x to y: q(τ) of :func:`~quatbook.rotations_taking` at the τ where the
-    angle is 180°, which is the half turn about (x + y)/√2."""
+    """The half turn (180°) that takes x to y: q(π) = q₀ x̂ of :func:`~quatbook.rotations_taking`, whose scalar
+    part is 0 (q₀ turns about x × y, perpendicular to x), the half turn about (x + y)/√2."""
     a, b = SPHERE_4["from"], SPHERE_4["to"]
-    circle = rotations_taking(a, b, np.linspace(0, 2 * np.pi, 3601))
-    half_turn = circle[int(np.argmin(np.abs(circle.scalar)))]  # s = cos(θ/2) = 0 for θ = 180°
+    half_turn = rotations_taking(a, b, np.pi)
     return same_rotation(answer, half_turn, mistakes=[
         (rotation_between(a, b), "that rotation takes x to y, but it is the shortest one, a 90° turn about z: "
                                  "the exercise asks for the one on the same circle that turns by 180°."),

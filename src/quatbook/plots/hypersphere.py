@@ -29,7 +29,6 @@ import plotly.graph_objects as go
 from ..hypersphere import rotations_taking, stereographic_projection
 from ..interactive import LiveSlider, reuse_figure, slider_figure
 from ..interpolation import slerp, slerp_path, squad_path
-from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
 from .interpolation import SLERP_Q1, SLERP_Q2, squad_keys
 from .rotation import _scene, _setup_axes3d, draw_object, object_traces, readout
@@ -69,19 +68,21 @@ def distance_text(distance: float) -> str:
     return f"{distance:.3f} from the origin" + (" (off the picture)" if distance > SHOWN else "")
 
 
-def projected_curve(quaternions: Quaternion) -> np.ndarray:
-    """The projection of a closed curve of unit quaternions, as one polyline inside the picture.
+def arc_in_picture(s_start: float, s_quarter: float, samples: int) -> np.ndarray:
+    """The angles φ of the part of a great circle c(φ) = cos φ · c(0) + sin φ · c(π/2) that projects inside
+    the picture: ``samples`` angles from one edge of the picture to the other, or once round when all of it
+    is inside. ``s_start`` and ``s_quarter`` are the scalar parts of c(0) and c(π/2).
 
-    The curve is first turned to start at its point nearest −1 (the one that projects farthest out),
-    then the points beyond :data:`SHOWN` are left out: what remains runs without a gap (a great circle
-    leaves the picture at most once, round its point nearest −1).
+    On the circle the scalar part is s(φ) = A cos(φ − φ₀), with A = |(s_start, s_quarter)| and
+    φ₀ = atan2(s_quarter, s_start). A point is inside the picture (|p| ≤ :data:`SHOWN`) where
+    s ≥ (1 − SHOWN²)/(1 + SHOWN²), since |p|² = (1 − s)/(1 + s): an arc centred on φ₀, which leaves out
+    the point nearest −1. Every curve gets the same number of points, so that the page stores a slider's
+    steps compactly.
     """
-    q = quaternions.as_array()
-    start = int(np.argmin(q[:, 0]))  # the smallest scalar part: the point nearest −1
-    q = np.roll(q, -start, axis=0)
-    keep = q[:, 0] > -1 + 1e-9  # the pole itself has no image
-    points = stereographic_projection(q[keep])
-    return points[np.linalg.norm(points, axis=1) <= SHOWN]
+    amplitude, centre = np.hypot(s_start, s_quarter), np.arctan2(s_quarter, s_start)
+    edge = (1 - SHOWN**2) / (1 + SHOWN**2)  # the scalar part of the points on the picture's edge
+    half_width = np.pi if amplitude <= -edge else np.arccos(edge / amplitude)
+    return centre + np.linspace(-half_width, half_width, samples)
 
 
 def _unit_circles(n: int = 73) -> list[np.ndarray]:
@@ -238,8 +239,11 @@ def double_cover_figure(step_degrees: float = 1.0) -> go.Figure:
 def slerp_circle() -> np.ndarray:
     """The projected great circle through chapter 6's q₁ and q₂ (slerp the long way, run on all the way round)."""
     omega = float(np.arccos(np.clip(SLERP_Q1.dot(SLERP_Q2), -1, 1)))  # the 4D angle between them (eq. 68)
-    full_turn = slerp(SLERP_Q1, SLERP_Q2, np.linspace(0, 2 * np.pi / omega, 721), shortest=False)
-    return projected_curve(full_turn)
+
+    def on_circle(angles):  # slerp at t = φ/Ω is cos φ · q₁ + sin φ · (the unit quaternion ⊥ q₁ towards q₂)
+        return slerp(SLERP_Q1, SLERP_Q2, np.asarray(angles) / omega, shortest=False)
+
+    return stereographic_projection(on_circle(arc_in_picture(SLERP_Q1.scalar, float(on_circle(np.pi / 2).scalar), 361)))
 
 
 def slerp_ways_on_s3(t: float) -> dict:
@@ -371,17 +375,11 @@ def fibre(w, samples: int = 121) -> np.ndarray:
     the part of it inside the picture, as ``samples`` points from one edge of the picture to the other
     (or once round, closed, when all of it is inside).
 
-    On the circle q(τ) = cos τ/2 · q(0) + sin τ/2 · q(π), the scalar part is s(τ) = A cos(τ/2 − φ) with
-    A = |(s(0), s(π))| and φ = atan2(s(π), s(0)). A point is inside the picture (|p| ≤ :data:`SHOWN`)
-    where s ≥ (1 − SHOWN²)/(1 + SHOWN²), since |p|² = (1 − s)/(1 + s): an arc of τ/2 centred on φ.
-    Every fibre has the same number of points, so that the page stores its steps compactly.
+    The circle is q(τ) = cos τ/2 · q(0) + sin τ/2 · q(π), so its part in the picture is
+    :func:`arc_in_picture` in the angle τ/2.
     """
     s0, s1 = (float(rotations_taking(FIBRE_FROM, w, tau).scalar) for tau in (0.0, np.pi))
-    amplitude, phase = np.hypot(s0, s1), np.arctan2(s1, s0)
-    edge = (1 - SHOWN**2) / (1 + SHOWN**2)  # the scalar part of the points on the picture's edge
-    half_width = np.pi if amplitude <= -edge else np.arccos(edge / amplitude)
-    half_taus = phase + np.linspace(-half_width, half_width, samples)
-    return stereographic_projection(rotations_taking(FIBRE_FROM, w, 2 * half_taus))
+    return stereographic_projection(rotations_taking(FIBRE_FROM, w, 2 * arc_in_picture(s0, s1, samples)))
 
 
 @lru_cache(maxsize=1)
