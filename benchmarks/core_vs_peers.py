@@ -469,7 +469,7 @@ def per_call_table(args):
     """Print the per-call table and its goals; return (goals met, goals)."""
     q, p, v, t, axis, angle = per_call_inputs()
     ns = per_call_namespace(q, p, v, t, axis, angle)
-    fast = ns["q"]._kind is quatbook._kinds.FLOAT if hasattr(ns["q"], "_kind") else "unknown"
+    fast = ns["q"]._kind is quatbook.kinds.FLOAT if hasattr(ns["q"], "_kind") else "unknown"
     print(f"\n## Per call: one float64 quaternion (quatbook's fast path, kind FLOAT: {fast})")
     print(f"load average at the start: {load_average()}")
 

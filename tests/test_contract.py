@@ -582,7 +582,8 @@ ARGUMENTS = {
     "random_rotations seed": (lambda bad: random_rotations(2, seed=bad), "seed"),
 }
 #: Arguments whose documented default is None: for them None is not a missing value.
-NONE_IS_THE_DEFAULT = {"random_rotations size", "random_rotations seed"}
+NONE_IS_THE_DEFAULT = {"random_rotations size", "random_rotations seed", "from_matrix atol", "to_euler atol",
+                       "is_gimbal_locked atol", "isclose atol", "q.is_unit atol", "q.isclose atol"}
 BAD_VALUES = {"nan": math.nan, "inf": math.inf, "-inf": -math.inf, "None": None}
 
 
@@ -757,10 +758,17 @@ def _nearest_rotation(m):
 @pytest.mark.parametrize("seed", range(6))
 @pytest.mark.parametrize("noise", [1e-7, 1e-9, 1e-12])
 def test_from_matrix_of_a_nearly_orthogonal_matrix_is_the_nearest_rotation(seed, noise):
-    """from_matrix(R + noise) is the rotation U Vᵀ nearest to the matrix, to 1e-15 (not 1.5–4 δ away)."""
+    """from_matrix(R + noise) is the rotation U Vᵀ nearest to the matrix, to 1e-15 (not 1.5–4 δ away).
+
+    The default atol (1.5e-8, half the digits of float64) takes drift of 1e-9 and 1e-12; drift of
+    1e-7 needs a larger atol, and without one is refused by name."""
     rng = np.random.default_rng(seed)
     noisy = Rotation.random(random_state=seed).as_matrix() + noise * rng.normal(size=(3, 3))
-    assert_close(to_matrix(from_matrix(noisy)), _nearest_rotation(noisy), WELL_CONDITIONED)
+    atol = 1e-6 if noise > 1e-8 else None
+    assert_close(to_matrix(from_matrix(noisy, atol=atol)), _nearest_rotation(noisy), WELL_CONDITIONED)
+    if atol is not None:
+        with pytest.raises(ValueError, match="not a rotation.*atol = 1.49e-08"):
+            from_matrix(noisy)
 
 
 def test_from_matrix_nearest_rotation_for_a_batch():
@@ -768,7 +776,7 @@ def test_from_matrix_nearest_rotation_for_a_batch():
     rng = np.random.default_rng(7)
     matrices = Rotation.random(6, random_state=7).as_matrix()
     matrices[::2] += 1e-7 * rng.normal(size=(3, 3, 3))
-    assert_close(to_matrix(from_matrix(matrices)), _nearest_rotation(matrices), WELL_CONDITIONED)
+    assert_close(to_matrix(from_matrix(matrices, atol=1e-6)), _nearest_rotation(matrices), WELL_CONDITIONED)
 
 
 @pytest.mark.parametrize(

@@ -17,7 +17,9 @@ MODULES = {
     "quatbook.interpolation": True,
     "quatbook.hypersphere": True,
     "quatbook.symbolic": True,
-    "quatbook._kinds": False,
+    "quatbook.kinds": False,
+    "quatbook.boundary": False,
+    "quatbook.formulas": False,
     "quatbook.complex_plane": False,
 }
 

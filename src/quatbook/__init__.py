@@ -32,10 +32,12 @@ Modules: :mod:`~quatbook.complex_plane` (§2–4), :mod:`~quatbook.quaternion` (
 :mod:`~quatbook.rotation` (§6, §8), :mod:`~quatbook.euler` (§8),
 :mod:`~quatbook.interpolation` (§7), :mod:`~quatbook.hypersphere` (the unit quaternions as the
 3-sphere, seen by stereographic projection: beyond the article) and :mod:`~quatbook.symbolic` (sympy helpers);
-:mod:`~quatbook._kinds` holds the two kinds and the rule for mixing them.
+:mod:`~quatbook.kinds` holds the two kinds and the rule for mixing them, :mod:`~quatbook.formulas` the
+equations (one plain function each), and :mod:`~quatbook.boundary` the one place where arguments
+are read and checked and results shaped.
 """
 
-from . import complex_plane, euler, hypersphere, interpolation, rotation, symbolic
+from . import boundary, complex_plane, euler, formulas, hypersphere, interpolation, kinds, rotation, symbolic
 from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler
 from .hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from .interpolation import (
@@ -77,5 +79,5 @@ __all__ = [
     "lerp", "nlerp", "slerp", "slerp_by_power", "squad", "squad_control_points", "squad_path",
     "slerp_path", "make_continuous", "angular_speed",
     "stereographic_projection", "inverse_stereographic_projection", "rotations_taking",
-    "complex_plane", "euler", "hypersphere", "interpolation", "rotation", "symbolic",
+    "boundary", "complex_plane", "euler", "formulas", "hypersphere", "interpolation", "kinds", "rotation", "symbolic",
 ]

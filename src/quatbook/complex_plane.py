@@ -1,8 +1,12 @@
 """Complex numbers z = a + bi, their operations, powers of i and rotors (article §2–4).
 
-A complex number is held as the pair ``ComplexNumber(re, im)``. Each part can
-be a number, a numpy array or a sympy expression, so every formula below can be
-checked against Python's ``complex`` and derived symbolically with the same code.
+A complex number is held as the pair ``ComplexNumber(re, im)``. Each part is a number, a
+numpy array or a sympy expression, so every formula below is checked against Python's
+``complex`` and derived symbolically with the same code. The functions are under the core's
+contract (:mod:`quatbook`): each is one call of the boundary (:func:`quatbook.boundary.compute`)
+on a formula of :mod:`quatbook.formulas`, so ints become floats before any arithmetic, float32
+stays float32, ``None``, strings, NaN and infinity are refused with the argument named, and
+moduli and quotients are scaled, so that any finite input from 1e-300 to 1e300 works.
 """
 
 from __future__ import annotations
@@ -10,8 +14,14 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
+import sympy
 
-from ._kinds import is_exact, kind_of
+from . import formulas, kinds
+from .boundary import SCALAR, Shape, compute, pair, power, scalar
+
+__all__ = ["ComplexNumber", "as_complex_number", "to_python_complex", "add", "subtract", "scale", "multiply", "square",
+           "conjugate", "absolute_squared", "absolute", "divide", "I_UNIT", "power_of_i", "rotor", "rotate",
+           "as_matrix", "rotor_matrix"]
 
 
 class ComplexNumber(NamedTuple):
@@ -27,17 +37,37 @@ class ComplexNumber(NamedTuple):
         return f"ComplexNumber(re={self.re!r}, im={self.im!r})"
 
 
-def as_complex_number(z) -> ComplexNumber:
-    """Accept a ComplexNumber, a Python complex, a real number or a pair (a, b): z = a + bi (eq. 4)."""
-    if isinstance(z, ComplexNumber):
-        return z
-    if isinstance(z, complex):
-        return ComplexNumber(z.real, z.imag)
-    if isinstance(z, tuple) and len(z) == 2:
-        return ComplexNumber(*z)
+def _build(kind, parts):
+    re, im = (kind.scalar(p) for p in parts)
+    return ComplexNumber(re, im)
+
+
+#: A complex number as a formula's result.
+COMPLEX = Shape("complex number", 2, _build)
+
+
+def _parts(z, name: str):
+    """The real and imaginary parts of z, as given: a ComplexNumber, a complex, a pair (a, b), a real number or array."""
+    if isinstance(z, ComplexNumber) or (type(z) is tuple and len(z) == 2):
+        return z[0], z[1]
+    if isinstance(z, (complex, np.complexfloating)):
+        return z.real, z.imag
     if isinstance(z, np.ndarray) and np.iscomplexobj(z):
-        return ComplexNumber(z.real, z.imag)
-    return ComplexNumber(z, 0)
+        return z.real, z.imag
+    if z is None or isinstance(z, (str, bytes)):
+        raise TypeError(f"{name} must be a complex number (a ComplexNumber, a complex, a pair (a, b) or a real number); "
+                        f"got {kinds.describe(z)}.")
+    return z, 0
+
+
+def _complex(z, name: str, zero=None, scaling=None):
+    """A complex-number argument: its two parts under one name, checked and scaled together."""
+    return pair(_parts(z, name), name, ("the real part", "the imaginary part"), zero=zero, scaling=scaling)
+
+
+def as_complex_number(z) -> ComplexNumber:
+    """Accept a ComplexNumber, a Python complex, a real number or a pair (a, b): z = a + bi (eq. 4), checked."""
+    return compute(formulas.complex_sum, _complex(z, "z"), 0, 0, returns=COMPLEX, what="z")
 
 
 def to_python_complex(z) -> complex:
@@ -48,50 +78,44 @@ def to_python_complex(z) -> complex:
 
 def add(z1, z2) -> ComplexNumber:
     """(a₁ + b₁i) + (a₂ + b₂i) = (a₁ + a₂) + (b₁ + b₂)i (eq. 5)."""
-    (a1, b1), (a2, b2) = as_complex_number(z1), as_complex_number(z2)
-    return ComplexNumber(a1 + a2, b1 + b2)
+    return compute(formulas.complex_sum, _complex(z1, "z₁"), _complex(z2, "z₂"), returns=COMPLEX, what="z₁ + z₂")
 
 
 def subtract(z1, z2) -> ComplexNumber:
     """(a₁ + b₁i) − (a₂ + b₂i) = (a₁ − a₂) + (b₁ − b₂)i (eq. 6)."""
-    (a1, b1), (a2, b2) = as_complex_number(z1), as_complex_number(z2)
-    return ComplexNumber(a1 - a2, b1 - b2)
+    return compute(formulas.complex_difference, _complex(z1, "z₁"), _complex(z2, "z₂"), returns=COMPLEX,
+                   what="z₁ − z₂")
 
 
 def scale(factor, z) -> ComplexNumber:
     """λ(a + bi) = λa + λbi (eq. 7)."""
-    a, b = as_complex_number(z)
-    return ComplexNumber(factor * a, factor * b)
+    return compute(formulas.complex_scaled, scalar(factor, "the factor λ"), _complex(z, "z"), returns=COMPLEX,
+                   what="λz")
 
 
 def multiply(z1, z2) -> ComplexNumber:
     """(a₁ + b₁i)(a₂ + b₂i) = (a₁a₂ − b₁b₂) + (a₁b₂ + b₁a₂)i (eq. 8), using i² = −1."""
-    (a1, b1), (a2, b2) = as_complex_number(z1), as_complex_number(z2)
-    return ComplexNumber(a1 * a2 - b1 * b2, a1 * b2 + b1 * a2)
+    return compute(formulas.complex_product, _complex(z1, "z₁"), _complex(z2, "z₂"), returns=COMPLEX, what="z₁ z₂")
 
 
 def square(z) -> ComplexNumber:
     """(a + bi)² = (a² − b²) + 2abi (eq. 9)."""
-    a, b = as_complex_number(z)
-    return ComplexNumber(a * a - b * b, 2 * a * b)
+    return compute(formulas.complex_square, _complex(z, "z"), returns=COMPLEX, what="z²")
 
 
 def conjugate(z) -> ComplexNumber:
     """The conjugate z* = a − bi (eq. 10)."""
-    a, b = as_complex_number(z)
-    return ComplexNumber(a, -b)
+    return compute(formulas.complex_conjugate, _complex(z, "z"), returns=COMPLEX, what="z*")
 
 
 def absolute_squared(z):
-    """z z* = a² + b² (eq. 11): a real number."""
-    a, b = as_complex_number(z)
-    return a * a + b * b
+    """z z* = a² + b² (eq. 11): a real number. An OverflowError where it is beyond the largest float: use :func:`absolute`."""
+    return compute(formulas.complex_absolute_squared, _complex(z, "z"), returns=SCALAR, what="|z|²")
 
 
 def absolute(z):
-    """The absolute value |z| = √(z z*) = √(a² + b²) (eq. 12)."""
-    a, b = as_complex_number(z)
-    return kind_of(a, b).sqrt(absolute_squared(z))
+    """The absolute value |z| = √(z z*) = √(a² + b²) (eq. 12), scaled: no finite z overflows or underflows."""
+    return compute(formulas.complex_absolute, _complex(z, "z", scaling=power(1)), returns=SCALAR, what="|z|")
 
 
 def divide(z1, z2) -> ComplexNumber:
@@ -99,16 +123,19 @@ def divide(z1, z2) -> ComplexNumber:
 
     z₁/z₂ = (a₁a₂ + b₁b₂)/(a₂² + b₂²) + (b₁a₂ − a₁b₂)/(a₂² + b₂²) i
 
+    Where a₂² + b₂² (or the numerator) would overflow or underflow, z₁ and z₂ are first multiplied by
+    powers of two, exactly, and the quotient by their ratio; so (1e200 + 1e200i)/(1e200 + 2e200i) is
+    0.6 − 0.2i, and 1/(1e-200 + 1e-200i) is 5e199 − 5e199i.
+
     Raises
     ------
     ValueError
-        If z₂ is zero (numerically): there is nothing to divide by.
+        If z₂ is zero: there is nothing to divide by.
     """
-    (a1, b1), (a2, b2) = as_complex_number(z1), as_complex_number(z2)
-    denominator = a2 * a2 + b2 * b2
-    if not is_exact(denominator) and np.any(np.asarray(denominator) == 0):
-        raise ValueError("cannot divide by the complex number 0 (a₂² + b₂² = 0 in eq. 13).")
-    return ComplexNumber((a1 * a2 + b1 * b2) / denominator, (b1 * a2 - a1 * b2) / denominator)
+    return compute(formulas.complex_quotient, _complex(z1, "z₁", scaling=power(1)),
+                   _complex(z2, "z₂", scaling=power(-1),
+                            zero="cannot divide by the complex number 0 (a₂² + b₂² = 0 in eq. 13)"),
+                   returns=COMPLEX, what="z₁ / z₂")
 
 
 I_UNIT = ComplexNumber(0, 1)
@@ -126,10 +153,10 @@ def power_of_i(n: int) -> ComplexNumber:
     ValueError
         If n is not an integer.
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+    if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)):
         raise ValueError(f"powers of i are defined here for integer exponents; got {n!r}.")
     step = I_UNIT if n >= 0 else ComplexNumber(0, -1)  # i or i⁻¹ = −i
-    result = ComplexNumber(1, 0)
+    result = ComplexNumber(1.0, 0.0)
     for _ in range(abs(int(n)) % 4):
         result = multiply(result, step)
     return result
@@ -137,8 +164,7 @@ def power_of_i(n: int) -> ComplexNumber:
 
 def rotor(theta) -> ComplexNumber:
     """The rotor q = cos θ + i sin θ (eq. 21): a unit complex number."""
-    f = kind_of(theta)
-    return ComplexNumber(f.cos(theta), f.sin(theta))
+    return compute(formulas.rotor, scalar(theta, "θ"), returns=COMPLEX, what="the rotor")
 
 
 def rotate(z, theta) -> ComplexNumber:
@@ -146,7 +172,18 @@ def rotate(z, theta) -> ComplexNumber:
 
     a′ + b′i = (a cos θ − b sin θ) + (a sin θ + b cos θ)i
     """
-    return multiply(z, rotor(theta))
+    return compute(formulas.complex_rotated, _complex(z, "z"), scalar(theta, "θ"), returns=COMPLEX, what="z q")
+
+
+def _matrix(kind, entries):
+    if kind.exact and not any(isinstance(e, np.ndarray) and e.ndim for e in entries):
+        return sympy.Matrix(2, 2, [kinds.EXACT.scalar(e) for e in entries])
+    four = kind.stack(entries)
+    return four.reshape(four.shape[:-1] + (2, 2))
+
+
+#: A 2×2 matrix: ndarray ``(..., 2, 2)``, or a sympy.Matrix for one exact value.
+MATRIX_2X2 = Shape("2×2 matrix", 4, _matrix)
 
 
 def as_matrix(z):
@@ -154,17 +191,12 @@ def as_matrix(z):
 
     Multiplying complex numbers is multiplying these matrices; for the rotor
     this is the familiar rotation matrix [[cos θ, −sin θ], [sin θ, cos θ]].
-    Returns an object array for sympy input.
+    Returns a sympy.Matrix for exact input.
     """
-    a, b = as_complex_number(z)
-    if is_exact(a, b):
-        import sympy
-
-        return sympy.Matrix([[a, -b], [b, a]])
-    a, b = np.broadcast_arrays(np.asarray(a), np.asarray(b))
-    return np.stack([np.stack([a, -b], axis=-1), np.stack([b, a], axis=-1)], axis=-2)
+    return compute(formulas.complex_matrix, _complex(z, "z"), returns=MATRIX_2X2, what="the matrix of z")
 
 
 def rotor_matrix(theta):
     """The rotation matrix [[cos θ, −sin θ], [sin θ, cos θ]] of the rotor (eq. 23)."""
     return as_matrix(rotor(theta))
+

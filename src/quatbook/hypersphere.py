@@ -20,21 +20,16 @@ back from the other side only as θ goes on to 720°: the double cover of §6, d
 
 from __future__ import annotations
 
-import numpy as np
+import numpy as np  # noqa: F401 (the examples use it)
 
-from . import _kinds
-from ._kinds import ARRAY, EXACT, FLOAT
-from .quaternion import (
-    Quaternion,
-    _check_result,
-    _direction,
-    _stack,
-    as_quaternion,
-    elementwise,
-    require_nonzero,
-    unit_vector,
-)
+from . import formulas, kinds
+from .boundary import VECTOR, compute, direction, quaternion, vector
+from .quaternion import Quaternion
 from .rotation import from_axis_angle, rotation_between
+
+__all__ = ["stereographic_projection", "inverse_stereographic_projection", "rotations_taking"]
+
+_POLE = "q is a negative real number, the pole −1 after normalising, which the projection sends to infinity"
 
 
 def stereographic_projection(q):
@@ -48,6 +43,7 @@ def stereographic_projection(q):
     S³ without −1 onto all of ℝ³ (its inverse is :func:`inverse_stereographic_projection`): 1 goes to
     the origin, the pure unit quaternions (s = 0) stay on the unit sphere, the half s < 0 goes outside
     it and −1 to infinity. A non-unit q is normalised first, so q and 2q project to the same point.
+    The formula is :func:`quatbook.formulas.stereographic_projection`.
 
     Parameters
     ----------
@@ -66,12 +62,6 @@ def stereographic_projection(q):
     OverflowError
         If q is so near the pole that p is beyond the largest float.
 
-    Notes
-    -----
-    Where s < 0, 1 + s loses digits to cancellation; since |v|² = (1 − s)(1 + s) on the sphere, the
-    same point is p = v̂ (1 − s) / |v|, which does not. Numbers take that form there; exact input
-    keeps v / (|q| + s).
-
     Examples
     --------
     >>> stereographic_projection([1, 0, 0, 0])
@@ -82,30 +72,10 @@ def stereographic_projection(q):
     >>> stereographic_projection(from_axis_angle([0, 0, 1], pi))  # 180° about z: tan 45° ẑ
     array([0., 0., 1.])
     """
-    q = as_quaternion(q, "q")
-    (s, x, y, z), n2 = _direction(q, "q is the zero quaternion, which is no point of the sphere")
-    f = q._kind
-    pole = "q is a negative real number, the pole −1 after normalising, which the projection sends to infinity"
-    if f is EXACT:
-        denominator = EXACT.sqrt(n2) + s  # |q| + s: zero just for the negative reals
-        require_nonzero(EXACT, denominator, pole)
-        return _stack(EXACT, (x / denominator, y / denominator, z / denominator))
-    ux, uy, uz, v_length = unit_vector(f, x, y, z)  # |v| by hypot: a tiny v does not underflow to 0
-    require_nonzero(f, f.where(s < 0, v_length, 1.0), pole)
-    point = elementwise(_projection_formula(f), s, ux, uy, uz, v_length, f.sqrt(n2))
-    _check_result(f, point, "the projected point")
-    return _stack(f, point)
-
-
-def _projection_formula(f):
-    def formula(s, ux, uy, uz, v_length, norm):
-        """p = v̂ |v| / (|q| + s) where s ≥ 0, and v̂ (|q| − s) / |v|, the same without cancellation, where s < 0."""
-        negative = s < 0
-        with np.errstate(over="ignore"):  # a point beyond the largest float is reported by the caller
-            distance = f.where(negative, (norm - s) / f.where(negative, v_length, 1.0), v_length / (norm + f.where(negative, 0.0, s)))
-        return ux * distance, uy * distance, uz * distance
-
-    return formula
+    return compute(formulas.stereographic_projection,
+                   quaternion(q, "q", zero="q is the zero quaternion, which is no point of the sphere", scaling=direction,
+                              refuse=(formulas.at_the_pole, _POLE)),
+                   returns=VECTOR, what="the projected point")
 
 
 def inverse_stereographic_projection(p) -> Quaternion:
@@ -115,7 +85,8 @@ def inverse_stereographic_projection(p) -> Quaternion:
 
         q = [(1 − |p|²) / (1 + |p|²), 2p / (1 + |p|²)],
 
-    a unit quaternion for every p, never −1, and the inverse of :func:`stereographic_projection`.
+    a unit quaternion for every p, never −1, and the inverse of :func:`stereographic_projection`
+    (:func:`quatbook.formulas.inverse_stereographic_projection`, which never overflows).
 
     Parameters
     ----------
@@ -127,12 +98,6 @@ def inverse_stereographic_projection(p) -> Quaternion:
     Quaternion
         A unit quaternion.
 
-    Notes
-    -----
-    For numbers beyond |p| = 1 the formula is used in the form it takes for 1/|p| (the projection
-    turns p into p/|p|² when s changes sign), so that |p|² never overflows: a point at 1e300 lifts to
-    [−1, 2e-300 p̂] with every digit right. Exact input uses the formula as written, with |p|² = p·p.
-
     Examples
     --------
     >>> inverse_stereographic_projection([0, 0, 1])
@@ -142,22 +107,8 @@ def inverse_stereographic_projection(p) -> Quaternion:
     >>> inverse_stereographic_projection([1e300, 0, 0])  # far out: next to −1
     Quaternion(-1, 2e-300, 0, 0)
     """
-    kind, (x, y, z) = _kinds.arguments(*_kinds.named_components(p, 3, "the point p"))
-    if kind is EXACT:
-        r2 = x * x + y * y + z * z
-        return Quaternion._make(EXACT, ((1 - r2) / (1 + r2), 2 * x / (1 + r2), 2 * y / (1 + r2), 2 * z / (1 + r2)))
-    ux, uy, uz, r = unit_vector(kind, x, y, z)
-    outside = r > 1
-    w = kind.where(outside, 1 / kind.where(outside, r, 1.0), r)  # min(r, 1/r): the same formula serves both
-    w2 = w * w
-    s = kind.where(outside, -1.0, 1.0) * (1 - w2) / (1 + w2)
-    v = 2 * w / (1 + w2)  # |v| = 2r / (1 + r²), which is unchanged when r becomes 1/r
-    components = (s, ux * v, uy * v, uz * v)
-    if kind is FLOAT:
-        components = tuple(float(c) for c in components)
-    elif kind is ARRAY:
-        components = tuple(np.asarray(c, dtype=x.dtype) for c in components)
-    return Quaternion._make(kind, components)
+    return compute(formulas.inverse_stereographic_projection, vector(p, "the point p"), returns=Quaternion,
+                   what="the lifted point")
 
 
 def rotations_taking(a, b, twist) -> Quaternion:
@@ -196,5 +147,5 @@ def rotations_taking(a, b, twist) -> Quaternion:
     array([0., 1., 0.])
     """
     first = rotation_between(a, b)  # checks a and b, naming them
-    _, (twist,) = _kinds.arguments((twist, "the twist τ"))
+    _, (twist,) = kinds.arguments((twist, "the twist τ"))  # checked under its own name
     return first * from_axis_angle(a, twist)

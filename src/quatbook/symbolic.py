@@ -16,7 +16,6 @@ import numpy as np
 import sympy
 from sympy.algebras.quaternion import Quaternion as SympyQuaternion
 
-from ._kinds import EXACT
 from .quaternion import Quaternion
 
 
@@ -106,7 +105,7 @@ def _made_of_floats(value, flat: list) -> bool:
     """True if the value (``flat``: its components) was computed in floating point: a float
     Quaternion, float array or float."""
     if isinstance(value, Quaternion):
-        return value._kind is not EXACT
+        return not value.is_symbolic
     if isinstance(value, (float, np.floating)) or (isinstance(value, np.ndarray) and value.dtype.kind == "f"):
         return True
     return any(v.has(sympy.Float) for v in flat)

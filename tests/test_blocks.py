@@ -1,6 +1,6 @@
-"""Large batches are computed block by block (quatbook.quaternion.elementwise).
+"""Large batches are computed block by block (quatbook.kinds.Array.evaluate).
 
-The blocked path must give exactly the numbers, shapes and errors of one call on
+The blocked road must give exactly the numbers, shapes and errors of one call on
 the whole batch. Setting BLOCK small makes every test batch go through it.
 """
 
@@ -9,16 +9,14 @@ import pytest
 import sympy
 
 import quatbook
-import quatbook.quaternion as quaternion_module
-from quatbook import Quaternion, from_axis_angle, rotate, slerp, squad, to_matrix
-from quatbook.quaternion import elementwise, hamilton_product
+from quatbook import Quaternion, formulas, from_axis_angle, kinds, rotate, slerp, squad, to_matrix
 
 
 def run_both(monkeypatch, compute):
     """compute() with blocks of 3 elements, and with one block for everything."""
-    monkeypatch.setattr(quaternion_module, "BLOCK", 3)
+    monkeypatch.setattr(kinds.Array, "BLOCK", 3)
     blocked = compute()
-    monkeypatch.setattr(quaternion_module, "BLOCK", 10**9)
+    monkeypatch.setattr(kinds.Array, "BLOCK", 10**9)
     whole = compute()
     return blocked, whole
 
@@ -51,6 +49,8 @@ CASES = {
     "slerp long way, opposite": lambda: slerp(A, -A, T, shortest=False),
     "slerp equal": lambda: slerp(A, A, T),
     "squad": lambda: squad(A, B, A + 0.1 * B, B - 0.1 * A, T),
+    "rotate, one block rescaled": lambda: rotate(np.where(np.arange(40)[:, None] == 30, 1e-300 * A, A), V),
+    "inverse, one block rescaled": lambda: Quaternion.from_array(np.where(np.arange(40)[:, None] == 7, 1e200 * A, A)).inverse(),
 }
 
 
@@ -93,7 +93,7 @@ def test_blocks_raise_the_whole_batch_error(monkeypatch, name, faults):
     a = bad_batch(*faults)
     outcomes = []
     for block in (3, 10**9):
-        monkeypatch.setattr(quaternion_module, "BLOCK", block)
+        monkeypatch.setattr(kinds.Array, "BLOCK", block)
         try:
             with np.errstate(all="ignore"):
                 ERROR_CASES[name](a)
@@ -104,18 +104,20 @@ def test_blocks_raise_the_whole_batch_error(monkeypatch, name, faults):
     assert outcomes[1] is not None or (name == "inverse" and "zero" not in faults)
 
 
-def test_stacked_output_and_shapes():
-    product = lambda a, b: (a * b, a + b)  # noqa: E731
-    a, b = np.arange(6.0).reshape(2, 3), np.arange(3.0)
-    stacked = elementwise(product, a, b, stacked=True)
-    assert stacked.shape == (2, 3, 2)
-    np.testing.assert_array_equal(stacked[..., 0], a * b)
-    np.testing.assert_array_equal(stacked[..., 1], a + b)
+def test_a_rescaled_block_gives_what_each_element_gives_alone(monkeypatch):
+    """The careful path scales only the elements that need it, by a power of two: exactly the single results."""
+    monkeypatch.setattr(kinds.Array, "BLOCK", 3)
+    a = A.copy()
+    a[30] *= 1e-300
+    a[31] *= 1e250
+    batch = rotate(a, V)
+    for n in (29, 30, 31, 32):
+        np.testing.assert_array_equal(batch[n], rotate(Quaternion(*a[n]), V[n]))
 
 
 def test_symbolic_components_go_straight_to_the_formula():
     s, x, y, z = sympy.symbols("s x y z", real=True)
-    result = elementwise(hamilton_product, s, x, y, z, s, -x, -y, -z)
+    result = kinds.EXACT.evaluate(formulas.hamilton_product, (s, x, y, z, s, -x, -y, -z), "q q*")
     assert sympy.simplify(result[0] - (s**2 + x**2 + y**2 + z**2)) == 0
     assert result[1:] == (0, 0, 0)
 
