@@ -1,16 +1,26 @@
 """The boundary: where values enter the core, are checked once, and where results leave it.
 
-Every public function of the core is its docstring, its arguments, and one call of
-:func:`compute`, which
+Every public function of the core is its docstring and one call of a formula behind the
+boundary, a :class:`Guarded` formula, made once with :func:`guard`::
 
-1. reads each argument under its name (:func:`quaternion`, :func:`vector`, :func:`scalar`):
-   its kind, its components, and a ``TypeError`` or ``ValueError`` naming it for anything else;
+    _ROTATE = guard(formulas.rotated, direction("the rotation quaternion"), vector("the vector to rotate"),
+                    returns=VECTOR, what="the rotated vector")
+
+    def rotate(q, v):
+        \"\"\"...\"\"\"
+        return _ROTATE(q, v)
+
+Calling it
+
+1. reads each argument under its name by its *role* (:func:`quaternion`, :func:`direction`,
+   :func:`vector`, :func:`scalar`, :func:`pair`, :func:`matrix`, :func:`option`): its kind, its
+   components, and a ``TypeError`` or ``ValueError`` naming it for anything else;
 2. brings the arguments to one kind (:func:`quatbook.kinds.common_kind`, under the mixing rule);
 3. checks what the formula needs (a direction is not zero) and, where a norm would overflow or
    underflow, multiplies the components by a power of two first, which is exact, and undoes it
    in the result (the *careful path*);
-4. runs the formula on the kind's road (one call of plain floats, cache-sized blocks of an
-   array, or sympy);
+4. runs the formula on the kind's road: plain floats in one call (one float64 value takes a
+   fast road that touches no numpy), an array in cache-sized blocks, sympy in one call;
 5. checks the result (finite) and shapes it by the return-type rule of :mod:`quatbook`.
 
 The formulas themselves (:mod:`quatbook.formulas`) do none of this: they are the equations.
@@ -56,9 +66,15 @@ class Value:
     def _trusted(cls, kind, components):
         """A value from components of one kind that the core computed (already checked)."""
         value = object.__new__(cls)
-        object.__setattr__(value, "_kind", kind)
-        object.__setattr__(value, "_c", frozen(kind, components))
+        _SET_KIND(value, kind)
+        _SET_COMPONENTS(value, kind.frozen(components))
         return value
+
+    @property
+    def kind(self):
+        """The kind of the components: :data:`quatbook.kinds.FLOAT`, :data:`~quatbook.kinds.ARRAY` or
+        :data:`~quatbook.kinds.EXACT`, whose elementary functions and road a formula takes."""
+        return self._kind
 
     def __reduce__(self):
         return (_rebuild, (type(self), self._kind.name, self._c))
@@ -70,159 +86,174 @@ class Value:
         return self
 
 
+_SET_KIND, _SET_COMPONENTS = Value._kind.__set__, Value._c.__set__
+
+
 def _rebuild(cls, kind_name, components):
     """Unpickle a value: its components are frozen again (pickle hands back writeable arrays)."""
     kind = {FLOAT.name: FLOAT, ARRAY.name: ARRAY, EXACT.name: EXACT}[kind_name]
     return cls._trusted(kind, components)
 
 
-def frozen(kind, components) -> tuple:
-    """Components of one kind broadcast to one shape and read-only (arrays), or plain floats and sympy as they are."""
-    if kind is FLOAT:
-        return tuple(components)
-    if not any(isinstance(c, np.ndarray) and c.ndim for c in components):
-        if kind is EXACT:
-            return tuple(c[()] if isinstance(c, np.ndarray) else c for c in components)
-        dtype = np.result_type(*components)
-        return tuple(dtype.type(c) for c in components)  # numpy scalars (float32) are immutable
-    shape = np.broadcast_shapes(*(np.shape(c) for c in components))
-    out = []
-    for c in components:
-        if kind is EXACT:
-            a = np.empty(shape, dtype=object)
-            a[...] = c
-            c = a
-        elif np.shape(c) != shape:
-            c = np.broadcast_to(c, shape)  # a read-only view
-        out.append(_read_only_view(np.asarray(c)))
-    return tuple(out)
-
-
-def _read_only_view(array):
-    """A read-only view of a read-only array: numpy refuses to make it writeable again."""
-    if array.flags.writeable:
-        array.flags.writeable = False
-    view = array.view()
-    view.flags.writeable = False
-    return view
-
-
-# ------------------------------------------------------------------------------ arguments
-class Argument:
-    """One argument of a formula: its value, its name in errors, and what the formula needs of it.
+# ------------------------------------------------------------------------------ roles
+class Role(tuple):
+    """What a formula's argument is: its name in errors, its number of components, and what the formula needs of it.
 
     ``zero`` is the message for a zero value, which is then refused; ``scaling`` says how the result
-    changes when the value is multiplied by 2ᵏ (:func:`direction`, :func:`power`, :func:`logarithm`),
+    changes when the value is multiplied by 2ᵏ (:func:`unchanged`, :func:`power`, :func:`logarithm`),
     which lets the boundary rescale a value whose squared norm would overflow or underflow;
-    ``refuse`` is a pair (formula, message): the value is refused where that formula is true.
+    ``refuse`` is a pair (formula, message): the value is refused where that formula is true;
+    ``split`` reads a value given in a form of its own (a complex number) into its components.
+    A size of 0 is an option, passed to the formula as it is.
     """
 
-    __slots__ = ("value", "name", "size", "zero", "scaling", "refuse", "parts")
+    __slots__ = ()
 
-    def __init__(self, value, name, size, zero=None, scaling=None, refuse=None, parts=None):
-        self.value, self.name, self.size = value, name, size
-        self.zero, self.scaling, self.refuse, self.parts = zero, scaling, refuse, parts
+    name = property(lambda self: self[0])
+    size = property(lambda self: self[1])
+    zero = property(lambda self: self[2])
+    scaling = property(lambda self: self[3])
+    refuse = property(lambda self: self[4])
+    split = property(lambda self: self[5])
+    parts = property(lambda self: self[6])
 
-    def components(self):
+    def components(self, value):
         """``(kind, values)`` of a Value, or ``(None, values)`` of a value still to be read."""
-        value = self.value
-        if self.parts is not None:
-            return None, value
+        if self.split is not None:
+            return None, self.split(value, self.name)
         if isinstance(value, Value):
             if value.size != self.size:
                 raise TypeError(f"{self.name} must have {self.size} components; got a {type(value).__name__}.")
             return value._kind, value._c
         if self.size == 1:
             return None, (value,)
+        if self.size == 9:
+            return None, _matrix_entries(value, self.name)
         return None, kinds.last_axis(value, self.size, self.name)
 
     def names(self):
         """The names of the components in errors: "the rotation axis: x" …"""
-        if self.parts is not None:
-            return tuple(f"{self.name}: {part}" for part in self.parts)
         if self.size == 1:
             return (self.name,)
-        return tuple(f"{self.name}: {letter}" for letter in _LETTERS[self.size])
+        return tuple(f"{self.name}: {part}" for part in self.parts)
 
 
-def quaternion(value, name, zero=None, scaling=None, refuse=None) -> Argument:
-    """A quaternion argument: a :class:`Value` of size 4 or an array_like ``[..., 4]``, scalar first.
+def _role(name, size, zero=None, scaling=None, refuse=None, split=None, parts=None):
+    return Role((name, size, zero, scaling, refuse, split, parts or _PARTS.get(size)))
+
+
+_PARTS = {4: ("the scalar part s", "the component x", "the component y", "the component z"), 3: ("x", "y", "z"),
+          9: tuple(f"entry ({r}, {c})" for r in range(3) for c in range(3))}
+
+
+def quaternion(name, zero=None, scaling=None, refuse=None) -> Role:
+    """A quaternion: a :class:`Value` of size 4 or an array_like ``[..., 4]``, scalar first.
 
     Parameters
     ----------
     zero : str, optional
         The message for a zero quaternion, which is then refused (ValueError, naming the first index of a batch).
     scaling : callable, optional
-        How the result changes when this quaternion is multiplied by 2ᵏ: :func:`direction`,
+        How the result changes when this quaternion is multiplied by 2ᵏ: :func:`unchanged`,
         :func:`power` or :func:`logarithm`. With it, a quaternion whose |q|² would overflow or
         underflow is multiplied by a power of two first (exactly), and the result is corrected.
     refuse : (formula, str), optional
         A formula of the components that is true where the value must be refused, and the message.
     """
-    return Argument(value, name, 4, zero, scaling, refuse)
+    return _role(name, 4, zero, scaling, refuse)
 
 
-def vector(value, name, zero=None, scaling=None, refuse=None) -> Argument:
-    """A 3-vector argument, array_like ``[..., 3]``; ``zero``, ``scaling`` and ``refuse`` as for :func:`quaternion`."""
-    return Argument(value, name, 3, zero, scaling, refuse)
+def direction(name, zero=None, refuse=None) -> Role:
+    """A quaternion of which only the direction q/|q| matters (a rotation, an orientation): any size works,
+    and zero is refused, with ``zero`` or a message naming the argument."""
+    return _role(name, 4, zero or f"{name} is the zero quaternion, which has no direction", unchanged, refuse)
 
 
-def scalar(value, name, zero=None, refuse=None) -> Argument:
+def vector(name, zero=None, scaling=None, refuse=None) -> Role:
+    """A 3-vector, array_like ``[..., 3]``; ``zero``, ``scaling`` and ``refuse`` as for :func:`quaternion`."""
+    return _role(name, 3, zero, scaling, refuse)
+
+
+def scalar(name, zero=None, refuse=None) -> Role:
     """A real number (or an array of them, or a sympy expression); ``zero`` and ``refuse`` as for :func:`quaternion`."""
-    return Argument(value, name, 1, zero, None, refuse)
+    return _role(name, 1, zero, None, refuse)
 
 
-def pair(values, name, parts, zero=None, scaling=None) -> Argument:
-    """An argument given as its components (a complex number's real and imaginary parts), each named
-    by ``parts``; ``zero`` and ``scaling`` apply to them together, as for :func:`quaternion`."""
-    return Argument(tuple(values), name, len(values), zero, scaling, None, tuple(parts))
+def pair(name, parts, split, zero=None, scaling=None) -> Role:
+    """A value of two components given in a form of its own (a complex number): ``split(value, name)``
+    returns its components, each named by ``parts``; ``zero`` and ``scaling`` apply to them together."""
+    return _role(name, 2, zero, scaling, None, split, parts)
 
 
-class MatrixArgument(Argument):
-    """A 3×3 rotation matrix, array_like ``[..., 3, 3]``, read as its nine entries row by row.
+def matrix(name) -> Role:
+    """A 3×3 matrix of numbers, array_like ``[..., 3, 3]``, read as its nine entries row by row."""
+    return _role(name, 9)
 
-    Numbers only. A matrix within ``atol`` of a rotation (R Rᵀ = I, det R = 1) is taken; one that is
-    only nearly orthogonal (drift, rounded entries) is first replaced by the rotation nearest to it in
-    the Frobenius norm, U Vᵀ from its singular value decomposition R = U Σ Vᵀ (the polar factor).
+
+def option(name) -> Role:
+    """A setting passed to the formula as it is (a tolerance already checked, an axis of an Euler sequence)."""
+    return _role(name, 0)
+
+
+def unchanged(f, results, k):
+    """The scaling of an argument whose size the result ignores (a direction: rotate, normalized, slerp …)."""
+    return results
+
+
+def power(degree):
+    """The scaling of an argument of which the result is homogeneous of ``degree``: r(2ᵏq) = 2^(degree·k) r(q)."""
+    def undo(f, results, k):
+        return tuple(f.ldexp(r, -degree * k) for r in results)
+    return undo
+
+
+def logarithm(f, results, k):
+    """The scaling of log q: log(2ᵏ q) = log q + [k ln 2, 0]."""
+    return (results[0] - k * LN2,) + tuple(results[1:])
+
+
+def _matrix_entries(value, name):
+    """The nine entries of a matrix ``[..., 3, 3]``, row by row (numbers or sympy)."""
+    if isinstance(value, sympy.MatrixBase):
+        value = np.array(value.tolist(), dtype=object)
+    m = kinds.as_array(value, name)
+    if m.ndim < 2 or m.shape[-2:] != (3, 3):
+        raise ValueError(f"{name} must have shape (..., 3, 3); got shape {m.shape}.")
+    return [m[..., r, c] for r in range(3) for c in range(3)]
+
+
+def nearest_rotation(value, name, atol):
+    """A matrix argument made a rotation: checked (shape, numbers, finite, within ``atol`` of a rotation),
+    and, if only nearly orthogonal (drift, rounded entries), replaced by the rotation nearest to it in the
+    Frobenius norm, U Vᵀ from its singular value decomposition R = U Σ Vᵀ (its polar factor).
+
+    ``atol`` (how far R Rᵀ may be from I, and det R from 1) defaults to :func:`quatbook.kinds.half_the_digits`.
     """
-
-    __slots__ = ("atol",)
-
-    def __init__(self, value, name, atol):
-        super().__init__(value, name, 9)
-        self.atol = atol
-
-    def components(self):
-        if isinstance(self.value, sympy.MatrixBase) or kinds.is_exact(np.asarray(self.value, dtype=object)):
-            raise TypeError(
-                "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
-                "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
-            )
-        m = kinds.as_array(self.value, self.name)
-        if m.ndim < 2 or m.shape[-2:] != (3, 3):
-            raise ValueError(f"{self.name} must have shape (..., 3, 3); got shape {m.shape}.")
-        m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
-        kinds.require_finite_array(m, self.name)
-        atol = kinds.half_the_digits(m.dtype) if self.atol is None else kinds.tolerance(self.atol)
-        gram_error = np.abs(m @ np.swapaxes(m, -1, -2) - np.eye(3)).max(axis=(-2, -1))
-        not_rotation = (gram_error > atol) | (np.abs(np.linalg.det(m) - 1) > atol)
-        if np.any(not_rotation):
-            where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
-            raise ValueError(
-                f"{self.name} is not a rotation{where}: it must be orthonormal (R Rᵀ = I) with determinant +1, "
-                f"to within atol = {atol:.3g}. Re-orthonormalise it first, or pass a larger atol."
-            )
-        drifted = gram_error > 8 * kinds.epsilon(m.dtype)
-        if np.any(drifted):
-            u, _, vt = np.linalg.svd(m[drifted].astype(np.float64))
-            m = m.copy()
-            m[drifted] = u @ vt
-        return None, [m[..., r, c] for r in range(3) for c in range(3)]
-
-
-def rotation_matrix(value, name, atol=None) -> MatrixArgument:
-    """A rotation matrix argument (see :class:`MatrixArgument`); ``atol`` defaults to :func:`quatbook.kinds.half_the_digits`."""
-    return MatrixArgument(value, name, atol)
+    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(np.asarray(value, dtype=object)):
+        raise TypeError(
+            "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
+            "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
+        )
+    m = kinds.as_array(value, name)
+    if m.ndim < 2 or m.shape[-2:] != (3, 3):
+        raise ValueError(f"{name} must have shape (..., 3, 3); got shape {m.shape}.")
+    m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
+    kinds.require_finite_array(m, name)
+    atol = kinds.half_the_digits(m.dtype) if atol is None else kinds.tolerance(atol)
+    gram_error = np.abs(m @ np.swapaxes(m, -1, -2) - np.eye(3)).max(axis=(-2, -1))
+    not_rotation = (gram_error > atol) | (np.abs(np.linalg.det(m) - 1) > atol)
+    if np.any(not_rotation):
+        where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
+        raise ValueError(
+            f"{name} is not a rotation{where}: it must be orthonormal (R Rᵀ = I) with determinant +1, "
+            f"to within atol = {atol:.3g}. Re-orthonormalise it first, or pass a larger atol."
+        )
+    drifted = gram_error > 8 * kinds.epsilon(m.dtype)
+    if np.any(drifted):
+        u, _, vt = np.linalg.svd(m[drifted].astype(np.float64))
+        m = m.copy()
+        m[drifted] = u @ vt
+    return m
 
 
 _AXES = "xyz"
@@ -240,65 +271,6 @@ def euler_axes(seq):
     return [_AXES.index(a) for a in seq.lower()], seq.isupper()
 
 
-def direction(f, results, k):
-    """The scaling of an argument whose size the result ignores (rotate, normalized, slerp …)."""
-    return results
-
-
-def power(degree):
-    """The scaling of an argument of which the result is homogeneous of ``degree``: r(2ᵏq) = 2^(degree·k) r(q)."""
-    def undo(f, results, k):
-        return tuple(f.ldexp(r, -degree * k) for r in results)
-    undo.degree = degree
-    return undo
-
-
-def logarithm(f, results, k):
-    """The scaling of log q: log(2ᵏ q) = log q + [k ln 2, 0]."""
-    return (results[0] - k * LN2,) + tuple(results[1:])
-
-
-_LETTERS = {4: ("the scalar part s", "the component x", "the component y", "the component z"), 3: ("x", "y", "z"),
-            9: tuple(f"entry ({r}, {c})" for r in range(3) for c in range(3))}
-
-
-def read(arguments):
-    """The common kind and the components of every argument, converted to it (each named in errors).
-
-    The float type follows numpy's rule: float32 survives only where every numpy float value is
-    float32. Plain Python numbers, lists of them, and integer or bool arrays are weak: where they
-    meet a quaternion's arrays they take its float type.
-    """
-    given = [a.components() if isinstance(a, Argument) else (FLOAT, (a,)) for a in arguments]
-    raw = [(v, name) for (kind, values), a in zip(given, arguments) if kind is None
-           for v, name in zip(values, a.names())]
-    raw_kind, raw_values = kinds.arguments(*raw) if raw else (FLOAT, [])
-    values_kinds = [k for (k, _), a in zip(given, arguments) if k is not None and isinstance(a, Argument)]
-    kind = kinds.common_kind(raw_kind, *values_kinds)
-    columns, weak, position = [], [], 0
-    for (own, values), a in zip(given, arguments):
-        if own is None:
-            values, position = raw_values[position:position + len(values)], position + len(values)
-            own = raw_kind
-            if kind is ARRAY and values_kinds and not _numpy_floats(a.value):
-                weak.extend(range(len(columns), len(columns) + len(values)))
-        if isinstance(a, Argument):
-            values = kinds.to_kind(values, own, kind, a.names())
-        columns.extend(values)
-    if weak:
-        dtype = np.result_type(*(c for n, c in enumerate(columns) if n not in weak and isinstance(c, (np.ndarray, np.generic))))
-        for n in weak:
-            columns[n] = np.asarray(columns[n], dtype=dtype)[()]
-    return kind, columns
-
-
-def _numpy_floats(value) -> bool:
-    """True for a numpy float array or scalar, whose float type counts (numpy's float64 scalar included)."""
-    if isinstance(value, tuple) and not isinstance(value, Value):  # the parts of a complex number
-        return any(_numpy_floats(v) for v in value)
-    return isinstance(value, (np.ndarray, np.floating)) and np.asarray(value).dtype.kind == "f"
-
-
 # ------------------------------------------------------------------------------ returns
 class Shape:
     """How the components a formula returns leave the core: as a vector, a scalar, a matrix …"""
@@ -310,52 +282,42 @@ class Shape:
         return f"<returns {self.name}>"
 
 
-def _matrix(kind, entries):
-    if kind is EXACT and not any(isinstance(e, np.ndarray) and e.ndim for e in entries):
-        return sympy.Matrix(3, 3, [kinds.EXACT.scalar(e) for e in entries])
-    nine = kind.stack(entries)
-    return nine.reshape(nine.shape[:-1] + (3, 3))
-
-
 #: A vector, ndarray ``(..., 3)`` (an object array for exact input).
 VECTOR = Shape("vector", 3, lambda kind, c: kind.stack(c))
 #: A scalar: a Python float for one float64 value, an ndarray (or numpy scalar) for a batch or float32, sympy for exact.
 SCALAR = Shape("scalar", 1, lambda kind, c: kind.scalar(c[0]))
 #: A 3×3 matrix, ndarray ``(..., 3, 3)``; a ``sympy.Matrix`` for one exact value.
-MATRIX = Shape("matrix", 9, _matrix)
-
-
-def _split(returns, results):
-    """The results of a formula, split over a tuple of shapes."""
-    out, start = [], 0
-    for shape in returns:
-        size = shape.size
-        out.append(results[start:start + size])
-        start += size
-    return out
+MATRIX = Shape("matrix", 9, lambda kind, c: kind.matrix(c, 3))
 
 
 def _build(returns, kind, results, arrays_only):
+    """The results shaped by ``returns``: a Shape, a Value subclass (or an array ``[..., n]`` of its
+    components when the call's quaternions were all plain arrays), or a tuple of them."""
     if isinstance(returns, tuple):
-        return tuple(_build(r, kind, part, arrays_only) for r, part in zip(returns, _split(returns, results)))
-    if isinstance(returns, type) and issubclass(returns, Value):
-        value = returns._trusted(kind, results)
-        return kind.stack(value._c) if arrays_only else value
-    return returns.build(kind, results)
+        out, start = [], 0
+        for shape in returns:
+            out.append(_build(shape, kind, results[start:start + shape.size], arrays_only))
+            start += shape.size
+        return tuple(out)
+    if isinstance(returns, Shape):
+        return returns.build(kind, results)
+    if arrays_only:
+        return kind.stack(results)
+    return returns._trusted(kind, results)
 
 
-# ------------------------------------------------------------------------------ the one call
-def compute(formula, *arguments, returns, what: str, numbers_only: str | None = None, undecided: str | None = None,
-            refuse=None):
-    """Run ``formula`` on the arguments: read, check, choose the road, check and shape the result.
+# ------------------------------------------------------------------------------ the guarded formula
+def guard(formula, *roles, returns, what: str, numbers_only: str | None = None, undecided: str | None = None,
+          refuse=None) -> "Guarded":
+    """A formula of :mod:`quatbook.formulas` behind the boundary, called with its arguments in the order of ``roles``.
 
     Parameters
     ----------
     formula : callable
-        ``formula(f, *components)`` from :mod:`quatbook.formulas`, with ``f`` the kind's namespace.
-    arguments : Argument or plain Python value
-        :func:`quaternion`, :func:`vector`, :func:`scalar` and :func:`rotation_matrix` arguments;
-        anything else (a tolerance, an axis of an Euler sequence) is passed to the formula as it is.
+        ``formula(f, *components)``, with ``f`` the kind's namespace.
+    roles : Role
+        What each argument is: :func:`quaternion`, :func:`direction`, :func:`vector`, :func:`scalar`,
+        :func:`pair`, :func:`matrix` or :func:`option`.
     returns : Shape, a Value subclass, or a tuple of them
         What the formula's components become. A Value subclass (:class:`~quatbook.Quaternion`)
         comes back as that class, except that a call whose quaternion arguments were all given as
@@ -370,31 +332,174 @@ def compute(formula, *arguments, returns, what: str, numbers_only: str | None = 
     refuse : (formula, str), optional
         A formula of all the arguments' components that is true where they must be refused, and the message.
     """
-    kind, columns = read(arguments)
-    if numbers_only is not None and kind.exact:
-        raise TypeError(numbers_only)
-    checks = _checks(arguments)
-    run = _careful(formula, checks, refuse) if checks or refuse else formula
-    try:
-        results = kind.evaluate(run, columns, what)
-    except kinds.Undecidable as error:
-        if undecided is None:
-            raise
-        raise TypeError(f"{undecided} ({error})") from None
-    quaternions = [a for a in arguments if isinstance(a, Argument) and a.size == 4]
-    arrays_only = bool(quaternions) and not any(isinstance(a.value, Value) for a in quaternions)
-    return _build(returns, kind, results, arrays_only)
+    return Guarded(formula, roles, returns, what, numbers_only, undecided, refuse)
 
 
-def _checks(arguments):
-    """``(first column, size, zero message, scaling, refusal)`` of each argument that asks for a check."""
-    checks, position = [], 0
-    for a in arguments:
-        size = a.size if isinstance(a, Argument) else 1
-        if isinstance(a, Argument) and (a.zero is not None or a.scaling is not None or a.refuse is not None):
-            checks.append((position, size, a.zero, a.scaling, a.refuse))
-        position += size
-    return checks
+class Guarded:
+    """A formula behind the boundary (see :func:`guard`); calling it runs the formula on checked arguments."""
+
+    def __init__(self, formula, roles, returns, what, numbers_only, undecided, refuse):
+        self.formula, self.roles, self.returns, self.what = formula, roles, returns, what
+        self.numbers_only, self.undecided, self.refuse = numbers_only, undecided, refuse
+        self.checks, position = [], 0
+        for role in roles:
+            size = role.size or 1
+            if role.zero is not None or role.scaling is not None or role.refuse is not None:
+                self.checks.append((position, size, role.zero, role.scaling, role.refuse))
+            position += size
+        self.careful = bool(self.checks or refuse)
+        self.quaternions = [n for n, role in enumerate(roles) if role.size == 4]
+        self.value_class = returns if isinstance(returns, type) and issubclass(returns, Value) else None
+        self.sizes = tuple(role.size for role in roles)
+        self.__doc__ = f"{formula.__name__}, behind the boundary: {', '.join(role.name for role in roles)}."
+
+    def __repr__(self):
+        return f"<{self.formula.__name__} behind the boundary>"
+
+    def __call__(self, *values):
+        columns = _plain_floats(self.sizes, self.roles, values)
+        if columns is not None:  # the fast road: one float64 value, plain Python floats, no numpy
+            results = _on_floats(self, columns) if self.careful else FLOAT.evaluate(self.formula, columns, self.what)
+            if self.value_class is not None and not self._arrays_only(values):
+                value = object.__new__(self.value_class)
+                _SET_KIND(value, FLOAT)
+                _SET_COMPONENTS(value, tuple(results))
+                return value
+            return _build(self.returns, FLOAT, results, self._arrays_only(values))
+        kind, columns = read(self.roles, values)
+        if self.numbers_only is not None:
+            kind.refuse(self.numbers_only)
+        run = _careful(self.formula, self.checks, self.refuse) if self.careful else self.formula
+        try:
+            results = kind.evaluate(run, columns, self.what)
+        except kinds.Undecidable as error:
+            if self.undecided is None:
+                raise
+            raise TypeError(f"{self.undecided} ({error})") from None
+        return _build(self.returns, kind, results, self._arrays_only(values))
+
+    def _arrays_only(self, values) -> bool:
+        """True when the call had quaternion arguments and none of them was a Value (they were plain arrays)."""
+        for n in self.quaternions:
+            if isinstance(values[n], Value):
+                return False
+        return bool(self.quaternions)
+
+
+def read(roles, values):
+    """The common kind and the components of every argument, converted to it (each named in errors).
+
+    The float type follows numpy's rule: float32 survives only where every numpy float value is
+    float32. Plain Python numbers, lists of them, and integer or bool arrays are weak: where they
+    meet a quaternion's arrays they take its float type.
+    """
+    if len(values) != len(roles):
+        raise TypeError(f"{len(roles)} arguments expected ({', '.join(r.name for r in roles)}), got {len(values)}.")
+    given = [role.components(value) if role.size else (FLOAT, (value,)) for role, value in zip(roles, values)]
+    raw = [(v, name) for (kind, parts), role in zip(given, roles) if kind is None
+           for v, name in zip(parts, role.names())]
+    raw_kind, raw_values = kinds.arguments(*raw) if raw else (FLOAT, [])
+    values_kinds = [k for (k, _), role in zip(given, roles) if k is not None and role.size]
+    kind = kinds.common_kind(raw_kind, *values_kinds)
+    columns, weak, position = [], [], 0
+    for (own, parts), role, value in zip(given, roles, values):
+        if own is None:
+            parts, position = raw_values[position:position + len(parts)], position + len(parts)
+            own = raw_kind
+            if kind is ARRAY and values_kinds and not _numpy_floats(value):
+                weak.extend(range(len(columns), len(columns) + len(parts)))
+        if role.size:
+            parts = kinds.to_kind(parts, own, kind, role.names())
+        columns.extend(parts)
+    if weak:
+        dtype = np.result_type(*(c for n, c in enumerate(columns) if n not in weak and isinstance(c, (np.ndarray, np.generic))))
+        for n in weak:
+            columns[n] = np.asarray(columns[n], dtype=dtype)[()]
+    return kind, columns
+
+
+def _numpy_floats(value) -> bool:
+    """True for a numpy float array or scalar, whose float type counts (numpy's float64 scalar included)."""
+    if isinstance(value, (tuple, list)):  # the parts of a complex number, say
+        return any(_numpy_floats(v) for v in value)
+    return isinstance(value, (np.ndarray, np.floating)) and np.asarray(value).dtype.kind == "f"
+
+
+#: Ints up to this size become floats on the fast road; a larger one is named by the general road.
+_BIG_INT = 2 ** 1000
+_SQRT_TINY, _SQRT_HUGE = math.sqrt(kinds.TINY), math.sqrt(kinds.HUGE)
+
+
+def _plain_floats(sizes, roles, values):
+    """The columns when every argument is one float64 value held as plain Python floats (a single float64
+    Quaternion, a float, a list of floats), else None: the general road then reads them."""
+    if len(values) != len(sizes):
+        return None
+    columns = []
+    for size, value in zip(sizes, values):
+        if isinstance(value, Value):
+            if value._kind is not FLOAT or value.size != size:
+                return None
+            columns += value._c  # checked finite when it was built
+        elif size == 0:
+            columns.append(value)  # an option
+        elif size == 1:
+            kind = type(value)
+            if kind is float:
+                if value - value != 0:  # NaN or infinity: the general road names it
+                    return None
+                columns.append(value)
+            elif kind is int and -_BIG_INT < value < _BIG_INT:
+                columns.append(float(value))
+            else:
+                return None
+        else:
+            kind = type(value)
+            if kind is np.ndarray and value.shape == (size,) and value.dtype == np.float64:
+                value = value.tolist()
+            elif not isinstance(value, (list, tuple)) or len(value) != size:
+                return None
+            for c in value:
+                if type(c) is float:
+                    if c - c != 0:
+                        return None
+                    columns.append(c)
+                elif type(c) is int and -_BIG_INT < c < _BIG_INT:
+                    columns.append(float(c))
+                else:
+                    return None
+    return columns
+
+
+def _on_floats(guarded, columns):
+    """The careful checks and the formula on plain floats (:func:`_careful` for one float64 value, faster)."""
+    corrections = None
+    for start, size, zero, scaling, refusal in guarded.checks:
+        if zero is not None or scaling is not None:
+            part = columns[start:start + size]
+            length = math.hypot(*part)
+            if not _SQRT_TINY <= length <= _SQRT_HUGE:
+                if length == 0:
+                    if zero is not None:
+                        raise ValueError(zero)
+                elif scaling is not None:
+                    k = -math.frexp(max([abs(c) for c in part]))[1]
+                    columns[start:start + size] = [math.ldexp(c, k) for c in part]
+                    corrections = (corrections or []) + [(scaling, k)]
+        if refusal is not None and refusal[0](FLOAT, *columns[start:start + size])[0]:
+            raise ValueError(refusal[1])
+    if guarded.refuse is not None and guarded.refuse[0](FLOAT, *columns)[0]:
+        raise ValueError(guarded.refuse[1])
+    if corrections is None:
+        return FLOAT.evaluate(guarded.formula, columns, guarded.what)
+
+    def corrected(f, *columns):
+        results = guarded.formula(f, *columns)
+        for scaling, k in corrections:
+            results = scaling(f, results, k)
+        return results
+
+    return FLOAT.evaluate(corrected, columns, guarded.what)
 
 
 def _careful(formula, checks, refuse=None):

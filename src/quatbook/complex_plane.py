@@ -3,8 +3,8 @@
 A complex number is held as the pair ``ComplexNumber(re, im)``. Each part is a number, a
 numpy array or a sympy expression, so every formula below is checked against Python's
 ``complex`` and derived symbolically with the same code. The functions are under the core's
-contract (:mod:`quatbook`): each is one call of the boundary (:func:`quatbook.boundary.compute`)
-on a formula of :mod:`quatbook.formulas`, so ints become floats before any arithmetic, float32
+contract (:mod:`quatbook`): each is one call of a formula behind the boundary
+on a formula of :mod:`quatbook.formulas` (:func:`quatbook.boundary.guard`), so ints become floats before any arithmetic, float32
 stays float32, ``None``, strings, NaN and infinity are refused with the argument named, and
 moduli and quotients are scaled, so that any finite input from 1e-300 to 1e300 works.
 """
@@ -17,7 +17,7 @@ import numpy as np
 import sympy
 
 from . import formulas, kinds
-from .boundary import SCALAR, Shape, compute, pair, power, scalar
+from .boundary import SCALAR, Shape, guard, option, pair, power, scalar
 
 __all__ = ["ComplexNumber", "as_complex_number", "to_python_complex", "add", "subtract", "scale", "multiply", "square",
            "conjugate", "absolute_squared", "absolute", "divide", "I_UNIT", "power_of_i", "rotor", "rotate",
@@ -60,14 +60,33 @@ def _parts(z, name: str):
     return z, 0
 
 
-def _complex(z, name: str, zero=None, scaling=None):
+def _complex(name: str, zero=None, scaling=None):
     """A complex-number argument: its two parts under one name, checked and scaled together."""
-    return pair(_parts(z, name), name, ("the real part", "the imaginary part"), zero=zero, scaling=scaling)
+    return pair(name, ("the real part", "the imaginary part"), _parts, zero=zero, scaling=scaling)
+
+
+_Z, _Z1, _Z2, _THETA = _complex("z"), _complex("z₁"), _complex("z₂"), scalar("θ")
+
+# The formulas behind the functions.
+_AS_COMPLEX = guard(formulas.complex_sum, _Z, option("0"), option("0"), returns=COMPLEX, what="z")
+_SUM = guard(formulas.complex_sum, _Z1, _Z2, returns=COMPLEX, what="z₁ + z₂")
+_DIFFERENCE = guard(formulas.complex_difference, _Z1, _Z2, returns=COMPLEX, what="z₁ − z₂")
+_SCALED = guard(formulas.complex_scaled, scalar("the factor λ"), _Z, returns=COMPLEX, what="λz")
+_PRODUCT = guard(formulas.complex_product, _Z1, _Z2, returns=COMPLEX, what="z₁ z₂")
+_SQUARE = guard(formulas.complex_square, _Z, returns=COMPLEX, what="z²")
+_CONJUGATE = guard(formulas.complex_conjugate, _Z, returns=COMPLEX, what="z*")
+_ABSOLUTE_SQUARED = guard(formulas.complex_absolute_squared, _Z, returns=SCALAR, what="|z|²")
+_ABSOLUTE = guard(formulas.complex_absolute, _complex("z", scaling=power(1)), returns=SCALAR, what="|z|")
+_QUOTIENT = guard(formulas.complex_quotient, _complex("z₁", scaling=power(1)),
+                  _complex("z₂", "cannot divide by the complex number 0 (a₂² + b₂² = 0 in eq. 13)", power(-1)),
+                  returns=COMPLEX, what="z₁ / z₂")
+_ROTOR = guard(formulas.rotor, _THETA, returns=COMPLEX, what="the rotor")
+_ROTATED = guard(formulas.complex_rotated, _Z, _THETA, returns=COMPLEX, what="z q")
 
 
 def as_complex_number(z) -> ComplexNumber:
     """Accept a ComplexNumber, a Python complex, a real number or a pair (a, b): z = a + bi (eq. 4), checked."""
-    return compute(formulas.complex_sum, _complex(z, "z"), 0, 0, returns=COMPLEX, what="z")
+    return _AS_COMPLEX(z, 0, 0)
 
 
 def to_python_complex(z) -> complex:
@@ -78,44 +97,42 @@ def to_python_complex(z) -> complex:
 
 def add(z1, z2) -> ComplexNumber:
     """(a₁ + b₁i) + (a₂ + b₂i) = (a₁ + a₂) + (b₁ + b₂)i (eq. 5)."""
-    return compute(formulas.complex_sum, _complex(z1, "z₁"), _complex(z2, "z₂"), returns=COMPLEX, what="z₁ + z₂")
+    return _SUM(z1, z2)
 
 
 def subtract(z1, z2) -> ComplexNumber:
     """(a₁ + b₁i) − (a₂ + b₂i) = (a₁ − a₂) + (b₁ − b₂)i (eq. 6)."""
-    return compute(formulas.complex_difference, _complex(z1, "z₁"), _complex(z2, "z₂"), returns=COMPLEX,
-                   what="z₁ − z₂")
+    return _DIFFERENCE(z1, z2)
 
 
 def scale(factor, z) -> ComplexNumber:
     """λ(a + bi) = λa + λbi (eq. 7)."""
-    return compute(formulas.complex_scaled, scalar(factor, "the factor λ"), _complex(z, "z"), returns=COMPLEX,
-                   what="λz")
+    return _SCALED(factor, z)
 
 
 def multiply(z1, z2) -> ComplexNumber:
     """(a₁ + b₁i)(a₂ + b₂i) = (a₁a₂ − b₁b₂) + (a₁b₂ + b₁a₂)i (eq. 8), using i² = −1."""
-    return compute(formulas.complex_product, _complex(z1, "z₁"), _complex(z2, "z₂"), returns=COMPLEX, what="z₁ z₂")
+    return _PRODUCT(z1, z2)
 
 
 def square(z) -> ComplexNumber:
     """(a + bi)² = (a² − b²) + 2abi (eq. 9)."""
-    return compute(formulas.complex_square, _complex(z, "z"), returns=COMPLEX, what="z²")
+    return _SQUARE(z)
 
 
 def conjugate(z) -> ComplexNumber:
     """The conjugate z* = a − bi (eq. 10)."""
-    return compute(formulas.complex_conjugate, _complex(z, "z"), returns=COMPLEX, what="z*")
+    return _CONJUGATE(z)
 
 
 def absolute_squared(z):
     """z z* = a² + b² (eq. 11): a real number. An OverflowError where it is beyond the largest float: use :func:`absolute`."""
-    return compute(formulas.complex_absolute_squared, _complex(z, "z"), returns=SCALAR, what="|z|²")
+    return _ABSOLUTE_SQUARED(z)
 
 
 def absolute(z):
     """The absolute value |z| = √(z z*) = √(a² + b²) (eq. 12), scaled: no finite z overflows or underflows."""
-    return compute(formulas.complex_absolute, _complex(z, "z", scaling=power(1)), returns=SCALAR, what="|z|")
+    return _ABSOLUTE(z)
 
 
 def divide(z1, z2) -> ComplexNumber:
@@ -132,10 +149,7 @@ def divide(z1, z2) -> ComplexNumber:
     ValueError
         If z₂ is zero: there is nothing to divide by.
     """
-    return compute(formulas.complex_quotient, _complex(z1, "z₁", scaling=power(1)),
-                   _complex(z2, "z₂", scaling=power(-1),
-                            zero="cannot divide by the complex number 0 (a₂² + b₂² = 0 in eq. 13)"),
-                   returns=COMPLEX, what="z₁ / z₂")
+    return _QUOTIENT(z1, z2)
 
 
 I_UNIT = ComplexNumber(0, 1)
@@ -164,7 +178,7 @@ def power_of_i(n: int) -> ComplexNumber:
 
 def rotor(theta) -> ComplexNumber:
     """The rotor q = cos θ + i sin θ (eq. 21): a unit complex number."""
-    return compute(formulas.rotor, scalar(theta, "θ"), returns=COMPLEX, what="the rotor")
+    return _ROTOR(theta)
 
 
 def rotate(z, theta) -> ComplexNumber:
@@ -172,18 +186,12 @@ def rotate(z, theta) -> ComplexNumber:
 
     a′ + b′i = (a cos θ − b sin θ) + (a sin θ + b cos θ)i
     """
-    return compute(formulas.complex_rotated, _complex(z, "z"), scalar(theta, "θ"), returns=COMPLEX, what="z q")
-
-
-def _matrix(kind, entries):
-    if kind.exact and not any(isinstance(e, np.ndarray) and e.ndim for e in entries):
-        return sympy.Matrix(2, 2, [kinds.EXACT.scalar(e) for e in entries])
-    four = kind.stack(entries)
-    return four.reshape(four.shape[:-1] + (2, 2))
+    return _ROTATED(z, theta)
 
 
 #: A 2×2 matrix: ndarray ``(..., 2, 2)``, or a sympy.Matrix for one exact value.
-MATRIX_2X2 = Shape("2×2 matrix", 4, _matrix)
+MATRIX_2X2 = Shape("2×2 matrix", 4, lambda kind, c: kind.matrix(c, 2))
+_MATRIX = guard(formulas.complex_matrix, _Z, returns=MATRIX_2X2, what="the matrix of z")
 
 
 def as_matrix(z):
@@ -193,7 +201,7 @@ def as_matrix(z):
     this is the familiar rotation matrix [[cos θ, −sin θ], [sin θ, cos θ]].
     Returns a sympy.Matrix for exact input.
     """
-    return compute(formulas.complex_matrix, _complex(z, "z"), returns=MATRIX_2X2, what="the matrix of z")
+    return _MATRIX(z)
 
 
 def rotor_matrix(theta):

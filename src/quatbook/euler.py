@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import formulas, kinds
-from .boundary import MATRIX, compute, euler_axes
-from .quaternion import Quaternion, euler_angles_of, euler_turns
+from . import kinds
+from .boundary import euler_axes
+from .quaternion import EULER_MATRIX, FROM_EULER, Quaternion, euler_angles_of, euler_turns
 
 __all__ = ["from_euler", "euler_to_matrix", "to_euler", "is_gimbal_locked"]
 
@@ -46,8 +46,7 @@ def from_euler(yaw, pitch, roll, seq: str = "ZYX") -> Quaternion:
     >>> from_euler(math.pi / 2, 0, 0).rotate([1, 0, 0]).round(12) + 0.0
     array([0., 1., 0.])
     """
-    return compute(formulas.euler_quaternion, *euler_turns(yaw, pitch, roll, seq), returns=Quaternion,
-                   what="the quaternion of the Euler angles")
+    return FROM_EULER(*euler_turns(yaw, pitch, roll, seq))
 
 
 def euler_to_matrix(yaw, pitch, roll, seq: str = "ZYX"):
@@ -57,8 +56,7 @@ def euler_to_matrix(yaw, pitch, roll, seq: str = "ZYX"):
     ``"ZYX"``, R = R_z(ψ) R_y(β) R_x(φ) (:func:`quatbook.formulas.euler_matrix`).
     Shape ``(..., 3, 3)``; a sympy.Matrix for exact angles.
     """
-    return compute(formulas.euler_matrix, *euler_turns(yaw, pitch, roll, seq), returns=MATRIX,
-                   what="the matrix of the Euler angles")
+    return EULER_MATRIX(*euler_turns(yaw, pitch, roll, seq))
 
 
 def to_euler(q, atol=None, seq: str = "ZYX"):
@@ -111,8 +109,7 @@ def is_gimbal_locked(pitch, atol=None, seq: str = "ZYX"):
     """
     axes, _ = euler_axes(seq)
     kind, (beta,) = kinds.arguments((pitch, "the middle angle"))
-    if kind.exact:
-        raise TypeError("is_gimbal_locked needs numbers: it tests |cos β| ≤ atol, a numeric tolerance.")
+    kind.refuse("is_gimbal_locked needs numbers: it tests |cos β| ≤ atol, a numeric tolerance.")
     atol = kinds.roundings(np.result_type(beta)) if atol is None else kinds.tolerance(atol)
     test = np.abs(np.sin(beta)) if axes[0] == axes[2] else np.abs(np.cos(beta))
     locked = test <= atol

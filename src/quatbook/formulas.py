@@ -101,6 +101,11 @@ def scalar_multiple(f, factor, s, x, y, z):
     return factor * s, factor * x, factor * y, factor * z
 
 
+def itself(f, s, x, y, z):
+    """q itself: the formula of an argument that the boundary only checks (and scales into range, by a power of two)."""
+    return s, x, y, z
+
+
 def scalar_quotient(f, s, x, y, z, factor):
     """q / λ = [s/λ, v/λ] (the division of eq. 58)."""
     return s / factor, x / factor, y / factor, z / factor
@@ -484,7 +489,7 @@ def euler_matrix(f, first, second, third, axis1, axis2, axis3):
 
 def wrapped_angle(f, angle):
     """The angle moved into (−π, π], for an angle in (−2π, 2π]."""
-    return f.where(angle > f.pi, angle - 2 * f.pi, f.where(angle <= -f.pi, angle + 2 * f.pi, angle))
+    return (f.where(angle > f.pi, angle - 2 * f.pi, f.where(angle <= -f.pi, angle + 2 * f.pi, angle)),)
 
 
 def euler_angles(f, s, x, y, z, i, j, k, intrinsic, atol):
@@ -525,7 +530,7 @@ def euler_angles(f, s, x, y, z, i, j, k, intrinsic, atol):
             first = first * parity
         else:
             third = third * parity
-    return wrapped_angle(f, first), wrapped_angle(f, middle), wrapped_angle(f, third)
+    return wrapped_angle(f, first)[0], wrapped_angle(f, middle)[0], wrapped_angle(f, third)[0]
 
 
 # ================================================================ the 3-sphere (beyond the article)

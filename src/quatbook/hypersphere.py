@@ -23,13 +23,18 @@ from __future__ import annotations
 import numpy as np  # noqa: F401 (the examples use it)
 
 from . import formulas, kinds
-from .boundary import VECTOR, compute, direction, quaternion, vector
+from .boundary import VECTOR, direction, guard, vector
 from .quaternion import Quaternion
 from .rotation import from_axis_angle, rotation_between
 
 __all__ = ["stereographic_projection", "inverse_stereographic_projection", "rotations_taking"]
 
 _POLE = "q is a negative real number, the pole −1 after normalising, which the projection sends to infinity"
+_PROJECTION = guard(formulas.stereographic_projection,
+                    direction("q", "q is the zero quaternion, which is no point of the sphere",
+                              refuse=(formulas.at_the_pole, _POLE)),
+                    returns=VECTOR, what="the projected point")
+_LIFT = guard(formulas.inverse_stereographic_projection, vector("the point p"), returns=Quaternion, what="the lifted point")
 
 
 def stereographic_projection(q):
@@ -72,10 +77,7 @@ def stereographic_projection(q):
     >>> stereographic_projection(from_axis_angle([0, 0, 1], pi))  # 180° about z: tan 45° ẑ
     array([0., 0., 1.])
     """
-    return compute(formulas.stereographic_projection,
-                   quaternion(q, "q", zero="q is the zero quaternion, which is no point of the sphere", scaling=direction,
-                              refuse=(formulas.at_the_pole, _POLE)),
-                   returns=VECTOR, what="the projected point")
+    return _PROJECTION(q)
 
 
 def inverse_stereographic_projection(p) -> Quaternion:
@@ -107,8 +109,7 @@ def inverse_stereographic_projection(p) -> Quaternion:
     >>> inverse_stereographic_projection([1e300, 0, 0])  # far out: next to −1
     Quaternion(-1, 2e-300, 0, 0)
     """
-    return compute(formulas.inverse_stereographic_projection, vector(p, "the point p"), returns=Quaternion,
-                   what="the lifted point")
+    return _LIFT(p)
 
 
 def rotations_taking(a, b, twist) -> Quaternion:

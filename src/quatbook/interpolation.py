@@ -14,8 +14,8 @@ import numpy as np
 import sympy
 
 from . import formulas, kinds
-from .boundary import SCALAR, compute, quaternion, scalar
-from .quaternion import Quaternion, as_quaternion, direction_of
+from .boundary import SCALAR, direction, guard, quaternion, scalar
+from .quaternion import Quaternion, as_quaternion
 
 __all__ = ["lerp", "nlerp", "slerp", "slerp_by_power", "make_continuous", "squad_control_points", "squad",
            "squad_path", "slerp_path", "angular_speed"]
@@ -24,14 +24,28 @@ _UNDECIDED = ("{} needs the sign of q1·q2 to choose the short way; pass shortes
               "between q1 and q2 exactly as given")
 
 
-def _orientation(q, name):
-    return direction_of(q, name, f"{name} is the zero quaternion, which is no orientation")
+def _orientation(name):
+    return direction(name, f"{name} is the zero quaternion, which is no orientation")
 
 
-def _parameter(t):
-    """The interpolation parameter t, refused where 2t(1 − t) (squad's weight) would be beyond the largest float."""
-    return scalar(t, "t", refuse=(formulas.beyond_interpolation, "t is too large: |t| must be at most 1e150, beyond "
-                                  "which the angle tΩ (and squad's 2t(1 − t)) is no longer a finite float"))
+#: The interpolation parameter t, refused where 2t(1 − t) (squad's weight) would be beyond the largest float.
+_T = scalar("t", refuse=(formulas.beyond_interpolation, "t is too large: |t| must be at most 1e150, beyond which the "
+                         "angle tΩ (and squad's 2t(1 − t)) is no longer a finite float"))
+_Q1, _Q2 = _orientation("q1"), _orientation("q2")
+
+# The formulas behind the functions.
+_LERP = guard(formulas.lerp, quaternion("q1"), quaternion("q2"), scalar("t"), returns=Quaternion, what="lerp")
+_SHORTEST_NLERP = guard(formulas.shortest_nlerp, _Q1, _Q2, scalar("t"), returns=Quaternion, what="nlerp",
+                        undecided=_UNDECIDED.format("nlerp"))
+_NLERP = guard(formulas.nlerp, _Q1, _Q2, scalar("t"), returns=Quaternion, what="nlerp",
+               refuse=(formulas.through_zero, "nlerp passes through the zero quaternion here (q₂ = −q₁ at t = ½), "
+                                              "which has no direction"))
+_SHORTEST_SLERP = guard(formulas.shortest_slerp, _Q1, _Q2, _T, returns=Quaternion, what="slerp",
+                        undecided=_UNDECIDED.format("slerp"))
+_SLERP = guard(formulas.slerp, _Q1, _Q2, _T, returns=Quaternion, what="slerp")
+_SQUAD = guard(formulas.squad, _Q1, _Q2, _orientation("s1"), _orientation("s2"), _T, returns=Quaternion, what="squad")
+_ANGLE_BETWEEN_SAMPLES = guard(formulas.rotation_angle, quaternion("the orientations"), quaternion("the orientations"),
+                               returns=SCALAR, what="the angle between samples")
 
 
 def lerp(q1, q2, t):
@@ -40,8 +54,7 @@ def lerp(q1, q2, t):
     The result leaves the unit sphere (its norm dips below 1 between the ends),
     which is why it is not a rotation without normalising; see :func:`nlerp`.
     """
-    return compute(formulas.lerp, quaternion(q1, "q1"), quaternion(q2, "q2"), scalar(t, "t"), returns=Quaternion,
-                   what="lerp")
+    return _LERP(q1, q2, t)
 
 
 def nlerp(q1, q2, t, shortest: bool = True):
@@ -59,12 +72,8 @@ def nlerp(q1, q2, t, shortest: bool = True):
     TypeError
         If exact input leaves the sign of q₁·q₂ open (pass ``shortest=False``).
     """
-    if kinds.flag(shortest, "shortest"):  # after the flip q̂₁·q̂₂ ≥ 0, so the path never passes through 0
-        return compute(formulas.shortest_nlerp, _orientation(q1, "q1"), _orientation(q2, "q2"), scalar(t, "t"),
-                       returns=Quaternion, what="nlerp", undecided=_UNDECIDED.format("nlerp"))
-    return compute(formulas.nlerp, _orientation(q1, "q1"), _orientation(q2, "q2"), scalar(t, "t"), returns=Quaternion,
-                   what="nlerp", refuse=(formulas.through_zero, "nlerp passes through the zero quaternion here "
-                                                                "(q₂ = −q₁ at t = ½), which has no direction"))
+    # with the flip q̂₁·q̂₂ ≥ 0, so the short way never passes through 0; the long way may
+    return (_SHORTEST_NLERP if kinds.flag(shortest, "shortest") else _NLERP)(q1, q2, t)
 
 
 def slerp(q1, q2, t, shortest: bool = True):
@@ -107,9 +116,7 @@ def slerp(q1, q2, t, shortest: bool = True):
     >>> round(slerp(Quaternion(1, 0, 0, 0), from_axis_angle([0, 0, 1], 2.0), 0.25).to_axis_angle()[1], 12)
     0.5
     """
-    formula = formulas.shortest_slerp if kinds.flag(shortest, "shortest") else formulas.slerp
-    return compute(formula, _orientation(q1, "q1"), _orientation(q2, "q2"), _parameter(t), returns=Quaternion,
-                   what="slerp", undecided=_UNDECIDED.format("slerp"))
+    return (_SHORTEST_SLERP if kinds.flag(shortest, "shortest") else _SLERP)(q1, q2, t)
 
 
 def slerp_by_power(q1, q2, t):
@@ -127,7 +134,12 @@ def slerp_by_power(q1, q2, t):
 
 def _unit(q, name) -> Quaternion:
     """q/|q| as a Quaternion, a zero q refused under its name."""
-    return compute(formulas.normalized, _orientation(as_quaternion(q, name), name), returns=Quaternion, what="q / |q|")
+    return _UNITS[name](as_quaternion(q, name))
+
+
+_KEYS_IN_RANGE = guard(formulas.itself, _orientation("the keys"), returns=Quaternion, what="the keys")
+_UNITS = {name: guard(formulas.normalized, _orientation(name), returns=Quaternion, what="q / |q|")
+          for name in ("q1", "q2", "the keys", "the orientations")}
 
 
 def make_continuous(keys):
@@ -150,9 +162,8 @@ def make_continuous(keys):
     q = _keys(keys)
     if len(q) < 2:
         return keys if isinstance(keys, Quaternion) else q.as_array()
-    units = q if q.is_symbolic else _unit(q, "the keys")  # tiny keys: no underflow in the dot products
-    dots = units[:-1].dot(units[1:])
-    negative = kinds.decide(dots < 0, "make_continuous needs the sign of q_i · q_(i+1)") if q.is_symbolic else dots < 0
+    units = _KEYS_IN_RANGE(q)  # tiny keys times 2ᵏ: no underflow in the dot products
+    negative = q.kind.decide(units[:-1].dot(units[1:]) < 0, "make_continuous needs the sign of q_i · q_(i+1)")
     flipped = np.concatenate([[False], np.cumsum(negative) % 2 == 1])  # q_n is compared with q_(n−1) as it was flipped
     result = q * np.where(flipped, -1, 1)
     return result if isinstance(keys, Quaternion) else result.as_array()
@@ -195,8 +206,7 @@ def squad_control_points(keys):
         return keys if isinstance(keys, Quaternion) else q.as_array()
     previous, current, following = q[:-2], q[1:-1], q[2:]
     inverse = current.inverse()
-    minus_quarter = sympy.Rational(-1, 4) if q.is_symbolic else -0.25
-    tangent = ((following * inverse).log() + (previous * inverse).log()) * minus_quarter
+    tangent = ((following * inverse).log() + (previous * inverse).log()) / -4
     controls = q.as_array()
     controls[1:-1] = (tangent.exp() * current).as_array()
     result = Quaternion.from_array(controls)
@@ -220,21 +230,18 @@ def squad(q1, q2, s1, s2, t):
     TypeError
         If t is missing.
     """
-    return compute(formulas.squad, _orientation(q1, "q1"), _orientation(q2, "q2"), _orientation(s1, "s1"),
-                   _orientation(s2, "s2"), _parameter(t), returns=Quaternion, what="squad")
+    return _SQUAD(q1, q2, s1, s2, t)
 
 
 def _segments(keys, u):
     """Split a global parameter u ∈ [0, n − 1] into a segment index i and a local t ∈ [0, 1]."""
     q = make_continuous(_keys(keys))
-    if q.is_symbolic:
-        raise TypeError("a path through keys needs numbers: the segment index floor(u) is not defined for symbols.")
+    q.kind.refuse("a path through keys needs numbers: the segment index floor(u) is not defined for symbols.")
     n = q.shape[0]
     if n < 2:
         raise ValueError("a path needs at least two keys.")
     kind, (u,) = kinds.arguments((u, "the path parameter u"))
-    if kind.exact:
-        raise TypeError("a path through keys needs a numeric u: the segment index floor(u) is not defined for symbols.")
+    kind.refuse("a path through keys needs a numeric u: the segment index floor(u) is not defined for symbols.")
     u = np.asarray(u)
     if np.any(u < 0) or np.any(u > n - 1):
         raise ValueError(f"the path parameter must lie in [0, {n - 1}] for {n} keys.")
@@ -284,16 +291,13 @@ def angular_speed(orientations, dt):
     if len(q.shape) != 1 or q.shape[0] < 2:
         raise ValueError("the orientations must be a path of at least two quaternions, shape (n, 4) with n ≥ 2; "
                          f"got batch shape {q.shape}.")
-    if q.is_symbolic:
-        raise TypeError("angular_speed needs numbers: it takes finite differences of a sampled path.")
+    q.kind.refuse("angular_speed needs numbers: it takes finite differences of a sampled path.")
     kind, (step,) = kinds.arguments((dt, "dt"))
-    if kind.exact:
-        raise TypeError("angular_speed needs a numeric dt: it takes finite differences of a sampled path.")
+    kind.refuse("angular_speed needs a numeric dt: it takes finite differences of a sampled path.")
     if np.any(np.asarray(step) <= 0):
         raise ValueError("dt must be a positive number (the time between samples).")
     q = _unit(q, "the orientations")  # unit first: the neighbours' products stay representable
-    angles = compute(formulas.rotation_angle, quaternion(q[:-1], "the orientations"),
-                     quaternion(q[1:], "the orientations"), returns=SCALAR, what="the angle between samples")
+    angles = _ANGLE_BETWEEN_SAMPLES(q[:-1], q[1:])
     with np.errstate(over="ignore"):
         speed = np.asarray(angles / step)
     if not np.all(np.isfinite(speed)):

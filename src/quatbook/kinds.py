@@ -157,7 +157,8 @@ class Float:
             raise ValueError(error.message) from None
         except (OverflowError, ValueError):  # math's range and domain errors: an intermediate beyond the largest float
             raise OverflowError(f"{what} overflows: a value on the way is larger than the largest float (1.8e308).") from None
-        if not math.isfinite(sum(results)) and not all(math.isfinite(r) for r in results):
+        total = sum(results)
+        if total - total != 0:  # a finite sum has finite terms; inf − inf and NaN − NaN are NaN
             raise OverflowError(f"{what} overflows: the result is larger than the largest float (1.8e308).")
         return results
 
@@ -184,6 +185,31 @@ class Float:
     @staticmethod
     def scalar(value):
         return value
+
+    @staticmethod
+    def frozen(components) -> tuple:
+        """The components as a tuple of floats (immutable as they are)."""
+        return tuple(components)
+
+    @staticmethod
+    def refuse(message):
+        """Nothing: numbers are what a numeric function needs (an exact value raises ``TypeError(message)``)."""
+
+    @staticmethod
+    def decide(condition, why=""):
+        return bool(condition)
+
+    @staticmethod
+    def dtype_of(component):
+        return np.dtype(np.float64)
+
+    @staticmethod
+    def matrix(entries, n):
+        return np.array(entries).reshape(n, n)
+
+    @staticmethod
+    def all_zero(values) -> bool:
+        return all(v == 0 for v in values)
 
 
 class Array:
@@ -321,6 +347,37 @@ class Array:
     @staticmethod
     def scalar(value):
         return value[()] if isinstance(value, np.ndarray) else value
+
+    @staticmethod
+    def refuse(message):
+        """Nothing: numbers are what a numeric function needs."""
+
+    @staticmethod
+    def decide(condition, why=""):
+        return condition
+
+    @staticmethod
+    def dtype_of(component):
+        return np.result_type(component)
+
+    @staticmethod
+    def matrix(entries, n):
+        stacked = Array.stack(entries)
+        return stacked.reshape(stacked.shape[:-1] + (n, n))
+
+    @staticmethod
+    def all_zero(values) -> bool:
+        return all(bool(np.all(v == 0)) for v in values)
+
+    @staticmethod
+    def frozen(components) -> tuple:
+        """The components broadcast to one shape as read-only arrays (numpy scalars for one value, which are immutable)."""
+        if not any(isinstance(c, np.ndarray) and c.ndim for c in components):
+            dtype = np.result_type(*components)
+            return tuple(dtype.type(c) for c in components)
+        shape = np.broadcast_shapes(*(np.shape(c) for c in components))
+        return tuple(read_only_view(np.broadcast_to(c, shape) if np.shape(c) != shape else np.asarray(c))
+                     for c in components)
 
 
 def _each(function):
@@ -483,8 +540,54 @@ class Exact:
     def scalar(value):
         return value[()] if isinstance(value, np.ndarray) and value.ndim == 0 else value
 
+    @staticmethod
+    def refuse(message):
+        """A function that needs numbers refuses exact input: ``TypeError(message)``."""
+        raise TypeError(message)
+
+    decide = staticmethod(decide)
+
+    @staticmethod
+    def dtype_of(component):
+        return np.dtype(object)
+
+    @staticmethod
+    def matrix(entries, n):
+        """A sympy.Matrix for one exact value, an object array ``(..., n, n)`` for a batch."""
+        if not any(isinstance(e, np.ndarray) and e.ndim for e in entries):
+            return sympy.Matrix(n, n, [Exact.scalar(e) for e in entries])
+        stacked = Exact.stack(entries)
+        return stacked.reshape(stacked.shape[:-1] + (n, n))
+
+    @staticmethod
+    def all_zero(values) -> bool:
+        """True when every value simplifies to 0."""
+        return all(bool(np.all(Exact.within(v, 0))) for v in values)
+
+    @staticmethod
+    def frozen(components) -> tuple:
+        """Expressions as they are (immutable), or object arrays of one shape, read-only, for a batch."""
+        if not any(isinstance(c, np.ndarray) and c.ndim for c in components):
+            return tuple(c[()] if isinstance(c, np.ndarray) else c for c in components)
+        shape = np.broadcast_shapes(*(np.shape(c) for c in components))
+        out = []
+        for c in components:
+            a = np.empty(shape, dtype=object)
+            a[...] = c
+            out.append(read_only_view(a))
+        return tuple(out)
+
 
 FLOAT, ARRAY, EXACT = Float(), Array(), Exact()
+
+
+def read_only_view(array):
+    """A read-only view of a read-only array: numpy refuses to make it writeable again."""
+    if array.flags.writeable:
+        array.flags.writeable = False
+    view = array.view()
+    view.flags.writeable = False
+    return view
 
 
 def _at(index, shape, flat=True) -> str:
@@ -494,6 +597,13 @@ def _at(index, shape, flat=True) -> str:
     if flat:
         index = np.unravel_index(int(index), shape)
     return f" (at index {tuple(int(i) for i in index)})"
+
+
+def within(value, atol):
+    """True where |value| ≤ atol, for a value of any kind (an exact value: where it simplifies to 0)."""
+    if is_exact(value):
+        return EXACT.within(value, atol)
+    return ARRAY.within(value, atol)
 
 
 def common_kind(*kinds):

@@ -7,9 +7,9 @@ arrays for a batch of shape ``(...)`` or for float32, sympy expressions for
 exact work. The components are copied when the quaternion is built and can
 never change afterwards.
 
-Each operation is one call of :func:`quatbook.boundary.compute` on a formula of
-:mod:`quatbook.formulas`: ``q * p`` is :func:`~quatbook.formulas.hamilton_product`, ``q.inverse()``
-is :func:`~quatbook.formulas.inverse`, and so on. The rotation methods (``q.rotate``,
+Each operation is one call of a formula of :mod:`quatbook.formulas` behind the boundary
+(:func:`quatbook.boundary.guard`): ``q * p`` is :func:`~quatbook.formulas.hamilton_product`, ``q.inverse()``
+is :func:`~quatbook.formulas.inverse`, and so on; the guarded formulas are listed after the class. The rotation methods (``q.rotate``,
 ``q.to_matrix`` …) are the functions of :mod:`quatbook.rotation` and :mod:`quatbook.euler`,
 called on the same formulas.
 """
@@ -22,8 +22,8 @@ import numpy as np
 import sympy
 
 from . import formulas, kinds
-from .boundary import (MATRIX, SCALAR, VECTOR, Value, compute, direction, euler_axes, frozen, logarithm, power,
-                       quaternion, rotation_matrix, scalar, vector)
+from .boundary import (MATRIX, SCALAR, VECTOR, Value, direction, euler_axes, guard, logarithm, matrix, nearest_rotation,
+                       option, power, quaternion, scalar, unchanged, vector)
 
 _NAMES = ("the scalar part s", "the component x", "the component y", "the component z")
 
@@ -80,7 +80,7 @@ class Quaternion(Value):
         except AttributeError:
             kind, components = kinds.arguments(*zip((s, x, y, z), _NAMES), copy=True)
             object.__setattr__(self, "_kind", kind)
-            object.__setattr__(self, "_c", frozen(kind, components))
+            object.__setattr__(self, "_c", kind.frozen(components))
         else:
             raise TypeError("a Quaternion cannot be changed once built: make a new one instead.")
 
@@ -103,8 +103,7 @@ class Quaternion(Value):
     @classmethod
     def from_scalar_vector(cls, s, v) -> "Quaternion":
         """Build the ordered pair [s, v] of eq. 28 from a scalar and ``v[..., 3]``."""
-        return compute(formulas.quaternion_sum, scalar(s, "the scalar part s"), 0, 0, 0, 0, vector(v, "the vector part"),
-                       returns=cls, what="[s, v]")
+        return _FROM_SCALAR_VECTOR(s, 0, 0, 0, 0, v)
 
     @classmethod
     def pure(cls, v) -> "Quaternion":
@@ -119,20 +118,17 @@ class Quaternion(Value):
     @classmethod
     def from_axis_angle(cls, axis, angle) -> "Quaternion":
         """The rotation quaternion q = [cos θ/2, sin θ/2 v̂] (eq. 88). See :func:`quatbook.rotation.from_axis_angle`."""
-        return compute(formulas.axis_angle_quaternion, vector(axis, "the rotation axis", zero=ZERO_AXIS, scaling=direction),
-                       scalar(angle, "the angle"), returns=cls, what="the rotation quaternion")
+        return FROM_AXIS_ANGLE(axis, angle)
 
     @classmethod
     def from_matrix(cls, matrix, atol=None) -> "Quaternion":
         """The unit quaternion of the rotation nearest to a 3×3 matrix (§8). See :func:`quatbook.rotation.from_matrix`."""
-        return compute(formulas.matrix_quaternion, rotation_matrix(matrix, "the rotation matrix", atol), returns=cls,
-                       what="the quaternion of the matrix")
+        return FROM_MATRIX(nearest_rotation(matrix, "the rotation matrix", atol))
 
     @classmethod
     def from_euler(cls, first, second, third, seq: str = "ZYX") -> "Quaternion":
         """The quaternion of three Euler angles (§8), by default intrinsic z-y′-x″. See :func:`quatbook.euler.from_euler`."""
-        return compute(formulas.euler_quaternion, *euler_turns(first, second, third, seq), returns=cls,
-                       what="the quaternion of the Euler angles")
+        return FROM_EULER(*euler_turns(first, second, third, seq))
 
     # -------------------------------------------------------------- looking in
     s = property(lambda self: self._c[0], doc="The scalar part s (read-only).")
@@ -163,7 +159,7 @@ class Quaternion(Value):
     @property
     def dtype(self):
         """``numpy.float64``, ``numpy.float32``, or ``object`` for an exact quaternion."""
-        return np.result_type(self._c[0]) if not self.is_symbolic else np.dtype(object)
+        return self._kind.dtype_of(self._c[0])
 
     @property
     def is_symbolic(self) -> bool:
@@ -183,10 +179,7 @@ class Quaternion(Value):
         """Index the batch, e.g. ``q[0]`` or ``q[2:5]``."""
         if not self.shape:
             raise TypeError("a single quaternion cannot be indexed; use q.components or q.as_array()")
-        parts = [c[index] for c in self._c]
-        if not self.is_symbolic and all(np.ndim(p) == 0 for p in parts) and self.dtype == np.float64:
-            return Quaternion(*(float(p) for p in parts))
-        return type(self)._trusted(self._kind, parts)
+        return as_quaternion([c[index] for c in self._c], "the quaternion", components=True)
 
     def __iter__(self):
         for n in range(len(self)):
@@ -222,11 +215,9 @@ class Quaternion(Value):
     def __add__(self, other):
         """q_a + q_b = [s_a + s_b, a + b] (eq. 30); q + λ adds λ to the scalar part (eq. 43)."""
         if isinstance(other, Quaternion):
-            return compute(formulas.quaternion_sum, quaternion(self, "the left quaternion"),
-                           quaternion(other, "the right quaternion"), returns=Quaternion, what="q + p")
+            return _SUM(self, other)
         if _is_scalar_like(other):
-            return compute(formulas.quaternion_sum, quaternion(self, "the quaternion"), scalar(other, "the scalar"),
-                           0, 0, 0, returns=Quaternion, what="q + λ")
+            return _PLUS_SCALAR(self, other, 0, 0, 0)
         return NotImplemented
 
     __radd__ = __add__
@@ -234,22 +225,19 @@ class Quaternion(Value):
     def __sub__(self, other):
         """q_a − q_b = [s_a − s_b, a − b] (eq. 30)."""
         if isinstance(other, Quaternion):
-            return compute(formulas.quaternion_difference, quaternion(self, "the left quaternion"),
-                           quaternion(other, "the right quaternion"), returns=Quaternion, what="q − p")
+            return _DIFFERENCE(self, other)
         if _is_scalar_like(other):
-            return compute(formulas.quaternion_difference, quaternion(self, "the quaternion"),
-                           scalar(other, "the scalar"), 0, 0, 0, returns=Quaternion, what="q − λ")
+            return _MINUS_SCALAR(self, other, 0, 0, 0)
         return NotImplemented
 
     def __rsub__(self, other):
         if _is_scalar_like(other):
-            return compute(formulas.quaternion_difference, scalar(other, "the scalar"), 0, 0, 0,
-                           quaternion(self, "the quaternion"), returns=Quaternion, what="λ − q")
+            return _SCALAR_MINUS(other, 0, 0, 0, self)
         return NotImplemented
 
     def __neg__(self):
         """−q = [−s, −v]: for a unit quaternion, the same rotation as q."""
-        return compute(formulas.scalar_multiple, -1, quaternion(self, "the quaternion"), returns=Quaternion, what="−q")
+        return _MULTIPLE(-1, self)
 
     def __pos__(self):
         return self
@@ -267,18 +255,15 @@ class Quaternion(Value):
         which is the compact form [s_a s_b − a·b, s_a b + s_b a + a × b] (eq. 38).
         """
         if isinstance(other, Quaternion):
-            return compute(formulas.hamilton_product, quaternion(self, "the left quaternion"),
-                           quaternion(other, "the right quaternion"), returns=Quaternion, what="q p")
+            return _PRODUCT(self, other)
         if _is_scalar_like(other):
-            return compute(formulas.scalar_multiple, scalar(other, "the scalar"), quaternion(self, "the quaternion"),
-                           returns=Quaternion, what="λ q")
+            return _MULTIPLE(other, self)
         return NotImplemented
 
     def __rmul__(self, other):
         """λq = [λs, λv] (eq. 42) for a scalar or an array of scalars λ."""
         if _is_scalar_like(other):
-            return compute(formulas.scalar_multiple, scalar(other, "the scalar"), quaternion(self, "the quaternion"),
-                           returns=Quaternion, what="λ q")
+            return _MULTIPLE(other, self)
         return NotImplemented
 
     def __truediv__(self, other):
@@ -295,9 +280,7 @@ class Quaternion(Value):
                 "write q * p.inverse() or p.inverse() * q."
             )
         if _is_scalar_like(other):
-            return compute(formulas.scalar_quotient, quaternion(self, "the quaternion"),
-                           scalar(other, "the scalar", zero="cannot divide a quaternion by zero"),
-                           returns=Quaternion, what="q / λ")
+            return _QUOTIENT(self, other)
         return NotImplemented
 
     def __rtruediv__(self, other):
@@ -318,7 +301,7 @@ class Quaternion(Value):
         zero = base._kind.is_zero(base.norm())
         if not np.any(zero):
             return (t_value * base.log()).exp()
-        positive = kinds.decide(t_value > 0, "0 ** t is defined only for t > 0") if base.is_symbolic else t_value > 0
+        positive = base._kind.decide(t_value > 0, "0 ** t is defined only for t > 0")
         if not np.all(np.logical_or(positive, np.logical_not(zero))):
             raise ValueError("0 ** t is undefined for t ≤ 0: 0⁰ and negative powers of the zero quaternion do not exist.")
         nonzero = base + zero  # any non-zero value will do where q = 0: 1 there
@@ -328,26 +311,26 @@ class Quaternion(Value):
         """Exact equality of all components (use :meth:`isclose` for floats)."""
         if not isinstance(other, Quaternion):
             return NotImplemented
+        if self.shape != other.shape:
+            return False
         difference = self - other
-        if difference.is_symbolic:
-            return all(np.all(simplifies_to_zero(c)) for c in difference.components)
-        return self.shape == other.shape and bool(np.array_equal(self.as_array(), other.as_array()))
+        return difference._kind.all_zero(difference._c)
 
     # ------------------------------------------------------------ §5.4 – §5.14
     def conjugate(self) -> "Quaternion":
         """The conjugate q* = [s, −v] (eq. 53)."""
-        return compute(formulas.conjugate, quaternion(self, "the quaternion"), returns=Quaternion, what="q*")
+        return _CONJUGATE(self)
 
     def norm_squared(self):
         """|q|² = s² + x² + y² + z² = q q* (eq. 54 and eq. 57).
 
         Raises ``OverflowError`` where |q|² exceeds the largest float (|q| > 1.3e154): use :meth:`norm`.
         """
-        return compute(formulas.norm_squared, quaternion(self, "the quaternion"), returns=SCALAR, what="|q|²")
+        return _NORM_SQUARED(self)
 
     def norm(self):
         """The norm |q| = √(s² + v²) (eq. 56), scaled so that no finite q overflows or underflows."""
-        return compute(formulas.norm, quaternion(self, "the quaternion", scaling=power(1)), returns=SCALAR, what="|q|")
+        return _NORM(self)
 
     def normalized(self) -> "Quaternion":
         """The unit quaternion q / |q| (eq. 58).
@@ -357,9 +340,7 @@ class Quaternion(Value):
         ValueError
             If q (or any quaternion of a batch) is zero: it has no direction.
         """
-        return compute(formulas.normalized, quaternion(self, "the quaternion", scaling=direction,
-                                                       zero="cannot normalise the zero quaternion: it has no direction"),
-                       returns=Quaternion, what="q / |q|")
+        return _NORMALIZED(self)
 
     def inverse(self) -> "Quaternion":
         """The inverse q⁻¹ = q* / |q|² (eq. 62), so that q q⁻¹ = 1 (eq. 63).
@@ -373,14 +354,11 @@ class Quaternion(Value):
         OverflowError
             If |q| is so small (below about 1e-308) that 1/|q| is not a float.
         """
-        return compute(formulas.inverse, quaternion(self, "the quaternion", scaling=power(-1),
-                                                    zero="the zero quaternion has no inverse (|q|² = 0 in q* / |q|²)"),
-                       returns=Quaternion, what="q⁻¹")
+        return _INVERSE(self)
 
     def dot(self, other) -> "Quaternion":
         """The dot product q₁·q₂ = s₁s₂ + x₁x₂ + y₁y₂ + z₁z₂ (eq. 67)."""
-        return compute(formulas.dot, quaternion(self, "the quaternion"), quaternion(other, "the other quaternion"),
-                       returns=SCALAR, what="q₁·q₂")
+        return _DOT(self, other)
 
     def angle_to(self, other):
         """The angle Ω between two quaternions as 4-vectors: cos Ω = q₁·q₂ / (|q₁||q₂|) (eq. 68).
@@ -393,8 +371,7 @@ class Quaternion(Value):
         ValueError
             If either quaternion is zero.
         """
-        return compute(formulas.angle_between, direction_of(self, "the quaternion", None),
-                       direction_of(other, "the other quaternion", None), returns=SCALAR, what="the angle")
+        return _ANGLE(self, other)
 
     def is_real(self, atol=None):
         """True where q = [s, 0] (eq. 39), to within ``atol`` (default: a few roundings of q's type, :func:`quatbook.kinds.roundings`)."""
@@ -427,7 +404,7 @@ class Quaternion(Value):
         OverflowError
             If e^s is larger than the largest float (s > 709.78), or |v| is.
         """
-        return compute(formulas.exponential, quaternion(self, "the quaternion"), returns=Quaternion, what="exp q")
+        return _EXP(self)
 
     def log(self) -> "Quaternion":
         """The logarithm log q = [ln|q|, v̂ acos(s/|q|)] (eq. 93, for any non-zero quaternion).
@@ -440,59 +417,104 @@ class Quaternion(Value):
         ValueError
             If q is zero: log 0 is undefined.
         """
-        return compute(formulas.logarithm, quaternion(self, "the quaternion", scaling=logarithm,
-                                                      zero="the logarithm of the zero quaternion is undefined"),
-                       returns=Quaternion, what="log q")
+        return _LOG(self)
 
     # ----------------------------------------------------------- rotation (§6)
     def rotate(self, v):
         """Rotate ``v[..., 3]``: the vector part of q [0, v] q⁻¹ (eq. 86–88). See :func:`quatbook.rotation.rotate`."""
-        return compute(formulas.rotated, direction_of(self, "the rotation quaternion"), vector(v, "the vector to rotate"),
-                       returns=VECTOR, what="the rotated vector")
+        return ROTATE(self, v)
 
     def to_matrix(self):
         """The 3×3 rotation matrix of q (the matrix form of eq. 86–88). See :func:`quatbook.rotation.to_matrix`."""
-        return compute(formulas.rotation_matrix, direction_of(self, "the rotation quaternion"), returns=MATRIX,
-                       what="the rotation matrix")
+        return TO_MATRIX(self)
 
     def to_axis_angle(self):
         """The axis v̂ and angle θ with q = ±[cos θ/2, sin θ/2 v̂] (eq. 88 read backwards). See :func:`quatbook.rotation.to_axis_angle`."""
-        return compute(formulas.axis_and_angle, direction_of(self, "the rotation quaternion"), returns=(VECTOR, SCALAR),
-                       what="the axis and angle")
+        return TO_AXIS_ANGLE(self)
 
     def to_euler(self, seq: str = "ZYX", atol=None):
         """Euler angles of q (§8); by default the intrinsic z-y′-x″ (yaw, pitch, roll). See :func:`quatbook.euler.to_euler`."""
         return euler_angles_of(self, seq, atol)
 
 
-# ------------------------------------------------------------------ the arguments the class shares
-def direction_of(q, name: str, zero=ZERO_ROTATION):
-    """A quaternion argument of which only the direction q/|q| matters: any size works, and zero is refused
-    (with ``zero``, or else a message naming the argument)."""
-    return quaternion(q, name, zero=zero or f"{name} is the zero quaternion, which has no direction", scaling=direction)
+# ------------------------------------------------------------------ the formulas behind the methods
+#: A quaternion argument that only stands for a rotation: its size does not matter, zero is refused.
+ROTATION = direction("the rotation quaternion", ZERO_ROTATION)
+
+_SUM = guard(formulas.quaternion_sum, quaternion("the left quaternion"), quaternion("the right quaternion"),
+             returns=Quaternion, what="q + p")
+_PLUS_SCALAR = guard(formulas.quaternion_sum, quaternion("the quaternion"), scalar("the scalar"), option("0"),
+                     option("0"), option("0"), returns=Quaternion, what="q + λ")
+_DIFFERENCE = guard(formulas.quaternion_difference, quaternion("the left quaternion"), quaternion("the right quaternion"),
+                    returns=Quaternion, what="q − p")
+_MINUS_SCALAR = guard(formulas.quaternion_difference, quaternion("the quaternion"), scalar("the scalar"), option("0"),
+                      option("0"), option("0"), returns=Quaternion, what="q − λ")
+_SCALAR_MINUS = guard(formulas.quaternion_difference, scalar("the scalar"), option("0"), option("0"), option("0"),
+                      quaternion("the quaternion"), returns=Quaternion, what="λ − q")
+_MULTIPLE = guard(formulas.scalar_multiple, scalar("the scalar"), quaternion("the quaternion"), returns=Quaternion,
+                  what="λ q")
+_PRODUCT = guard(formulas.hamilton_product, quaternion("the left quaternion"), quaternion("the right quaternion"),
+                 returns=Quaternion, what="q p")
+_QUOTIENT = guard(formulas.scalar_quotient, quaternion("the quaternion"),
+                  scalar("the scalar", zero="cannot divide a quaternion by zero"), returns=Quaternion, what="q / λ")
+_CONJUGATE = guard(formulas.conjugate, quaternion("the quaternion"), returns=Quaternion, what="q*")
+_NORM_SQUARED = guard(formulas.norm_squared, quaternion("the quaternion"), returns=SCALAR, what="|q|²")
+_NORM = guard(formulas.norm, quaternion("the quaternion", scaling=power(1)), returns=SCALAR, what="|q|")
+_NORMALIZED = guard(formulas.normalized,
+                    direction("the quaternion", "cannot normalise the zero quaternion: it has no direction"),
+                    returns=Quaternion, what="q / |q|")
+_INVERSE = guard(formulas.inverse, quaternion("the quaternion", scaling=power(-1),
+                                              zero="the zero quaternion has no inverse (|q|² = 0 in q* / |q|²)"),
+                 returns=Quaternion, what="q⁻¹")
+_DOT = guard(formulas.dot, quaternion("the quaternion"), quaternion("the other quaternion"), returns=SCALAR, what="q₁·q₂")
+_ANGLE = guard(formulas.angle_between, direction("the quaternion"), direction("the other quaternion"), returns=SCALAR,
+               what="the angle")
+_EXP = guard(formulas.exponential, quaternion("the quaternion"), returns=Quaternion, what="exp q")
+_LOG = guard(formulas.logarithm, quaternion("the quaternion", scaling=logarithm,
+                                            zero="the logarithm of the zero quaternion is undefined"),
+             returns=Quaternion, what="log q")
+_DISTANCES = guard(formulas.distances, quaternion("q1"), quaternion("q2"), returns=(SCALAR, SCALAR), what="|q₁ ∓ q₂|")
+_FROM_SCALAR_VECTOR = guard(formulas.quaternion_sum, scalar("the scalar part s"), option("0"), option("0"),
+                            option("0"), option("0"), vector("the vector part"), returns=Quaternion, what="[s, v]")
+
+# The rotation methods are the functions of quatbook.rotation and quatbook.euler; these are their formulas,
+# which those modules call too.
+ROTATE = guard(formulas.rotated, ROTATION, vector("the vector to rotate"), returns=VECTOR, what="the rotated vector")
+TO_MATRIX = guard(formulas.rotation_matrix, ROTATION, returns=MATRIX, what="the rotation matrix")
+TO_AXIS_ANGLE = guard(formulas.axis_and_angle, ROTATION, returns=(VECTOR, SCALAR), what="the axis and angle")
+FROM_AXIS_ANGLE = guard(formulas.axis_angle_quaternion, vector("the rotation axis", zero=ZERO_AXIS, scaling=unchanged),
+                         scalar("the angle"), returns=Quaternion, what="the rotation quaternion")
+FROM_MATRIX = guard(formulas.matrix_quaternion, matrix("the rotation matrix"), returns=Quaternion,
+                     what="the quaternion of the matrix")
+FROM_EULER = guard(formulas.euler_quaternion, scalar("the first angle"), scalar("the second angle"),
+                    scalar("the third angle"), option("the first axis"), option("the second axis"),
+                    option("the third axis"), returns=Quaternion, what="the quaternion of the Euler angles")
+TO_EULER = guard(formulas.euler_angles, ROTATION, option("i"), option("j"), option("k"), option("intrinsic"),
+                  option("atol"), returns=(SCALAR, SCALAR, SCALAR), what="the Euler angles",
+                  numbers_only="to_euler needs numbers: its branch choice (at gimbal lock, and the quadrant of each "
+                               "angle) cannot be decided for sympy expressions. Pass floats, e.g. "
+                               "Quaternion(*map(float, q.components)).")
+EULER_MATRIX = guard(formulas.euler_matrix, scalar("the first angle"), scalar("the second angle"),
+                      scalar("the third angle"), option("the first axis"), option("the second axis"),
+                      option("the third axis"), returns=MATRIX, what="the matrix of the Euler angles")
 
 
 def euler_turns(first, second, third, seq):
-    """The arguments of :func:`quatbook.formulas.euler_quaternion`: the three angles and their axes, in the
-    order of intrinsic turns (an extrinsic sequence turns about fixed axes: the reverse order)."""
+    """The arguments of the Euler formulas: the three angles and their axes, in the order of intrinsic
+    turns (an extrinsic sequence turns about fixed axes: the reverse order)."""
     axes, intrinsic = euler_axes(seq)
-    angles = [scalar(first, "the first angle"), scalar(second, "the second angle"), scalar(third, "the third angle")]
+    angles = [first, second, third]
     if not intrinsic:
         axes, angles = axes[::-1], angles[::-1]
     return (*angles, *axes)
 
 
 def euler_angles_of(q, seq, atol):
-    """The Euler angles of q for the sequence ``seq``: :func:`quatbook.formulas.euler_angles` behind the boundary."""
+    """The Euler angles of q for the sequence ``seq`` (the body of ``to_euler``)."""
     axes, intrinsic = euler_axes(seq)
     i, j, k = axes if not intrinsic else axes[::-1]
     q = as_quaternion(q, "the rotation quaternion")
-    atol = _default(atol, q, kinds.roundings)
-    return compute(formulas.euler_angles, direction_of(q, "the rotation quaternion"), i, j, k, int(intrinsic), atol,
-                   returns=(SCALAR, SCALAR, SCALAR), what="the Euler angles",
-                   numbers_only="to_euler needs numbers: its branch choice (at gimbal lock, and the quadrant of each "
-                                "angle) cannot be decided for sympy expressions. Pass floats, e.g. "
-                                "Quaternion(*map(float, q.components)).")
+    return TO_EULER(q, i, j, k, int(intrinsic), _default(atol, q, kinds.roundings))
 
 
 def are_close(q1, q2, atol, rotation):
@@ -500,11 +522,9 @@ def are_close(q1, q2, atol, rotation):
     rotation = kinds.flag(rotation, "rotation")
     a, b = as_quaternion(q1, "q1"), as_quaternion(q2, "q2")
     atol = _default(atol, a, kinds.half_the_digits, b)
-    minus, plus = compute(formulas.distances, quaternion(a, "q1"), quaternion(b, "q2"), returns=(SCALAR, SCALAR),
-                          what="|q₁ ∓ q₂|")
-    kind = a._kind if a.is_symbolic or not b.is_symbolic else b._kind
-    close = kind.within(minus, atol)
-    return close | kind.within(plus, atol) if rotation else close
+    minus, plus = _DISTANCES(a, b)
+    close = kinds.within(minus, atol)
+    return close | kinds.within(plus, atol) if rotation else close
 
 
 def _default(atol, q, rule, other=None):
@@ -523,13 +543,17 @@ def _is_scalar_like(value) -> bool:
     )
 
 
-def as_quaternion(value, what: str = "the quaternion") -> Quaternion:
-    """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion."""
+def as_quaternion(value, what: str = "the quaternion", components: bool = False) -> Quaternion:
+    """Accept a :class:`Quaternion` or an array-like ``[..., 4]`` ([s, x, y, z], eq. 29) and return a Quaternion.
+
+    With ``components``, ``value`` is the four components themselves (numbers or arrays of one batch shape).
+    """
     if isinstance(value, Quaternion):
         return value
     names = [f"{what}: {name}" for name in _NAMES]
-    kind, components = kinds.arguments(*zip(kinds.last_axis(value, 4, what), names), copy=True)
-    return Quaternion._trusted(kind, components)
+    parts = value if components else kinds.last_axis(value, 4, what)
+    kind, parts = kinds.arguments(*zip(parts, names), copy=True)
+    return Quaternion._trusted(kind, parts)
 
 
 def simplifies_to_zero(value):

@@ -3,7 +3,7 @@
 Rotations are active: a vector p turns into p′ = q p q⁻¹, with the rotation
 quaternion q = [cos θ/2, sin θ/2 v̂] of eq. 88. Angles are in radians.
 Euler angles live in :mod:`quatbook.euler`. Each function is one call of the
-boundary (:func:`quatbook.boundary.compute`) on a formula of :mod:`quatbook.formulas`.
+boundary (:func:`quatbook.boundary.guard`) on a formula of :mod:`quatbook.formulas`.
 """
 
 from __future__ import annotations
@@ -13,12 +13,36 @@ import math
 import numpy as np
 
 from . import formulas, kinds
-from .boundary import MATRIX, SCALAR, VECTOR, compute, direction, rotation_matrix, scalar, vector
-from .quaternion import ZERO_AXIS, Quaternion, are_close, as_quaternion, direction_of
+from .boundary import SCALAR, direction, guard, nearest_rotation, scalar, unchanged, vector
+from .quaternion import (ZERO_ROTATION, FROM_AXIS_ANGLE, FROM_MATRIX, ROTATE, TO_AXIS_ANGLE, TO_MATRIX, Quaternion, are_close,
+                         as_quaternion)
 
 __all__ = ["from_axis_angle", "to_axis_angle", "rotate", "rotate_by_sandwich", "to_matrix", "from_matrix",
            "rotation_between", "rotation_angle", "rotation_distance", "isclose", "allclose", "random_rotations",
            "mean_rotation"]
+
+
+def _orientation(name):
+    return direction(name, f"{name} is the zero quaternion, which is no orientation")
+
+
+# The formulas behind the functions (rotate, to_matrix, to_axis_angle, from_axis_angle and from_matrix share theirs
+# with the methods of Quaternion, in quatbook.quaternion).
+_SHORTEST_ARC = guard(formulas.shortest_arc,
+                      vector("the first direction", "the first direction has length zero, so it has no direction",
+                             scaling=unchanged),
+                      vector("the second direction", "the second direction has length zero, so it has no direction",
+                             scaling=unchanged),
+                      returns=Quaternion, what="the rotation between the directions")
+_ROTATION_ANGLE = guard(formulas.rotation_angle, _orientation("q1"), _orientation("q2"), returns=SCALAR,
+                        what="the rotation angle")
+_CHORDAL_DISTANCE = guard(formulas.chordal_distance, _orientation("q1"), _orientation("q2"), returns=SCALAR,
+                          what="the rotation distance")
+_UNIFORM_ROTATION = guard(formulas.uniform_rotation, scalar("u₁"), scalar("u₂"), scalar("u₃"), returns=Quaternion,
+                          what="the random rotation")
+_UNITS = guard(formulas.normalized, direction("the rotation quaternion", ZERO_ROTATION), returns=Quaternion, what="q / |q|")
+_ORIENTATIONS = guard(formulas.normalized, direction("the rotations", "the rotations hold the zero quaternion, which is "
+                                                     "no orientation"), returns=Quaternion, what="the rotations")
 
 
 # ------------------------------------------------------------------ axis and angle
@@ -56,8 +80,7 @@ def from_axis_angle(axis, angle) -> Quaternion:
     >>> from_axis_angle([0, 0, 2], math.pi / 2)
     Quaternion(0.7071067811865476, 0, 0, 0.7071067811865475)
     """
-    return compute(formulas.axis_angle_quaternion, vector(axis, "the rotation axis", zero=ZERO_AXIS, scaling=direction),
-                   scalar(angle, "the angle"), returns=Quaternion, what="the rotation quaternion")
+    return FROM_AXIS_ANGLE(axis, angle)
 
 
 def to_axis_angle(q):
@@ -78,8 +101,7 @@ def to_axis_angle(q):
     TypeError
         If q is exact and its symbols leave open whether it is the identity.
     """
-    return compute(formulas.axis_and_angle, direction_of(q, "the rotation quaternion"), returns=(VECTOR, SCALAR),
-                   what="the axis and angle")
+    return TO_AXIS_ANGLE(q)
 
 
 # ------------------------------------------------------------------ the sandwich
@@ -114,8 +136,7 @@ def rotate(q, v):
     >>> rotate(from_axis_angle([0, 0, 1], math.pi / 2), [1, 0, 0]).round(12)
     array([0., 1., 0.])
     """
-    return compute(formulas.rotated, direction_of(q, "the rotation quaternion"), vector(v, "the vector to rotate"),
-                   returns=VECTOR, what="the rotated vector")
+    return ROTATE(q, v)
 
 
 def rotate_by_sandwich(q, v):
@@ -129,11 +150,8 @@ def rotate_by_sandwich(q, v):
     ValueError
         If q is zero or v has the wrong shape; NaN and infinity are refused where the quaternions are built.
     """
-    q = as_quaternion(q, "the rotation quaternion")
-    p = Quaternion.pure(v)
-    if not q.is_symbolic:  # q/|q| rotates alike, and keeps the two products of tiny or huge q representable
-        q = q.normalized()
-    return (q * p * q.inverse()).vector
+    q = _UNITS(as_quaternion(q, "the rotation quaternion"))  # q/|q| rotates alike, and keeps the products representable
+    return (q * Quaternion.pure(v) * q.inverse()).vector
 
 
 # ------------------------------------------------------------------ matrices
@@ -151,8 +169,7 @@ def to_matrix(q):
     ValueError
         If q is zero.
     """
-    return compute(formulas.rotation_matrix, direction_of(q, "the rotation quaternion"), returns=MATRIX,
-                   what="the rotation matrix")
+    return TO_MATRIX(q)
 
 
 def from_matrix(matrix, atol=None) -> Quaternion:
@@ -178,8 +195,7 @@ def from_matrix(matrix, atol=None) -> Quaternion:
     TypeError
         For exact (sympy) matrices: choosing the branch and the nearest rotation needs numbers.
     """
-    return compute(formulas.matrix_quaternion, rotation_matrix(matrix, "the rotation matrix", atol), returns=Quaternion,
-                   what="the quaternion of the matrix")
+    return FROM_MATRIX(nearest_rotation(matrix, "the rotation matrix", atol))
 
 
 # ------------------------------------------------------------------ two directions
@@ -197,12 +213,7 @@ def rotation_between(a, b) -> Quaternion:
     TypeError
         If exact input leaves open whether the directions are opposite.
     """
-    return compute(formulas.shortest_arc,
-                   vector(a, "the first direction", scaling=direction,
-                          zero="the first direction has length zero, so it has no direction"),
-                   vector(b, "the second direction", scaling=direction,
-                          zero="the second direction has length zero, so it has no direction"),
-                   returns=Quaternion, what="the rotation between the directions")
+    return _SHORTEST_ARC(a, b)
 
 
 # ------------------------------------------------------------------ comparing rotations
@@ -223,8 +234,7 @@ def rotation_angle(q1, q2):
     >>> round(rotation_angle(q, -from_axis_angle([0, 0, 1], 0.8)), 12)
     0.3
     """
-    return compute(formulas.rotation_angle, _orientation(q1, "q1"), _orientation(q2, "q2"), returns=SCALAR,
-                   what="the rotation angle")
+    return _ROTATION_ANGLE(q1, q2)
 
 
 def rotation_distance(q1, q2):
@@ -233,12 +243,7 @@ def rotation_distance(q1, q2):
     It is 0 for the same rotation (q̂₂ = ±q̂₁) and at most √2; it grows like half of
     :func:`rotation_angle` for nearby rotations (2 sin(ω/4) exactly).
     """
-    return compute(formulas.chordal_distance, _orientation(q1, "q1"), _orientation(q2, "q2"), returns=SCALAR,
-                   what="the rotation distance")
-
-
-def _orientation(q, name):
-    return direction_of(q, name, f"{name} is the zero quaternion, which is no orientation")
+    return _CHORDAL_DISTANCE(q1, q2)
 
 
 def isclose(q1, q2, atol=None, rotation: bool = False):
@@ -271,9 +276,9 @@ def random_rotations(size=None, seed=None) -> Quaternion:
     rng = np.random.default_rng(_seed(seed))
     shape = () if size is None else _batch_shape(size)
     u1, u2, u3 = (u[()] if size is None else u for u in rng.random((3,) + shape))
-    return compute(formulas.uniform_rotation, scalar(float(u1) if size is None else u1, "u₁"),
-                   scalar(float(u2) if size is None else u2, "u₂"), scalar(float(u3) if size is None else u3, "u₃"),
-                   returns=Quaternion, what="the random rotation")
+    if size is None:
+        u1, u2, u3 = float(u1), float(u2), float(u3)
+    return _UNIFORM_ROTATION(u1, u2, u3)
 
 
 def _batch_shape(size) -> tuple:
@@ -317,8 +322,7 @@ def mean_rotation(q, weights=None) -> Quaternion:
         For exact input: an eigenvector of a symbolic matrix is not what this needs.
     """
     quaternions = as_quaternion(q, "the rotations")
-    if quaternions.is_symbolic:
-        raise TypeError("mean_rotation needs numbers: it takes an eigenvector, which is not exact for symbols.")
+    quaternions.kind.refuse("mean_rotation needs numbers: it takes an eigenvector, which is not exact for symbols.")
     dtype = quaternions.dtype
     units = _orientation_array(quaternions)
     if len(units) == 0:
@@ -335,9 +339,7 @@ def mean_rotation(q, weights=None) -> Quaternion:
 
 def _orientation_array(quaternions):
     """The unit quaternions of a batch, as a float64 array (n, 4); a zero one is refused by index."""
-    units = compute(formulas.normalized, direction_of(quaternions, "the rotations",
-                                                      "the rotations hold the zero quaternion, which is no orientation"),
-                    returns=Quaternion, what="the rotations")
+    units = _ORIENTATIONS(quaternions)
     return np.asarray(units.as_array(), dtype=np.float64).reshape(-1, 4)
 
 
@@ -346,8 +348,7 @@ def _weights(weights, n):
     if weights is None:
         return np.ones(n)
     kind, (w,) = kinds.arguments((weights, "the weights"), dtype=np.float64)
-    if kind.exact:
-        raise TypeError("mean_rotation needs numeric weights: it takes an eigenvector, which is not exact for symbols.")
+    kind.refuse("mean_rotation needs numeric weights: it takes an eigenvector, which is not exact for symbols.")
     w = np.asarray(w, dtype=np.float64)
     if w.ndim == 0:
         w = np.full(n, float(w))
