@@ -81,6 +81,18 @@ def test_registry_rejects_duplicates_bad_ids_and_unknown_exercises(registered):
     assert "test-once" in exercise_ids() and exercise_ids("test-on") == ["test-once"]
 
 
+def test_readers_refuse_truth_values_and_read_a_real_number_as_a_quaternion():
+    for reader in (ex.as_number_answer, ex.as_complex_answer, ex.as_quaternion_answer, ex.as_vector_answer):
+        for truth in (True, np.False_):
+            with pytest.raises(AnswerError, match="a truth value"):
+                reader(truth)
+    for real in (2, 2.0, np.float32(2), sympy.Integer(2)):
+        assert ex.as_quaternion_answer(real).as_array().tolist() == [2, 0, 0, 0]
+    with pytest.raises(AnswerError, match="4 numbers"):
+        ex.as_quaternion_answer(2j)  # a complex number is not the quaternion [λ, 0]
+    assert ex.same_choice(True, True)[0] and ex.same_choice("false", False)[0]  # True/False options still read
+
+
 # ------------------------------------------------------------------- rotations
 @pytest.mark.parametrize(
     "answer, fragment",

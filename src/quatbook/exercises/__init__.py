@@ -243,6 +243,8 @@ def _cplx(z: complex) -> str:
 def _reject_odd(answer, what: str):
     if answer is None:
         raise AnswerError(f"your answer is None: the cell computes nothing. Give {what}.")
+    if isinstance(answer, (bool, np.bool_)):
+        raise AnswerError(f"your answer is {answer}, a truth value; give {what}.")
     if isinstance(answer, str) and what != "an expression":
         raise AnswerError(f"your answer is the text {answer!r}; give {what}, not a string.")
 
@@ -256,9 +258,9 @@ def _finite(values: np.ndarray, what: str) -> np.ndarray:
 def as_quaternion_answer(answer) -> Quaternion:
     """Read a single numeric quaternion from a student's answer.
 
-    Accepts a :class:`~quatbook.Quaternion`, sympy's own Quaternion, or four
-    numbers ``[s, x, y, z]`` (list, tuple or array). Sympy numbers such as
-    ``sqrt(2)/2`` are evaluated.
+    Accepts a :class:`~quatbook.Quaternion`, sympy's own Quaternion, four
+    numbers ``[s, x, y, z]`` (list, tuple or array), or a real number λ, which
+    is the quaternion [λ, 0]. Sympy numbers such as ``sqrt(2)/2`` are evaluated.
 
     Raises
     ------
@@ -266,6 +268,8 @@ def as_quaternion_answer(answer) -> Quaternion:
         If the answer is not one quaternion with four finite numbers.
     """
     _reject_odd(answer, "a quaternion [s, x, y, z]")
+    if isinstance(answer, numbers.Real):  # int, float, numpy and sympy real numbers: λ = [λ, 0]
+        answer = [answer, 0, 0, 0]
     if isinstance(answer, sympy.algebras.quaternion.Quaternion):
         answer = [answer.a, answer.b, answer.c, answer.d]
     if isinstance(answer, Quaternion):
@@ -844,7 +848,8 @@ def same_choice(answer, expected, *, explanations: dict | None = None):
     ``explanations`` maps wrong options to the reason they are wrong; True/False
     answers may be given as bools.
     """
-    _reject_odd(answer, "one of the options") if not isinstance(answer, str) else None
+    if not isinstance(answer, (str, bool, np.bool_)):
+        _reject_odd(answer, "one of the options")
     if isinstance(expected, bool) or isinstance(answer, bool):
         if not isinstance(answer, (bool, np.bool_)) and _normal(answer) in ("true", "false"):
             answer = _normal(answer) == "true"
