@@ -184,6 +184,51 @@ def test_same_product_and_same_quaternion():
     assert "scalar is written last" in ex.same_quaternion([2, 3, 4, 1], a)[1]
 
 
+def test_same_product_names_the_factors_and_the_component_by_component_slip():
+    p, q = Quaternion(1, 2, 0, -1), Quaternion(3, 0, 1, 1)
+    assert "that is q p, not p q" in ex.same_product(q * p, p, q, names=("p", "q"))[1]
+    one_by_one = [1 * 3, 2 * 0, 0 * 1, -1 * 1]
+    assert "component by component" in ex.same_product(one_by_one, p, q)[1]
+    plus_dot = [1 * 3 + np.dot(p.vector, q.vector), *(p * q).vector]  # s_a s_b + a·b in the scalar part
+    assert "wrong sign of a·b" in ex.same_product(plus_dot, p, q)[1]
+
+
+def test_same_complex_product_diagnoses_the_slips_of_eq_8():
+    z1, z2 = 3 + 2j, 1 - 4j
+    assert ex.same_complex_product(z1 * z2, z1, z2)[0]
+    assert "i² = +1: the term b₁b₂i² = (2)(−4)i² is +8, not −8" in ex.same_complex_product(-5 - 10j, z1, z2)[1]
+    assert "real part by real part" in ex.same_complex_product(3 - 8j, z1, z2)[1]
+    assert "conjugate of z₂, 1 + 4i" in ex.same_complex_product(z1 * z2.conjugate(), z1, z2)[1]
+    assert "conjugate of p" in ex.same_complex_product(z1.conjugate() * z2, z1, z2, names=("p", "q"))[1]
+    assert "the conjugate of the answer" in ex.same_complex_product((z1 * z2).conjugate(), z1, z2)[1]
+
+
+def test_right_and_hint_words_of_an_exercise():
+    mistakes = [(169, "that is |z|²; take its square root.")]
+    kwargs = dict(mistakes=mistakes, right="√169 = 13.", hint="|z| = √(a² + b²).")
+    assert ex.same_number(13, 13, **kwargs) == (True, "√169 = 13.")
+    assert ex.same_number(169, 13, **kwargs) == (False, "that is |z|²; take its square root.")  # its own: no hint
+    assert ex.same_number(-13, 13, **kwargs) == (False, "you have -13: the right size, but the wrong sign. |z| = √(a² + b²).")
+    assert ex.same_number(5, 13, **kwargs) == (False, "you have 5; that is not the value. |z| = √(a² + b²).")
+    assert ex.same_complex(1j, 1j, right="i.")[1] == "i."
+    assert ex.same_complex(-2 - 1j, 2 + 1j, hint="Count again.")[1].endswith("(a half turn away). Count again.")
+    assert ex.same_quaternion(2, Quaternion(1, 0, 0, 0), hint="Use k j = −i.")[1] == "you have [2, (0, 0, 0)]; that is not the quaternion. Use k j = −i."
+    assert ex.same_product([0, 0, 0, 0], Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0), right="i j = k.")[0] is False
+
+
+def test_same_angle_up_to_whole_turns():
+    theta = 3 * np.pi / 4
+    correct, message = ex.same_angle(theta + 2 * np.pi, theta, whole_turns=True, right="θ = 3π/4.")
+    assert correct and message.startswith("θ = 3π/4.") and "+1 × 360°" in message and "whole number of turns" in message
+    assert ex.same_angle(theta, theta, whole_turns=True, right="θ = 3π/4.") == (True, "θ = 3π/4.")
+    assert not ex.same_angle(theta + 2 * np.pi, theta)[0]  # without whole_turns the exact angle is asked for
+    assert "turning the other way" in ex.same_angle(2 * np.pi - theta, theta, whole_turns=True)[1]
+    assert "long way round" in ex.same_angle(2 * np.pi - theta, theta)[1]
+    clockwise = [(-theta, "clockwise")]
+    assert ex.same_angle(-theta + 4 * np.pi, theta, whole_turns=True, mistakes=clockwise)[1] == "clockwise"
+    assert "in degrees" in ex.same_angle(135, theta, whole_turns=True)[1]
+
+
 # ------------------------------------------------------------------ sympy
 def test_same_expression_up_to_simplification_and_symbol_names():
     theta = sympy.symbols("theta", real=True)

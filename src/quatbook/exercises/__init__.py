@@ -13,27 +13,43 @@ returns ``(correct, message)`` and diagnoses the typical mistakes of its kind::
     def _(answer):
         return same_rotation(answer, from_axis_angle([0, 0, 1], np.pi / 4))
 
-=========================  ==================================================================
-helper                     accepts, and diagnoses
-=========================  ==================================================================
-:func:`same_rotation`      q or −q, a 3×3 matrix; the forgotten half angle, degrees for
-                           radians, the inverse (turning the other way), scalar-last order
-:func:`same_composition`   q₂q₁ for "q₁ first, then q₂"; the wrong order of multiplication
-:func:`same_quaternion`    exactly this quaternion (sign matters); −q, q*, scalar-last order
-:func:`same_product`       the Hamilton product a b; b a, a forgotten a × b, the sign of a·b
-:func:`same_rotated_vector` q p q⁻¹; q⁻¹ p q, a missing q⁻¹, a doubled angle
-:func:`same_slerp`         slerp(q₁, q₂, t) up to sign; the long way round, swapped ends, lerp
-:func:`same_expression`    sympy expressions equal up to simplification; sign, factor 2,
-                           missing or extra symbols
-:func:`same_number`        floats up to round-off; sign, factor 2, degrees for radians
-:func:`same_angle`         an angle in radians (or degrees); the half angle, 360° − θ
-:func:`same_complex`       complex, ComplexNumber or (a, b); conjugate, sign, a turn of 90°
-:func:`same_vector`        3-vectors or pure quaternions; the sign
-:func:`same_choice`        one of several options (a letter, a word, True/False)
-=========================  ==================================================================
+==============================  ====================================================================
+helper                          accepts, and diagnoses
+==============================  ====================================================================
+:func:`same_rotation`           q or −q, a 3×3 matrix; the forgotten half angle, degrees for
+                                radians, the inverse (turning the other way), scalar-last order
+:func:`same_composition`        q₂q₁ for "q₁ first, then q₂"; the wrong order of multiplication
+:func:`same_quaternion`         exactly this quaternion (sign matters), a real number λ as [λ, 0];
+                                −q, q*, scalar-last order
+:func:`same_product`            the Hamilton product a b; b a, components multiplied one by one,
+                                a forgotten a × b, the sign of a·b
+:func:`same_rotated_vector`     q p q⁻¹; q⁻¹ p q, a missing q⁻¹, a doubled angle
+:func:`same_slerp`              slerp(q₁, q₂, t) up to sign; the long way round, swapped ends, lerp
+:func:`same_expression`         sympy expressions equal up to simplification; sign, factor 2,
+                                missing or extra symbols
+:func:`same_number`             floats up to round-off; sign, factor 2, degrees for radians
+:func:`same_angle`              an angle in radians (or degrees), up to whole turns if asked;
+                                the half angle, −θ, 360° − θ
+:func:`same_complex`            complex, ComplexNumber or (a, b); conjugate, sign, a turn of 90°,
+                                swapped parts, the right length turned
+:func:`same_complex_product`    the product z₁ z₂ (eq. 8); i² = +1, parts multiplied separately,
+                                a conjugated factor
+:func:`same_vector`             3-vectors or pure quaternions; the sign
+:func:`same_choice`             one of several options (a letter, a word, True/False)
+==============================  ====================================================================
 
 Every helper takes ``mistakes=[(wrong_value, "what went wrong"), ...]`` for the
-mistakes specific to one exercise; they are compared the same way as the answer.
+mistakes specific to one exercise; they are compared the same way as the answer,
+and before the helper's own diagnoses. The helpers for numbers, angles, complex
+numbers and quaternions also take ``right="..."``, what to say to a right answer
+(the working, say), and ``hint="..."``, a sentence that follows the diagnosis of a
+wrong answer that none of the exercise's ``mistakes`` explains::
+
+    @checker("complex-numbers-1")
+    def _(answer):
+        return same_complex_product(answer, 3 + 2j, 1 - 4j, right="3 − 12i + 2i − 8i² = 11 − 10i.",
+                                    hint="Expand (3 + 2i)(1 − 4i) term by term and replace i² by −1.")
+
 An answer that cannot be read raises :class:`AnswerError`, which :func:`check`
 turns into feedback: a student's cell never stops the notebook with a traceback.
 
@@ -407,77 +423,124 @@ def _close(a, b, atol: float) -> bool:
     return bool(np.allclose(a, b, rtol=0, atol=atol))
 
 
-def same_number(answer, expected, *, atol: float | None = None, what: str = "the value", mistakes: Iterable = ()):
+def _wrong(own: str | None, general: str | None, fallback: str, hint: str):
+    """The verdict on a wrong answer: the exercise's own diagnosis ``own`` (from ``mistakes=``) alone;
+    otherwise the helper's ``general`` diagnosis (or its ``fallback``), followed by the exercise's ``hint``."""
+    if own:
+        return False, own
+    return False, f"{general or fallback} {hint}".strip()
+
+
+def same_number(answer, expected, *, atol: float | None = None, what: str = "the value", mistakes: Iterable = (),
+                right: str | None = None, hint: str = ""):
     """Is the answer the real number ``expected`` (within ``atol``)?
 
-    Diagnoses a wrong sign, a factor of 2 or ½ (often the half angle), and an
-    angle given in degrees instead of radians or back.
+    Diagnoses a wrong sign, a factor of 2 or ½, and a value given in degrees
+    instead of radians or back.
+
+    Parameters
+    ----------
+    answer : number
+        The student's answer: int, float, numpy or sympy number (a truth value is refused).
+    expected : float
+    what : str
+        What the number is, for the messages ("|5 − 12i|").
+    mistakes : iterable of (value, str)
+        The exercise's own typical wrong answers and what went wrong.
+    right : str, optional
+        What to say to a right answer, in place of "{what} is {expected}.".
+    hint : str
+        A sentence that follows the diagnosis of a wrong answer that none of ``mistakes`` explains.
     """
     atol = tolerance() if atol is None else atol
     value = as_number_answer(answer)
     expected = float(expected)
     if _close(value, expected, atol):
-        return True, f"{what} is {_num(expected)}."
-    message = _matches(lambda w: _close(value, float(w), atol), mistakes)
-    if message:
-        return False, message
-    if expected != 0:
-        if _close(value, -expected, atol):
-            return False, f"you have {_num(value)}: the right size, but the wrong sign."
-        if _close(value, 2 * expected, atol):
-            return False, f"you have {_num(value)}, twice {what}: was an angle doubled, or the half angle forgotten?"
-        if _close(value, expected / 2, atol):
-            return False, f"you have {_num(value)}, half of {what}: did you halve an angle that should stay whole?"
-        if _close(value, math.degrees(expected), atol * 100):
-            return False, f"you have {_num(value)}, which is {what} in degrees: numpy works in radians (np.radians)."
-        if _close(value, math.radians(expected), atol):
-            return False, f"you have {_num(value)}, which is {what} converted to radians: the exercise asks for degrees."
-    return False, f"you have {_num(value)}; that is not {what}."
+        return True, right or f"{what} is {_num(expected)}."
+    own = _matches(lambda w: _close(value, float(w), atol), mistakes)
+    return _wrong(own, _number_mistake(value, expected, atol, what), f"you have {_num(value)}; that is not {what}.", hint)
 
 
-def same_angle(answer, expected, *, degrees: bool = False, what: str = "the angle", mistakes: Iterable = ()):
+def _number_mistake(value: float, expected: float, atol: float, what: str) -> str | None:
+    """What a wrong number says about the mistake (or None): the sign, a factor 2 or ½, degrees or radians."""
+    if expected == 0:
+        return None
+    if _close(value, -expected, atol):
+        return f"you have {_num(value)}: the right size, but the wrong sign."
+    if _close(value, 2 * expected, atol):
+        return f"you have {_num(value)}, twice {what}: a factor of 2 too many."
+    if _close(value, expected / 2, atol):
+        return f"you have {_num(value)}, half of {what}: a factor of 2 missing."
+    if _close(value, math.degrees(expected), atol * 100):
+        return f"you have {_num(value)}, which is {what} in degrees: numpy works in radians (np.radians)."
+    if _close(value, math.radians(expected), atol):
+        return f"you have {_num(value)}, which is {what} converted to radians: the exercise asks for degrees."
+    return None
+
+
+def same_angle(answer, expected, *, degrees: bool = False, whole_turns: bool = False, what: str = "the angle",
+               mistakes: Iterable = (), right: str | None = None, hint: str = ""):
     """Is the answer the angle ``expected`` (given in radians)?
 
     The student answers in radians, or in degrees with ``degrees=True``.
     Diagnoses degrees for radians (and back), the half or double angle, 360° − θ
-    and −θ.
+    and −θ. ``mistakes``, ``right`` and ``hint`` work as in :func:`same_number`.
+
+    Parameters
+    ----------
+    whole_turns : bool
+        If True, an angle is right up to whole turns (θ + k·360°, the same direction), and so are
+        the mistakes: for the angle of a rotor or a direction. Then −θ and 360° − θ are one mistake.
     """
     value = as_number_answer(answer)
     expected = float(expected)
     unit = math.degrees if degrees else (lambda x: x)
+    turn, atol = unit(2 * math.pi), tolerance() * (100 if degrees else 1)
     shown = _deg
 
+    def turns_away(radians) -> float:
+        return (value - unit(radians)) / turn
+
     def same(radians):
-        return _close(value, unit(radians), tolerance() * (100 if degrees else 1))
+        difference = value - unit(radians)
+        if whole_turns:
+            difference -= turn * round(turns_away(radians))
+        return abs(difference) <= atol
 
-    if same(expected):
-        return True, f"{what} is {shown(expected)}" + ("." if degrees else f" = {_num(expected)} rad.")
-    message = _matches(lambda w: same(float(w)), mistakes)
-    if message:
-        return False, message
-    if not degrees and _close(value, math.degrees(expected), max(1e-4, 100 * tolerance())):
-        return False, f"you gave {what} in degrees ({_num(value)}); the exercise asks for radians: np.radians({_num(value)})."
-    if degrees and _close(value, expected, tolerance()) and expected != 0:
-        return False, f"you gave {what} in radians ({_num(value)}); the exercise asks for degrees: np.degrees({_num(value)})."
     shown_value = f"{_num(value)}°" if degrees else f"{_num(value)} rad = {_deg(value)}"
-    if expected != 0:
-        if same(2 * expected):
-            return False, f"you have {shown_value}, twice {what} ({shown(expected)}): did you forget the half angle, or double it twice?"
-        if same(expected / 2):
-            return False, f"you have {shown_value}, half of {what} ({shown(expected)}): the half angle goes into q, but q turns by the whole angle."
-        if same(-expected):
-            return False, f"you have {shown_value}: the right size, but turning the other way."
-        if same(2 * math.pi - expected):
-            return False, f"you have {shown_value}, which is 360° − {shown(expected)}: the long way round. The exercise asks for {shown(expected)}."
-    return False, f"you have {shown_value}; the exercise asks for a different angle."
+    if same(expected):
+        message = right or f"{what} is {shown(expected)}" + ("." if degrees else f" = {_num(expected)} rad.")
+        turns = round(turns_away(expected))
+        if turns:
+            message += (f" Yours, {shown_value}, differs from it by {turns:+d} × 360°: right up to a whole number "
+                        "of turns, which end in the same place.")
+        return True, message
+    own = _matches(lambda w: same(float(w)), mistakes)
+    general = None
+    if not degrees and _close(value, math.degrees(expected), max(1e-4, 100 * tolerance())):
+        general = f"you gave {what} in degrees ({_num(value)}); the exercise asks for radians: np.radians({_num(value)})."
+    elif degrees and _close(value, expected, tolerance()) and expected != 0:
+        general = f"you gave {what} in radians ({_num(value)}); the exercise asks for degrees: np.degrees({_num(value)})."
+    elif expected != 0 and same(2 * expected):
+        general = f"you have {shown_value}, twice {what} ({shown(expected)}): did you forget the half angle, or double it twice?"
+    elif expected != 0 and same(expected / 2):
+        general = f"you have {shown_value}, half of {what} ({shown(expected)}): the half angle goes into q, but q turns by the whole angle."
+    elif expected != 0 and same(-expected):
+        general = f"you have {shown_value}: the right size, but turning the other way."
+    elif expected != 0 and same(2 * math.pi - expected):
+        general = f"you have {shown_value}, which is 360° − {shown(expected)}: the long way round. The exercise asks for {shown(expected)}."
+    return _wrong(own, general, f"you have {shown_value}; the exercise asks for a different angle.", hint)
 
 
-def same_complex(answer, expected, *, atol: float | None = None, mistakes: Iterable = ()):
+def same_complex(answer, expected, *, atol: float | None = None, mistakes: Iterable = (), right: str | None = None,
+                 hint: str = ""):
     """Is the answer the complex number ``expected``?
 
     Accepts ``complex`` (3 + 4j), ComplexNumber, a pair (a, b) or a sympy
-    number. Diagnoses the conjugate, the sign, a turn by ±90° (a factor ±i) and
-    swapped real and imaginary parts.
+    number. Diagnoses the conjugate, the sign, a turn by ±90° (a factor ±i),
+    swapped real and imaginary parts and the right length turned by another
+    angle (:func:`complex_mistake`). ``mistakes``, ``right`` and ``hint`` work as
+    in :func:`same_number`.
     """
     atol = tolerance() if atol is None else atol
     z = as_complex_answer(answer)
@@ -488,11 +551,8 @@ def same_complex(answer, expected, *, atol: float | None = None, mistakes: Itera
         return abs(z - w) <= atol
 
     if same(e):
-        return True, f"the number is {_cplx(e)}."
-    message = _matches(same, mistakes) or complex_mistake(z, e, atol)
-    if message:
-        return False, message
-    return False, f"you have {_cplx(z)}; that is not the answer."
+        return True, right or f"the number is {_cplx(e)}."
+    return _wrong(_matches(same, mistakes), complex_mistake(z, e, atol), f"you have {_cplx(z)}; that is not the answer.", hint)
 
 
 def complex_mistake(z: complex, e: complex, atol: float | None = None) -> str | None:
@@ -518,6 +578,36 @@ def complex_mistake(z: complex, e: complex, atol: float | None = None) -> str | 
             return (f"you have {_cplx(z)}: the right length |z| = {_num(abs(e))}, but turned by {_num(turn)}° "
                     "from the answer.")
     return None
+
+
+def _signed(x: float) -> str:
+    return f"{'-' if x < 0 else '+'}{_num(abs(x))}"
+
+
+def same_complex_product(answer, z1, z2, *, names: tuple[str, str] = ("z₁", "z₂"), mistakes: Iterable = (),
+                         right: str | None = None, hint: str = ""):
+    """Is the answer the complex product z₁ z₂ (eq. 8)?
+
+    Diagnoses i² = +1 in place of −1, real parts and imaginary parts multiplied
+    separately, and one factor replaced by its conjugate; then what
+    :func:`same_complex` diagnoses. ``names`` are the factors' names in the
+    exercise, for the messages; ``mistakes``, ``right`` and ``hint`` work as in
+    :func:`same_number`.
+    """
+    z1 = complex(z1.re, z1.im) if isinstance(z1, ComplexNumber) else complex(z1)
+    z2 = complex(z2.re, z2.im) if isinstance(z2, ComplexNumber) else complex(z2)
+    (a1, b1), (a2, b2) = (z1.real, z1.imag), (z2.real, z2.imag)
+    first, second = names
+    known = [
+        (complex(a1 * a2 + b1 * b2, a1 * b2 + b1 * a2),
+         f"you used i² = +1: the term b₁b₂i² = ({_num(b1)})({_num(b2)})i² is {_signed(-b1 * b2)}, not "
+         f"{_signed(b1 * b2)}.".replace("-", "−")),
+        (complex(a1 * a2, b1 * b2), "you multiplied real part by real part and imaginary part by imaginary part. "
+                                    "Expand all four products (eq. 8)."),
+        (z1 * z2.conjugate(), f"you multiplied by the conjugate of {second}, {_cplx(z2.conjugate())}, instead of {second}."),
+        (z1.conjugate() * z2, f"you used the conjugate of {first}, {_cplx(z1.conjugate())}, instead of {first}."),
+    ]
+    return same_complex(answer, z1 * z2, mistakes=[*mistakes, *known], right=right, hint=hint)
 
 
 def same_vector(answer, expected, *, atol: float | None = None, what: str = "the vector", mistakes: Iterable = ()):
@@ -565,21 +655,22 @@ def _describe(q: Quaternion) -> str:
     return f"a turn of {_deg(angle)} about {_vec(axis)}"
 
 
-def same_quaternion(answer, expected, *, atol: float | None = None, what: str = "the quaternion", mistakes: Iterable = ()):
+def same_quaternion(answer, expected, *, atol: float | None = None, what: str = "the quaternion", mistakes: Iterable = (),
+                    right: str | None = None, hint: str = ""):
     """Is the answer exactly the quaternion ``expected`` (the sign matters)?
 
-    For algebra exercises (products, conjugates, inverses). Diagnoses −q, the
-    conjugate q*, and a scalar written last.
+    For algebra exercises (products, conjugates, inverses). A real number λ is
+    read as the quaternion [λ, 0]. Diagnoses −q, the conjugate q*, and a scalar
+    written last (:func:`quaternion_mistake`). ``mistakes``, ``right`` and ``hint``
+    work as in :func:`same_number`.
     """
     atol = tolerance() if atol is None else atol
     q = as_quaternion_answer(answer)
     e = expected if isinstance(expected, Quaternion) else Quaternion.from_array(expected)
     if _qclose(q, e, atol):
-        return True, f"{what} is {_quat(e)}."
-    message = _matches(lambda w: _qclose(q, as_quaternion_answer(w), atol), mistakes) or quaternion_mistake(q, e, atol)
-    if message:
-        return False, message
-    return False, f"you have {_quat(q)}; that is not {what}."
+        return True, right or f"{what} is {_quat(e)}."
+    own = _matches(lambda w: _qclose(q, as_quaternion_answer(w), atol), mistakes)
+    return _wrong(own, quaternion_mistake(q, e, atol), f"you have {_quat(q)}; that is not {what}.", hint)
 
 
 def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) -> str | None:
@@ -595,11 +686,15 @@ def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) 
     return None
 
 
-def same_product(answer, a, b, *, atol: float | None = None, mistakes: Iterable = ()):
+def same_product(answer, a, b, *, atol: float | None = None, names: tuple[str, str] = ("a", "b"), mistakes: Iterable = (),
+                 right: str | None = None, hint: str = ""):
     """Is the answer the Hamilton product a b (eq. 31, eq. 38)?
 
-    Diagnoses b a (the product does not commute), the cross product a × b
-    left out, and +a·b in place of −a·b in the scalar part.
+    Diagnoses b a (the product does not commute), the components multiplied one
+    by one, the cross product a × b left out, and +a·b in place of −a·b in the
+    scalar part; then what :func:`same_quaternion` diagnoses. ``names`` are the
+    factors' names in the exercise, for the messages; ``mistakes``, ``right`` and
+    ``hint`` work as in :func:`same_number`.
     """
     atol = tolerance() if atol is None else atol
     a = a if isinstance(a, Quaternion) else Quaternion.from_array(a)
@@ -608,13 +703,20 @@ def same_product(answer, a, b, *, atol: float | None = None, mistakes: Iterable 
     sa, sb = float(a.s), float(b.s)
     no_cross = Quaternion.from_scalar_vector(sa * sb - va @ vb, sa * vb + sb * va)
     plus_dot = Quaternion.from_scalar_vector(sa * sb + va @ vb, sa * vb + sb * va + np.cross(va, vb))
+    one_by_one = Quaternion.from_array(np.asarray(a.as_array(), dtype=float) * np.asarray(b.as_array(), dtype=float))
+    first, second = names
+    eq_38 = "[s_a, a][s_b, b] = [s_a s_b − a·b, s_a b + s_b a + a × b] (eq. 38)"
     known = [
-        (b * a, "you multiplied in the wrong order: that is b a, not a b. The Hamilton product does not "
-                "commute (ij = k but ji = −k): the cross product a × b changes sign."),
-        (no_cross, "you left out the cross product: a b = [s_a s_b − a·b, s_a b + s_b a + a × b] (eq. 38)."),
-        (plus_dot, "the scalar part has the wrong sign of a·b: since i² = j² = k² = −1, it is s_a s_b − a·b (eq. 38)."),
+        (b * a, f"you multiplied in the wrong order: that is {second} {first}, not {first} {second}. The Hamilton "
+                "product does not commute (ij = k but ji = −k): the cross product a × b changes sign, so the two "
+                "orders differ by 2 a × b."),
+        (one_by_one, f"you multiplied component by component. Use the product {eq_38}."),
+        (no_cross, f"you left out the cross product a × b in the vector part: {eq_38}."),
+        (plus_dot, "the scalar part has the wrong sign of a·b: since i² = j² = k² = −1, it is s_a s_b − a·b, "
+                   "with a minus (eq. 38)."),
     ]
-    return same_quaternion(answer, a * b, atol=atol, what="the product", mistakes=[*mistakes, *known])
+    return same_quaternion(answer, a * b, atol=atol, what="the product", mistakes=[*mistakes, *known], right=right,
+                           hint=hint)
 
 
 def _rotation_from_answer(answer) -> Quaternion:
@@ -872,6 +974,6 @@ def same_choice(answer, expected, *, explanations: dict | None = None):
 __all__ = [
     "ATOL", "RIGHT_WITHIN", "ROUNDED_WITHIN", "tolerance", "complex_mistake", "quaternion_mistake", "AnswerError", "Feedback", "check", "checker", "exercise_ids",
     "as_quaternion_answer", "as_number_answer", "as_complex_answer", "as_vector_answer", "as_expression_answer",
-    "same_number", "same_angle", "same_complex", "same_vector", "same_quaternion", "same_product",
+    "same_number", "same_angle", "same_complex", "same_complex_product", "same_vector", "same_quaternion", "same_product",
     "same_rotation", "same_composition", "same_rotated_vector", "same_slerp", "same_expression", "same_choice",
 ]
