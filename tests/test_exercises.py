@@ -227,6 +227,8 @@ def test_same_angle_up_to_whole_turns():
     clockwise = [(-theta, "clockwise")]
     assert ex.same_angle(-theta + 4 * np.pi, theta, whole_turns=True, mistakes=clockwise)[1] == "clockwise"
     assert "in degrees" in ex.same_angle(135, theta, whole_turns=True)[1]
+    assert "half angle" in ex.same_angle(2 * theta, theta)[1]  # a rotation's angle: q holds θ/2
+    assert ex.same_angle(2 * theta, theta, half_angle=False)[1].endswith("twice the angle (135°): a factor of 2 too many.")
 
 
 # ------------------------------------------------------------------ sympy

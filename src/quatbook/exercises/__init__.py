@@ -27,9 +27,9 @@ helper                          accepts, and diagnoses
 :func:`same_slerp`              slerp(q₁, q₂, t) up to sign; the long way round, swapped ends, lerp
 :func:`same_expression`         sympy expressions equal up to simplification; sign, factor 2,
                                 missing or extra symbols
-:func:`same_number`             floats up to round-off; sign, factor 2, degrees for radians
+:func:`same_number`             floats up to round-off; sign, factor 2
 :func:`same_angle`              an angle in radians (or degrees), up to whole turns if asked;
-                                the half angle, −θ, 360° − θ
+                                degrees for radians, the half angle, −θ, 360° − θ
 :func:`same_complex`            complex, ComplexNumber or (a, b); conjugate, sign, a turn of 90°,
                                 swapped parts, the right length turned
 :func:`same_complex_product`    the product z₁ z₂ (eq. 8); i² = +1, parts multiplied separately,
@@ -285,7 +285,7 @@ def as_quaternion_answer(answer) -> Quaternion:
     """
     _reject_odd(answer, "a quaternion [s, x, y, z]")
     if isinstance(answer, numbers.Real):  # int, float, numpy and sympy real numbers: λ = [λ, 0]
-        answer = [answer, 0, 0, 0]
+        answer = [as_number_answer(answer), 0, 0, 0]
     if isinstance(answer, sympy.algebras.quaternion.Quaternion):
         answer = [answer.a, answer.b, answer.c, answer.d]
     if isinstance(answer, Quaternion):
@@ -435,8 +435,7 @@ def same_number(answer, expected, *, atol: float | None = None, what: str = "the
                 right: str | None = None, hint: str = ""):
     """Is the answer the real number ``expected`` (within ``atol``)?
 
-    Diagnoses a wrong sign, a factor of 2 or ½, and a value given in degrees
-    instead of radians or back.
+    Diagnoses a wrong sign and a factor of 2 or ½ (for angles, see :func:`same_angle`).
 
     Parameters
     ----------
@@ -462,7 +461,7 @@ def same_number(answer, expected, *, atol: float | None = None, what: str = "the
 
 
 def _number_mistake(value: float, expected: float, atol: float, what: str) -> str | None:
-    """What a wrong number says about the mistake (or None): the sign, a factor 2 or ½, degrees or radians."""
+    """What a wrong number says about the mistake (or None): the sign, a factor 2 or ½."""
     if expected == 0:
         return None
     if _close(value, -expected, atol):
@@ -471,15 +470,11 @@ def _number_mistake(value: float, expected: float, atol: float, what: str) -> st
         return f"you have {_num(value)}, twice {what}: a factor of 2 too many."
     if _close(value, expected / 2, atol):
         return f"you have {_num(value)}, half of {what}: a factor of 2 missing."
-    if _close(value, math.degrees(expected), atol * 100):
-        return f"you have {_num(value)}, which is {what} in degrees: numpy works in radians (np.radians)."
-    if _close(value, math.radians(expected), atol):
-        return f"you have {_num(value)}, which is {what} converted to radians: the exercise asks for degrees."
     return None
 
 
-def same_angle(answer, expected, *, degrees: bool = False, whole_turns: bool = False, what: str = "the angle",
-               mistakes: Iterable = (), right: str | None = None, hint: str = ""):
+def same_angle(answer, expected, *, degrees: bool = False, whole_turns: bool = False, half_angle: bool = True,
+               what: str = "the angle", mistakes: Iterable = (), right: str | None = None, hint: str = ""):
     """Is the answer the angle ``expected`` (given in radians)?
 
     The student answers in radians, or in degrees with ``degrees=True``.
@@ -491,6 +486,10 @@ def same_angle(answer, expected, *, degrees: bool = False, whole_turns: bool = F
     whole_turns : bool
         If True, an angle is right up to whole turns (θ + k·360°, the same direction), and so are
         the mistakes: for the angle of a rotor or a direction. Then −θ and 360° − θ are one mistake.
+    half_angle : bool
+        If True (the default: the angle θ of a rotation, whose quaternion holds θ/2), twice or half
+        the angle is diagnosed as the half angle forgotten or taken twice; if False (a rotor's angle,
+        the angle between two quaternions), as a plain factor of 2.
     """
     value = as_number_answer(answer)
     expected = float(expected)
@@ -522,9 +521,11 @@ def same_angle(answer, expected, *, degrees: bool = False, whole_turns: bool = F
     elif degrees and _close(value, expected, tolerance()) and expected != 0:
         general = f"you gave {what} in radians ({_num(value)}); the exercise asks for degrees: np.degrees({_num(value)})."
     elif expected != 0 and same(2 * expected):
-        general = f"you have {shown_value}, twice {what} ({shown(expected)}): did you forget the half angle, or double it twice?"
+        general = f"you have {shown_value}, twice {what} ({shown(expected)}): " + (
+            "did you forget the half angle, or double it twice?" if half_angle else "a factor of 2 too many.")
     elif expected != 0 and same(expected / 2):
-        general = f"you have {shown_value}, half of {what} ({shown(expected)}): the half angle goes into q, but q turns by the whole angle."
+        general = f"you have {shown_value}, half of {what} ({shown(expected)}): " + (
+            "the half angle goes into q, but q turns by the whole angle." if half_angle else "a factor of 2 missing.")
     elif expected != 0 and same(-expected):
         general = f"you have {shown_value}: the right size, but turning the other way."
     elif expected != 0 and same(2 * math.pi - expected):
