@@ -10,7 +10,6 @@ from quatbook import I, J, K, Quaternion
 from quatbook import complex_plane as cp
 from quatbook.complex_plane import ComplexNumber
 from quatbook.exercises import check, exercise_ids
-from quatbook.exercises import part1
 
 PART1_IDS = ["intro-1", "intro-2"] + [f"complex-numbers-{n}" for n in (1, 2, 3)] + [
     f"powers-of-i-{n}" for n in (1, 2, 3)] + [f"complex-plane-and-rotors-{n}" for n in (1, 2, 3)] + [
@@ -73,7 +72,13 @@ WRONG = [
     ("complex-plane-and-rotors-3", 135, "degrees"),
     ("complex-plane-and-rotors-3", -3 * np.pi / 4, "other way"),
     ("complex-plane-and-rotors-3", np.pi, "π is the direction"),
-    ("quaternion-algebra-1", Quaternion(3, 0, 1, 1) * Quaternion(1, 2, 0, -1), "order qp"),
+    ("complex-plane-and-rotors-3", 5 * np.pi / 4, "other way (clockwise)"),  # −3π/4 + 2π: up to whole turns
+    ("complex-plane-and-rotors-3", 3 * np.pi / 2, "twice θ (135°): a factor of 2 too many"),  # a rotor has no half angle
+    # the general slips of a complex product and of an angle reach Part I through the helpers:
+    ("complex-plane-and-rotors-1", -4 - 3j, "you used i² = +1"),
+    ("complex-plane-and-rotors-2", complex(2 * 0.5, 1 * np.sqrt(3) / 2), "real part by real part"),
+    ("powers-of-i-2", -1, "-15 = 4·(-4) + 1"),
+    ("quaternion-algebra-1", Quaternion(3, 0, 1, 1) * Quaternion(1, 2, 0, -1), "that is q p, not p q"),
     ("quaternion-algebra-1", [3, 0, 0, -1], "component by component"),
     ("quaternion-algebra-1", [4, 6, 1, -2], "cross product"),
     ("quaternion-algebra-1", [2, 7, -1, 0], "with a minus"),
@@ -84,6 +89,7 @@ WRONG = [
     ("quaternion-algebra-3", 60, "degrees"),
     ("quaternion-algebra-3", 0.5, "arccosine"),
     ("quaternion-algebra-3", 2 * np.pi / 3, "2Ω"),
+    ("quaternion-algebra-3", np.pi / 6, "half of Ω (60°): a factor of 2 missing"),
     ("quaternion-algebra-4", 0, "do not commute"),
     ("quaternion-algebra-4", [0, 3, -3, -1], "2 a × b"),
     ("quaternion-algebra-4", [0, -6, 6, 2], "qp − pq"),
@@ -130,13 +136,11 @@ def test_answers_of_the_wrong_kind_get_a_verdict_not_a_crash(exercise, answer):
 
 def test_rotor_angle_accepts_whole_turns_added():
     feedback = check("complex-plane-and-rotors-3", 3 * np.pi / 4 + 2 * np.pi)
-    assert feedback.correct and "whole number of turns" in feedback.message
+    assert feedback.correct and "whole number of turns" in feedback.message and "θ = 135° = 3π/4" in feedback.message
 
 
-def test_readers_reject_booleans_and_strings():
-    with pytest.raises(ValueError):
-        part1.as_real(True)
-    with pytest.raises(ValueError):
-        part1.as_python_complex("1+2j")
-    with pytest.raises(ValueError):
-        part1.as_components([1, 2])
+def test_a_truth_value_or_a_string_is_refused_with_a_reason():
+    assert "a truth value" in check("complex-numbers-3", True).message
+    assert "a truth value" in check("intro-1", np.True_).message  # not read as the number 1, the right answer
+    assert "not a string" in check("complex-numbers-1", "11 - 10i").message
+    assert "4 numbers" in check("quaternion-algebra-1", [1, 2]).message
