@@ -1,14 +1,21 @@
 """Tests for Part II's exercise checkers: right answers pass in every equivalent form, typical
 mistakes fail with a message that names the mistake, and the "..." placeholder never raises."""
 
+import re
+from pathlib import Path
+
+import jupytext
 import numpy as np
 import pytest
 import sympy as sp
 
+import quatbook
 from quatbook import (Quaternion, from_axis_angle, from_euler, from_matrix, lerp, make_continuous, nlerp, slerp,
                       squad_control_points, to_matrix)
 from quatbook.exercises import check, exercise_ids
 from quatbook.exercises import part2
+
+BOOK = Path(__file__).resolve().parents[1] / "book"
 
 PART2_IDS = ["rotations-1", "rotations-2", "rotations-4", "slerp-1", "slerp-2", "slerp-3",
              "squad-1", "squad-2", "comparison-1", "comparison-2", "comparison-3"]
@@ -16,6 +23,53 @@ PART2_IDS = ["rotations-1", "rotations-2", "rotations-4", "slerp-1", "slerp-2", 
 
 def test_all_part2_checkers_are_registered():
     assert set(PART2_IDS) <= set(exercise_ids())
+
+
+def stated_in_chapter(chapter: str, exercise_id: str) -> dict:
+    """The names that a chapter's answer cell for ``exercise_id`` defines, run as a student runs it.
+
+    A chapter states an exercise's data itself, in the cell that ends with ``answer = ...`` and
+    ``check("id", answer)``: those two lines are left out, the rest runs with ``np`` and quatbook's
+    public names.
+    """
+    cells = [c.source for c in jupytext.read(BOOK / chapter).cells
+             if c.cell_type == "code" and f'check("{exercise_id}", answer)' in c.source and "answer = ..." in c.source]
+    assert len(cells) == 1, f"{chapter}: {len(cells)} answer cells for {exercise_id}"
+    given = [line for line in cells[0].split("\n") if not line.startswith(("answer = ...", "check("))]
+    names = {"np": np, "print": lambda *args, **kwargs: None, **{n: getattr(quatbook, n) for n in quatbook.__all__}}
+    exec("\n".join(given), names)
+    return names
+
+
+def _arrays(values) -> np.ndarray:
+    return np.array([v.as_array() if isinstance(v, Quaternion) else v for v in values], dtype=float)
+
+
+#: (chapter, exercise, the names its answer cell defines, the checker's copy of them)
+STATED_DATA = [
+    ("06-slerp.md", "slerp-2", ("q1", "q2"), lambda: [part2.SLERP_2["q1"], part2.SLERP_2["q2"]]),
+    ("07-squad.md", "squad-1", ("k0", "k1", "k2"), lambda: part2.SQUAD_KEYS.as_array()),
+    ("07-squad.md", "squad-2", ("stored",), lambda: [part2.SQUAD_2_KEYS]),
+    ("08-quaternions-matrices-euler-angles.md", "comparison-3", ("matrix",), lambda: [part2.COMPARISON_3["matrix"]]),
+]
+
+
+@pytest.mark.parametrize("chapter, exercise_id, names, checkers_copy", STATED_DATA, ids=[d[1] for d in STATED_DATA])
+def test_a_chapter_states_the_data_that_its_checker_has(chapter, exercise_id, names, checkers_copy):
+    """The student sees the data in the chapter; the checker keeps its own copy, and the two agree."""
+    stated = stated_in_chapter(chapter, exercise_id)
+    np.testing.assert_allclose(_arrays(stated[n] for n in names), _arrays(checkers_copy()), rtol=0, atol=1e-15)
+
+
+def test_every_answer_cell_that_states_data_is_compared_with_its_checker():
+    stating = set()
+    for chapter in sorted(BOOK.glob("[0-9][0-9]-*.md")):
+        for cell in jupytext.read(chapter).cells:
+            lines = [line for line in cell.source.split("\n") if line.strip()]
+            if cell.cell_type == "code" and any(line.startswith("answer = ...") for line in lines):
+                if any(not line.startswith(("answer = ...", "check(")) for line in lines):
+                    stating |= set(re.findall(r'check\("([^"]+)", answer\)', cell.source))
+    assert stating == {d[1] for d in STATED_DATA}
 
 
 @pytest.mark.parametrize("exercise", PART2_IDS)
