@@ -287,6 +287,50 @@ def test_every_chapter_has_two_checked_exercises(chapter):
     assert len(ids) >= 2, f"{chapter.name} has {len(ids)} checked exercise(s): {sorted(ids)}"
 
 
+PAGES = sorted(BOOK.glob("*.md"))
+FROM_THE_CHECKERS = re.compile(
+    r"from\s+quatbook\.exercises(?P<module>\.\w+)?\s+import\s+(?P<names>\([^)]*\)|[^\n]*)"
+    r"|import\s+quatbook\.exercises\b[^\n]*|from\s+quatbook\s+import\s+[^\n]*\bexercises\b[^\n]*")
+
+
+def imported_from_the_checkers(text: str) -> set[str]:
+    """What a page imports from quatbook.exercises, in code cells, code blocks or prose: the names from the
+    package itself, and whole statements for a module of it (``from quatbook.exercises.part2 import ...``)."""
+    found = set()
+    for match in FROM_THE_CHECKERS.finditer(text):
+        if match["names"] is None or match["module"]:
+            found.add(match[0].strip())
+            continue
+        names = match["names"].split("#")[0].strip("() \n")
+        found |= {name.split(" as ")[0].strip() for name in names.split(",") if name.strip()}
+    return found
+
+
+def test_the_import_finder_sees_every_form():
+    text = ("from quatbook.exercises import check\nfrom quatbook.exercises import (checker,\n    same_rotation as sr)\n"
+            "from quatbook.exercises.part2 import SQUAD_2_KEYS\nimport quatbook.exercises\n"
+            "from quatbook import Quaternion, exercises\n")
+    assert imported_from_the_checkers(text) == {
+        "check", "checker", "same_rotation", "from quatbook.exercises.part2 import SQUAD_2_KEYS",
+        "import quatbook.exercises", "from quatbook import Quaternion, exercises"}
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.stem)
+def test_a_page_imports_nothing_from_the_checkers_but_check(page):
+    """What a student reads and runs holds no expected answers: a chapter states its own data and imports
+    only ``check``. The teacher's guide may import what its "add your own exercise" section shows."""
+    text = page.read_text(encoding="utf-8")
+    allowed = {"check"}
+    if page.name == "teachers-guide.md":
+        allowed |= {"checker", "exercise_ids"} | set(re.findall(r"`(same_\w+)`", text))
+    assert imported_from_the_checkers(text) <= allowed, f"{page.name} imports from the checkers"
+
+
+def test_the_teachers_guide_lists_every_helper_and_no_other():
+    listed = set(re.findall(r"`(same_\w+)`", (BOOK / "teachers-guide.md").read_text(encoding="utf-8")))
+    assert listed == {name for name in ex.__all__ if name.startswith("same_")}
+
+
 # ------------------------------------------------------- the tolerance policy, on the real checkers
 
 ROUNDED_NOTE = "Right to about 3 significant digits"
