@@ -45,7 +45,8 @@ def _intro_2(answer):
     expected = Quaternion(w, x, y, z)
     return same_quaternion(answer, expected, mistakes=[
         (SCIPY_XYZW, "that is still SciPy's order, scalar last. Move w = 0.8 to the front."),
-        (SCIPY_XYZW[::-1], "you reversed the whole list. Only the scalar moves to the front; x, y, z keep their order."),
+        (SCIPY_XYZW[::-1], "you reversed the whole list. Only the scalar moves to the front; "
+                           "x, y, z keep their order."),
         (-expected, "that is −q. It is a different quaternion (although in Part II you will see it "
                     "describes the same rotation). Keep the signs as SciPy gives them."),
     ], right="the scalar w = 0.8 goes first, then x, y, z in their own order.",
@@ -190,7 +191,8 @@ def _algebra_2(answer):
                           "here |q| = 7, so divide by |q|² = 49."),
         (Q59.conjugate() / Q59.norm(), "divide the conjugate by |q|² = 49, not by |q| = 7."),
         (Q59.normalized(), "that is the normalised quaternion q/|q| (eq. 61), not the inverse."),
-        (Q59 / Q59.norm_squared(), "you divided q itself by 49; the inverse uses the conjugate: negate the vector part."),
+        (Q59 / Q59.norm_squared(), "you divided q itself by 49; the inverse uses the conjugate: "
+                                   "negate the vector part."),
     ], right="q⁻¹ = q*/|q|² = [1, −4i − 4j + 4k]/49, and q q⁻¹ = 1.",
         hint="q⁻¹ = q* / |q|² (eq. 62): negate the vector part, then divide by 1 + 16 + 16 + 16.")
 
@@ -202,7 +204,8 @@ def _algebra_3(answer):
     return same_angle(answer, omega, half_angle=False, what="Ω", mistakes=[
         (np.cos(omega), "that is cos Ω = q₁·q₂; now take the arccosine."),
         (2 * omega, "that is 2Ω. Eq. 68 gives Ω itself; the doubled angle appears in Part II as a rotation angle."),
-    ], right="q₁·q₂ = 1/2 and both have norm 1, so Ω = arccos(1/2) = π/3.", hint="cos Ω = q₁·q₂ / (|q₁||q₂|), eq. 68.")
+    ], right="q₁·q₂ = 1/2 and both have norm 1, so Ω = arccos(1/2) = π/3.",
+        hint="cos Ω = q₁·q₂ / (|q₁||q₂|), eq. 68.")
 
 
 #: The quaternions of exercise quaternion-algebra-4: p = 2 + i + j, q = 1 − j + 3k.
