@@ -1,7 +1,7 @@
 """Checkers for the book's exercises: ``check("rotations-2", answer)`` says right or wrong, and why.
 
-Each chapter's checkers live in a module of this package (``part1.py``,
-``part2.py``) and register themselves with :func:`checker`. A checker receives
+Each chapter's checkers live in a module of this package (``part1.py``, ``part2.py``,
+``part3.py``) and register themselves with :func:`checker`. A checker receives
 the student's answer and returns ``(correct, message)`` (or a :class:`Feedback`).
 It accepts every equivalent answer: q and −q for a rotation, sympy expressions
 equal up to simplification, floats up to round-off.
