@@ -81,6 +81,18 @@ def test_registry_rejects_duplicates_bad_ids_and_unknown_exercises(registered):
     assert "test-once" in exercise_ids() and exercise_ids("test-on") == ["test-once"]
 
 
+def test_readers_refuse_truth_values_and_read_a_real_number_as_a_quaternion():
+    for reader in (ex.as_number_answer, ex.as_complex_answer, ex.as_quaternion_answer, ex.as_vector_answer):
+        for truth in (True, np.False_):
+            with pytest.raises(AnswerError, match="a truth value"):
+                reader(truth)
+    for real in (2, 2.0, np.float32(2), sympy.Integer(2)):
+        assert ex.as_quaternion_answer(real).as_array().tolist() == [2, 0, 0, 0]
+    with pytest.raises(AnswerError, match="4 numbers"):
+        ex.as_quaternion_answer(2j)  # a complex number is not the quaternion [λ, 0]
+    assert ex.same_choice(True, True)[0] and ex.same_choice("false", False)[0]  # True/False options still read
+
+
 # ------------------------------------------------------------------- rotations
 @pytest.mark.parametrize(
     "answer, fragment",
@@ -172,6 +184,53 @@ def test_same_product_and_same_quaternion():
     assert "scalar is written last" in ex.same_quaternion([2, 3, 4, 1], a)[1]
 
 
+def test_same_product_names_the_factors_and_the_component_by_component_slip():
+    p, q = Quaternion(1, 2, 0, -1), Quaternion(3, 0, 1, 1)
+    assert "that is q p, not p q" in ex.same_product(q * p, p, q, names=("p", "q"))[1]
+    one_by_one = [1 * 3, 2 * 0, 0 * 1, -1 * 1]
+    assert "component by component" in ex.same_product(one_by_one, p, q)[1]
+    plus_dot = [1 * 3 + np.dot(p.vector, q.vector), *(p * q).vector]  # s_a s_b + a·b in the scalar part
+    assert "wrong sign of a·b" in ex.same_product(plus_dot, p, q)[1]
+
+
+def test_same_complex_product_diagnoses_the_slips_of_eq_8():
+    z1, z2 = 3 + 2j, 1 - 4j
+    assert ex.same_complex_product(z1 * z2, z1, z2)[0]
+    assert "i² = +1: the term b₁b₂i² = (2)(−4)i² is +8, not −8" in ex.same_complex_product(-5 - 10j, z1, z2)[1]
+    assert "real part by real part" in ex.same_complex_product(3 - 8j, z1, z2)[1]
+    assert "conjugate of z₂, 1 + 4i" in ex.same_complex_product(z1 * z2.conjugate(), z1, z2)[1]
+    assert "conjugate of p" in ex.same_complex_product(z1.conjugate() * z2, z1, z2, names=("p", "q"))[1]
+    assert "the conjugate of the answer" in ex.same_complex_product((z1 * z2).conjugate(), z1, z2)[1]
+
+
+def test_right_and_hint_words_of_an_exercise():
+    mistakes = [(169, "that is |z|²; take its square root.")]
+    kwargs = dict(mistakes=mistakes, right="√169 = 13.", hint="|z| = √(a² + b²).")
+    assert ex.same_number(13, 13, **kwargs) == (True, "√169 = 13.")
+    assert ex.same_number(169, 13, **kwargs) == (False, "that is |z|²; take its square root.")  # its own: no hint
+    assert ex.same_number(-13, 13, **kwargs) == (False, "you have -13: the right size, but the wrong sign. |z| = √(a² + b²).")
+    assert ex.same_number(5, 13, **kwargs) == (False, "you have 5; that is not the value. |z| = √(a² + b²).")
+    assert ex.same_complex(1j, 1j, right="i.")[1] == "i."
+    assert ex.same_complex(-2 - 1j, 2 + 1j, hint="Count again.")[1].endswith("(a half turn away). Count again.")
+    assert ex.same_quaternion(2, Quaternion(1, 0, 0, 0), hint="Use k j = −i.")[1] == "you have [2, (0, 0, 0)]; that is not the quaternion. Use k j = −i."
+    assert ex.same_product([0, 0, 0, 0], Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0), right="i j = k.")[0] is False
+
+
+def test_same_angle_up_to_whole_turns():
+    theta = 3 * np.pi / 4
+    correct, message = ex.same_angle(theta + 2 * np.pi, theta, whole_turns=True, right="θ = 3π/4.")
+    assert correct and message.startswith("θ = 3π/4.") and "+1 × 360°" in message and "whole number of turns" in message
+    assert ex.same_angle(theta, theta, whole_turns=True, right="θ = 3π/4.") == (True, "θ = 3π/4.")
+    assert not ex.same_angle(theta + 2 * np.pi, theta)[0]  # without whole_turns the exact angle is asked for
+    assert "turning the other way" in ex.same_angle(2 * np.pi - theta, theta, whole_turns=True)[1]
+    assert "long way round" in ex.same_angle(2 * np.pi - theta, theta)[1]
+    clockwise = [(-theta, "clockwise")]
+    assert ex.same_angle(-theta + 4 * np.pi, theta, whole_turns=True, mistakes=clockwise)[1] == "clockwise"
+    assert "in degrees" in ex.same_angle(135, theta, whole_turns=True)[1]
+    assert "half angle" in ex.same_angle(2 * theta, theta)[1]  # a rotation's angle: q holds θ/2
+    assert ex.same_angle(2 * theta, theta, half_angle=False)[1].endswith("twice the angle (135°): a factor of 2 too many.")
+
+
 # ------------------------------------------------------------------ sympy
 def test_same_expression_up_to_simplification_and_symbol_names():
     theta = sympy.symbols("theta", real=True)
@@ -226,6 +285,50 @@ def test_every_exercise_in_the_book_has_a_checker():
 def test_every_chapter_has_two_checked_exercises(chapter):
     ids = set(CHECK_CALL.findall(chapter.read_text(encoding="utf-8"))) & set(exercise_ids())
     assert len(ids) >= 2, f"{chapter.name} has {len(ids)} checked exercise(s): {sorted(ids)}"
+
+
+PAGES = sorted(BOOK.glob("*.md"))
+FROM_THE_CHECKERS = re.compile(
+    r"from\s+quatbook\.exercises(?P<module>\.\w+)?\s+import\s+(?P<names>\([^)]*\)|[^\n]*)"
+    r"|import\s+quatbook\.exercises\b[^\n]*|from\s+quatbook\s+import\s+[^\n]*\bexercises\b[^\n]*")
+
+
+def imported_from_the_checkers(text: str) -> set[str]:
+    """What a page imports from quatbook.exercises, in code cells, code blocks or prose: the names from the
+    package itself, and whole statements for a module of it (``from quatbook.exercises.part2 import ...``)."""
+    found = set()
+    for match in FROM_THE_CHECKERS.finditer(text):
+        if match["names"] is None or match["module"]:
+            found.add(match[0].strip())
+            continue
+        names = match["names"].split("#")[0].strip("() \n")
+        found |= {name.split(" as ")[0].strip() for name in names.split(",") if name.strip()}
+    return found
+
+
+def test_the_import_finder_sees_every_form():
+    text = ("from quatbook.exercises import check\nfrom quatbook.exercises import (checker,\n    same_rotation as sr)\n"
+            "from quatbook.exercises.part2 import SQUAD_2_KEYS\nimport quatbook.exercises\n"
+            "from quatbook import Quaternion, exercises\n")
+    assert imported_from_the_checkers(text) == {
+        "check", "checker", "same_rotation", "from quatbook.exercises.part2 import SQUAD_2_KEYS",
+        "import quatbook.exercises", "from quatbook import Quaternion, exercises"}
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.stem)
+def test_a_page_imports_nothing_from_the_checkers_but_check(page):
+    """What a student reads and runs holds no expected answers: a chapter states its own data and imports
+    only ``check``. The teacher's guide may import what its "add your own exercise" section shows."""
+    text = page.read_text(encoding="utf-8")
+    allowed = {"check"}
+    if page.name == "teachers-guide.md":
+        allowed |= {"checker", "exercise_ids"} | set(re.findall(r"`(same_\w+)`", text))
+    assert imported_from_the_checkers(text) <= allowed, f"{page.name} imports from the checkers"
+
+
+def test_the_teachers_guide_lists_every_helper_and_no_other():
+    listed = set(re.findall(r"`(same_\w+)`", (BOOK / "teachers-guide.md").read_text(encoding="utf-8")))
+    assert listed == {name for name in ex.__all__ if name.startswith("same_")}
 
 
 # ------------------------------------------------------- the tolerance policy, on the real checkers
