@@ -241,13 +241,15 @@ def _deg(radians) -> str:
     return f"{_num(math.degrees(float(radians)))}°"
 
 
-def _vec(v) -> str:
+def vector_text(v) -> str:
+    """A vector as the feedback prints it: (x, y, z), each number rounded for reading."""
     return "(" + ", ".join(_num(c) for c in np.asarray(v, dtype=float)) + ")"
 
 
-def _quat(q: Quaternion) -> str:
+def quaternion_text(q: Quaternion) -> str:
+    """A quaternion as the feedback prints it: [s, (x, y, z)], each number rounded for reading."""
     s, x, y, z = (float(c) for c in q.components)
-    return f"[{_num(s)}, {_vec([x, y, z])}]"
+    return f"[{_num(s)}, {vector_text([x, y, z])}]"
 
 
 def _cplx(z: complex) -> str:
@@ -419,7 +421,8 @@ def _matches(found: Callable[[object], bool], mistakes: Iterable) -> str | None:
     return None
 
 
-def _close(a, b, atol: float) -> bool:
+def close(a, b, atol: float) -> bool:
+    """True when two numbers or arrays agree to within ``atol`` (absolute)."""
     return bool(np.allclose(a, b, rtol=0, atol=atol))
 
 
@@ -454,9 +457,9 @@ def same_number(answer, expected, *, atol: float | None = None, what: str = "the
     atol = tolerance() if atol is None else atol
     value = as_number_answer(answer)
     expected = float(expected)
-    if _close(value, expected, atol):
+    if close(value, expected, atol):
         return True, right or f"{what} is {_num(expected)}."
-    own = _matches(lambda w: _close(value, float(w), atol), mistakes)
+    own = _matches(lambda w: close(value, float(w), atol), mistakes)
     return _wrong(own, _number_mistake(value, expected, atol, what), f"you have {_num(value)}; that is not {what}.", hint)
 
 
@@ -464,11 +467,11 @@ def _number_mistake(value: float, expected: float, atol: float, what: str) -> st
     """What a wrong number says about the mistake (or None): the sign, a factor 2 or ½."""
     if expected == 0:
         return None
-    if _close(value, -expected, atol):
+    if close(value, -expected, atol):
         return f"you have {_num(value)}: the right size, but the wrong sign."
-    if _close(value, 2 * expected, atol):
+    if close(value, 2 * expected, atol):
         return f"you have {_num(value)}, twice {what}: a factor of 2 too many."
-    if _close(value, expected / 2, atol):
+    if close(value, expected / 2, atol):
         return f"you have {_num(value)}, half of {what}: a factor of 2 missing."
     return None
 
@@ -516,9 +519,9 @@ def same_angle(answer, expected, *, degrees: bool = False, whole_turns: bool = F
         return True, message
     own = _matches(lambda w: same(float(w)), mistakes)
     general = None
-    if not degrees and _close(value, math.degrees(expected), max(1e-4, 100 * tolerance())):
+    if not degrees and close(value, math.degrees(expected), max(1e-4, 100 * tolerance())):
         general = f"you gave {what} in degrees ({_num(value)}); the exercise asks for radians: np.radians({_num(value)})."
-    elif degrees and _close(value, expected, tolerance()) and expected != 0:
+    elif degrees and close(value, expected, tolerance()) and expected != 0:
         general = f"you gave {what} in radians ({_num(value)}); the exercise asks for degrees: np.degrees({_num(value)})."
     elif expected != 0 and same(2 * expected):
         general = f"you have {shown_value}, twice {what} ({shown(expected)}): " + (
@@ -616,24 +619,24 @@ def same_vector(answer, expected, *, atol: float | None = None, what: str = "the
     atol = tolerance() if atol is None else atol
     expected = np.asarray(expected, dtype=float)
     v = as_vector_answer(answer, expected.size)
-    if _close(v, expected, atol):
-        return True, f"{what} is {_vec(expected)}."
-    message = _matches(lambda w: _close(v, np.asarray(w, dtype=float), atol), mistakes)
+    if close(v, expected, atol):
+        return True, f"{what} is {vector_text(expected)}."
+    message = _matches(lambda w: close(v, np.asarray(w, dtype=float), atol), mistakes)
     if message:
         return False, message
-    if _close(v, -expected, atol):
-        return False, f"you have {_vec(v)}, which points the opposite way."
+    if close(v, -expected, atol):
+        return False, f"you have {vector_text(v)}, which points the opposite way."
     if abs(np.linalg.norm(v) - np.linalg.norm(expected)) <= atol:
-        return False, f"you have {_vec(v)}: the right length, the wrong direction."
-    return False, f"you have {_vec(v)}; that is not {what}."
+        return False, f"you have {vector_text(v)}: the right length, the wrong direction."
+    return False, f"you have {vector_text(v)}; that is not {what}."
 
 
 # ==================================================================== quaternions
 def _qclose(a: Quaternion, b: Quaternion, atol: float) -> bool:
-    return _close(a.as_array().astype(float), b.as_array().astype(float), atol)
+    return close(a.as_array().astype(float), b.as_array().astype(float), atol)
 
 
-def _same_turn(a: Quaternion, b: Quaternion, atol: float) -> bool:
+def same_turn(a: Quaternion, b: Quaternion, atol: float) -> bool:
     """True when a = ±b (both unit): they rotate alike."""
     return _qclose(a, b, atol) or _qclose(a, -b, atol)
 
@@ -653,7 +656,7 @@ def _describe(q: Quaternion) -> str:
     axis, angle = _turn(q)
     if angle < 1e-9:
         return "no turn at all (the identity)"
-    return f"a turn of {_deg(angle)} about {_vec(axis)}"
+    return f"a turn of {_deg(angle)} about {vector_text(axis)}"
 
 
 def same_quaternion(answer, expected, *, atol: float | None = None, what: str = "the quaternion", mistakes: Iterable = (),
@@ -669,9 +672,9 @@ def same_quaternion(answer, expected, *, atol: float | None = None, what: str = 
     q = as_quaternion_answer(answer)
     e = expected if isinstance(expected, Quaternion) else Quaternion.from_array(expected)
     if _qclose(q, e, atol):
-        return True, right or f"{what} is {_quat(e)}."
+        return True, right or f"{what} is {quaternion_text(e)}."
     own = _matches(lambda w: _qclose(q, as_quaternion_answer(w), atol), mistakes)
-    return _wrong(own, quaternion_mistake(q, e, atol), f"you have {_quat(q)}; that is not {what}.", hint)
+    return _wrong(own, quaternion_mistake(q, e, atol), f"you have {quaternion_text(q)}; that is not {what}.", hint)
 
 
 def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) -> str | None:
@@ -679,11 +682,11 @@ def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) 
     −q, the conjugate q*, or the scalar written last."""
     atol = tolerance() if atol is None else atol
     if _qclose(q, -e, atol):
-        return f"you have {_quat(q)}, which is minus the answer: look for a sign error."
+        return f"you have {quaternion_text(q)}, which is minus the answer: look for a sign error."
     if _qclose(q, e.conjugate(), atol):
-        return f"you have {_quat(q)}, the conjugate of the answer: the vector part has the wrong sign."
+        return f"you have {quaternion_text(q)}, the conjugate of the answer: the vector part has the wrong sign."
     if _qclose(q, _scalar_last(e), atol):
-        return f"you have {_quat(q)}: the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]."
+        return f"you have {quaternion_text(q)}: the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]."
     return None
 
 
@@ -723,7 +726,8 @@ def same_product(answer, a, b, *, atol: float | None = None, names: tuple[str, s
 def _rotation_from_answer(answer) -> Quaternion:
     if isinstance(answer, (np.ndarray, list, tuple, sympy.MatrixBase)) and np.shape(answer) == (3, 3):
         try:
-            return Quaternion.from_matrix(np.asarray(answer, dtype=float))
+            # rounded entries are drift to from_matrix: it takes the nearest rotation within the run's tolerance
+            return Quaternion.from_matrix(np.asarray(answer, dtype=float), atol=max(tolerance(), 1e-6))
         except ValueError as error:
             raise AnswerError(f"your 3×3 matrix is not a rotation matrix: {error}") from None
     return as_quaternion_answer(answer)
@@ -755,12 +759,12 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
     if norm < atol:
         return False, "the zero quaternion is not a rotation; a rotation quaternion has length 1."
     unit = q / norm
-    right_way = _same_turn(unit, e, atol)
+    right_way = same_turn(unit, e, atol)
     if right_way and (abs(norm - 1) <= atol or not require_unit):
         if _qclose(unit, e, atol):
-            return True, f"q = {_quat(e)} is {_describe(e)}."
+            return True, f"q = {quaternion_text(e)} is {_describe(e)}."
         return True, (
-            f"you have −q = {_quat(unit)}, and −q rotates exactly like q = {_quat(e)}: {_describe(e)}. "
+            f"you have −q = {quaternion_text(unit)}, and −q rotates exactly like q = {quaternion_text(e)}: {_describe(e)}. "
             "(−q turns by 360° − θ the other way round and ends in the same place: the double cover.)"
         )
     if right_way:
@@ -769,17 +773,17 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
             "quaternion has length 1: divide it by q.norm() (eq. 58)."
         )
     length_note = "" if abs(norm - 1) <= atol else f" (Also, its length is {_num(norm)}, not 1.)"
-    message = _matches(lambda w: _same_turn(unit, _rotation_from_answer(w).normalized(), atol), mistakes)
+    message = _matches(lambda w: same_turn(unit, _rotation_from_answer(w).normalized(), atol), mistakes)
     if message:
         return False, message + length_note
     axis, angle = _turn(e)
     got_axis, got_angle = _turn(unit)
-    if _same_turn(unit, e * e, atol) and angle > 1e-9:
+    if same_turn(unit, e * e, atol) and angle > 1e-9:
         return False, (
             f"your quaternion rotates by {_deg(got_angle)}, the exercise asks for {_deg(angle)}: did you forget "
             "the half angle? A turn by θ is q = [cos θ/2, sin θ/2 v̂] (eq. 88)." + length_note
         )
-    if angle > 1e-9 and _same_turn(unit * unit, e, atol):
+    if angle > 1e-9 and same_turn(unit * unit, e, atol):
         return False, (
             f"your quaternion rotates by {_deg(got_angle)}, half of the {_deg(angle)} asked for: the angle was "
             "halved twice. q = [cos θ/2, sin θ/2 v̂] already turns by the whole θ." + length_note
@@ -787,22 +791,22 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
     for turn_axis in (axis, -axis):
         for turn in (angle, 2 * math.pi - angle, -angle):
             wrong = Quaternion.from_axis_angle(turn_axis, math.degrees(turn))
-            if angle > 1e-9 and _same_turn(unit, wrong, atol):
+            if angle > 1e-9 and same_turn(unit, wrong, atol):
                 return False, (
                     f"it looks as if the angle went into cos and sin in degrees ({_num(math.degrees(turn))}); "
                     f"numpy's functions take radians: use np.radians({_num(math.degrees(turn))})." + length_note
                 )
-    if angle > 1e-9 and _same_turn(unit, e.conjugate(), atol):
+    if angle > 1e-9 and same_turn(unit, e.conjugate(), atol):
         return False, (
             f"your quaternion turns by the right angle, {_deg(angle)}, but the other way: it is the inverse q* of the "
             "answer. Check the sign of the angle and the direction of the axis (right-hand rule)." + length_note
         )
-    if _same_turn(unit, _scalar_last(e).normalized(), atol):
+    if same_turn(unit, _scalar_last(e).normalized(), atol):
         return False, "the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]." + length_note
     if angle > 1e-9 and got_angle > 1e-9 and abs(abs(float(axis @ got_axis)) - 1) <= 1e-6:
         return False, f"the axis is right, but your quaternion is {_describe(unit)}; the exercise asks for {_describe(e)}." + length_note
     if abs(got_angle - angle) <= 1e-6 and angle > 1e-9:
-        return False, f"the angle is right ({_deg(angle)}), but the axis is {_vec(got_axis)}; the exercise asks for {_vec(axis)}." + length_note
+        return False, f"the angle is right ({_deg(angle)}), but the axis is {vector_text(got_axis)}; the exercise asks for {vector_text(axis)}." + length_note
     return False, f"your quaternion is {_describe(unit)}; the exercise asks for {_describe(e)}." + length_note
 
 

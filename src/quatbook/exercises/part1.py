@@ -18,7 +18,8 @@ import numpy as np
 
 from .. import complex_plane as cp
 from ..quaternion import ONE, I, J, K, Quaternion
-from . import _quat, checker, same_angle, same_complex, same_complex_product, same_number, same_product, same_quaternion
+from . import checker, same_angle, same_complex, same_complex_product, same_number, same_product, same_quaternion
+from . import quaternion_text
 
 
 # ------------------------------------------------------------------ the introduction
@@ -175,7 +176,7 @@ P1, Q1 = Quaternion(1, 2, 0, -1), Quaternion(3, 0, 1, 1)
 @checker("quaternion-algebra-1")
 def _algebra_1(answer):
     """p q by eq. 31 / eq. 38; q p, the components one by one, a × b and the sign of a·b diagnosed by the helper."""
-    return same_product(answer, P1, Q1, names=("p", "q"), right=f"pq = {_quat(P1 * Q1)}.",
+    return same_product(answer, P1, Q1, names=("p", "q"), right=f"pq = {quaternion_text(P1 * Q1)}.",
                         hint="Use eq. 38: [s_a s_b − a·b, s_a b + s_b a + a × b].")
 
 
@@ -222,5 +223,5 @@ def _algebra_4(answer):
                                                           "opposite signs, so the difference is 2 a × b."),
         (-expected, "that is qp − pq; the sign flips with the order."),
         (P4 * Q4, "that is pq alone; subtract qp from it."),
-    ], right=f"the scalar parts and the s_a b + s_b a terms cancel; what is left is [0, 2 a × b] = {_quat(expected)}.",
+    ], right=f"the scalar parts and the s_a b + s_b a terms cancel; what is left is [0, 2 a × b] = {quaternion_text(expected)}.",
         hint="By eq. 38 the only part of pq that changes with the order is a × b.")

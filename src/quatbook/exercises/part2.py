@@ -16,7 +16,7 @@ from ..interpolation import make_continuous, slerp, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
 from ..rotation import from_axis_angle, from_matrix, to_matrix
-from . import (AnswerError, _close as _close_within, _same_turn, as_quaternion_answer, as_vector_answer, checker,
+from . import (AnswerError, close as _close_within, same_turn, as_quaternion_answer, as_vector_answer, checker,
                same_composition, same_quaternion, same_rotated_vector, same_rotation, same_slerp, tolerance)
 
 
@@ -51,7 +51,7 @@ def _show(q: Quaternion) -> str:
 
 def _same_rotation(a: Quaternion, b: Quaternion) -> bool:
     """True when a and b are the same rotation: equal up to sign once normalised (within the run's tolerance)."""
-    return _same_turn(a.normalized(), b.normalized(), tolerance())
+    return same_turn(a.normalized(), b.normalized(), tolerance())
 
 
 def _close(a, b) -> bool:

@@ -13,7 +13,7 @@ import numpy as np
 from ..hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle, rotation_between
-from . import _vec, checker, same_angle, same_quaternion, same_rotation, same_vector
+from . import checker, same_angle, same_quaternion, same_rotation, same_vector, vector_text
 
 #: sphere-1: the point q = [1/2, 1/2, 1/2, 1/2] of S³, to project.
 SPHERE_1 = Quaternion(0.5, 0.5, 0.5, 0.5)
@@ -44,7 +44,7 @@ def _sphere_2(answer):
         (Quaternion(1 - r2, *(2 * SPHERE_2)),
          "that is (1 + |p|²) q: it points the right way from the origin but is not a unit quaternion; "
          "divide by 1 + |p|²."),
-        (-expected, f"that is −q, the antipode: it projects to −p/|p|² = {_vec(stereographic_projection(-expected))}, "
+        (-expected, f"that is −q, the antipode: it projects to −p/|p|² = {vector_text(stereographic_projection(-expected))}, "
                     "not to p. Here the point of S³ matters, not only the rotation."),
     ])
 
