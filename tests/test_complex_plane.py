@@ -97,3 +97,100 @@ def test_arrays_broadcast():
     z = cp.ComplexNumber(np.arange(5.0), np.ones(5))
     r = cp.rotate(z, np.pi / 2)
     assert np.allclose(r.re + 1j * r.im, (np.arange(5.0) + 1j) * 1j)
+
+
+# ------------------------------------------------------------------ the core's contract, for complex numbers
+import math  # noqa: E402
+import pickle  # noqa: E402
+
+from hypothesis import assume, settings  # noqa: E402
+
+EPS = np.finfo(np.float64).eps
+
+
+@pytest.mark.parametrize(
+    "call, right",
+    [
+        (lambda: cp.absolute((1e200, 1e200)), 1.414213562373095e200),
+        (lambda: cp.absolute((3e-200, 4e-200)), 5e-200),
+        (lambda: cp.divide((1e200, 1e200), (1e200, 2e200)), 0.6 - 0.2j),
+        (lambda: cp.divide((1.0, 0.0), (1e-200, 1e-200)), 5e199 - 5e199j),
+        (lambda: cp.multiply((np.int8(100), np.int8(100)), (np.int8(100), np.int8(1))), 9900 + 10100j),
+        (lambda: cp.absolute((np.int8(100), np.int8(100))), math.hypot(100, 100)),
+    ],
+    ids=["absolute huge", "absolute tiny", "divide huge", "divide by tiny", "multiply int8", "absolute int8"],
+)
+def test_the_reviews_table_gives_the_right_numbers(call, right):
+    """Each row of issue 23's table: scaled moduli and quotients, ints turned into floats before any arithmetic."""
+    got = call()
+    got = complex(got) if isinstance(got, cp.ComplexNumber) else got
+    assert abs(got - right) <= 4 * EPS * abs(right)
+
+
+def test_rotor_of_an_int_is_a_float64_rotor():
+    z = cp.rotor(np.int8(3))
+    assert type(z.re) is float and z == (math.cos(3), math.sin(3))
+
+
+def test_float32_stays_float32():
+    z = cp.rotate(cp.ComplexNumber(np.float32([1, 2]), np.float32([0, 1])), np.float32(0.5))
+    assert z.re.dtype == np.float32 and cp.absolute(z).dtype == np.float32
+
+
+@pytest.mark.parametrize(
+    "call, error, name",
+    [
+        (lambda: cp.add("a", "b"), TypeError, "z₁"),
+        (lambda: cp.conjugate(None), TypeError, r"\bz\b"),
+        (lambda: cp.rotor(float("nan")), ValueError, "θ"),
+        (lambda: cp.rotor(1j), TypeError, "θ"),
+        (lambda: cp.rotor(None), TypeError, "θ"),
+        (lambda: cp.multiply((1, math.inf), 2), ValueError, "z₁"),
+        (lambda: cp.divide(1, (0.0, 0.0)), ValueError, "divide by the complex number 0"),
+        (lambda: cp.add(cp.ComplexNumber(np.ones(2), np.ones(3)), 1), ValueError, "z₁: the real part"),
+    ],
+    ids=["str", "None", "nan θ", "complex θ", "None θ", "inf", "zero divisor", "ragged parts"],
+)
+def test_bad_input_is_refused_by_name(call, error, name):
+    with pytest.raises(error, match=name):
+        call()
+
+
+# Components drawn over the whole range a float holds comfortably, 1e-300 to 1e300, of either sign.
+magnitudes = st.builds(lambda m, e, sign: sign * m * 10.0 ** e, st.floats(1, 10), st.integers(-300, 300),
+                       st.sampled_from([-1.0, 1.0]))
+wide = st.builds(complex, magnitudes, magnitudes)
+
+
+@settings(max_examples=300, deadline=None)
+@given(wide, wide)
+def test_against_python_complex_over_the_whole_range(z1, z2):
+    """Product, quotient and modulus agree with Python's complex (which scales its division) wherever
+    Python's result is a normal float; where the result overflows, quatbook raises OverflowError.
+
+    The error bound is a few roundings of the size the result is formed from: |z₁||z₂| for the
+    product and |z₁|/|z₂| for the quotient (each part is a sum of two products, which may cancel)."""
+    cases = [(cp.multiply, lambda: z1 * z2, abs(z1) * abs(z2)), (cp.divide, lambda: z1 / z2, abs(z1) / abs(z2)),
+             (lambda a, b: cp.absolute(a), lambda: abs(z1), abs(z1))]
+    for ours, theirs, size in cases:
+        try:
+            expected = theirs()
+        except OverflowError:
+            continue
+        if not 1e-290 < abs(expected) < 1e290 or not 1e-290 < size < 1e290:
+            continue
+        got = ours(z1, z2)
+        got = complex(got) if isinstance(got, cp.ComplexNumber) else got
+        assert abs(got - expected) <= 8 * EPS * size, (ours, z1, z2, got, expected)
+
+
+def test_results_beyond_the_largest_float_are_overflow_errors():
+    with pytest.raises(OverflowError, match="z₁ z₂"):
+        cp.multiply((1e200, 0), (1e200, 0))
+    with pytest.raises(OverflowError, match="z₁ / z₂"):
+        cp.divide((1e200, 0), (1e-200, 0))
+
+
+def test_a_complex_number_pickles_to_the_same_value():
+    z = cp.rotor(0.3)
+    assert pickle.loads(pickle.dumps(z)) == z

@@ -8,7 +8,9 @@ the argument. Then come the functions the review found missing (random rotations
 distances between rotations, means, all 12 Euler sequences) and the return-type rule.
 """
 
+import copy
 import math
+import pickle
 import warnings
 
 import mpmath
@@ -703,6 +705,36 @@ def test_the_constants_cannot_be_changed():
     assert J == Quaternion(0, 0, 1, 0)
 
 
+@pytest.mark.parametrize("make", [lambda: Quaternion.from_array(np.ones((2, 4))), lambda: Quaternion(1.0, 2, 3, 4),
+                                  lambda: Quaternion.from_array(np.float32(np.ones((2, 4)))),
+                                  lambda: Quaternion.from_array(np.array([[1, 0, 0, 0], [0, 1, 0, 0]], dtype=object) * Integer(1))],
+                         ids=["batch", "single", "float32", "exact batch"])
+@pytest.mark.parametrize("copy_of", [lambda q: pickle.loads(pickle.dumps(q)), copy.copy, copy.deepcopy],
+                         ids=["pickle", "copy", "deepcopy"])
+def test_copies_are_as_read_only_as_the_original(make, copy_of):
+    """Found by issue 23's review: an unpickled or deep-copied batch had writeable arrays (c.scalar[0] = 99 worked)."""
+    q = make()
+    c = copy_of(q)
+    assert c == q and type(c) is Quaternion and c.dtype == q.dtype
+    if c.shape:
+        with pytest.raises(ValueError, match="read-only"):
+            c.scalar[0] = 99
+        with pytest.raises(ValueError):
+            c.s.flags.writeable = True
+    with pytest.raises(AttributeError):
+        c._c = (5.0, 0, 0, 0)
+
+
+def test_slots_cannot_be_assigned_after_construction():
+    """quatbook.ONE._c = (5, 0, 0, 0) was accepted, after which ONE * ONE was 25."""
+    for name, value in (("_c", (5.0, 0.0, 0.0, 0.0)), ("_kind", None)):
+        with pytest.raises(AttributeError, match="cannot be changed"):
+            setattr(ONE, name, value)
+        with pytest.raises(AttributeError, match="cannot be changed"):
+            delattr(ONE, name)
+    assert ONE * ONE == ONE
+
+
 def test_quaternions_are_not_hashable_since_equality_is_numeric():
     """Quaternions compare by value (sympy-simplified for exact ones), so they are not hashable."""
     with pytest.raises(TypeError):
@@ -1230,9 +1262,9 @@ def test_subnormal_vector_parts_keep_full_precision():
     assert abs(np.linalg.norm(axis) - 1) <= 2 * EPS and np.allclose(axis, [2**-0.5, 2**-0.5, 0], rtol=0, atol=2 * EPS)
 
 
-# ------------------------------------------------------------------ a second review's findings
-# An adversarial review of core v2 found these; each was a silent wrong answer, a NaN or inf that
-# got out, or an error that named nothing. Each must stay fixed.
+# ------------------------------------------------------------------ the ends of the range, and refusals
+# Each was found by a review as a silent wrong answer, a NaN or inf that got out, or an error that named
+# nothing. Each must stay fixed.
 BIG, TINY_Q = 1.7e308, 1e-200
 
 
@@ -1240,7 +1272,7 @@ def _close(a, b, atol=WELL_CONDITIONED):
     return np.allclose(np.asarray(a, dtype=float), np.asarray(b, dtype=float), rtol=0, atol=atol)
 
 
-def test_review_huge_and_tiny_inputs_give_right_answers():
+def test_huge_and_tiny_inputs_give_right_answers():
     """Inputs near the ends of the float range: the right answer, or an OverflowError."""
     assert _close(from_axis_angle([BIG, BIG, 0], 1.0).as_array(), from_axis_angle([1, 1, 0], 1.0).as_array())
     q = from_axis_angle([1, 2, 3], 0.4)
@@ -1264,7 +1296,7 @@ def test_review_huge_and_tiny_inputs_give_right_answers():
             call()
 
 
-def test_review_refusals_name_what_is_wrong():
+def test_refusals_name_what_is_wrong():
     """Zero keys, zero orientations, huge t, masked arrays, exact matrices and weights, a bad shortest."""
     cases = [
         (lambda: angular_speed([[1, 0, 0, 0], [0, 0, 0, 0], [1, 0, 0, 0]], 1.0), ValueError, r"index \(1,\)"),
@@ -1282,13 +1314,25 @@ def test_review_refusals_name_what_is_wrong():
         (lambda: Quaternion(10**400), ValueError, "scalar part"),
         (lambda: from_axis_angle([1, 0, 0], 10**400), ValueError, "angle"),
         (lambda: quatbook.ONE.__init__(2, 0, 0, 0), TypeError, "cannot be changed"),
+        # issue 23: errors that named nothing, inputs taken without a check
+        (lambda: from_axis_angle(np.array([0, 0, 1.0]), 10**400), ValueError, "the angle is an int of 401 digits"),
+        (lambda: from_axis_angle([0, 0, 1], np.array([1, 10**400], dtype=object)), ValueError,
+         r"the angle at index \(1,\) is an int"),
+        (lambda: rotate(np.ones((2, 4)), np.ones((3, 3))), ValueError,
+         r"the rotation quaternion \(batch shape \(2,\)\) and the vector to rotate \(batch shape \(3,\)\)"),
+        (lambda: slerp(np.ones((2, 4)), np.ones((3, 4)), 0.5), ValueError, r"q1 \(batch shape \(2,\)\) and q2"),
+        (lambda: Quaternion(np.ones(2), np.ones(3)), ValueError, "scalar part s .* and the component x"),
+        (lambda: angular_speed([1, 0, 0, 0], 0.1), ValueError, r"a path of at least two quaternions.*shape \(\)"),
+        (lambda: angular_speed(np.ones((2, 3, 4)), 0.1), ValueError, r"shape \(n, 4\).*\(2, 3\)"),
+        (lambda: nlerp(ONE, I, 0.5, shortest="no"), TypeError, "shortest must be True or False"),
+        (lambda: mean_rotation([[1, 0, 0, 0], [0, 1, 0, 0]], weights=[[1, 2]]), ValueError, r"shape \(2,\).*\(1, 2\)"),
     ]
     for call, error, words in cases:
         with pytest.raises(error, match=words):
             call()
 
 
-def test_review_components_cannot_be_made_writeable_again():
+def test_components_cannot_be_made_writeable_again():
     """A batch's components are read-only views of read-only arrays: numpy refuses to unlock them."""
     batch = Quaternion.from_array(np.random.default_rng(0).normal(size=(3, 4)))
     with pytest.raises(ValueError):
@@ -1296,7 +1340,7 @@ def test_review_components_cannot_be_made_writeable_again():
     assert quatbook.ONE == Quaternion(1, 0, 0, 0)
 
 
-def test_review_types_follow_the_rule():
+def test_types_follow_the_rule():
     """float64 quaternions stay float64 against float32 scalars; paths keep float32; exact powers stay exact."""
     q64, f32 = from_axis_angle([1, 2, 3], 0.4), np.float32
     for result in (q64 * f32(2), q64 + f32(1), q64 / f32(3), q64 ** f32(0.5), lerp(q64, I, f32(0.3))):
@@ -1311,3 +1355,78 @@ def test_review_types_follow_the_rule():
     assert isinstance(mean_rotation([[1, 0, 0, 0], [0, 1, 0, 0]]), np.ndarray)  # plain arrays in, array out
     y = sympy.Symbol("y", real=True)
     assert rotation_between([y, 0, 0], [0, 1, 0]).is_symbolic  # never opposite: no undecidable branch
+
+
+# ================================================================ tolerances follow the float type
+def test_default_tolerances_follow_the_precision():
+    """Every float32 unit quaternion is unit under float32's tolerance (1989 of 10 000 were not, at 1e-12)."""
+    q32 = Quaternion.from_array(random_rotations(10000, seed=1).as_array().astype(np.float32))
+    assert np.all(q32.is_unit())
+    q64 = random_rotations(10000, seed=1)
+    assert np.all(q64.is_unit())
+    assert not np.any((q64 * (1 + 1e-13)).is_unit())  # float64's tolerance is a few roundings, not 1e-12
+    assert np.all((q32 * np.float32(1 + 1e-6)).is_unit()) and not np.any((q32 * np.float32(1 + 1e-5)).is_unit())
+    assert quatbook.kinds.roundings(np.float64) == 16 * EPS and quatbook.kinds.half_the_digits(np.float32) == np.sqrt(
+        np.finfo(np.float32).eps)
+    assert isclose(q32[0], q32[0] * np.float32(1 + 1e-4)) and not isclose(q64[0], q64[0] * (1 + 1e-7))
+
+
+# ================================================================ log and powers near ±1, against 50 digits
+def _log_50_digits(q):
+    with mpmath.workdps(50):
+        s, x, y, z = (mpmath.mpf(float(c)) for c in q)
+        norm, length = mpmath.sqrt(s * s + x * x + y * y + z * z), mpmath.sqrt(x * x + y * y + z * z)
+        alpha = mpmath.atan2(length, s)
+        return [mpmath.log(norm)] + [alpha * c / length for c in (x, y, z)]
+
+
+def _power_50_digits(q, t):
+    with mpmath.workdps(50):
+        log_q = _log_50_digits(q)
+        t = mpmath.mpf(float(t))
+        angle = t * mpmath.sqrt(sum(c * c for c in log_q[1:]))
+        scale = mpmath.exp(t * log_q[0])
+        return [scale * mpmath.cos(angle)] + [scale * mpmath.sin(angle) * t * c / angle for c in log_q[1:]]
+
+
+def _normwise(got, reference):
+    with mpmath.workdps(50):
+        difference = mpmath.sqrt(sum((mpmath.mpf(float(g)) - r) ** 2 for g, r in zip(got, reference)))
+        return float(difference / mpmath.sqrt(sum(r * r for r in reference)))
+
+
+def _near(side, seed=0):
+    """Unit quaternions within 1e-3 … 1e-15 of +1 or −1, and the review's point near +1."""
+    rng = np.random.default_rng(seed)
+    points = []
+    for scale in (1e-3, 1e-6, 1e-9, 1e-12, 1e-15):
+        for _ in range(6):
+            v = rng.normal(size=3) * scale
+            q = np.array([side * np.sqrt(1 - v @ v), *v])
+            points.append(q / np.linalg.norm(q))
+    if side > 0:
+        points.append(np.array([1.0, 1.149e-9, -9.772e-9, -9.29e-10]))  # log's scalar part was 0.0, not 4.88e-17
+    return np.array(points)
+
+
+@pytest.mark.parametrize("side", [1, -1], ids=["near +1", "near −1"])
+@pytest.mark.parametrize("form", ["single", "batch"])
+def test_log_near_plus_and_minus_one_is_within_four_eps(side, form):
+    points = _near(side)
+    logs = [Quaternion(*q).log().components for q in points] if form == "single" else \
+        list(Quaternion.from_array(points).log().as_array())
+    worst = max(_normwise(got, _log_50_digits(q)) for got, q in zip(logs, points))
+    assert worst <= 4 * EPS, f"{worst / EPS:.2f} eps"
+
+
+@pytest.mark.parametrize("side", [1, -1], ids=["near +1", "near −1"])
+@pytest.mark.parametrize("form", ["single", "batch"])
+@pytest.mark.parametrize("t", [0.5, 1 / 3, -0.7, 1.0, 2.0])
+def test_powers_near_plus_and_minus_one_are_within_four_eps(side, form, t):
+    """q^t = exp(t log q): within 4 eps normwise for |t| ≤ 2 (beyond, the rounding of the angle tα itself
+    grows like |t| eps, in any implementation)."""
+    points = _near(side, seed=1)
+    powers = [(Quaternion(*q) ** t).components for q in points] if form == "single" else \
+        list((Quaternion.from_array(points) ** t).as_array())
+    worst = max(_normwise(got, _power_50_digits(q, t)) for got, q in zip(powers, points))
+    assert worst <= 4 * EPS, f"{worst / EPS:.2f} eps"

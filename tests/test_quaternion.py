@@ -213,3 +213,17 @@ def test_log_exp_with_a_vector_part_whose_squares_are_denormal(s):
     q = Quaternion(s, 1.6e-158, 0, 0)
     assert allclose(q**1, q, rtol=CHAIN, atol=UNIT)  # the tiny x comes back as rounding: sin(fl(π)) ≠ 0
     assert allclose(q.log().exp(), q, rtol=CHAIN, atol=UNIT)
+
+
+def test_from_array_takes_a_quaternion_as_it_is():
+    q = Quaternion(1.0, 2, 3, 4)
+    assert Quaternion.from_array(q) is q
+
+
+def test_latex_of_an_exact_quaternion_puts_the_scalar_first():
+    theta = sympy.Symbol("theta", real=True)
+    q = Quaternion(sympy.cos(theta / 2), 0, 0, sympy.sin(theta / 2))
+    assert q._repr_latex_() == r"$\cos{\left(\frac{\theta}{2} \right)} + \sin{\left(\frac{\theta}{2} \right)}\,k$"
+    assert Quaternion(1, sympy.Symbol("a") - 1, 0, 0)._repr_latex_() == r"$1 + \left(a - 1\right)\,i$"
+    assert Quaternion(sympy.Integer(0), 0, 0, 0)._repr_latex_() == "$0$"
+    assert Quaternion(1.0, 0, 0, 0)._repr_latex_() is None  # numbers print as numbers

@@ -10,12 +10,16 @@ from conftest import SHAPES, random_unit, unit_quaternions, vectors
 from quatbook import (
     Quaternion,
     euler_to_matrix,
+    from_axis_angle,
     from_euler,
     from_matrix,
     is_gimbal_locked,
+    mean_rotation,
     rotate,
     rotate_by_sandwich,
+    rotation_angle,
     rotation_between,
+    rotation_distance,
     to_axis_angle,
     to_euler,
     to_matrix,
@@ -242,3 +246,17 @@ def test_wrong_shapes_and_non_rotations():
 def test_shapes_broadcast_vector_against_batch(shape):
     q = random_unit(shape, 11)
     assert q.rotate([1.0, 0, 0]).shape == shape + (3,)
+
+
+def test_mean_rotation_is_markleys_not_the_angles_least_squares():
+    """Turns about z by 0°, 0° and 180°: Markley's mean is 0° (it maximises Σ (q·qᵢ)²), while the turn that
+    minimises the sum of squared rotation angles is 60°, and of squared chordal distances about 53°."""
+    keys = [from_axis_angle([0, 0, 1], np.radians(a)) for a in (0, 0, 180)]
+    mean = mean_rotation(Quaternion.from_array(np.array([k.as_array() for k in keys])))
+    assert rotation_angle(mean, keys[0]) <= 1e-12
+    candidates = np.radians(np.linspace(0, 180, 18001))
+    turns = from_axis_angle([0, 0, 1], candidates)
+    squared_angles = sum(rotation_angle(turns, k) ** 2 for k in keys)
+    squared_chords = sum(rotation_distance(turns, k) ** 2 for k in keys)
+    assert abs(np.degrees(candidates[np.argmin(squared_angles)]) - 60) <= 0.01
+    assert abs(np.degrees(candidates[np.argmin(squared_chords)]) - 53.13) <= 0.01

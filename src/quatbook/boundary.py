@@ -60,7 +60,8 @@ class Value:
     def __setattr__(self, name, value):
         raise AttributeError(f"a {type(self).__name__} cannot be changed once built: make a new one instead.")
 
-    __delattr__ = __setattr__
+    def __delattr__(self, name):
+        raise AttributeError(f"a {type(self).__name__} cannot be changed once built: make a new one instead.")
 
     @classmethod
     def _trusted(cls, kind, components):
@@ -195,21 +196,27 @@ def option(name) -> Role:
     return _role(name, 0)
 
 
-def unchanged(f, results, k):
+def unchanged(f, results, k, columns):
     """The scaling of an argument whose size the result ignores (a direction: rotate, normalized, slerp …)."""
     return results
 
 
 def power(degree):
     """The scaling of an argument of which the result is homogeneous of ``degree``: r(2ᵏq) = 2^(degree·k) r(q)."""
-    def undo(f, results, k):
+    def undo(f, results, k, columns):
         return tuple(f.ldexp(r, -degree * k) for r in results)
     return undo
 
 
-def logarithm(f, results, k):
+def logarithm(f, results, k, columns):
     """The scaling of log q: log(2ᵏ q) = log q + [k ln 2, 0]."""
     return (results[0] - k * LN2,) + tuple(results[1:])
+
+
+def real_power(f, results, k, columns):
+    """The scaling of q^t (the exponent t is the column after q's four): (2ᵏq)^t = 2^(kt) q^t."""
+    factor = f.exp(-k * columns[4] * LN2)
+    return tuple(r * factor for r in results)
 
 
 def _matrix_entries(value, name):
@@ -415,6 +422,15 @@ def read(roles, values):
         dtype = np.result_type(*(c for n, c in enumerate(columns) if n not in weak and isinstance(c, (np.ndarray, np.generic))))
         for n in weak:
             columns[n] = np.asarray(columns[n], dtype=dtype)[()]
+    shapes, position = [], 0
+    for role in roles:  # the batch shapes must broadcast: a clear error naming the two that do not
+        size = role.size or 1
+        if role.size:
+            parts = columns[position:position + size]
+            same = all(np.shape(c) == np.shape(parts[0]) for c in parts)
+            shapes += [(role.name, np.shape(parts[0]))] if same else list(zip(role.names(), map(np.shape, parts)))
+        position += size
+    kinds.batch_shape(shapes)
     return kind, columns
 
 
@@ -496,7 +512,7 @@ def _on_floats(guarded, columns):
     def corrected(f, *columns):
         results = guarded.formula(f, *columns)
         for scaling, k in corrections:
-            results = scaling(f, results, k)
+            results = scaling(f, results, k, columns)
         return results
 
     return FLOAT.evaluate(corrected, columns, guarded.what)
@@ -537,7 +553,7 @@ def _careful(formula, checks, refuse=None):
                 raise ElementError(refuse[1], first)
         results = formula(f, *columns)
         for scaling, k in corrections:
-            results = scaling(f, results, k)
+            results = scaling(f, results, k, columns)
         return results
 
     return run

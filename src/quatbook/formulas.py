@@ -231,6 +231,24 @@ def logarithm(f, s, x, y, z):
     return log_norm, f.where(f.is_zero(length), alpha, ux * alpha), uy * alpha, uz * alpha
 
 
+def power(f, s, x, y, z, t):
+    """The real power q^t = exp(t log q) (eq. 91).
+
+    With log q = [ln|q|, α v̂] (eq. 93), t log q = [t ln|q|, tα v̂], whose exponential (eq. 92) is
+    e^(t ln|q|) [cos tα, sin tα v̂]. Keeping the angle tα whole (rather than forming the vector
+    tα v̂ and measuring its length again) loses no digits, even where tα is large (q near −1).
+    """
+    ux, uy, uz, length = unit_vector(f, x, y, z)
+    v2 = length * length
+    log_norm = f.log_near_one(s * s + v2, (s - 1) * (s + 1) + v2) / 2
+    alpha = f.angle(s, length, f.sqrt(s * s + v2))
+    # where v = 0 there is no v̂: a negative real has α = π, turned about i (as log does)
+    ux = f.where(f.is_zero(length), 0 * ux + 1, ux)
+    scale = f.exp(t * log_norm)
+    turned = scale * f.sin(t * alpha)
+    return scale * f.cos(t * alpha), turned * ux, turned * uy, turned * uz
+
+
 # ================================================================ rotations (§6)
 def axis_angle_quaternion(f, x, y, z, angle):
     """The rotation quaternion q = [cos θ/2, sin θ/2 v̂] (eq. 88), for the axis v = (x, y, z), v̂ = v/|v|."""

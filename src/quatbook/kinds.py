@@ -211,6 +211,11 @@ class Float:
     def all_zero(values) -> bool:
         return all(v == 0 for v in values)
 
+    @staticmethod
+    def zero_where(values):
+        """True where every value is 0 (a bool for one value)."""
+        return not any(values)
+
 
 class Array:
     """Numbers in numpy arrays (float64 or float32): batches, and float32 single values."""
@@ -368,6 +373,12 @@ class Array:
     @staticmethod
     def all_zero(values) -> bool:
         return all(bool(np.all(v == 0)) for v in values)
+
+    @staticmethod
+    def zero_where(values):
+        """True where every value is 0, element by element (a bool for one value)."""
+        zero = functools.reduce(np.logical_and, [v == 0 for v in values])
+        return bool(zero) if np.ndim(zero) == 0 else zero
 
     @staticmethod
     def frozen(components) -> tuple:
@@ -563,6 +574,12 @@ class Exact:
     def all_zero(values) -> bool:
         """True when every value simplifies to 0."""
         return all(bool(np.all(Exact.within(v, 0))) for v in values)
+
+    @staticmethod
+    def zero_where(values):
+        """True where every value is provably 0, element by element."""
+        zero = functools.reduce(np.logical_and, [Exact.is_zero(v) for v in values])
+        return bool(zero) if np.ndim(zero) == 0 else zero
 
     @staticmethod
     def frozen(components) -> tuple:
@@ -801,6 +818,21 @@ def arguments(*named, dtype=None, copy=False):
     if dtype == np.float64 and all(a.ndim == 0 for a in values):
         return FLOAT, [float(a) for a in values]
     return ARRAY, values
+
+
+def batch_shape(named_shapes) -> tuple:
+    """The shape that the batch shapes ``[(name, shape), …]`` broadcast to, or a ValueError naming the two that do not."""
+    try:
+        return np.broadcast_shapes(*(shape for _, shape in named_shapes))
+    except ValueError:
+        for n, (first, a) in enumerate(named_shapes):
+            for second, b in named_shapes[n + 1:]:
+                try:
+                    np.broadcast_shapes(a, b)
+                except ValueError:
+                    raise ValueError(f"{first} (batch shape {a}) and {second} (batch shape {b}) do not broadcast "
+                                     "against each other, as numpy arrays would have to.") from None
+        raise
 
 
 def whole_number(value, what: str) -> int:

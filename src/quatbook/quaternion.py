@@ -23,7 +23,7 @@ import sympy
 
 from . import formulas, kinds
 from .boundary import (MATRIX, SCALAR, VECTOR, Value, direction, euler_axes, guard, logarithm, matrix, nearest_rotation,
-                       option, power, quaternion, scalar, unchanged, vector)
+                       option, power, quaternion, real_power, scalar, unchanged, vector)
 
 _NAMES = ("the scalar part s", "the component x", "the component y", "the component z")
 
@@ -79,6 +79,7 @@ class Quaternion(Value):
             self._c
         except AttributeError:
             kind, components = kinds.arguments(*zip((s, x, y, z), _NAMES), copy=True)
+            kinds.batch_shape(list(zip(_NAMES, map(np.shape, components))))
             object.__setattr__(self, "_kind", kind)
             object.__setattr__(self, "_c", kind.frozen(components))
         else:
@@ -298,14 +299,14 @@ class Quaternion(Value):
             raise TypeError("a quaternion can only be raised to a real power t.")
         t_kind, (t_value,) = kinds.arguments((t, "the exponent t"))
         base = self * sympy.Integer(1) if t_kind.exact else self  # an exact power of a whole-number q is exact
-        zero = base._kind.is_zero(base.norm())
+        zero = base._kind.zero_where(base._c)
         if not np.any(zero):
-            return (t_value * base.log()).exp()
+            return _POWER(base, t_value)
         positive = base._kind.decide(t_value > 0, "0 ** t is defined only for t > 0")
         if not np.all(np.logical_or(positive, np.logical_not(zero))):
             raise ValueError("0 ** t is undefined for t ≤ 0: 0⁰ and negative powers of the zero quaternion do not exist.")
         nonzero = base + zero  # any non-zero value will do where q = 0: 1 there
-        return (t_value * nonzero.log()).exp() * np.logical_not(zero)
+        return _POWER(nonzero, t_value) * np.logical_not(zero)
 
     def __eq__(self, other):
         """Exact equality of all components (use :meth:`isclose` for floats)."""
@@ -473,6 +474,8 @@ _EXP = guard(formulas.exponential, quaternion("the quaternion"), returns=Quatern
 _LOG = guard(formulas.logarithm, quaternion("the quaternion", scaling=logarithm,
                                             zero="the logarithm of the zero quaternion is undefined"),
              returns=Quaternion, what="log q")
+_POWER = guard(formulas.power, quaternion("the quaternion", scaling=real_power), scalar("the exponent t"),
+               returns=Quaternion, what="q ** t")
 _DISTANCES = guard(formulas.distances, quaternion("q1"), quaternion("q2"), returns=(SCALAR, SCALAR), what="|q₁ ∓ q₂|")
 _FROM_SCALAR_VECTOR = guard(formulas.quaternion_sum, scalar("the scalar part s"), option("0"), option("0"),
                             option("0"), option("0"), vector("the vector part"), returns=Quaternion, what="[s, v]")
