@@ -3,16 +3,16 @@
 Run:   python3 benchmarks/slider_response.py            (all sliders, 25 positions per control)
        python3 benchmarks/slider_response.py --profile  (also profile the slowest slider)
 
-The sliders are the :class:`quatbook.interactive.LiveSlider` objects in the
+The sliders are the :class:`quatbook.plots.interactive.LiveSlider` objects in the
 ``SLIDERS`` dicts of the ``quatbook.plots.*`` modules; this script imports every
 module of ``quatbook.plots`` and finds them all. One move does what
-:func:`quatbook.interactive.live_widget` does when a slider's value changes:
+:func:`quatbook.plots.interactive.live_widget` does when a slider's value changes:
 
 1. ``slider.draw(fig, **values)`` on the same figure as the move before — the core's
    maths and the matplotlib drawing. live_widget does not clear the figure: each draw
    function builds its axes on the first call and afterwards only redraws what moves
-   (``quatbook.interactive.reuse_figure``);
-2. render the figure to PNG with ``quatbook.interactive.render_png`` (one plain
+   (``quatbook.plots.interactive.reuse_figure``);
+2. render the figure to PNG with ``quatbook.plots.interactive.render_png`` (one plain
    ``savefig``), the bytes that live_widget puts in its ``ipywidgets.Image``.
 
 For comparison the script also times step 3 done the way ``display(fig)`` does it
@@ -57,10 +57,10 @@ from _machine import header  # noqa: E402
 
 import quatbook.plots  # noqa: E402
 from IPython.core.pylabtools import print_figure  # noqa: E402
-from quatbook.interactive import LiveSlider  # noqa: E402
+from quatbook.plots.interactive import LiveSlider  # noqa: E402
 
 try:
-    from quatbook.interactive import render_png  # noqa: E402
+    from quatbook.plots.interactive import render_png  # noqa: E402
 except ImportError:  # an older quatbook: live_widget displayed the figure inline
     render_png = None
 

@@ -159,13 +159,13 @@ def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
     """Pages with figures share one plotly.js bundle per kind, made for their trace types; none is inlined."""
     import re
 
-    from quatbook.explorable import BUNDLES
+    from quatbook.plots.explorable import BUNDLES
 
     html = Path(book_build.html)
     chosen = {}
     for page in PAGES:
         text = (html / page_url_path(page)).read_text(encoding="utf-8")
-        assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.interactive.show"
+        assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.plots.interactive.show"
         if "Plotly.newPlot" not in text:
             continue
         url = re.search(r'window.quatbookPlotlyJs = "([^"]+)"', text)
@@ -372,7 +372,7 @@ _FIGURE_CSS = "<style>img { max-width: 100%; height: auto; }</style>"
 @pytest.fixture(scope="module")
 def broken_site(tmp_path_factory):
     """Small pages, each broken in one way (and two that work), served like the book."""
-    from quatbook.interactive import show, slider_figure
+    from quatbook.plots.interactive import show, slider_figure
 
     root = tmp_path_factory.mktemp("broken-site")
     shutil.copy(PLOTLY_JS, root / "plotly.min.js")
@@ -694,7 +694,7 @@ def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, 
 
 # ------------------------------------------------------- show(fig) for both readers
 def _turning_figure():
-    from quatbook.interactive import slider_figure
+    from quatbook.plots.interactive import slider_figure
 
     return slider_figure(
         lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
@@ -708,8 +708,8 @@ def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
 
     import plotly.io as pio
 
-    from quatbook import explorable
-    from quatbook.interactive import FIGURE_FORMAT, show
+    from quatbook.plots import explorable
+    from quatbook.plots.interactive import FIGURE_FORMAT, show
 
     figure = _turning_figure()
     bundle = show(figure)._repr_mimebundle_()
@@ -726,7 +726,7 @@ def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
 
 
 def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():
-    from quatbook.interactive import PLOTLY_JSON_LIMIT, show
+    from quatbook.plots.interactive import PLOTLY_JSON_LIMIT, show
     from quatbook.plots.rotation import half_angle_figure
 
     figure = half_angle_figure()
@@ -736,7 +736,7 @@ def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_sma
 
 
 def test_show_rejects_what_is_not_a_plotly_figure():
-    from quatbook.interactive import show
+    from quatbook.plots.interactive import show
 
     with pytest.raises(ValueError, match="plotly Figure"):
         show({"data": []})
@@ -747,7 +747,7 @@ def test_the_half_angle_figure_draws_the_cores_numbers_at_each_step(site, offlin
     """Move the chapter 5 slider to several steps; the drawn data equal the core's to within 16-bit storage."""
     import json
 
-    from quatbook.explorable import explorable_spec, quantisation_error
+    from quatbook.plots.explorable import explorable_spec, quantisation_error
     from quatbook.plots.rotation import half_angle_figure
 
     figure = half_angle_figure()

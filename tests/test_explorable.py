@@ -1,4 +1,4 @@
-"""quatbook.explorable: the HTML book's figures, their compact step data, readouts and controls.
+"""quatbook.plots.explorable: the HTML book's figures, their compact step data, readouts and controls.
 
 What a reader sees in the browser (keyboard, dark mode, phone) is tested in test_browser.py; here
 the data the page's script receives is checked against what the core computed.
@@ -11,9 +11,9 @@ import numpy as np
 import plotly.graph_objects as go
 import pytest
 
-from quatbook import explorable
-from quatbook.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
-from quatbook.interactive import show, slider_figure
+from quatbook.plots import explorable
+from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
+from quatbook.plots.interactive import show, slider_figure
 from quatbook.plots import algebra, interpolation, plane, rotation
 
 

@@ -13,7 +13,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "book" / "_ext"))
 
 import figure_posters  # noqa: E402
-from quatbook.explorable import pack_spec  # noqa: E402
+from quatbook.plots.explorable import pack_spec  # noqa: E402
 
 
 def _figure(figure_id: str, data: dict) -> str:

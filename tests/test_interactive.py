@@ -5,7 +5,7 @@ import plotly.graph_objects as go
 import pytest
 
 from quatbook import Quaternion
-from quatbook.interactive import LiveSlider, quaternion_readout, slider_figure
+from quatbook.plots.interactive import LiveSlider, quaternion_readout, slider_figure
 
 
 def test_readout_shows_components_without_negative_zero():

@@ -47,7 +47,7 @@ def _save_a_run_notebook(path: Path) -> None:
     box (a reference to a widget model, which is gone once the kernel stops). Running a kernel
     here, just before JupyterLab starts, would leave JupyterLab's own kernel unable to run cells.
     """
-    from quatbook.interactive import RerunNote, live_widget
+    from quatbook.plots.interactive import RerunNote, live_widget
     from quatbook.plots.rotation import SLIDERS
 
     box = live_widget(SLIDERS["axis-angle"], figsize=(6, 5))
@@ -57,7 +57,7 @@ def _save_a_run_notebook(path: Path) -> None:
         nbformat.v4.new_output("execute_result", data=box._repr_mimebundle_(), execution_count=2),
     ])
     notebook = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_code_cell("from quatbook.interactive import live_widget\nfrom quatbook.plots.rotation import SLIDERS",
+        nbformat.v4.new_code_cell("from quatbook.plots.interactive import live_widget\nfrom quatbook.plots.rotation import SLIDERS",
                                   execution_count=1),
         cell,
     ])
@@ -137,7 +137,7 @@ def _in_lab(jupyterlab: str, work, failure_picture: str) -> None:
 
 
 def _open_saved_notebook(page) -> None:
-    from quatbook.interactive import RERUN_NOTE
+    from quatbook.plots.interactive import RERUN_NOTE
 
     saved = page.locator(".jp-DirListing-item", has_text=SAVED).first
     saved.wait_for(timeout=60_000)

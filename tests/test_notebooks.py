@@ -232,7 +232,7 @@ def test_live_slider_redraws_with_inline_matplotlib_and_no_ipympl(tmp_path):
     code = """
 %matplotlib inline
 import sys, matplotlib
-from quatbook.interactive import live_widget
+from quatbook.plots.interactive import live_widget
 from quatbook.plots import plane, rotation, interpolation, algebra, euler, hypersphere
 images = []
 for module in (plane, rotation, interpolation, algebra, euler, hypersphere):
@@ -424,7 +424,7 @@ def test_the_wheel_is_built_from_the_books_sources_into_the_site(tmp_path):
     wheels = list((tmp_path / "html" / "python").iterdir())
     assert [w.name for w in wheels] == [notebooks.wheel_name(notebooks.book_version(REPO))]
     names = zipfile.ZipFile(wheels[0]).namelist()
-    assert "quatbook/quaternion.py" in names and "quatbook/explorable.js" in names
+    assert "quatbook/quaternion.py" in names and "quatbook/plots/explorable.js" in names
     assert not [n for n in names if "notebook" in n or "__pycache__" in n]
     built = wheels[0].stat().st_mtime_ns
     extension.publish_wheel(app, None)

@@ -139,7 +139,7 @@ def test_kernel_free_figures(name):
 def check_kernel_free_figure(name, build, n_steps, first, last):
     """The figure has n_steps steps from ``first`` to ``last``, none coarser than 1° (or 0.01), all finite,
     and adds less than FIGURE_HTML_BYTES to its page."""
-    from quatbook.interactive import show
+    from quatbook.plots.interactive import show
 
     figure = build()
     steps = steps_of(figure)
@@ -156,7 +156,7 @@ def check_kernel_free_figure(name, build, n_steps, first, last):
 
 def shown_text(figure_html: str) -> str:
     """A figure's HTML without its packed step data (base64, in which "NaN" may occur by chance; the data
-    themselves cannot hold NaN: quatbook.explorable.pack_spec refuses it)."""
+    themselves cannot hold NaN: quatbook.plots.explorable.pack_spec refuses it)."""
     return re.sub(r'<script type="text/plain" class="quatbook-spec"[^>]*>[^<]*</script>', "", figure_html)
 
 

@@ -1,6 +1,6 @@
 """Sphinx extension: a poster picture of every explorable figure, as it first appears.
 
-An explorable figure (:mod:`quatbook.explorable`) is drawn by plotly.js, which the page fetches
+An explorable figure (:mod:`quatbook.plots.explorable`) is drawn by plotly.js, which the page fetches
 and runs when the figure nears the screen. Until then its reserved box shows the poster: a
 picture of the very figure at its first step, in the reader's light or dark mode, laid out for a
 desktop or for a phone. A printed
@@ -33,13 +33,13 @@ CHROMIUM = "/usr/bin/chromium"
 POSTERS = "_images/posters"
 MODES = ("light", "dark")
 #: The screens a figure is photographed on: the book's desktop width, where it has its wide
-#: layout, and a phone's, where paired scenes stack (quatbook.explorable.NARROW_PX).
+#: layout, and a phone's, where paired scenes stack (quatbook.plots.explorable.NARROW_PX).
 SCREENS = {"wide": {"width": 1280, "height": 900}, "narrow": {"width": 390, "height": 844}}
 POSTERS_OF_A_FIGURE = [(screen, mode) for screen in SCREENS for mode in MODES]
 WEBP_QUALITY = 80
 DRAW_TIMEOUT_MS = 60_000
 
-#: A figure of quatbook.explorable, from its box to its end: its id, and its whole HTML (data included).
+#: A figure of quatbook.plots.explorable, from its box to its end: its id, and its whole HTML (data included).
 _FIGURE = re.compile(r'<figure class="quatbook-explorable" id="(?P<id>[^"]+)-box">.*?</figure>', re.S)
 _PLOT_DIV = '<div id="{id}" class="quatbook-plotly"'
 

@@ -10,7 +10,7 @@ off. This extension does the rest:
   figures, from ``book/_static/vendor/plotly`` (basic 1.2 MB for 2D pages, gl3d 1.75 MB for 3D
   ones; see its SOURCE.txt), or the full plotly.js of the installed ``plotly`` package (4.8 MB,
   copied to ``_static/vendor/plotly/plotly.min.js``) for a type neither has. The figures of
-  :func:`quatbook.interactive.show` load it and draw when they near the screen, so pages show
+  :func:`quatbook.plots.interactive.show` load it and draw when they near the screen, so pages show
   their text and maths first;
 * it drops duplicated inline scripts (sphinx-thebe adds its one twice, a page error)
   and the unused ipywidgets state that MyST-NB embeds;
@@ -32,10 +32,10 @@ from sphinx.util import logging
 logger = logging.getLogger(__name__)
 
 PLOTLY_JS = "vendor/plotly/plotly.min.js"
-#: The partial bundles in book/_static/vendor/plotly, by the name quatbook.explorable.bundle_for gives.
+#: The partial bundles in book/_static/vendor/plotly, by the name quatbook.plots.explorable.bundle_for gives.
 PLOTLY_BUNDLES = {"basic": "vendor/plotly/plotly-basic.min.js", "gl3d": "vendor/plotly/plotly-gl3d.min.js",
                   "full": PLOTLY_JS}
-#: The trace types a figure of quatbook.interactive.show draws, in its HTML.
+#: The trace types a figure of quatbook.plots.interactive.show draws, in its HTML.
 _FIGURE_TRACES = re.compile(r'data-quatbook-traces="([a-z0-9,]*)"')
 #: A reference to another machine inside an HTML attribute that makes the browser fetch it.
 _REMOTE_FETCH = re.compile(r"""<(?:script|img|link|iframe|source|audio|video)\b[^>]*?\b(?:src|href)\s*=\s*["']?(?:https?:)?//""", re.I)
@@ -87,7 +87,7 @@ def _check_bundle_version(app: Sphinx) -> None:
 
 def page_bundle(body: str) -> str:
     """The plotly.js bundle a page needs: the smallest that draws every trace type of its figures."""
-    from quatbook.explorable import bundle_for
+    from quatbook.plots.explorable import bundle_for
 
     types = {t for match in _FIGURE_TRACES.finditer(body) for t in match.group(1).split(",") if t}
     return bundle_for(types) if types else "full"
@@ -121,19 +121,19 @@ def _tidy_scripts(context: dict) -> None:
 
 
 def _warn_stale_figures(body: str, pagename: str) -> None:
-    """Figures from an older quatbook.interactive (kept by the execution cache) would not draw."""
-    from quatbook.interactive import FIGURE_FORMAT
+    """Figures from an older quatbook.plots.interactive (kept by the execution cache) would not draw."""
+    from quatbook.plots.interactive import FIGURE_FORMAT
 
     if "* plotly.js v" in body:
         logger.warning(
-            "page inlines plotly.js (several MB): display plotly figures with quatbook.interactive.show(fig).",
+            "page inlines plotly.js (several MB): display plotly figures with quatbook.plots.interactive.show(fig).",
             location=pagename, type="offline", subtype="inline-plotly",
         )
     current = f'data-quatbook-figure="{FIGURE_FORMAT}"'
     drawn = body.count("Plotly.newPlot(")
     if drawn > body.count(current):
         logger.warning(
-            f"{drawn - body.count(current)} plotly figure(s) not made by the current quatbook.interactive.show "
+            f"{drawn - body.count(current)} plotly figure(s) not made by the current quatbook.plots.interactive.show "
             "(stale outputs in the execution cache? delete _build/.jupyter_cache, or `jupyter-book clean --all .`; "
             "a bare plotly figure? end the cell with show(fig)).",
             location=pagename, type="offline", subtype="stale-figure",

@@ -17,7 +17,7 @@ import plotly.graph_objects as go
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from ..interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
+from .interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from ..quaternion import ONE, I, J, K, Quaternion
 from .style import SMALLEST_PT, WIDTH
 
@@ -191,7 +191,7 @@ def draw_product_order(fig: Figure, alpha: float = 60.0, beta: float = 45.0, gam
     """Bars of the four components of pq next to those of qp (angles in degrees; see :func:`product_order_state`).
 
     The axes and bars are built on the first call; later calls on the same figure set the
-    bar heights and the texts (:func:`quatbook.interactive.reuse_figure`).
+    bar heights and the texts (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     state = product_order_state(alpha, beta, gamma)
     bars = reuse_figure(fig, "product-order", _build_product_order)
@@ -239,7 +239,7 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
                                  marker_color=BLUE, visible=visible, showlegend=n == 0, legendgroup="pq"))
             traces.append(go.Bar(x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
                                  marker_color=ORANGE, visible=visible, showlegend=n == 0, legendgroup="qp"))
-            # The readout: shown as text under the figure in the HTML book (quatbook.explorable).
+            # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
             traces.append(go.Scatter(x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
                                      textposition="bottom right", textfont={"family": "monospace", "size": 12},
                                      visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, reuse_figure, slider_figure
+from .interactive import LiveSlider, reuse_figure, slider_figure
 from ..euler import from_euler, is_gimbal_locked, to_euler
 from ..rotation import from_axis_angle
 from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
@@ -91,7 +91,7 @@ def draw_gimbal(fig, yaw: float = 30.0, pitch: float = 40.0, roll: float = 20.0)
     """Draw the object, the three rotation axes and their circles for yaw, pitch, roll in degrees.
 
     The scene is built on the first call; later calls on the same figure move the circles
-    and axes, redraw the object and rewrite the title (:func:`quatbook.interactive.reuse_figure`).
+    and axes, redraw the object and rewrite the title (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     data = gimbal_axes(yaw, pitch, roll)
     state = reuse_figure(fig, "gimbal", _build_gimbal)

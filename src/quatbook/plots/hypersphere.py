@@ -27,7 +27,7 @@ import numpy as np
 import plotly.graph_objects as go
 
 from ..hypersphere import rotations_taking, stereographic_projection
-from ..interactive import LiveSlider, reuse_figure, slider_figure
+from .interactive import LiveSlider, reuse_figure, slider_figure
 from ..interpolation import slerp, slerp_path, squad_path
 from ..rotation import from_axis_angle
 from .interpolation import SLERP_Q1, SLERP_Q2, squad_keys
@@ -107,7 +107,7 @@ def _point3d(point, colour, scene="scene", size=6, text=""):
 
 
 def _readout_trace(text: str) -> go.Scatter:
-    """A readout line, shown as text under the figure in the HTML book (quatbook.explorable)."""
+    """A readout line, shown as text under the figure in the HTML book (quatbook.plots.explorable)."""
     return go.Scatter(x=[0.0], y=[0.0], mode="text", text=[text], textfont={"family": "monospace", "size": 13},
                       xaxis="x", yaxis="y", showlegend=False, hoverinfo="skip", meta="readout")
 
@@ -118,7 +118,7 @@ def _context_traces(scene: str) -> list:
 
 
 def _scene_layout(*limits: float) -> dict:
-    """One 3D scene, or two side by side (stacked on a phone by quatbook.explorable), with these axis limits;
+    """One 3D scene, or two side by side (stacked on a phone by quatbook.plots.explorable), with these axis limits;
     the 2D axes, which only carry the readouts, are hidden."""
     width = 1 / len(limits)
     scenes = {("scene" if n == 0 else f"scene{n + 1}"): _scene([n * width, (n + 1) * width], limit=limit,
@@ -128,7 +128,7 @@ def _scene_layout(*limits: float) -> dict:
 
 
 def _explorable(traces, values, label, prefix: str, active: int, limits: tuple) -> go.Figure:
-    """:func:`~quatbook.interactive.slider_figure` with this chapter's layout and narrow margins."""
+    """:func:`~quatbook.plots.interactive.slider_figure` with this chapter's layout and narrow margins."""
     figure = slider_figure(traces, values, label=label, prefix=prefix, active=active, layout=_scene_layout(*limits))
     figure.update_layout(margin={"l": 10, "r": 10, "t": 10, "b": 10})
     return figure

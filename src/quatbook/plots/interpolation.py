@@ -19,7 +19,7 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, reuse_figure, slider_figure
+from .interactive import LiveSlider, reuse_figure, slider_figure
 from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
@@ -95,7 +95,7 @@ def draw_slerp(fig, t: float = 0.5):
     """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t.
 
     The scenes are built on the first call; later calls on the same figure redraw the
-    object, its nose and the texts (:func:`quatbook.interactive.reuse_figure`).
+    object, its nose and the texts (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     data = slerp_ways(t)
     axes = reuse_figure(fig, "slerp", _build_slerp)["axes"]
@@ -266,7 +266,7 @@ def draw_squad(fig, u: float = 1.5):
 
     The scenes and the speed plot are built on the first call; later calls on the same
     figure redraw the objects, move the u line and rewrite the texts
-    (:func:`quatbook.interactive.reuse_figure`).
+    (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     keys = squad_comparison(samples=161)["keys"]
     state = reuse_figure(fig, "squad", _build_squad)

@@ -18,7 +18,7 @@ import plotly.graph_objects as go
 from matplotlib.figure import Figure
 
 from .. import complex_plane as cp
-from ..interactive import LiveSlider, reuse_figure, slider_figure
+from .interactive import LiveSlider, reuse_figure, slider_figure
 from .style import SMALLEST_PT, WIDTH
 
 #: Colours used consistently in Part I.
@@ -277,7 +277,7 @@ def draw_rotor(fig: Figure, theta: float = 30.0) -> None:
     """Draw the rotor q = cos θ + i sin θ turning p = 2 + i and a flag (θ in degrees, eq. 21–22).
 
     The axes and what does not move are built on the first call; later calls on the
-    same figure only redraw what θ changes (:func:`quatbook.interactive.reuse_figure`).
+    same figure only redraw what θ changes (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     state = rotor_state(theta)
     ax = reuse_figure(fig, "rotor", _build_rotor)["ax"]

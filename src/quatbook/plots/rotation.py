@@ -20,7 +20,7 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
+from .interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
 
@@ -29,7 +29,7 @@ ARTICLE_AXIS = np.array([np.sqrt(2) / 2, 0.0, np.sqrt(2) / 2])
 ARTICLE_P = np.array([2.0, 0.0, 0.0])
 
 def readout(q) -> str:
-    """The quaternion readout of :func:`quatbook.interactive.quaternion_readout`, without "−0.000"."""
+    """The quaternion readout of :func:`quatbook.plots.interactive.quaternion_readout`, without "−0.000"."""
     return quaternion_readout(Quaternion(*(np.round(np.asarray(c, dtype=float), 9) + 0.0 for c in q.components)))
 
 
@@ -153,7 +153,7 @@ def draw_half_angle(fig, theta: float = 45.0):
 
     ``theta`` is the angle α inside q, in degrees. The grey circle is where p goes under true rotations about v̂.
     The scenes are built on the first call; later calls on the same figure move the
-    vector parts and rewrite the texts (:func:`quatbook.interactive.reuse_figure`).
+    vector parts and rewrite the texts (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     data = half_angle_comparison(theta)
     state = reuse_figure(fig, "half-angle", _build_half_angle)
@@ -241,7 +241,7 @@ def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float
 
     An axis of length zero has no direction: the figure says so instead of failing.
     The scene is built on the first call; later calls on the same figure redraw the
-    object, the axis line and the title (:func:`quatbook.interactive.reuse_figure`).
+    object, the axis line and the title (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     ax = reuse_figure(fig, "axis-angle", _build_axis_angle)["axes"][0]
     axis = np.array([axis_x, axis_y, axis_z], dtype=float)
@@ -355,7 +355,7 @@ def axis_angle_figure(step_degrees: float = 1.0, axes: dict | None = None) -> go
             out += object_traces(q)
             out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
                                     line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
-            # The readout: shown as text under the figure in the HTML book (quatbook.explorable).
+            # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
             out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:<br>{readout(q)}"],
                                   textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y",
                                   showlegend=False, hoverinfo="skip", meta="readout"))

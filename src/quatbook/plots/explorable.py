@@ -1,6 +1,6 @@
 """The HTML book's kernel-free figures: a plotly drawing driven by ordinary HTML controls.
 
-:func:`quatbook.interactive.slider_figure` builds a plotly figure whose slider steps the core
+:func:`quatbook.plots.interactive.slider_figure` builds a plotly figure whose slider steps the core
 computed at build time. Plotly's own slider and buttons are drawn in SVG: a keyboard cannot reach
 them, a screen reader cannot name them, and on a phone their labels overlap. For the HTML book,
 :func:`explorable_html` turns such a figure into
@@ -290,7 +290,7 @@ def bundle_for(types: set[str]) -> str:
 
 def driver_js() -> str:
     """The script (``explorable.js``) that draws the figures and drives their controls."""
-    return resources.files("quatbook").joinpath("explorable.js").read_text(encoding="utf-8")
+    return resources.files(__package__).joinpath("explorable.js").read_text(encoding="utf-8")
 
 
 def _figure_label(spec: dict) -> str:

@@ -1,4 +1,4 @@
-// The HTML book's kernel-free figures (quatbook/explorable.py makes their HTML and data).
+// The HTML book's kernel-free figures (quatbook/plots/explorable.py makes their HTML and data).
 // Every number drawn was computed by the core at build time; this script only picks the
 // step the reader chose, restyles the plotly drawing with it, and writes the readouts.
 window.quatbookExplorable = window.quatbookExplorable || (function () {
@@ -26,7 +26,7 @@ window.quatbookExplorable = window.quatbookExplorable || (function () {
     }};
   }
 
-  // One moving array over all steps: 16-bit levels over [low, low + span] (quatbook/explorable.py,
+  // One moving array over all steps: 16-bit levels over [low, low + span] (quatbook/plots/explorable.py,
   // encode_stream). With one length for every step, the levels come point by point as second
   // differences along the point's track: two running sums give the levels back.
   function decode(stream, steps) {
