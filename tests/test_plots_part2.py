@@ -16,7 +16,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from quatbook import Quaternion, from_axis_angle, from_euler, slerp  # noqa: E402
-from quatbook.plots import euler, interpolation, rotation  # noqa: E402
+from quatbook.plots import euler, interpolation, rotation, scene  # noqa: E402
 
 ALL_SLIDERS = [(module.__name__.split(".")[-1], name, slider)
                for module in (rotation, interpolation, euler) for name, slider in module.SLIDERS.items()]
@@ -166,7 +166,7 @@ def test_axis_angle_steps_hold_the_cores_box_for_every_axis():
     step = steps_of(figure)[90]
     per_axis = len(figure.data) // len(rotation.PRESET_AXES)
     for a, axis in enumerate(rotation.PRESET_AXES.values()):
-        box, _fin = rotation.object_vertices(from_axis_angle(axis, np.radians(90.0)))
+        box, _fin = scene.object_vertices(from_axis_angle(axis, np.radians(90.0)))
         stored = np.array([step.args[0][key][a * per_axis] for key in ("x", "y", "z")]).T
         assert np.allclose(stored, box, atol=1e-5), axis
 
@@ -242,9 +242,9 @@ def test_ring_lies_around_its_axis():
 
 def test_object_traces_follow_the_quaternion():
     q = from_axis_angle([0, 0, 1], np.pi / 2)
-    box, fin = rotation.object_vertices(q)
-    assert np.allclose(box, Quaternion.from_array(q.as_array()).rotate(rotation._BOX))
-    mesh, outline = rotation.object_traces(q)
+    box, fin = scene.object_vertices(q)
+    assert np.allclose(box, Quaternion.from_array(q.as_array()).rotate(scene.object_vertices(Quaternion(1.0, 0, 0, 0))[0]))
+    mesh, outline = scene.object_traces(q)
     assert np.allclose(mesh.x, box[:, 0]) and len(mesh.i) == 12
     assert np.allclose(slerp(q, q, 0.5).as_array(), q.as_array())
 

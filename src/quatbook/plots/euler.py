@@ -20,7 +20,7 @@ import plotly.graph_objects as go
 from .interactive import LiveSlider, reuse_figure, slider_figure
 from ..euler import from_euler, is_gimbal_locked, to_euler
 from ..rotation import from_axis_angle
-from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
+from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 
 COLOURS = {"yaw": "#1f77b4", "pitch": "#2ca02c", "roll": "#d62728"}
 RADII = {"yaw": 1.7, "pitch": 1.5, "roll": 1.3}
@@ -78,7 +78,7 @@ def _status(data) -> str:
 def _build_gimbal(fig, state):
     """The scene of the gimbal slider with one circle and one dashed line per rotation axis (moved on each call)."""
     ax = fig.add_subplot(1, 1, 1, projection="3d")
-    _setup_axes3d(ax, "", limit=1.8, tick_labels=False)  # the rings and axes matter here, not the numbers
+    setup_axes3d(ax, "", limit=1.8, tick_labels=False)  # the rings and axes matter here, not the numbers
     state["rings"], state["lines"] = {}, {}
     for name in ("yaw", "pitch", "roll"):
         state["rings"][name] = ax.plot([0, 0], [0, 0], [0, 0], color=COLOURS[name], lw=2)[0]
@@ -139,7 +139,7 @@ def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 1.0) -> g
     figure = slider_figure(
         lambda pitch: _gimbal_traces(yaw, pitch, roll)[0], pitches, label=lambda p: f"{p:.0f}°", prefix="pitch = ",
         annotations_at=annotations, active=int(np.argmin(np.abs(pitches - 40.0))),
-        layout={"scene": _scene([0.0, 1.0], limit=1.9, domain_y=(0.0, 1.0)), "height": 520,
+        layout={"scene": scene_layout([0.0, 1.0], limit=1.9, domain_y=(0.0, 1.0)), "height": 520,
                 "legend": {"x": 1.0, "xanchor": "right", "y": 1.0}},
     )
     figure.update_layout(margin={"t": 10})
@@ -168,8 +168,8 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 1.0) -> go.Figure
 
     return slider_figure(
         traces, values, label=lambda a: f"{a:.0f}°", prefix="yaw = roll = ", annotations_at=annotations,
-        layout={"scene": _scene([0.0, 0.5], limit=1.9, domain_y=(0.0, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], limit=1.9, domain_y=(0.0, 1.0), ticks=False), "height": 440,
+        layout={"scene": scene_layout([0.0, 0.5], limit=1.9, domain_y=(0.0, 1.0), ticks=False),
+                "scene2": scene_layout([0.5, 1.0], limit=1.9, domain_y=(0.0, 1.0), ticks=False), "height": 440,
                 "showlegend": False},
     )
 

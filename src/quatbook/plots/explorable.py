@@ -33,8 +33,6 @@ from importlib import resources
 
 import numpy as np
 
-from .interactive import _numeric
-
 #: Keys of a trace that a slider step may change (the ones :func:`slider_figure` restyles).
 STEP_KEYS = ("x", "y", "z", "text", "u", "v", "w", "i", "j", "k")
 #: The largest stored integer: numbers are quantised to 0 … LEVELS over their stream's range.
@@ -51,6 +49,15 @@ BUNDLES = {
     "basic": {"scatter", "bar", "pie"},
     "gl3d": {"scatter", "scatter3d", "surface", "mesh3d", "isosurface", "volume", "cone", "streamtube"},
 }
+
+
+def is_numeric(value) -> bool:
+    """Whether plotly data (one trace's x, text, ...) reads as numbers; text labels do not."""
+    try:
+        np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return True
 
 
 def quantisation_error(low: float, high: float) -> float:
@@ -248,7 +255,7 @@ def explorable_spec(figure: dict) -> dict:
                 values = [step["args"][0][key][n] for step in steps]
                 if values[0] is None or all(v == values[0] for v in values[1:]):
                     continue  # the same at every step: stored once, in the trace itself
-                if _numeric(values[0]) and not isinstance(values[0], str):
+                if is_numeric(values[0]) and not isinstance(values[0], str):
                     streams.append({"trace": index[n], "key": key, **encode_stream(values)})
                 else:
                     texts.append({"trace": index[n], "key": key, "values": values})

@@ -31,7 +31,7 @@ from .interactive import LiveSlider, reuse_figure, slider_figure
 from ..interpolation import slerp, slerp_path, squad_path
 from ..rotation import from_axis_angle
 from .interpolation import SLERP_Q1, SLERP_Q2, squad_keys
-from .rotation import _scene, _setup_axes3d, draw_object, object_traces, readout
+from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 
 #: Projected points are drawn out to this distance from the origin; farther ones sit on its edge.
 SHOWN = 2.5
@@ -121,7 +121,7 @@ def _scene_layout(*limits: float) -> dict:
     """One 3D scene, or two side by side (stacked on a phone by quatbook.plots.explorable), with these axis limits;
     the 2D axes, which only carry the readouts, are hidden."""
     width = 1 / len(limits)
-    scenes = {("scene" if n == 0 else f"scene{n + 1}"): _scene([n * width, (n + 1) * width], limit=limit,
+    scenes = {("scene" if n == 0 else f"scene{n + 1}"): scene_layout([n * width, (n + 1) * width], limit=limit,
                                                               domain_y=(0.0, 1.0), ticks=False)
               for n, limit in enumerate(limits)}
     return {**scenes, "height": 460, "showlegend": False, "xaxis": {"visible": False}, "yaxis": {"visible": False}}
@@ -199,9 +199,9 @@ def _axis_track() -> np.ndarray:
 
 def _build_double_cover(fig, state):
     left = fig.add_subplot(1, 2, 1, projection="3d")
-    _setup_axes3d(left, "the object, turned by θ", limit=1.3, tick_labels=False)
+    setup_axes3d(left, "the object, turned by θ", limit=1.3, tick_labels=False)
     right = fig.add_subplot(1, 2, 2, projection="3d")
-    _setup_axes3d(right, "its q, projected from −1", limit=SHOWN, tick_labels=False)
+    setup_axes3d(right, "its q, projected from −1", limit=SHOWN, tick_labels=False)
     for circle in _unit_circles():
         right.plot(*circle.T, color="0.8", lw=1)
     right.plot(*_axis_track().T, color="0.5", lw=1, ls="--")
@@ -275,7 +275,7 @@ def _ends() -> dict:
 
 def _build_slerp_on_s3(fig, state):
     ax = fig.add_subplot(1, 1, 1, projection="3d")
-    _setup_axes3d(ax, "slerp from q₁ to q₂, in projection", limit=SHOWN, tick_labels=False)
+    setup_axes3d(ax, "slerp from q₁ to q₂, in projection", limit=SHOWN, tick_labels=False)
     ax.plot(*slerp_circle().T, color="0.7", lw=1)
     for name, colour in (("short", "tab:blue"), ("long", "tab:orange")):
         ax.plot(*_slerp_arcs()[name].T, color=colour, lw=2)
@@ -329,7 +329,7 @@ def _build_squad_on_s3(fig, state):
     data = squad_paths_on_s3()
     ax = fig.add_subplot(1, 1, 1, projection="3d")
     limit = max(1.0, 1.05 * float(np.abs(data["keys"]).max()))
-    _setup_axes3d(ax, "SQUAD (blue) and piecewise slerp (orange), projected", limit=limit, tick_labels=False)
+    setup_axes3d(ax, "SQUAD (blue) and piecewise slerp (orange), projected", limit=limit, tick_labels=False)
     ax.plot(*data["squad"].T, color="tab:blue", lw=2)
     ax.plot(*data["slerp"].T, color="tab:orange", lw=2)
     ax.scatter(*data["keys"].T, color="k", s=14)
@@ -397,12 +397,12 @@ def _fibre_text(beta: float, gamma: float) -> str:
 
 def _build_fibre(fig, state):
     left = fig.add_subplot(1, 2, 1, projection="3d")
-    _setup_axes3d(left, "z and w on the unit sphere", limit=1.2, tick_labels=False)
+    setup_axes3d(left, "z and w on the unit sphere", limit=1.2, tick_labels=False)
     for circle in _unit_circles():
         left.plot(*circle.T, color="0.8", lw=1)
     left.plot([0, 0], [0, 0], [0, 1], color="k", lw=2)
     right = fig.add_subplot(1, 2, 2, projection="3d")
-    _setup_axes3d(right, "every q with q z q* = w, projected", limit=SHOWN, tick_labels=False)
+    setup_axes3d(right, "every q with q z q* = w, projected", limit=SHOWN, tick_labels=False)
     for curve in context_fibres():
         right.plot(*curve.T, color="0.8", lw=1)
     fig.subplots_adjust(bottom=0.12, top=0.9, left=0.0, right=0.97, wspace=0.05)

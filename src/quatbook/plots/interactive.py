@@ -12,10 +12,13 @@ from __future__ import annotations
 
 import itertools
 import json
+from dataclasses import dataclass, field
 from typing import Callable, Iterable, Sequence
 
 import numpy as np
 import plotly.graph_objects as go
+
+from .explorable import explorable_html, is_numeric
 
 _figure_ids = itertools.count()
 
@@ -79,15 +82,7 @@ def _plain(value):
         return None
     if isinstance(value, str):
         return value  # one label for the whole trace, not a list of its characters
-    return np.round(np.asarray(value, dtype=float), 5).tolist() if _numeric(value) else list(value)
-
-
-def _numeric(value) -> bool:
-    try:
-        np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        return False
-    return True
+    return np.round(np.asarray(value, dtype=float), 5).tolist() if is_numeric(value) else list(value)
 
 
 class PlotlyHTML:
@@ -134,8 +129,6 @@ class PlotlyHTML:
     def _html(figure: dict) -> str:
         from plotly.offline import get_plotlyjs_version
 
-        from .explorable import explorable_html
-
         return explorable_html(
             figure,
             div_id=f"quatbook-figure-{next(_figure_ids)}",
@@ -175,9 +168,6 @@ def quaternion_readout(q, digits: int = 3) -> str:
 
 
 # --------------------------------------------------------------- live notebook sliders
-from dataclasses import dataclass, field  # noqa: E402
-
-
 @dataclass
 class LiveSlider:
     """A notebook slider: which figure it draws, and the controls that drive it.

@@ -23,7 +23,7 @@ from .interactive import LiveSlider, reuse_figure, slider_figure
 from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle
-from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
+from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 from .style import SMALLEST_PT, WIDTH
 
 #: The slerp example: q₂ is q₁ followed by 270° about a tilted axis, so q₁·q₂ = cos 135° < 0.
@@ -86,7 +86,7 @@ def _build_slerp(fig, state):
     """The two scenes of the slerp slider with the nose's whole trail (it does not depend on t)."""
     for n, (name, title) in enumerate(_SLERP_PANELS):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, title, limit=1.3, tick_labels=False)
+        setup_axes3d(ax, title, limit=1.3, tick_labels=False)
         ax.plot(*_slerp_trail(name == "short").T, color="0.5", lw=1)
     fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
 
@@ -142,8 +142,8 @@ def slerp_figure(steps: int = 101) -> go.Figure:
     figure = slider_figure(
         traces, np.linspace(0, 1, steps), label=lambda t: f"{t:.3f}".rstrip("0").rstrip(".") if t else "0", prefix="t = ",
         annotations_at=annotations, active=steps // 2,
-        layout={"scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.0, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.0, 1.0), ticks=False), "height": 420, "showlegend": False},
+        layout={"scene": scene_layout([0.0, 0.5], limit=1.1, domain_y=(0.0, 1.0), ticks=False),
+                "scene2": scene_layout([0.5, 1.0], limit=1.1, domain_y=(0.0, 1.0), ticks=False), "height": 420, "showlegend": False},
     )
     figure.update_layout(margin={"l": 10, "r": 10, "t": 10, "b": 10})
     return figure
@@ -247,7 +247,7 @@ def _build_squad(fig, state):
     key_tips = _trail(data["keys"])
     for n, name in enumerate(("squad", "slerp")):
         ax = fig.add_subplot(2, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2,
+        setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2,
                       tick_labels=False)
         ax.plot(*_trail(data[name]).T, color="tab:blue" if name == "squad" else "tab:orange", lw=1.5)
         ax.scatter(*key_tips.T, color="k", s=12)
@@ -320,8 +320,8 @@ def squad_figure(steps: int = 401) -> go.Figure:
         traces, np.linspace(0, len(keys) - 1, steps), label=lambda u: f"{u:.2f}", prefix="u = ",
         annotations_at=annotations, active=steps // 3,
         layout={
-            "scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
-            "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
+            "scene": scene_layout([0.0, 0.5], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
+            "scene2": scene_layout([0.5, 1.0], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
             "xaxis": {"domain": [0.08, 0.98], "anchor": "y", "title": {"text": "u (key i at u = i)"}},
             "yaxis": {"domain": [0.0, 0.28], "anchor": "x", "title": {"text": "|ω| (°/unit u)"}, "range": [0, max_speed * 1.05]},
             "height": 640, "legend": {"orientation": "h", "x": 0.0, "y": 0.31, "font": {"size": 10}},
