@@ -17,8 +17,9 @@ import plotly.graph_objects as go
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
+from quatbook import ONE, I, J, K, Quaternion
+
 from .interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
-from ..quaternion import ONE, I, J, K, Quaternion
 from .style import SMALLEST_PT, WIDTH
 
 BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"

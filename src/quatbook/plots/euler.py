@@ -17,9 +17,9 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
+from quatbook import from_axis_angle, from_euler, is_gimbal_locked, to_euler
+
 from .interactive import LiveSlider, reuse_figure, slider_figure
-from ..euler import from_euler, is_gimbal_locked, to_euler
-from ..rotation import from_axis_angle
 from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 
 COLOURS = {"yaw": "#1f77b4", "pitch": "#2ca02c", "roll": "#d62728"}

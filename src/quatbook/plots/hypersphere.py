@@ -26,12 +26,12 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..hypersphere import rotations_taking, stereographic_projection
+from quatbook import from_axis_angle, rotations_taking, slerp, slerp_path, squad_path, stereographic_projection
+
 from .interactive import LiveSlider, reuse_figure, slider_figure
-from ..interpolation import slerp, slerp_path, squad_path
-from ..rotation import from_axis_angle
 from .interpolation import SLERP_Q1, SLERP_Q2, squad_keys
 from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
+from .style import SMALLEST_PT, WIDTH
 
 #: Projected points are drawn out to this distance from the origin; farther ones sit on its edge.
 SHOWN = 2.5
@@ -143,8 +143,6 @@ def plot_circle_projection(fig=None, angles_degrees=(40.0, 120.0, -70.0)):
     from −1 through it crosses that axis. (The picture draws the i axis upright, as the complex plane does.)
     """
     import matplotlib.pyplot as plt
-
-    from .style import SMALLEST_PT, WIDTH
 
     fig = fig or plt.figure(figsize=(WIDTH, WIDTH), layout="constrained")
     ax = fig.subplots()

@@ -19,10 +19,10 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
+from quatbook import (Quaternion, angular_speed, from_axis_angle, lerp, make_continuous, nlerp, slerp, slerp_path,
+                      squad_path)
+
 from .interactive import LiveSlider, reuse_figure, slider_figure
-from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
-from ..quaternion import Quaternion
-from ..rotation import from_axis_angle
 from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 from .style import SMALLEST_PT, WIDTH
 

@@ -17,7 +17,8 @@ import numpy as np
 import plotly.graph_objects as go
 from matplotlib.figure import Figure
 
-from .. import complex_plane as cp
+from quatbook import complex_plane as cp
+
 from .interactive import LiveSlider, reuse_figure, slider_figure
 from .style import SMALLEST_PT, WIDTH
 

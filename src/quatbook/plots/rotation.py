@@ -20,10 +20,10 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
+from quatbook import Quaternion, from_axis_angle
+
 from .interactive import LiveSlider, reuse_figure, slider_figure
 from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
-from ..quaternion import Quaternion
-from ..rotation import from_axis_angle
 
 #: The article's example (eq. 81): the axis 45° away from p, and p itself.
 ARTICLE_AXIS = np.array([np.sqrt(2) / 2, 0.0, np.sqrt(2) / 2])
