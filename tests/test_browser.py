@@ -25,7 +25,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import plotly.graph_objects as go
 import pytest
 
 from browser_support import (
@@ -381,8 +380,8 @@ def broken_site(tmp_path_factory):
     formula = "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>"
     angles = np.radians(np.arange(0, 361, 30))
     label = lambda t: f"{np.degrees(t):.0f}°"  # noqa: E731
-    turning = slider_figure(lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
-    frozen = slider_figure(lambda t: [go.Scatter(x=[0, 1], y=[0, 0])], angles, label=label)
+    turning = slider_figure(lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
+    frozen = slider_figure(lambda t: [dict(type="scatter", x=[0, 1], y=[0, 0])], angles, label=label)
     pages = {
         "good-slider.html": _page(plotly, show(turning)._repr_html_()),
         "frozen-slider.html": _page(plotly, show(frozen)._repr_html_()),
@@ -697,7 +696,7 @@ def _turning_figure():
     from quatbook.plots.interactive import slider_figure
 
     return slider_figure(
-        lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
+        lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
         np.radians(np.arange(0, 361, 90)),
         label=lambda t: f"{np.degrees(t):.0f}°",
     )

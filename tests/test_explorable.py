@@ -8,7 +8,6 @@ import json
 import re
 
 import numpy as np
-import plotly.graph_objects as go
 import pytest
 
 from quatbook.plots import explorable
@@ -79,7 +78,7 @@ def test_readout_markup_keeps_bold_and_line_breaks_and_escapes_the_rest():
 
 def test_only_what_moves_is_stored_per_step():
     figure = slider_figure(
-        lambda t: [go.Scatter(x=[0, 1], y=[0, 0], name="still"), go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])],
+        lambda t: [dict(type="scatter", x=[0, 1], y=[0, 0], name="still"), dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)])],
         np.radians(np.arange(0, 361, 1)),
         label=lambda t: f"{np.degrees(t):.0f}°",
         prefix="θ = ",
@@ -137,7 +136,7 @@ def test_gimbal_lock_readout_is_flagged():
 
 
 def test_two_sliders_or_dropdowns_are_refused_with_a_reason():
-    figure = slider_figure(lambda t: [go.Scatter(x=[0, t], y=[0, 0])], [0.0, 1.0])
+    figure = slider_figure(lambda t: [dict(type="scatter", x=[0, t], y=[0, 0])], [0.0, 1.0])
     twice = _dict(figure)
     twice["layout"]["sliders"] = twice["layout"]["sliders"] * 2
     with pytest.raises(ValueError, match="at most one slider"):

@@ -1,7 +1,6 @@
 """interactive: the plotly slider builder, the readout and the live-slider contract."""
 
 import numpy as np
-import plotly.graph_objects as go
 import pytest
 
 from quatbook import Quaternion
@@ -17,7 +16,7 @@ def test_readout_shows_components_without_negative_zero():
 def test_slider_figure_has_one_step_per_value_with_computed_data():
     angles = np.radians([0, 90, 180, 270, 360])
     fig = slider_figure(
-        lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)], text="arm")],
+        lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)], text="arm")],
         angles,
         label=lambda t: f"{np.degrees(t):.0f}°",
         prefix="θ = ",
@@ -33,7 +32,7 @@ def test_a_3d_figure_with_a_2d_readout_moves_in_z_too():
     Until this was fixed, z was left out of every step of such a figure, so ch. 5's axis-angle object only
     moved in x and y, and ch. 9's double-cover point never moved."""
     fig = slider_figure(
-        lambda t: [go.Scatter3d(x=[np.cos(t)], y=[0.0], z=[np.sin(t)]), go.Scatter(x=[0], y=[0], text=[f"t = {t:.1f}"], mode="text")],
+        lambda t: [dict(type="scatter3d", x=[np.cos(t)], y=[0.0], z=[np.sin(t)]), dict(type="scatter", x=[0], y=[0], text=[f"t = {t:.1f}"], mode="text")],
         np.radians([0, 90]),
     )
     steps = fig.layout.sliders[0].steps

@@ -245,7 +245,7 @@ def test_object_traces_follow_the_quaternion():
     box, fin = scene.object_vertices(q)
     assert np.allclose(box, Quaternion.from_array(q.as_array()).rotate(scene.object_vertices(Quaternion(1.0, 0, 0, 0))[0]))
     mesh, outline = scene.object_traces(q)
-    assert np.allclose(mesh.x, box[:, 0]) and len(mesh.i) == 12
+    assert np.allclose(mesh["x"], box[:, 0]) and len(mesh["i"]) == 12
     assert np.allclose(slerp(q, q, 0.5).as_array(), q.as_array())
 
 

@@ -236,14 +236,14 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
         for n, (_label, _a, gamma) in enumerate(P_PRESETS):
             state = product_order_state(alpha, beta, gamma)
             visible = n == 0
-            traces.append(go.Bar(x=x, y=np.asarray(state["pq"].as_array(), dtype=float), name="pq",
-                                 marker_color=BLUE, visible=visible, showlegend=n == 0, legendgroup="pq"))
-            traces.append(go.Bar(x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
-                                 marker_color=ORANGE, visible=visible, showlegend=n == 0, legendgroup="qp"))
+            traces.append(dict(type="bar", x=x, y=np.asarray(state["pq"].as_array(), dtype=float), name="pq",
+                               marker={"color": BLUE}, visible=visible, showlegend=n == 0, legendgroup="pq"))
+            traces.append(dict(type="bar", x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
+                               marker={"color": ORANGE}, visible=visible, showlegend=n == 0, legendgroup="qp"))
             # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
-            traces.append(go.Scatter(x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
-                                     textposition="bottom right", textfont={"family": "monospace", "size": 12},
-                                     visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))
+            traces.append(dict(type="scatter", x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
+                               textposition="bottom right", textfont={"family": "monospace", "size": 12},
+                               visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))
         return traces
 
     per_group = 3

@@ -116,11 +116,12 @@ def _gimbal_traces(yaw, pitch, roll, scene="scene"):
     for name in ("yaw", "pitch", "roll"):
         circle = ring(data[name], RADII[name])
         line = np.array([-1.9 * data[name], 1.9 * data[name]])
-        out.append(go.Scatter3d(x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines", name=f"{name} circle",
-                                line={"color": COLOURS[name], "width": 5}, scene=scene, hoverinfo="skip"))
-        out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines", name=f"{name} axis",
-                                line={"color": COLOURS[name], "width": 3, "dash": "dash"}, scene=scene, hoverinfo="skip",
-                                showlegend=False))
+        out.append(dict(type="scatter3d", x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines",
+                        name=f"{name} circle", line={"color": COLOURS[name], "width": 5}, scene=scene,
+                        hoverinfo="skip"))
+        out.append(dict(type="scatter3d", x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines", name=f"{name} axis",
+                        line={"color": COLOURS[name], "width": 3, "dash": "dash"}, scene=scene, hoverinfo="skip",
+                        showlegend=False))
     return out, data
 
 
@@ -154,7 +155,7 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 1.0) -> go.Figure
         left, _ = _gimbal_traces(a, pitch_free, a, scene="scene")
         right, _ = _gimbal_traces(a, 90.0, a, scene="scene2")
         for trace in right:
-            trace.showlegend = False
+            trace["showlegend"] = False
         return left + right
 
     def annotations(a):

@@ -96,20 +96,21 @@ def _line3d(points, colour, width=3, scene="scene", dash=None, name=None):
     line = {"color": colour, "width": width}
     if dash:
         line["dash"] = dash
-    return go.Scatter3d(x=points[:, 0], y=points[:, 1], z=points[:, 2], mode="lines", line=line, scene=scene,
-                        name=name, showlegend=name is not None, hoverinfo="skip")
+    return dict(type="scatter3d", x=points[:, 0], y=points[:, 1], z=points[:, 2], mode="lines", line=line,
+                scene=scene, name=name, showlegend=name is not None, hoverinfo="skip")
 
 
 def _point3d(point, colour, scene="scene", size=6, text=""):
-    return go.Scatter3d(x=[point[0]], y=[point[1]], z=[point[2]], mode="markers+text", text=[text], textfont={"size": 14},
-                        textposition="top center", marker={"size": size, "color": colour}, scene=scene,
-                        showlegend=False, hoverinfo="skip")
+    return dict(type="scatter3d", x=[point[0]], y=[point[1]], z=[point[2]], mode="markers+text", text=[text],
+                textfont={"size": 14}, textposition="top center", marker={"size": size, "color": colour}, scene=scene,
+                showlegend=False, hoverinfo="skip")
 
 
-def _readout_trace(text: str) -> go.Scatter:
+def _readout_trace(text: str) -> dict:
     """A readout line, shown as text under the figure in the HTML book (quatbook.plots.explorable)."""
-    return go.Scatter(x=[0.0], y=[0.0], mode="text", text=[text], textfont={"family": "monospace", "size": 13},
-                      xaxis="x", yaxis="y", showlegend=False, hoverinfo="skip", meta="readout")
+    return dict(type="scatter", x=[0.0], y=[0.0], mode="text", text=[text],
+                textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y", showlegend=False,
+                hoverinfo="skip", meta="readout")
 
 
 def _context_traces(scene: str) -> list:
@@ -349,9 +350,9 @@ def squad_on_s3_figure(steps: int = 401) -> go.Figure:
     keys = squad_keys()
     limit = max(1.0, 1.05 * float(np.abs(data["keys"]).max()))
     fixed = [_line3d(data["squad"], "#1f77b4", width=5), _line3d(data["slerp"], "#ff7f0e", width=5),
-             go.Scatter3d(x=data["keys"][:, 0], y=data["keys"][:, 1], z=data["keys"][:, 2], mode="markers+text",
-                          text=[f"key {n}" for n in range(len(keys))], marker={"size": 4, "color": "#444444"},
-                          scene="scene", showlegend=False, hoverinfo="skip")]
+             dict(type="scatter3d", x=data["keys"][:, 0], y=data["keys"][:, 1], z=data["keys"][:, 2],
+                  mode="markers+text", text=[f"key {n}" for n in range(len(keys))],
+                  marker={"size": 4, "color": "#444444"}, scene="scene", showlegend=False, hoverinfo="skip")]
 
     def traces(u):
         return fixed + [_point3d(stereographic_projection(squad_path(keys, u)), "#1f77b4", size=8),

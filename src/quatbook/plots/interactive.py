@@ -18,13 +18,13 @@ from typing import Callable, Iterable, Sequence
 import numpy as np
 import plotly.graph_objects as go
 
-from .explorable import explorable_html, is_numeric
+from .explorable import STEP_KEYS, explorable_html, is_numeric
 
 _figure_ids = itertools.count()
 
 
 def slider_figure(
-    traces_at: Callable[[float], Sequence[go.BaseTraceType]],
+    traces_at: Callable[[float], Sequence[dict]],
     values: Iterable[float],
     label: Callable[[float], str] = lambda v: f"{v:g}",
     prefix: str = "",
@@ -34,11 +34,17 @@ def slider_figure(
 ) -> go.Figure:
     """A plotly figure with one slider whose every step the core computed ahead of time.
 
+    The steps stay plain data: ``traces_at`` gives plain dicts, and only the step shown first
+    becomes plotly objects (a ``go.Figure``, which checks every property once). Each step of the
+    slider holds the numbers of every trace as plain lists (rounded to 5 decimals), which the HTML
+    book's page reads (:mod:`quatbook.plots.explorable`).
+
     Parameters
     ----------
     traces_at : callable
-        ``traces_at(value)`` returns the list of traces to show at that slider value.
-        Every call must return the same number and kinds of traces.
+        ``traces_at(value)`` returns the list of traces to show at that slider value, as plotly
+        dicts such as ``dict(type="scatter3d", x=..., y=..., z=..., mode="lines")``.
+        Every call must return the same number and types of traces.
     values : iterable of float
         The slider positions, e.g. angles in radians.
     label : callable
@@ -56,23 +62,23 @@ def slider_figure(
     if not values:
         raise ValueError("a slider needs at least one value.")
     per_step = [list(traces_at(v)) for v in values]
-    figure = go.Figure(data=per_step[active])
     steps = []
     for value, traces in zip(values, per_step):
         restyle = {}
-        for key in ("x", "y", "z", "text", "u", "v", "w", "i", "j", "k"):
+        for key in STEP_KEYS:
             # A trace without the key (a 2D readout has no z) gets None: "leave it as it is".
-            if any(getattr(t, key, None) is not None for t in traces):
-                restyle[key] = [_plain(getattr(t, key, None)) for t in traces]
+            if any(trace.get(key) is not None for trace in traces):
+                restyle[key] = [_plain(trace.get(key)) for trace in traces]
         relayout = {"annotations": annotations_at(value)} if annotations_at else {}
         steps.append({"method": "update", "label": label(value), "args": [restyle, relayout]})
+    figure = go.Figure(data=per_step[active])
     figure.update_layout(
         sliders=[{"active": active, "currentvalue": {"prefix": prefix}, "pad": {"t": 40}, "steps": steps}],
         margin={"l": 10, "r": 10, "t": 40, "b": 10},
         **(layout or {}),
     )
     if annotations_at:
-        figure.update_layout(annotations=annotations_at(values[active]))
+        figure.update_layout(annotations=steps[active]["args"][1]["annotations"])
     return figure
 
 

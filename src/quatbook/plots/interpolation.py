@@ -122,11 +122,11 @@ def slerp_figure(steps: int = 101) -> go.Figure:
             trail = trails[name]
             tip = data[name].rotate(NOSE)
             out += object_traces(data[name], scene=scene, scale=0.55)
-            out.append(go.Scatter3d(x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
-                                    line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines+markers",
-                                    line={"color": "black", "width": 3}, marker={"size": [0, 4], "color": "black"},
-                                    scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
+                            line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines+markers",
+                            line={"color": "black", "width": 3}, marker={"size": [0, 4], "color": "black"},
+                            scene=scene, showlegend=False, hoverinfo="skip"))
         return out
 
     def annotations(t):
@@ -293,19 +293,21 @@ def squad_figure(steps: int = 401) -> go.Figure:
             q = (squad_path if name == "squad" else slerp_path)(keys, u)
             tip = q.rotate(NOSE)
             out += object_traces(q, scene=scene, opacity=0.7, scale=0.45)
-            out.append(go.Scatter3d(x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
-                                    line={"color": "black", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2], mode="lines",
-                                    line={"color": colours[name], "width": 4}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
-                                    marker={"size": 4, "color": "black"}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers",
-                                    marker={"size": 6, "color": colours[name]}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
+                            line={"color": "black", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2],
+                            mode="lines", line={"color": colours[name], "width": 4}, scene=scene, showlegend=False,
+                            hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
+                            marker={"size": 4, "color": "black"}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers",
+                            marker={"size": 6, "color": colours[name]}, scene=scene, showlegend=False,
+                            hoverinfo="skip"))
         for name, label in (("squad", "SQUAD"), ("slerp", "piecewise slerp")):
-            out.append(go.Scatter(x=data["u_mid"], y=data[name + "_speed"], mode="lines", name=label,
-                                  line={"color": colours[name], "width": 2}, xaxis="x", yaxis="y"))
-        out.append(go.Scatter(x=[u, u], y=[0, max_speed * 1.05], mode="lines", line={"color": "black", "width": 1},
-                              showlegend=False, xaxis="x", yaxis="y", hoverinfo="skip"))
+            out.append(dict(type="scatter", x=data["u_mid"], y=data[name + "_speed"], mode="lines", name=label,
+                            line={"color": colours[name], "width": 2}, xaxis="x", yaxis="y"))
+        out.append(dict(type="scatter", x=[u, u], y=[0, max_speed * 1.05], mode="lines",
+                        line={"color": "black", "width": 1}, showlegend=False, xaxis="x", yaxis="y", hoverinfo="skip"))
         return out
 
     def annotations(u):

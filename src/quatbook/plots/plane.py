@@ -315,20 +315,20 @@ def rotor_slider_figure(step_degrees: float = 1.0) -> go.Figure:
         qa, qb = xy(state["q"])
         pa, pb = xy(state["p_rotated"])
         return [
-            go.Scatter(x=np.cos(t), y=np.sin(t), mode="lines", line={"color": GREY, "dash": "dash", "width": 1},
-                       name="unit circle", hoverinfo="skip"),
-            go.Scatter(x=FLAG.re, y=FLAG.im, mode="lines", fill="toself", line={"color": BLUE, "width": 1},
-                       opacity=0.4, name="flag at θ = 0", hoverinfo="skip"),
-            go.Scatter(x=fx, y=fy, mode="lines", fill="toself", line={"color": GREEN, "width": 2},
-                       name="flag turned by θ", hoverinfo="skip"),
-            go.Scatter(x=0.45 * np.cos(arc), y=0.45 * np.sin(arc), mode="lines", line={"color": ORANGE, "width": 2},
-                       name="θ", hoverinfo="skip"),
-            go.Scatter(x=[0, 2], y=[0, 1], mode="lines+markers+text", text=["", "p"], textposition="bottom right",
-                       line={"color": BLUE}, name="p = 2 + i"),
-            go.Scatter(x=[0, pa], y=[0, pb], mode="lines+markers+text", text=["", "pq"], textposition="bottom right",
-                       line={"color": GREEN}, name="p q"),
-            go.Scatter(x=[0, qa], y=[0, qb], mode="lines+markers+text", text=["", "q"], textposition="top left",
-                       line={"color": ORANGE}, name="q = cos θ + i sin θ"),
+            dict(type="scatter", x=np.cos(t), y=np.sin(t), mode="lines",
+                 line={"color": GREY, "dash": "dash", "width": 1}, name="unit circle", hoverinfo="skip"),
+            dict(type="scatter", x=FLAG.re, y=FLAG.im, mode="lines", fill="toself", line={"color": BLUE, "width": 1},
+                 opacity=0.4, name="flag at θ = 0", hoverinfo="skip"),
+            dict(type="scatter", x=fx, y=fy, mode="lines", fill="toself", line={"color": GREEN, "width": 2},
+                 name="flag turned by θ", hoverinfo="skip"),
+            dict(type="scatter", x=0.45 * np.cos(arc), y=0.45 * np.sin(arc), mode="lines",
+                 line={"color": ORANGE, "width": 2}, name="θ", hoverinfo="skip"),
+            dict(type="scatter", x=[0, 2], y=[0, 1], mode="lines+markers+text", text=["", "p"],
+                 textposition="bottom right", line={"color": BLUE}, name="p = 2 + i"),
+            dict(type="scatter", x=[0, pa], y=[0, pb], mode="lines+markers+text", text=["", "pq"],
+                 textposition="bottom right", line={"color": GREEN}, name="p q"),
+            dict(type="scatter", x=[0, qa], y=[0, qb], mode="lines+markers+text", text=["", "q"],
+                 textposition="top left", line={"color": ORANGE}, name="q = cos θ + i sin θ"),
         ]
 
     def readout(deg):

@@ -181,11 +181,9 @@ def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float
 
 # ------------------------------------------------------------ plotly (kernel-free)
 def _arrow_trace(vector, color, name, scene, width=6):
-    return go.Scatter3d(
-        x=[0, vector[0]], y=[0, vector[1]], z=[0, vector[2]], mode="lines+markers",
-        line={"color": color, "width": width}, marker={"size": [0, 4], "color": color},
-        name=name, scene=scene,
-    )
+    return dict(type="scatter3d", x=[0, vector[0]], y=[0, vector[1]], z=[0, vector[2]], mode="lines+markers",
+                line={"color": color, "width": width}, marker={"size": [0, 4], "color": color}, name=name,
+                scene=scene)
 
 
 def half_angle_figure(step_degrees: float = 1.0) -> go.Figure:
@@ -201,15 +199,15 @@ def half_angle_figure(step_degrees: float = 1.0) -> go.Figure:
         out = []
         for scene, name, color in (("scene", "qp", "#d62728"), ("scene2", "sandwich", "#2ca02c")):
             out += [
-                go.Scatter3d(x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines",
-                             line={"color": "#bbbbbb", "width": 2}, name="true rotations of p", scene=scene,
-                             showlegend=scene == "scene"),
+                dict(type="scatter3d", x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines",
+                     line={"color": "#bbbbbb", "width": 2}, name="true rotations of p", scene=scene,
+                     showlegend=scene == "scene"),
                 _arrow_trace(2 * ARTICLE_AXIS, "#444444", "axis v̂", scene, width=3),
                 _arrow_trace(ARTICLE_P, "#1f77b4", "p = 2i", scene),
                 _arrow_trace(data[name].vector, color, "vector part of qp" if name == "qp" else "vector part of q p q⁻¹", scene),
             ]
         for trace in out[4:7]:
-            trace.showlegend = False
+            trace["showlegend"] = False
         return out
 
     def annotations(theta):
@@ -258,12 +256,13 @@ def axis_angle_figure(step_degrees: float = 1.0, axes: dict | None = None) -> go
             q = from_axis_angle(axis, np.radians(angle))
             line = np.array([-1.6 * unit, 1.6 * unit])
             out += object_traces(q)
-            out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
-                                    line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
+                            line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
             # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
-            out.append(go.Scatter(x=[0.0], y=[0.0], mode="text", text=[f"θ = {angle:.0f}° about {name}:<br>{readout(q)}"],
-                                  textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y",
-                                  showlegend=False, hoverinfo="skip", meta="readout"))
+            out.append(dict(type="scatter", x=[0.0], y=[0.0], mode="text",
+                            text=[f"θ = {angle:.0f}° about {name}:<br>{readout(q)}"],
+                            textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y", showlegend=False,
+                            hoverinfo="skip", meta="readout"))
         return out
 
     figure = slider_figure(

@@ -10,7 +10,6 @@ same object and draw it in the same kind of scene, in matplotlib for the live no
 from __future__ import annotations
 
 import numpy as np
-import plotly.graph_objects as go
 
 from quatbook import Quaternion
 
@@ -87,20 +86,17 @@ def _triangles():
 
 
 def object_traces(q, scene="scene", offset=(0.0, 0.0, 0.0), opacity=1.0, name="object", scale=1.0):
-    """Plotly traces of the object turned by q: a box (mesh3d) and its fin."""
+    """The object turned by q as two plotly traces (plain dicts, as slider steps take them): a box (mesh3d) and its fin."""
     box, fin = object_vertices(q, scale)
     box = box + np.asarray(offset)
     fin = fin + np.asarray(offset)
     i, j, k, colours = _triangles()
     return [
-        go.Mesh3d(
-            x=box[:, 0], y=box[:, 1], z=box[:, 2], i=i, j=j, k=k, facecolor=colours,
-            flatshading=True, opacity=opacity, scene=scene, name=name, hoverinfo="skip",
-        ),
-        go.Scatter3d(
-            x=list(fin[:, 0]) + [fin[0, 0]], y=list(fin[:, 1]) + [fin[0, 1]], z=list(fin[:, 2]) + [fin[0, 2]],
-            mode="lines", line={"color": "black", "width": 5}, scene=scene, showlegend=False, hoverinfo="skip",
-        ),
+        dict(type="mesh3d", x=box[:, 0], y=box[:, 1], z=box[:, 2], i=i, j=j, k=k, facecolor=colours, flatshading=True,
+             opacity=opacity, scene=scene, name=name, hoverinfo="skip"),
+        dict(type="scatter3d", x=list(fin[:, 0]) + [fin[0, 0]], y=list(fin[:, 1]) + [fin[0, 1]],
+             z=list(fin[:, 2]) + [fin[0, 2]], mode="lines", line={"color": "black", "width": 5}, scene=scene,
+             showlegend=False, hoverinfo="skip"),
     ]
 
 
