@@ -3,9 +3,8 @@
 Run:   python3 benchmarks/slider_response.py            (all sliders, 25 positions per control)
        python3 benchmarks/slider_response.py --profile  (also profile the slowest slider)
 
-The sliders are the :class:`quatbook.plots.interactive.LiveSlider` objects in the
-``SLIDERS`` dicts of the ``quatbook.plots.*`` modules; this script imports every
-module of ``quatbook.plots`` and finds them all. One move does what
+The sliders are the :class:`quatbook.plots.interactive.LiveSlider` objects of the registry
+``quatbook.plots.SLIDERS``, which gathers every chapter module's. One move does what
 :func:`quatbook.plots.interactive.live_widget` does when a slider's value changes:
 
 1. ``slider.draw(fig, **values)`` on the same figure as the move before — the core's
@@ -25,8 +24,8 @@ draw (building every axes again), PNG.
 
 The figure has the size the book's notebook cell gives it (read from the
 ``live_widget(..., figsize=...)`` calls in ``book/*.md``; (6, 4) otherwise). Each
-control is swept over its range with the others at their initial values, and every
-combination of extremes (``slider.extremes()``) is added. The first move of each
+control is swept over its range with the others at their initial values, and the
+extremes (``slider.extremes()``: each control at its minimum and maximum) are added. The first move of each
 slider is a warm-up (font and artist caches) and is not counted. What the browser
 and the widget protocol add on top (sending ~50 kB of PNG to the page) is not
 measured here. Goal: under 50 ms per move.
@@ -36,10 +35,8 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import importlib
 import io
 import os
-import pkgutil
 import pstats
 import re
 import sys
@@ -74,14 +71,8 @@ BOOK = Path(__file__).resolve().parent.parent / "book"
 
 
 def discover_sliders():
-    """Every LiveSlider registered in a SLIDERS dict of a quatbook.plots module: {name: (module, slider)}."""
-    found = {}
-    for info in pkgutil.iter_modules(quatbook.plots.__path__):
-        module = importlib.import_module(f"quatbook.plots.{info.name}")
-        for name, slider in getattr(module, "SLIDERS", {}).items():
-            if isinstance(slider, LiveSlider):
-                found[name] = (module.__name__, slider)
-    return found
+    """Every live slider of the book, from the registry quatbook.plots.SLIDERS: {name: (module, slider)}."""
+    return {name: (slider.draw.__module__, slider) for name, slider in quatbook.plots.SLIDERS.items()}
 
 
 def book_figsizes():
@@ -96,7 +87,7 @@ def book_figsizes():
 
 
 def positions(slider: LiveSlider, per_control: int):
-    """Slider values to visit: each control swept over its range (others at rest), then every extreme."""
+    """Slider values to visit: each control swept over its range (others at rest), then the extremes."""
     rest = {arg: initial for arg, (_lo, _hi, _step, initial) in slider.controls.items()}
     moves = [dict(rest)]  # the warm-up draw
     for arg, (lo, hi, step, _initial) in slider.controls.items():
@@ -159,7 +150,7 @@ RENDER = render_png or inline_png
 
 
 CATEGORIES = (  # (name, test on a cProfile entry's file and function); the first match counts
-    ("core maths", lambda f, n: "/quatbook/" in f and "/plots/" not in f and "interactive" not in f),
+    ("core maths", lambda f, n: "/quatbook/" in f and "/plots/" not in f),
     ("plots module", lambda f, n: "/quatbook/plots/" in f),
     ("text and fonts", lambda f, n: "ft2font" in n or any(k in f for k in ("/matplotlib/text", "font_manager",
                                                                           "mathtext", "textpath"))

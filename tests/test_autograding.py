@@ -12,18 +12,17 @@ from __future__ import annotations
 
 import csv
 import re
-import sys
 from pathlib import Path
 
 import nbformat
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
-import otter_assignments as oa  # noqa: E402
-from notebook_editions import published_wheel, toc_sources  # noqa: E402
+import otter_assignments as oa
+from notebook_editions import published_wheel, toc_sources
 
-from quatbook.exercises import check, exercise_ids  # noqa: E402
+from quatbook.exercises import check, exercise_ids
+
+REPO = Path(__file__).resolve().parents[1]
 
 WHEEL, VERSION = published_wheel(REPO)
 

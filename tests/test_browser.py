@@ -21,7 +21,6 @@ import io
 import os
 import re
 import shutil
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -333,7 +332,6 @@ def test_one_search_field_on_screen(viewport, site, browser):
 
 # ------------------------------------------------------------- the checks can fail
 PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotly.min.js"
-sys.path.insert(0, str(REPO / "book" / "_ext"))
 import static_maths  # noqa: E402 - the book's build-time MathJax (book/_ext/static_maths.py)
 
 

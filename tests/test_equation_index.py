@@ -1,14 +1,13 @@
 """The equation index's build check (book/_ext/equation_index.py): it passes on the book, and fails when it should."""
 
 import shutil
-import sys
 from pathlib import Path
 
 import pytest
 
+import equation_index
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
-import equation_index  # noqa: E402
 
 PAGE = equation_index.PAGE
 

@@ -1,7 +1,8 @@
 """quatbook.plots.explorable: the HTML book's figures, their compact step data, readouts and controls.
 
 What a reader sees in the browser (keyboard, dark mode, phone) is tested in test_browser.py; here
-the data the page's script receives is checked against what the core computed.
+the data the page's script receives is checked against what the core computed. The book's figures
+are built here with a few steps (their full versions are checked in test_plots.py).
 """
 
 import json
@@ -10,10 +11,9 @@ import re
 import numpy as np
 import pytest
 
-from quatbook.plots import explorable
+from quatbook.plots import algebra, euler, explorable, interpolation, plane, rotation
 from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
 from quatbook.plots.interactive import show, slider_figure
-from quatbook.plots import algebra, interpolation, plane, rotation
 
 
 def _dict(figure):
@@ -54,7 +54,7 @@ def test_a_smoothly_moving_point_is_stored_as_small_second_differences():
 
 def test_the_packed_spec_unpacks_to_the_same_spec_and_is_much_smaller():
     """The page stores each figure's spec deflated: it must come back exactly, and be worth it."""
-    figure = rotation.half_angle_figure()
+    figure = rotation.half_angle_figure(step_degrees=5)
     spec = explorable_spec(_dict(figure))
     packed = explorable.pack_spec(spec)
     assert explorable.unpack_spec(packed) == json.loads(json.dumps(spec))
@@ -93,10 +93,10 @@ def test_only_what_moves_is_stored_per_step():
 
 def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
     """half_angle_figure: each decoded step equals the core's plotly step to within half a level."""
-    figure = rotation.half_angle_figure()
+    figure = rotation.half_angle_figure(step_degrees=10)
     steps = figure.layout.sliders[0].steps
     spec = explorable_spec(_dict(figure))
-    assert len(spec["slider"]["labels"]) == len(steps) == 361
+    assert len(spec["slider"]["labels"]) == len(steps) == 37
     for stream in spec["slider"]["streams"]:
         decoded = decode_stream(stream)
         bound = quantisation_error(stream["low"], stream["low"] + stream["span"]) + 1e-12
@@ -106,7 +106,7 @@ def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
 
 
 def test_annotations_become_html_readouts_in_reading_order():
-    spec = explorable_spec(_dict(rotation.half_angle_figure()))
+    spec = explorable_spec(_dict(rotation.half_angle_figure(step_degrees=15)))
     first = [r["html"][spec["slider"]["active"]] for r in spec["readouts"]]
     assert first[0].startswith("q = [cos α, sin α v̂]")  # the line across the top comes first
     assert first[1].startswith("<b>qp</b>") and first[2].startswith("<b>q p q⁻¹</b>")
@@ -114,7 +114,7 @@ def test_annotations_become_html_readouts_in_reading_order():
 
 
 def test_readout_text_traces_follow_the_buttons():
-    figure = rotation.axis_angle_figure()
+    figure = rotation.axis_angle_figure(step_degrees=30)
     spec = explorable_spec(_dict(figure))
     assert len(spec["readouts"]) == len(rotation.PRESET_AXES)
     assert all(r["trace"] is not None for r in spec["readouts"])
@@ -127,9 +127,7 @@ def test_readout_text_traces_follow_the_buttons():
 
 
 def test_gimbal_lock_readout_is_flagged():
-    from quatbook.plots import euler
-
-    spec = explorable_spec(_dict(euler.gimbal_figure()))
+    spec = explorable_spec(_dict(euler.gimbal_figure(step=10)))
     labels = spec["slider"]["labels"]
     alert = spec["readouts"][0]["alert"]
     assert alert[labels.index("90°")] and alert[labels.index("-90°")] and not alert[labels.index("40°")]
@@ -159,7 +157,7 @@ def test_side_by_side_scenes_stack_on_a_narrow_screen_keeping_their_pixels():
 
 
 def test_squads_speed_plot_keeps_its_height_when_the_scenes_stack():
-    figure = _dict(interpolation.squad_figure())
+    figure = _dict(interpolation.squad_figure(steps=9))
     layout = figure["layout"]
     update = narrow_layout(layout)
     plot = layout["height"] - layout["margin"]["t"] - layout["margin"]["b"]
@@ -179,11 +177,11 @@ def test_each_figure_asks_for_the_smallest_plotly_bundle():
 
 
 def test_the_html_has_labelled_keyboard_controls_and_no_plotly_slider():
-    html = show(algebra.product_order_figure())._repr_html_()
+    html = show(algebra.product_order_figure(step_degrees=15))._repr_html_()
     slider = re.search(r'<input type="range" id="([^"]+)" min="0" max="(\d+)" step="1" value="(\d+)" aria-valuetext="([^"]+)">', html)
     assert slider, html[:500]
     assert f'<label for="{slider.group(1)}">' in html
-    assert slider.group(2) == "360" and slider.group(4) == "α_q (angle inside q) = 45°"
+    assert slider.group(2) == "24" and slider.group(3) == "3" and slider.group(4) == "α_q (angle inside q) = 45°"
     assert html.count('class="quatbook-choice"') == len(algebra.P_PRESETS)
     assert 'aria-pressed="true"' in html and 'class="quatbook-play"' in html
     spec = explorable.spec_in_html(html)

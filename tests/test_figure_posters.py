@@ -6,14 +6,9 @@ desktop and a phone, light and dark, and a 3D figure prints it.
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
+import figure_posters  # book/_ext, on pytest's pythonpath
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
-
-import figure_posters  # noqa: E402
-from quatbook.plots.explorable import pack_spec  # noqa: E402
+from quatbook.plots.explorable import pack_spec
 
 
 def _figure(figure_id: str, data: dict) -> str:

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 import venv
 from pathlib import Path
 
@@ -27,11 +26,10 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
+import notebook_editions as notebooks
+from browser_support import LocalServer, ensure_build
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
-sys.path.insert(0, str(REPO / "tests"))
-import notebook_editions as notebooks  # noqa: E402
-from browser_support import LocalServer, ensure_build  # noqa: E402
 
 COLAB_LIKE = ["numpy", "sympy", "matplotlib", "ipywidgets", "plotly", "scipy", "ipykernel"]
 CHAPTER = "05-rotations"

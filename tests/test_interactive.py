@@ -45,8 +45,14 @@ def test_slider_figure_needs_values():
         slider_figure(lambda t: [], [])
 
 
-def test_live_slider_extremes_cover_every_control():
-    slider = LiveSlider("demo", lambda fig, a, b: None, {"a": (0, 360, 1, 45), "b": (-1, 1, 0.1, 0)})
-    combos = slider.extremes()
-    assert len(combos) == 9
-    assert {c["a"] for c in combos} == {0, 360, 45} and {c["b"] for c in combos} == {-1, 1, 0}
+def test_live_slider_extremes_move_one_control_at_a_time():
+    """The start, then each control at its minimum and its maximum with the others at their start: 2n + 1, not 3ⁿ."""
+    slider = LiveSlider("demo", lambda fig, a, b, c: None,
+                        {"a": (0, 360, 1, 45), "b": (-1, 1, 0.1, 0), "c": (0.0, 1.0, 0.1, 0.5)})
+    start = {"a": 45, "b": 0, "c": 0.5}
+    assert slider.start() == start
+    settings = slider.extremes()
+    assert settings[0] == start and len(settings) == 2 * 3 + 1
+    for arg, (lo, hi, _step, _initial) in slider.controls.items():
+        assert dict(start, **{arg: lo}) in settings and dict(start, **{arg: hi}) in settings
+    assert all(sum(s[arg] != start[arg] for arg in start) == 1 for s in settings[1:])

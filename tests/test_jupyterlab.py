@@ -25,9 +25,9 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from browser_support import in_chromium
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests"))
-from browser_support import in_chromium  # noqa: E402
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"

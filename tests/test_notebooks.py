@@ -28,9 +28,9 @@ import nbformat
 import pytest
 from nbclient import NotebookClient
 
+import notebook_editions as notebooks  # book tooling (book/_ext), not part of quatbook
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
-import notebook_editions as notebooks  # noqa: E402  (book tooling, not part of quatbook)
 
 WHEEL = "https://example.org/book/python/quatbook-9.9.9-py3-none-any.whl"
 CHAPTERS = [p for p in notebooks.toc_sources(REPO) if notebooks.is_notebook_source(p)]
@@ -232,27 +232,26 @@ def test_live_slider_redraws_with_inline_matplotlib_and_no_ipympl(tmp_path):
     code = """
 %matplotlib inline
 import sys, matplotlib
+from quatbook.plots import SLIDERS
 from quatbook.plots.interactive import live_widget
-from quatbook.plots import plane, rotation, interpolation, algebra, euler, hypersphere
 images = []
-for module in (plane, rotation, interpolation, algebra, euler, hypersphere):
-    for name, slider in module.SLIDERS.items():
-        original = slider.draw
-        drawn = []
-        def spy(fig, _original=original, _drawn=drawn, **values):
-            _original(fig, **values)
-            fig.canvas.draw()
-            _drawn.append(bytes(fig.canvas.buffer_rgba()))
-        slider.draw = spy
-        try:
-            box = live_widget(slider)
-            first = box.children[0]
-            first.value = first.max if first.value != first.max else first.min
-        finally:
-            slider.draw = original
-        assert len(drawn) == 2, (name, len(drawn))
-        assert drawn[0] != drawn[1], f"{name}: the figure did not change when the slider moved"
-        images.append(name)
+for name, slider in SLIDERS.items():
+    original = slider.draw
+    drawn = []
+    def spy(fig, _original=original, _drawn=drawn, **values):
+        _original(fig, **values)
+        fig.canvas.draw()
+        _drawn.append(bytes(fig.canvas.buffer_rgba()))
+    slider.draw = spy
+    try:
+        box = live_widget(slider)
+        first = box.children[0]
+        first.value = first.max if first.value != first.max else first.min
+    finally:
+        slider.draw = original
+    assert len(drawn) == 2, (name, len(drawn))
+    assert drawn[0] != drawn[1], f"{name}: the figure did not change when the slider moved"
+    images.append(name)
 assert "ipympl" not in sys.modules
 assert "inline" in matplotlib.get_backend(), matplotlib.get_backend()
 print("redrawn:", ", ".join(images))
@@ -261,7 +260,7 @@ print("redrawn:", ", ".join(images))
     notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
     executed = _execute(notebook, tmp_path)
     printed = _outputs(executed.cells[0])
-    assert "redrawn:" in printed and "rotor" in printed
+    assert "redrawn:" in printed and "rotor" in printed and "fibre" in printed
     widget_views = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert widget_views == []  # the boxes were built but not displayed; displaying is the notebook's job
     pictures = [o for o in executed.cells[0].outputs if any(k.startswith("image/") for k in o.get("data", {}))]
@@ -270,11 +269,8 @@ print("redrawn:", ", ".join(images))
 
 # ------------------------------------------------------- the Sphinx extension
 def _extension():
-    sys.path.insert(0, str(REPO / "book" / "_ext"))
-    try:
-        import notebook_downloads
-    finally:
-        sys.path.pop(0)
+    import notebook_downloads  # book/_ext is on pytest's pythonpath (pyproject.toml)
+
     return notebook_downloads
 
 
@@ -437,11 +433,8 @@ def test_built_pages_link_both_notebooks_and_launch_buttons_fetch_nothing():
     launch buttons (Binder, Colab) that are plain links, so nothing goes to their hosts on page load.
     (Uses the browser tests' build: ``_build/html``, or ``$QUATBOOK_HTML``.)"""
     playwright_api = pytest.importorskip("playwright.sync_api")
-    sys.path.insert(0, str(REPO / "tests"))
-    try:
-        from browser_support import LocalServer, OfflineContext, ensure_build, launch_chromium
-    finally:
-        sys.path.pop(0)
+    from browser_support import LocalServer, OfflineContext, ensure_build, launch_chromium
+
     # nbclient, run by the tests above, can leave an asyncio loop behind in this thread, and
     # Playwright's sync API refuses to run inside one: browse from a fresh thread instead.
     def browse():

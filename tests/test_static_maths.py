@@ -6,13 +6,11 @@ the built book's pages.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
+import static_maths
 
-import static_maths  # noqa: E402
+REPO = Path(__file__).resolve().parents[1]
 
 # A page as Sphinx writes it: an inline formula, a numbered display formula (its number is
 # outside the TeX), a text/latex cell output, and TeX-looking text in code, which is not maths.

@@ -12,17 +12,15 @@ faults, and axe-core finding nothing serious on a dark phone screen with everyth
 from __future__ import annotations
 
 import re
-import sys
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
-sys.path.insert(0, str(REPO / "tests"))
-import student_edition  # noqa: E402
-from browser_support import (PHONE, LocalServer, OfflineContext, axe_violations, check_page, ensure_build,  # noqa: E402
+import student_edition
+from browser_support import (PHONE, LocalServer, OfflineContext, axe_violations, check_page, ensure_build,
                              in_chromium, open_everything, page_url_path)
+
+REPO = Path(__file__).resolve().parents[1]
 
 SOLUTION = re.compile(r'class="[^"]*\bsolution\b')
 

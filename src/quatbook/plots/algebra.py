@@ -271,3 +271,7 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
     # Room for the tick labels (s, x (i), …, and −0.5) on a phone's narrow plot.
     figure.update_layout(margin={"l": 45, "r": 10, "t": 40, "b": 45})
     return figure
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"product-order": product_order_figure}

@@ -182,3 +182,7 @@ SLIDERS = {
         {"yaw": (-180.0, 180.0, 5.0, 30.0), "pitch": (-90.0, 90.0, 5.0, 40.0), "roll": (-180.0, 180.0, 5.0, 20.0)},
     ),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"gimbal": gimbal_figure, "same-motion": same_motion_figure}

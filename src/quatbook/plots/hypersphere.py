@@ -436,3 +436,8 @@ SLIDERS = {
     "squad-on-s3": LiveSlider("squad-on-s3", draw_squad_on_s3, {"u": (0.0, 4.0, 0.05, 1.5)}),
     "fibre": LiveSlider("fibre", draw_fibre, {"beta": (0.0, 180.0, 1.0, 60.0), "gamma": (0.0, 360.0, 5.0, 0.0)}),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"double-cover": double_cover_figure, "slerp-on-s3": slerp_on_s3_figure,
+                "squad-on-s3": squad_on_s3_figure, "fibre": fibre_figure}

@@ -194,12 +194,20 @@ class LiveSlider:
     draw: "Callable"
     controls: dict = field(default_factory=dict)
 
+    def start(self) -> dict:
+        """Every control at its initial value: where the slider starts."""
+        return {arg: initial for arg, (_lo, _hi, _step, initial) in self.controls.items()}
+
     def extremes(self) -> list[dict]:
-        """Every combination of each control at its minimum, maximum and initial value."""
-        combos = [{}]
-        for arg, (lo, hi, _step, initial) in self.controls.items():
-            combos = [dict(c, **{arg: v}) for c in combos for v in (lo, hi, initial)]
-        return combos
+        """The start, then each control at its minimum and at its maximum with the others at their start.
+
+        For n controls that is 2n + 1 settings, where every combination of extremes would be 3ⁿ
+        (81 for the four controls of the axis-angle slider).
+        """
+        settings = [self.start()]
+        for arg, (lo, hi, _step, _initial) in self.controls.items():
+            settings += [dict(self.start(), **{arg: lo}), dict(self.start(), **{arg: hi})]
+        return settings
 
 
 def reuse_figure(fig, name: str, build: Callable) -> dict:

@@ -335,3 +335,7 @@ SLIDERS = {
     "slerp": LiveSlider("slerp", draw_slerp, {"t": (0.0, 1.0, 0.02, 0.5)}),
     "squad": LiveSlider("squad", draw_squad, {"u": (0.0, float(len(SQUAD_KEYS_AXIS_ANGLE) - 1), 0.05, 1.5)}),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"slerp": slerp_figure, "squad": squad_figure}

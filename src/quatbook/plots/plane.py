@@ -352,3 +352,7 @@ def rotor_slider_figure(step_degrees: float = 1.0) -> go.Figure:
     )
     figure.update_layout(margin={"l": 10, "r": 10, "t": 20, "b": 10})
     return figure
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"rotor": rotor_slider_figure}

@@ -293,3 +293,7 @@ SLIDERS = {
          "axis_z": (-1.0, 1.0, 0.1, 1.0)},
     ),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"half-angle": half_angle_figure, "axis-angle": axis_angle_figure}
