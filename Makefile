@@ -2,6 +2,8 @@
 #   make book   installs everything, then builds the HTML book into _build/html (teacher edition)
 #               and _build/student/_build/html (student edition: no solutions)
 #   make test   installs everything (Chromium included), then runs the whole test suite
+#   make test-fast  the everyday tier: every test without the marker `book` (no built book, kernel,
+#               Chromium, Node, otter or pip), in under 3 minutes
 #   make lab    opens the chapters in JupyterLab (they open as notebooks: jupytext)
 STAMP  := .make
 
@@ -19,7 +21,7 @@ PYTHON ?= python
 endif
 PIP    := $(PYTHON) -m pip
 
-.PHONY: install browser axe book test notebooks assignments lab browser-test page-weight lighthouse clean
+.PHONY: install browser axe book test test-fast notebooks assignments lab browser-test page-weight lighthouse clean
 
 # python3-venv is a separate Debian package; install it when venv cannot make a pip (as root).
 .venv/pyvenv.cfg:
@@ -94,6 +96,11 @@ lab: install
 
 test: install browser axe
 	$(PYTHON) -m pytest
+
+# The everyday tier: the tests that need no built book, Jupyter kernel, Chromium, Node, otter or pip
+# (those carry the marker `book`, registered in pyproject.toml; tests/test_tiers.py keeps it honest).
+test-fast: $(STAMP)/installed
+	$(PYTHON) -m pytest -m "not book"
 
 # Only the offline browser tests (they build the book first if _build/html is stale;
 # QUATBOOK_HTML=<dir>/_build/html tests another build), and the page weight/speed table.

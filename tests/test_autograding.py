@@ -102,6 +102,7 @@ def _submission(student: Path, answers: dict[str, str], path: Path) -> Path:
     return path
 
 
+@pytest.mark.book
 def test_the_student_notebook_has_no_solution_and_no_hidden_test(rotations):
     text = (rotations / "student" / "05-rotations.ipynb").read_text(encoding="utf-8")
     for solution in ("qy * qx", "q.rotate([1, 0, 0])", "sp.sqrt(2)/2", "feedback.correct"):
@@ -110,6 +111,7 @@ def test_the_student_notebook_has_no_solution_and_no_hidden_test(rotations):
         assert f"{oa.answer_name(exercise)} = ...\\n" in text and f'check(\\"{exercise}\\"' in text
 
 
+@pytest.mark.book
 def test_grading_gives_each_submission_the_score_its_answers_deserve(rotations, tmp_path):
     student = rotations / "student" / "05-rotations.ipynb"
     ada = _submission(student, {
@@ -143,6 +145,7 @@ def test_grading_gives_each_submission_the_score_its_answers_deserve(rotations, 
     assert "that is p itself" in report
 
 
+@pytest.mark.book
 def test_a_solution_its_checker_rejects_stops_otter_assign(tmp_path):
     chapter = (REPO / "book" / "05-rotations.md").read_text(encoding="utf-8")
     (tmp_path / "05-rotations.md").write_text(chapter.replace("qy * qx)", "qx * qy)"), encoding="utf-8")

@@ -55,6 +55,9 @@ from browser_support import (
 )
 from browser_support import _search_results  # noqa: E402 - a private helper, shared with check_search
 
+#: Every test here opens the built book (or hand-made pages) in Chromium.
+pytestmark = pytest.mark.book
+
 BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
 PAGES = toc_pages(BOOK)
 
@@ -690,55 +693,6 @@ def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, 
 
 
 # ------------------------------------------------------- show(fig) for both readers
-def _turning_figure():
-    from quatbook.plots.interactive import slider_figure
-
-    return slider_figure(
-        lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
-        np.radians(np.arange(0, 361, 90)),
-        label=lambda t: f"{np.degrees(t):.0f}°",
-    )
-
-
-def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
-    import json
-
-    import plotly.io as pio
-
-    from quatbook.plots import explorable
-    from quatbook.plots.interactive import FIGURE_FORMAT, show
-
-    figure = _turning_figure()
-    bundle = show(figure)._repr_mimebundle_()
-    assert set(bundle) == {"application/vnd.plotly.v1+json", "text/html"}
-    # What JupyterLab's plotly renderer gets is what plotly's own notebook renderer would send.
-    reference = pio.renderers["plotly_mimetype"].to_mimebundle(figure)["application/vnd.plotly.v1+json"]
-    ours = bundle["application/vnd.plotly.v1+json"]
-    assert ours["data"] == reference["data"] and ours["layout"] == reference["layout"]
-    html = bundle["text/html"]
-    assert f'data-quatbook-figure="{FIGURE_FORMAT}"' in html
-    assert "* plotly.js v" not in html and "<script src" not in html  # plotly.js is never inside
-    assert html.count("</script>") == 2  # its data and its script: the figure's text cannot end either early
-    assert "__DATA__" in json.dumps(explorable.spec_in_html(html))  # text that looks like a placeholder stays text
-
-
-def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():
-    from quatbook.plots.interactive import PLOTLY_JSON_LIMIT, show
-    from quatbook.plots.rotation import half_angle_figure
-
-    figure = half_angle_figure()
-    assert len(figure.to_json()) > PLOTLY_JSON_LIMIT  # 361 steps of plotly's own slider
-    bundle = show(figure)._repr_mimebundle_()
-    assert set(bundle) == {"text/html"}
-
-
-def test_show_rejects_what_is_not_a_plotly_figure():
-    from quatbook.plots.interactive import show
-
-    with pytest.raises(ValueError, match="plotly Figure"):
-        show({"data": []})
-
-
 # ------------------------------------------------------- the page draws the core's numbers
 def test_the_half_angle_figure_draws_the_cores_numbers_at_each_step(site, offline):
     """Move the chapter 5 slider to several steps; the drawn data equal the core's to within 16-bit storage."""

@@ -31,6 +31,9 @@ from browser_support import LocalServer, ensure_build
 
 REPO = Path(__file__).resolve().parents[1]
 
+#: The test here installs packages with pip into a new environment and reads the built book.
+pytestmark = pytest.mark.book
+
 COLAB_LIKE = ["numpy", "sympy", "matplotlib", "ipywidgets", "plotly", "scipy", "ipykernel"]
 CHAPTER = "05-rotations"
 

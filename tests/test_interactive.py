@@ -1,10 +1,16 @@
-"""interactive: the plotly slider builder, the readout and the live-slider contract."""
+"""interactive: the plotly slider builder, how a figure is shown, the readout and the live-slider contract."""
+
+import json
 
 import numpy as np
+import plotly.io as pio
 import pytest
 
 from quatbook import Quaternion
-from quatbook.plots.interactive import LiveSlider, quaternion_readout, slider_figure
+from quatbook.plots import explorable
+from quatbook.plots.interactive import (FIGURE_FORMAT, PLOTLY_JSON_LIMIT, LiveSlider, quaternion_readout, show,
+                                        slider_figure)
+from quatbook.plots.rotation import half_angle_figure
 
 
 def test_readout_shows_components_without_negative_zero():
@@ -56,3 +62,38 @@ def test_live_slider_extremes_move_one_control_at_a_time():
     for arg, (lo, hi, _step, _initial) in slider.controls.items():
         assert dict(start, **{arg: lo}) in settings and dict(start, **{arg: hi}) in settings
     assert all(sum(s[arg] != start[arg] for arg in start) == 1 for s in settings[1:])
+
+
+def _turning_figure():
+    return slider_figure(
+        lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
+        np.radians(np.arange(0, 361, 90)),
+        label=lambda t: f"{np.degrees(t):.0f}°",
+    )
+
+
+def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
+    figure = _turning_figure()
+    bundle = show(figure)._repr_mimebundle_()
+    assert set(bundle) == {"application/vnd.plotly.v1+json", "text/html"}
+    # What JupyterLab's plotly renderer gets is what plotly's own notebook renderer would send.
+    reference = pio.renderers["plotly_mimetype"].to_mimebundle(figure)["application/vnd.plotly.v1+json"]
+    ours = bundle["application/vnd.plotly.v1+json"]
+    assert ours["data"] == reference["data"] and ours["layout"] == reference["layout"]
+    html = bundle["text/html"]
+    assert f'data-quatbook-figure="{FIGURE_FORMAT}"' in html
+    assert "* plotly.js v" not in html and "<script src" not in html  # plotly.js is never inside
+    assert html.count("</script>") == 2  # its data and its script: the figure's text cannot end either early
+    assert "__DATA__" in json.dumps(explorable.spec_in_html(html))  # text that looks like a placeholder stays text
+
+
+def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():
+    figure = half_angle_figure(step_degrees=5)
+    assert len(figure.to_json()) > PLOTLY_JSON_LIMIT  # 73 steps of plotly's own slider (the book's has 361)
+    bundle = show(figure)._repr_mimebundle_()
+    assert set(bundle) == {"text/html"}
+
+
+def test_show_rejects_what_is_not_a_plotly_figure():
+    with pytest.raises(ValueError, match="plotly Figure"):
+        show({"data": []})

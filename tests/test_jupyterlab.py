@@ -29,6 +29,9 @@ from browser_support import in_chromium
 
 REPO = Path(__file__).resolve().parents[1]
 
+#: Every test here runs JupyterLab and a kernel, and drives them in Chromium.
+pytestmark = pytest.mark.book
+
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"
 SAVED = "saved-sliders.ipynb"

@@ -211,6 +211,7 @@ UNANSWERED = re.compile(r"=\s*\.\.\.")
 RUN = [(c, e) for c in CHAPTERS for e in notebooks.EDITIONS if not ONLY or any(w in c.stem for w in ONLY)]
 
 
+@pytest.mark.book
 @pytest.mark.parametrize("chapter, edition", RUN, ids=[f"{c.stem}-{e}" for c, e in RUN])
 def test_notebook_runs_top_to_bottom(chapter, edition, tmp_path):
     notebook = notebooks.make_edition(jupytext.read(chapter), edition, *notebooks.published_wheel(REPO))
@@ -227,6 +228,7 @@ def test_notebook_runs_top_to_bottom(chapter, edition, tmp_path):
         assert not failing, f"solutions that do not pass their checker: {failing}"
 
 
+@pytest.mark.book
 def test_live_slider_redraws_with_inline_matplotlib_and_no_ipympl(tmp_path):
     """In a real kernel: moving a live slider calls the core again and redraws its figure, inline."""
     code = """
@@ -404,6 +406,7 @@ def test_setup_cell_says_plainly_when_the_install_fails_or_a_reload_is_needed(mo
     assert "ipywidgets, which draws the sliders, was just installed: reload this page" in printed
 
 
+@pytest.mark.book
 def test_the_wheel_is_built_from_the_books_sources_into_the_site(tmp_path):
     """The extension's build-finished step: quatbook's wheel in <site>/python, with quatbook's modules
     only (the book tooling stays out), rebuilt when a source changes and skipped otherwise."""
@@ -428,6 +431,7 @@ def test_the_wheel_is_built_from_the_books_sources_into_the_site(tmp_path):
 
 
 # ------------------------------------------------------------- in the browser
+@pytest.mark.book
 def test_built_pages_link_both_notebooks_and_launch_buttons_fetch_nothing():
     """Every chapter page of the built book: two download links that serve valid notebooks, and
     launch buttons (Binder, Colab) that are plain links, so nothing goes to their hosts on page load.

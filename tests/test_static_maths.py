@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 import static_maths
 
 REPO = Path(__file__).resolve().parents[1]
@@ -39,6 +41,7 @@ def test_each_formula_is_replaced_in_place_and_the_rest_is_left_alone():
     assert page.index('<style id="MJX-CHTML-styles">\nmjx-c { }</style>') < page.index("</head>")
 
 
+@pytest.mark.book
 def test_mathjax_typesets_with_mathml_for_screen_readers_and_reports_tex_errors():
     [result] = static_maths.typeset([[{"tex": "q p q^{-1}", "display": False}, {"tex": "\\boldsymbol{v} \\undefinedmacro", "display": True}]])
     good, bad = result["html"]
@@ -49,6 +52,7 @@ def test_mathjax_typesets_with_mathml_for_screen_readers_and_reports_tex_errors(
     assert "mjx-c.mjx-c1D45E" in result["css"] and static_maths.FONT_URL_PLACEHOLDER in result["css"]
 
 
+@pytest.mark.book
 def test_pages_are_typeset_apart():
     """Each page gets the style sheet of its own characters only."""
     first, second = static_maths.typeset([[{"tex": "q", "display": False}], [{"tex": "\\theta", "display": False}]])

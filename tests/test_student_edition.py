@@ -50,6 +50,7 @@ def editions():
     return teacher, REPO / student_edition.STUDENT_FOLDER / "_build" / "html"
 
 
+@pytest.mark.book
 def test_the_student_edition_has_the_exercises_but_no_solutions(editions):
     teacher, student = editions
     chapters = sorted(p.name for p in (teacher / "book").glob("0*.html"))
@@ -62,6 +63,7 @@ def test_the_student_edition_has_the_exercises_but_no_solutions(editions):
         assert "_sources/" not in mine, name
 
 
+@pytest.mark.book
 def test_the_student_edition_has_no_teacher_files_or_pages(editions):
     teacher, student = editions
     assert (teacher / "book" / "teachers-guide.html").is_file() and not (student / "book" / "teachers-guide.html").exists()
@@ -105,6 +107,7 @@ def _axe_on_a_dark_phone(browser, url):
         context.close()
 
 
+@pytest.mark.book
 @pytest.mark.parametrize("page", STUDENT_PAGES)
 def test_a_student_page_works_offline_like_the_teachers(page, student_site):
     problems, maths = in_chromium(_offline_problems, student_site.url + page_url_path(page))
@@ -112,6 +115,7 @@ def test_a_student_page_works_offline_like_the_teachers(page, student_site):
     assert maths > 0
 
 
+@pytest.mark.book
 @pytest.mark.parametrize("page", STUDENT_PAGES)
 def test_a_student_page_has_no_serious_accessibility_violation_on_a_dark_phone(page, student_site):
     violations = in_chromium(_axe_on_a_dark_phone, student_site.url + page_url_path(page))

@@ -33,12 +33,14 @@ def _check(*files: Path) -> tuple[int, list[dict]]:
     return done.returncode, results
 
 
+@pytest.mark.book
 def test_the_workflow_is_valid_for_githubs_own_parser():
     code, [result] = _check(WORKFLOW)
     assert (code, result["errors"]) == (0, [])
     assert result["jobs"] == ["build", "test", "deploy"]
 
 
+@pytest.mark.book
 @pytest.mark.parametrize("change, expected", [
     (("runs-on: ubuntu-latest", "runs-onn: ubuntu-latest"), "Required property is missing: runs-on"),
     (("steps.deployment.outputs.page_url }}", "steps.deployment.outputs.page_url( }}"), "Unexpected symbol"),
