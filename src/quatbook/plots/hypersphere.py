@@ -318,10 +318,9 @@ def squad_paths_on_s3(samples: int = 401) -> dict:
             "squad": stereographic_projection(squad_path(keys, u)), "slerp": stereographic_projection(slerp_path(keys, u))}
 
 
-def _squad_text(u: float) -> list[str]:
-    keys = squad_keys()
-    return [f"u = {u:.2f}. SQUAD (blue): {readout(squad_path(keys, u))}",
-            f"piecewise slerp (orange): {readout(slerp_path(keys, u))}"]
+def _squad_text(u: float, on_squad, on_slerp) -> list[str]:
+    """The readouts at u: the quaternions at u on SQUAD and on piecewise slerp."""
+    return [f"u = {u:.2f}. SQUAD (blue): {readout(on_squad)}", f"piecewise slerp (orange): {readout(on_slerp)}"]
 
 
 def _build_squad_on_s3(fig, state):
@@ -339,9 +338,10 @@ def draw_squad_on_s3(fig, u: float = 1.5):
     """Draw the point u of SQUAD and of piecewise slerp through the keys, in projection."""
     keys = squad_keys()
     ax = reuse_figure(fig, "squad-on-s3", _build_squad_on_s3)["axes"][0]
-    for path, colour in ((squad_path, "tab:blue"), (slerp_path, "tab:orange")):
-        ax.scatter(*stereographic_projection(path(keys, u)), color=colour, s=40)
-    fig.text(0.02, 0.02, "\n".join(_squad_text(u)), fontsize=8, family="monospace")
+    on_squad, on_slerp = squad_path(keys, u), slerp_path(keys, u)
+    for q, colour in ((on_squad, "tab:blue"), (on_slerp, "tab:orange")):
+        ax.scatter(*stereographic_projection(q), color=colour, s=40)
+    fig.text(0.02, 0.02, "\n".join(_squad_text(u, on_squad, on_slerp)), fontsize=8, family="monospace")
 
 
 def squad_on_s3_figure(steps: int = 401) -> go.Figure:
@@ -355,9 +355,10 @@ def squad_on_s3_figure(steps: int = 401) -> go.Figure:
                   marker={"size": 4, "color": "#444444"}, scene="scene", showlegend=False, hoverinfo="skip")]
 
     def traces(u):
-        return fixed + [_point3d(stereographic_projection(squad_path(keys, u)), "#1f77b4", size=8),
-                        _point3d(stereographic_projection(slerp_path(keys, u)), "#ff7f0e", size=8),
-                        *(_readout_trace(line) for line in _squad_text(u))]
+        on_squad, on_slerp = squad_path(keys, u), slerp_path(keys, u)
+        return fixed + [_point3d(stereographic_projection(on_squad), "#1f77b4", size=8),
+                        _point3d(stereographic_projection(on_slerp), "#ff7f0e", size=8),
+                        *(_readout_trace(line) for line in _squad_text(u, on_squad, on_slerp))]
 
     return _explorable(traces, np.linspace(0, len(keys) - 1, steps), lambda u: f"{u:.2f}", "u = ", steps // 3, (limit,))
 

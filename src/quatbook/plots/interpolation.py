@@ -287,10 +287,15 @@ def squad_figure(steps: int = 401) -> go.Figure:
     colours = {"squad": "#1f77b4", "slerp": "#ff7f0e"}
     max_speed = float(max(data["squad_speed"].max(), data["slerp_speed"].max()))
 
+    @lru_cache(maxsize=None)
+    def on_paths(u):
+        """The orientation at u on SQUAD and on piecewise slerp, computed once for the traces and the readouts."""
+        return {"squad": squad_path(keys, u), "slerp": slerp_path(keys, u)}
+
     def traces(u):
         out = []
         for scene, name in (("scene", "squad"), ("scene2", "slerp")):
-            q = (squad_path if name == "squad" else slerp_path)(keys, u)
+            q = on_paths(u)[name]
             tip = q.rotate(NOSE)
             out += object_traces(q, scene=scene, opacity=0.7, scale=0.45)
             out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
@@ -313,7 +318,7 @@ def squad_figure(steps: int = 401) -> go.Figure:
     def annotations(u):
         notes = []
         for x, name, title in ((0.25, "squad", "SQUAD (eq. 103)"), (0.75, "slerp", "piecewise slerp")):
-            q = (squad_path if name == "squad" else slerp_path)(keys, u)
+            q = on_paths(u)[name]
             notes.append({"x": x, "y": 0.4, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
                           "font": {"family": "monospace", "size": 11}, "text": f"<b>{title}</b><br>{readout(q)}"})
         return notes
