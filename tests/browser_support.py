@@ -76,14 +76,18 @@ def page_url_path(page: str) -> str:
 
 
 # ----------------------------------------------------------------------------- the build
-SOURCE_GLOBS = ("_config.yml", "_toc.yml", "requirements.txt", "book/**/*", "src/quatbook/**/*.py")
+SOURCE_GLOBS = ("_config.yml", "_toc.yml", "requirements.txt", "book/**/*", "src/quatbook/**/*.py",
+                "src/quatbook/**/*.js")
+#: Folders under the sources that are not sources: caches, and the Node packages that npm installs from
+#: their package-lock.json (which is a source), with new times whenever npm reinstalls them.
+NOT_SOURCES = {"__pycache__", ".ipynb_checkpoints", "node_modules"}
 
 
 def newest_source_mtime(book_root: Path = REPO) -> float:
     newest = 0.0
     for pattern in SOURCE_GLOBS:
         for path in Path(book_root).glob(pattern):
-            if path.is_file() and "__pycache__" not in path.parts and ".ipynb_checkpoints" not in path.parts:
+            if path.is_file() and not NOT_SOURCES & set(path.parts):
                 newest = max(newest, path.stat().st_mtime)
     return newest
 
@@ -124,6 +128,38 @@ def ensure_build(book_root: Path = REPO) -> Build:
     if not (html / "index.html").is_file():
         raise RuntimeError(f"`{' '.join(command)}` produced no HTML:\n{tail}")
     return Build(html, built_now=True, returncode=result.returncode, log_tail=tail)
+
+
+def student_html(teacher_html: Path) -> Path:
+    """Where the student edition of a build lives: ``<root>/_build/student/_build/html`` beside ``<root>/_build/html``."""
+    return Path(teacher_html).parent / "student" / "_build" / "html"
+
+
+def ensure_student_build(book_root: Path = REPO) -> Build:
+    """The student edition to test, beside the teacher edition of :func:`ensure_build`.
+
+    With $QUATBOOK_HTML, the student edition beside that build, as it is (CI's test job gets both
+    editions from its build job). Else ``_build/student/_build/html``, reused when it is fresh and was
+    built after the teacher edition (``make book`` builds both), and otherwise built now by
+    ``book/_ext/student_edition.py``, which reuses the teacher build's execution cache: ``make test``
+    builds neither edition twice.
+
+    Raises
+    ------
+    FileNotFoundError
+        When $QUATBOOK_HTML names a build without a student edition beside it.
+    """
+    teacher = ensure_build(book_root)
+    html = student_html(teacher.html)
+    if os.environ.get("QUATBOOK_HTML"):
+        if not (html / "index.html").is_file():
+            raise FileNotFoundError(f"no student edition beside QUATBOOK_HTML={teacher.html} (looked in {html}).")
+        return Build(html, built_now=False)
+    if is_fresh(html, book_root) and build_time(html) >= build_time(teacher.html):
+        return Build(html, built_now=False)
+    import student_edition  # book/_ext: on the tests' pythonpath
+
+    return Build(html, built_now=True, returncode=student_edition.build(book_root))
 
 
 # ----------------------------------------------------------------------------- the server

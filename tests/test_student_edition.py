@@ -2,8 +2,10 @@
 with the exercises and their checkers, and without solutions, notes for the teacher, the
 teacher's guide, teacher notebooks or the pages' sources.
 
-The build test builds the student edition next to the teacher build that the browser tests use
-(``_build/html``, built first when stale), sharing its execution cache, and compares the two.
+The build tests compare the student edition with the teacher build that the browser tests use
+(``_build/html``, built first when stale). The student edition is the one ``make book`` built when it
+is fresh, and is built now otherwise, sharing the teacher build's execution cache
+(``browser_support.ensure_student_build``): ``make test`` builds no edition twice.
 The browser tests then read three of its pages as the teacher edition's pages are read
 (test_browser.py): offline, every figure drawn and every slider moved, no maths or phone-width
 faults, and axe-core finding nothing serious on a dark phone screen with everything opened.
@@ -18,7 +20,7 @@ import pytest
 
 import student_edition
 from browser_support import (PHONE, LocalServer, OfflineContext, axe_violations, check_page, ensure_build,
-                             in_chromium, open_everything, page_url_path)
+                             ensure_student_build, in_chromium, open_everything, page_url_path)
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -42,12 +44,23 @@ def test_a_toc_entry_is_removed_with_its_subtree_wherever_it_is():
 
 
 @pytest.fixture(scope="module")
-def editions():
-    teacher = ensure_build(REPO).html
-    if teacher != REPO / "_build" / "html":
-        pytest.skip("the student edition is built from the repository's own _build (QUATBOOK_HTML points elsewhere)")
-    assert student_edition.build(REPO) == 0, "the student edition did not build without warnings"
-    return teacher, REPO / student_edition.STUDENT_FOLDER / "_build" / "html"
+def student_build():
+    try:
+        return ensure_student_build(REPO)
+    except FileNotFoundError as missing:
+        pytest.skip(str(missing))
+
+
+@pytest.fixture(scope="module")
+def editions(student_build):
+    return ensure_build(REPO).html, student_build.html
+
+
+@pytest.mark.book
+def test_the_student_edition_builds_without_warnings(student_build):
+    if not student_build.built_now:
+        pytest.skip(f"reused the fresh student edition in {student_build.html}")
+    assert student_build.returncode == 0, "the student edition did not build without warnings (-W)"
 
 
 @pytest.mark.book

@@ -22,6 +22,7 @@ import pytest
 #: The book tier's entry points, by the name a test calls them (a function, or an attribute of a module).
 BOOK_TIER_NAMES = {
     "ensure_build": "builds the book (browser_support.ensure_build)",
+    "ensure_student_build": "builds the student edition (browser_support.ensure_student_build)",
     "launch_chromium": "starts Chromium",
     "in_chromium": "starts Chromium",
     "sync_playwright": "starts Chromium",

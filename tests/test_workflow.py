@@ -71,3 +71,20 @@ def test_the_workflow_runs_the_readmes_commands_and_publishes_the_teacher_editio
     assert jobs["deploy"]["needs"] == ["build", "test"]
     assert jobs["deploy"]["permissions"] == {"pages": "write", "id-token": "write"}
     assert jobs["deploy"]["steps"][0]["uses"].startswith("actions/deploy-pages@")
+
+
+def test_the_test_job_tests_the_build_jobs_editions_without_building_them_again():
+    """CI builds each edition once: the test job downloads the build job's _build and points the tests at it."""
+    jobs = yaml.safe_load(WORKFLOW.read_text(encoding="utf-8"))["jobs"]
+    test = jobs["test"]
+    assert "build" in test["needs"]
+    uploads = {step["with"]["name"]: step["with"]["path"].split() for step in jobs["build"]["steps"]
+               if step.get("uses", "").startswith("actions/upload-artifact@")}
+    [download] = [step for step in test["steps"] if step.get("uses", "").startswith("actions/download-artifact@")]
+    assert sorted(uploads[download["with"]["name"]]) == ["_build/html", "_build/student/_build/html"]
+    assert download["with"]["path"] == "_build"  # the artifact keeps the paths below _build, their common folder
+    steps = [step.get("run") for step in test["steps"]]
+    [make_test] = [step for step in test["steps"] if step.get("run") == "make test"]
+    assert make_test["env"]["QUATBOOK_HTML"] == "_build/html"  # used as it is (tests/browser_support.py)
+    assert steps.index("make test") > test["steps"].index(download) and "make book" not in steps
+

@@ -5,6 +5,8 @@
 # and the image runs as root.
 # The student edition (no solutions) is kept as an artifact, "student-edition", for whoever
 # publishes it elsewhere (see the teacher's guide, "Publishing your own copy of the book").
+# Each edition is built once: the test job runs `make test` on the build job's _build (the artifact
+# "book-build"), which the tests use as it is ($QUATBOOK_HTML), without building either edition again.
 name: Book
 
 on:
@@ -45,8 +47,16 @@ jobs:
         with:
           name: assignments
           path: _build/assignments
+      - uses: actions/upload-artifact@v4   # both editions, for the test job
+        with:
+          name: book-build
+          path: |
+            _build/html
+            _build/student/_build/html
+          retention-days: 1
 
   test:
+    needs: build
     runs-on: ubuntu-latest
     container: python:3.11-bookworm
     timeout-minutes: 90
@@ -55,10 +65,15 @@ jobs:
       - uses: actions/setup-node@v4
         with:
           node-version: 20
-      - name: Run every test (make test)
+      - uses: actions/download-artifact@v4   # the build job's _build/html and _build/student/_build/html
+        with:
+          name: book-build
+          path: _build
+      - name: Run every test (make test) on the build job's book
         run: make test
         env:
           CI: "true"
+          QUATBOOK_HTML: _build/html
 
   deploy:
     if: github.event_name != 'pull_request' && github.ref == 'refs/heads/main'
