@@ -21,11 +21,9 @@ import io
 import os
 import re
 import shutil
-import sys
 from pathlib import Path
 
 import numpy as np
-import plotly.graph_objects as go
 import pytest
 
 from browser_support import (
@@ -56,6 +54,9 @@ from browser_support import (
     visible_search_controls,
 )
 from browser_support import _search_results  # noqa: E402 - a private helper, shared with check_search
+
+#: Every test here opens the built book (or hand-made pages) in Chromium.
+pytestmark = pytest.mark.book
 
 BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
 PAGES = toc_pages(BOOK)
@@ -159,13 +160,13 @@ def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
     """Pages with figures share one plotly.js bundle per kind, made for their trace types; none is inlined."""
     import re
 
-    from quatbook.explorable import BUNDLES
+    from quatbook.plots.explorable import BUNDLES
 
     html = Path(book_build.html)
     chosen = {}
     for page in PAGES:
         text = (html / page_url_path(page)).read_text(encoding="utf-8")
-        assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.interactive.show"
+        assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.plots.interactive.show"
         if "Plotly.newPlot" not in text:
             continue
         url = re.search(r'window.quatbookPlotlyJs = "([^"]+)"', text)
@@ -334,7 +335,6 @@ def test_one_search_field_on_screen(viewport, site, browser):
 
 # ------------------------------------------------------------- the checks can fail
 PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotly.min.js"
-sys.path.insert(0, str(REPO / "book" / "_ext"))
 import static_maths  # noqa: E402 - the book's build-time MathJax (book/_ext/static_maths.py)
 
 
@@ -372,7 +372,7 @@ _FIGURE_CSS = "<style>img { max-width: 100%; height: auto; }</style>"
 @pytest.fixture(scope="module")
 def broken_site(tmp_path_factory):
     """Small pages, each broken in one way (and two that work), served like the book."""
-    from quatbook.interactive import show, slider_figure
+    from quatbook.plots.interactive import show, slider_figure
 
     root = tmp_path_factory.mktemp("broken-site")
     shutil.copy(PLOTLY_JS, root / "plotly.min.js")
@@ -381,8 +381,8 @@ def broken_site(tmp_path_factory):
     formula = "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>"
     angles = np.radians(np.arange(0, 361, 30))
     label = lambda t: f"{np.degrees(t):.0f}°"  # noqa: E731
-    turning = slider_figure(lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
-    frozen = slider_figure(lambda t: [go.Scatter(x=[0, 1], y=[0, 0])], angles, label=label)
+    turning = slider_figure(lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
+    frozen = slider_figure(lambda t: [dict(type="scatter", x=[0, 1], y=[0, 0])], angles, label=label)
     pages = {
         "good-slider.html": _page(plotly, show(turning)._repr_html_()),
         "frozen-slider.html": _page(plotly, show(frozen)._repr_html_()),
@@ -693,61 +693,12 @@ def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, 
 
 
 # ------------------------------------------------------- show(fig) for both readers
-def _turning_figure():
-    from quatbook.interactive import slider_figure
-
-    return slider_figure(
-        lambda t: [go.Scatter(x=[0, np.cos(t)], y=[0, np.sin(t)], text=["</script><b>", "__DATA__"])],
-        np.radians(np.arange(0, 361, 90)),
-        label=lambda t: f"{np.degrees(t):.0f}°",
-    )
-
-
-def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
-    import json
-
-    import plotly.io as pio
-
-    from quatbook import explorable
-    from quatbook.interactive import FIGURE_FORMAT, show
-
-    figure = _turning_figure()
-    bundle = show(figure)._repr_mimebundle_()
-    assert set(bundle) == {"application/vnd.plotly.v1+json", "text/html"}
-    # What JupyterLab's plotly renderer gets is what plotly's own notebook renderer would send.
-    reference = pio.renderers["plotly_mimetype"].to_mimebundle(figure)["application/vnd.plotly.v1+json"]
-    ours = bundle["application/vnd.plotly.v1+json"]
-    assert ours["data"] == reference["data"] and ours["layout"] == reference["layout"]
-    html = bundle["text/html"]
-    assert f'data-quatbook-figure="{FIGURE_FORMAT}"' in html
-    assert "* plotly.js v" not in html and "<script src" not in html  # plotly.js is never inside
-    assert html.count("</script>") == 2  # its data and its script: the figure's text cannot end either early
-    assert "__DATA__" in json.dumps(explorable.spec_in_html(html))  # text that looks like a placeholder stays text
-
-
-def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():
-    from quatbook.interactive import PLOTLY_JSON_LIMIT, show
-    from quatbook.plots.rotation import half_angle_figure
-
-    figure = half_angle_figure()
-    assert len(figure.to_json()) > PLOTLY_JSON_LIMIT  # 361 steps of plotly's own slider
-    bundle = show(figure)._repr_mimebundle_()
-    assert set(bundle) == {"text/html"}
-
-
-def test_show_rejects_what_is_not_a_plotly_figure():
-    from quatbook.interactive import show
-
-    with pytest.raises(ValueError, match="plotly Figure"):
-        show({"data": []})
-
-
 # ------------------------------------------------------- the page draws the core's numbers
 def test_the_half_angle_figure_draws_the_cores_numbers_at_each_step(site, offline):
     """Move the chapter 5 slider to several steps; the drawn data equal the core's to within 16-bit storage."""
     import json
 
-    from quatbook.explorable import explorable_spec, quantisation_error
+    from quatbook.plots.explorable import explorable_spec, quantisation_error
     from quatbook.plots.rotation import half_angle_figure
 
     figure = half_angle_figure()

@@ -25,9 +25,12 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from browser_support import in_chromium
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "tests"))
-from browser_support import in_chromium  # noqa: E402
+
+#: Every test here runs JupyterLab and a kernel, and drives them in Chromium.
+pytestmark = pytest.mark.book
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"
@@ -47,7 +50,7 @@ def _save_a_run_notebook(path: Path) -> None:
     box (a reference to a widget model, which is gone once the kernel stops). Running a kernel
     here, just before JupyterLab starts, would leave JupyterLab's own kernel unable to run cells.
     """
-    from quatbook.interactive import RerunNote, live_widget
+    from quatbook.plots.interactive import RerunNote, live_widget
     from quatbook.plots.rotation import SLIDERS
 
     box = live_widget(SLIDERS["axis-angle"], figsize=(6, 5))
@@ -57,7 +60,7 @@ def _save_a_run_notebook(path: Path) -> None:
         nbformat.v4.new_output("execute_result", data=box._repr_mimebundle_(), execution_count=2),
     ])
     notebook = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_code_cell("from quatbook.interactive import live_widget\nfrom quatbook.plots.rotation import SLIDERS",
+        nbformat.v4.new_code_cell("from quatbook.plots.interactive import live_widget\nfrom quatbook.plots.rotation import SLIDERS",
                                   execution_count=1),
         cell,
     ])
@@ -137,7 +140,7 @@ def _in_lab(jupyterlab: str, work, failure_picture: str) -> None:
 
 
 def _open_saved_notebook(page) -> None:
-    from quatbook.interactive import RERUN_NOTE
+    from quatbook.plots.interactive import RERUN_NOTE
 
     saved = page.locator(".jp-DirListing-item", has_text=SAVED).first
     saved.wait_for(timeout=60_000)

@@ -6,13 +6,13 @@ the built book's pages.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "book" / "_ext"))
+import pytest
 
-import static_maths  # noqa: E402
+import static_maths
+
+REPO = Path(__file__).resolve().parents[1]
 
 # A page as Sphinx writes it: an inline formula, a numbered display formula (its number is
 # outside the TeX), a text/latex cell output, and TeX-looking text in code, which is not maths.
@@ -41,6 +41,7 @@ def test_each_formula_is_replaced_in_place_and_the_rest_is_left_alone():
     assert page.index('<style id="MJX-CHTML-styles">\nmjx-c { }</style>') < page.index("</head>")
 
 
+@pytest.mark.book
 def test_mathjax_typesets_with_mathml_for_screen_readers_and_reports_tex_errors():
     [result] = static_maths.typeset([[{"tex": "q p q^{-1}", "display": False}, {"tex": "\\boldsymbol{v} \\undefinedmacro", "display": True}]])
     good, bad = result["html"]
@@ -51,6 +52,7 @@ def test_mathjax_typesets_with_mathml_for_screen_readers_and_reports_tex_errors(
     assert "mjx-c.mjx-c1D45E" in result["css"] and static_maths.FONT_URL_PLACEHOLDER in result["css"]
 
 
+@pytest.mark.book
 def test_pages_are_typeset_apart():
     """Each page gets the style sheet of its own characters only."""
     first, second = static_maths.typeset([[{"tex": "q", "display": False}], [{"tex": "\\theta", "display": False}]])

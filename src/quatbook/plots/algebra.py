@@ -17,8 +17,9 @@ import plotly.graph_objects as go
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from ..interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
-from ..quaternion import ONE, I, J, K, Quaternion
+from quatbook import ONE, I, J, K, Quaternion
+
+from .interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from .style import SMALLEST_PT, WIDTH
 
 BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
@@ -191,7 +192,7 @@ def draw_product_order(fig: Figure, alpha: float = 60.0, beta: float = 45.0, gam
     """Bars of the four components of pq next to those of qp (angles in degrees; see :func:`product_order_state`).
 
     The axes and bars are built on the first call; later calls on the same figure set the
-    bar heights and the texts (:func:`quatbook.interactive.reuse_figure`).
+    bar heights and the texts (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     state = product_order_state(alpha, beta, gamma)
     bars = reuse_figure(fig, "product-order", _build_product_order)
@@ -235,14 +236,14 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
         for n, (_label, _a, gamma) in enumerate(P_PRESETS):
             state = product_order_state(alpha, beta, gamma)
             visible = n == 0
-            traces.append(go.Bar(x=x, y=np.asarray(state["pq"].as_array(), dtype=float), name="pq",
-                                 marker_color=BLUE, visible=visible, showlegend=n == 0, legendgroup="pq"))
-            traces.append(go.Bar(x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
-                                 marker_color=ORANGE, visible=visible, showlegend=n == 0, legendgroup="qp"))
-            # The readout: shown as text under the figure in the HTML book (quatbook.explorable).
-            traces.append(go.Scatter(x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
-                                     textposition="bottom right", textfont={"family": "monospace", "size": 12},
-                                     visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))
+            traces.append(dict(type="bar", x=x, y=np.asarray(state["pq"].as_array(), dtype=float), name="pq",
+                               marker={"color": BLUE}, visible=visible, showlegend=n == 0, legendgroup="pq"))
+            traces.append(dict(type="bar", x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
+                               marker={"color": ORANGE}, visible=visible, showlegend=n == 0, legendgroup="qp"))
+            # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
+            traces.append(dict(type="scatter", x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
+                               textposition="bottom right", textfont={"family": "monospace", "size": 12},
+                               visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))
         return traces
 
     per_group = 3
@@ -270,3 +271,7 @@ def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.F
     # Room for the tick labels (s, x (i), …, and −0.5) on a phone's narrow plot.
     figure.update_layout(margin={"l": 45, "r": 10, "t": 40, "b": 45})
     return figure
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"product-order": product_order_figure}

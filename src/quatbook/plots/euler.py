@@ -17,10 +17,10 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, reuse_figure, slider_figure
-from ..euler import from_euler, is_gimbal_locked, to_euler
-from ..rotation import from_axis_angle
-from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
+from quatbook import from_axis_angle, from_euler, is_gimbal_locked, to_euler
+
+from .interactive import LiveSlider, reuse_figure, slider_figure
+from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 
 COLOURS = {"yaw": "#1f77b4", "pitch": "#2ca02c", "roll": "#d62728"}
 RADII = {"yaw": 1.7, "pitch": 1.5, "roll": 1.3}
@@ -78,7 +78,7 @@ def _status(data) -> str:
 def _build_gimbal(fig, state):
     """The scene of the gimbal slider with one circle and one dashed line per rotation axis (moved on each call)."""
     ax = fig.add_subplot(1, 1, 1, projection="3d")
-    _setup_axes3d(ax, "", limit=1.8, tick_labels=False)  # the rings and axes matter here, not the numbers
+    setup_axes3d(ax, "", limit=1.8, tick_labels=False)  # the rings and axes matter here, not the numbers
     state["rings"], state["lines"] = {}, {}
     for name in ("yaw", "pitch", "roll"):
         state["rings"][name] = ax.plot([0, 0], [0, 0], [0, 0], color=COLOURS[name], lw=2)[0]
@@ -91,7 +91,7 @@ def draw_gimbal(fig, yaw: float = 30.0, pitch: float = 40.0, roll: float = 20.0)
     """Draw the object, the three rotation axes and their circles for yaw, pitch, roll in degrees.
 
     The scene is built on the first call; later calls on the same figure move the circles
-    and axes, redraw the object and rewrite the title (:func:`quatbook.interactive.reuse_figure`).
+    and axes, redraw the object and rewrite the title (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     data = gimbal_axes(yaw, pitch, roll)
     state = reuse_figure(fig, "gimbal", _build_gimbal)
@@ -116,11 +116,12 @@ def _gimbal_traces(yaw, pitch, roll, scene="scene"):
     for name in ("yaw", "pitch", "roll"):
         circle = ring(data[name], RADII[name])
         line = np.array([-1.9 * data[name], 1.9 * data[name]])
-        out.append(go.Scatter3d(x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines", name=f"{name} circle",
-                                line={"color": COLOURS[name], "width": 5}, scene=scene, hoverinfo="skip"))
-        out.append(go.Scatter3d(x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines", name=f"{name} axis",
-                                line={"color": COLOURS[name], "width": 3, "dash": "dash"}, scene=scene, hoverinfo="skip",
-                                showlegend=False))
+        out.append(dict(type="scatter3d", x=circle[:, 0], y=circle[:, 1], z=circle[:, 2], mode="lines",
+                        name=f"{name} circle", line={"color": COLOURS[name], "width": 5}, scene=scene,
+                        hoverinfo="skip"))
+        out.append(dict(type="scatter3d", x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines", name=f"{name} axis",
+                        line={"color": COLOURS[name], "width": 3, "dash": "dash"}, scene=scene, hoverinfo="skip",
+                        showlegend=False))
     return out, data
 
 
@@ -139,7 +140,7 @@ def gimbal_figure(yaw: float = 30.0, roll: float = 40.0, step: float = 1.0) -> g
     figure = slider_figure(
         lambda pitch: _gimbal_traces(yaw, pitch, roll)[0], pitches, label=lambda p: f"{p:.0f}°", prefix="pitch = ",
         annotations_at=annotations, active=int(np.argmin(np.abs(pitches - 40.0))),
-        layout={"scene": _scene([0.0, 1.0], limit=1.9, domain_y=(0.0, 1.0)), "height": 520,
+        layout={"scene": scene_layout([0.0, 1.0], limit=1.9, domain_y=(0.0, 1.0)), "height": 520,
                 "legend": {"x": 1.0, "xanchor": "right", "y": 1.0}},
     )
     figure.update_layout(margin={"t": 10})
@@ -154,7 +155,7 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 1.0) -> go.Figure
         left, _ = _gimbal_traces(a, pitch_free, a, scene="scene")
         right, _ = _gimbal_traces(a, 90.0, a, scene="scene2")
         for trace in right:
-            trace.showlegend = False
+            trace["showlegend"] = False
         return left + right
 
     def annotations(a):
@@ -168,8 +169,8 @@ def same_motion_figure(pitch_free: float = 60.0, step: float = 1.0) -> go.Figure
 
     return slider_figure(
         traces, values, label=lambda a: f"{a:.0f}°", prefix="yaw = roll = ", annotations_at=annotations,
-        layout={"scene": _scene([0.0, 0.5], limit=1.9, domain_y=(0.0, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], limit=1.9, domain_y=(0.0, 1.0), ticks=False), "height": 440,
+        layout={"scene": scene_layout([0.0, 0.5], limit=1.9, domain_y=(0.0, 1.0), ticks=False),
+                "scene2": scene_layout([0.5, 1.0], limit=1.9, domain_y=(0.0, 1.0), ticks=False), "height": 440,
                 "showlegend": False},
     )
 
@@ -181,3 +182,7 @@ SLIDERS = {
         {"yaw": (-180.0, 180.0, 5.0, 30.0), "pitch": (-90.0, 90.0, 5.0, 40.0), "roll": (-180.0, 180.0, 5.0, 20.0)},
     ),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"gimbal": gimbal_figure, "same-motion": same_motion_figure}

@@ -26,12 +26,12 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..hypersphere import rotations_taking, stereographic_projection
-from ..interactive import LiveSlider, reuse_figure, slider_figure
-from ..interpolation import slerp, slerp_path, squad_path
-from ..rotation import from_axis_angle
+from quatbook import from_axis_angle, rotations_taking, slerp, slerp_path, squad_path, stereographic_projection
+
+from .interactive import LiveSlider, reuse_figure, slider_figure
 from .interpolation import SLERP_Q1, SLERP_Q2, squad_keys
-from .rotation import _scene, _setup_axes3d, draw_object, object_traces, readout
+from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
+from .style import SMALLEST_PT, WIDTH
 
 #: Projected points are drawn out to this distance from the origin; farther ones sit on its edge.
 SHOWN = 2.5
@@ -96,20 +96,21 @@ def _line3d(points, colour, width=3, scene="scene", dash=None, name=None):
     line = {"color": colour, "width": width}
     if dash:
         line["dash"] = dash
-    return go.Scatter3d(x=points[:, 0], y=points[:, 1], z=points[:, 2], mode="lines", line=line, scene=scene,
-                        name=name, showlegend=name is not None, hoverinfo="skip")
+    return dict(type="scatter3d", x=points[:, 0], y=points[:, 1], z=points[:, 2], mode="lines", line=line,
+                scene=scene, name=name, showlegend=name is not None, hoverinfo="skip")
 
 
 def _point3d(point, colour, scene="scene", size=6, text=""):
-    return go.Scatter3d(x=[point[0]], y=[point[1]], z=[point[2]], mode="markers+text", text=[text], textfont={"size": 14},
-                        textposition="top center", marker={"size": size, "color": colour}, scene=scene,
-                        showlegend=False, hoverinfo="skip")
+    return dict(type="scatter3d", x=[point[0]], y=[point[1]], z=[point[2]], mode="markers+text", text=[text],
+                textfont={"size": 14}, textposition="top center", marker={"size": size, "color": colour}, scene=scene,
+                showlegend=False, hoverinfo="skip")
 
 
-def _readout_trace(text: str) -> go.Scatter:
-    """A readout line, shown as text under the figure in the HTML book (quatbook.explorable)."""
-    return go.Scatter(x=[0.0], y=[0.0], mode="text", text=[text], textfont={"family": "monospace", "size": 13},
-                      xaxis="x", yaxis="y", showlegend=False, hoverinfo="skip", meta="readout")
+def _readout_trace(text: str) -> dict:
+    """A readout line, shown as text under the figure in the HTML book (quatbook.plots.explorable)."""
+    return dict(type="scatter", x=[0.0], y=[0.0], mode="text", text=[text],
+                textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y", showlegend=False,
+                hoverinfo="skip", meta="readout")
 
 
 def _context_traces(scene: str) -> list:
@@ -118,17 +119,17 @@ def _context_traces(scene: str) -> list:
 
 
 def _scene_layout(*limits: float) -> dict:
-    """One 3D scene, or two side by side (stacked on a phone by quatbook.explorable), with these axis limits;
+    """One 3D scene, or two side by side (stacked on a phone by quatbook.plots.explorable), with these axis limits;
     the 2D axes, which only carry the readouts, are hidden."""
     width = 1 / len(limits)
-    scenes = {("scene" if n == 0 else f"scene{n + 1}"): _scene([n * width, (n + 1) * width], limit=limit,
+    scenes = {("scene" if n == 0 else f"scene{n + 1}"): scene_layout([n * width, (n + 1) * width], limit=limit,
                                                               domain_y=(0.0, 1.0), ticks=False)
               for n, limit in enumerate(limits)}
     return {**scenes, "height": 460, "showlegend": False, "xaxis": {"visible": False}, "yaxis": {"visible": False}}
 
 
 def _explorable(traces, values, label, prefix: str, active: int, limits: tuple) -> go.Figure:
-    """:func:`~quatbook.interactive.slider_figure` with this chapter's layout and narrow margins."""
+    """:func:`~quatbook.plots.interactive.slider_figure` with this chapter's layout and narrow margins."""
     figure = slider_figure(traces, values, label=label, prefix=prefix, active=active, layout=_scene_layout(*limits))
     figure.update_layout(margin={"l": 10, "r": 10, "t": 10, "b": 10})
     return figure
@@ -143,8 +144,6 @@ def plot_circle_projection(fig=None, angles_degrees=(40.0, 120.0, -70.0)):
     from −1 through it crosses that axis. (The picture draws the i axis upright, as the complex plane does.)
     """
     import matplotlib.pyplot as plt
-
-    from .style import SMALLEST_PT, WIDTH
 
     fig = fig or plt.figure(figsize=(WIDTH, WIDTH), layout="constrained")
     ax = fig.subplots()
@@ -199,9 +198,9 @@ def _axis_track() -> np.ndarray:
 
 def _build_double_cover(fig, state):
     left = fig.add_subplot(1, 2, 1, projection="3d")
-    _setup_axes3d(left, "the object, turned by θ", limit=1.3, tick_labels=False)
+    setup_axes3d(left, "the object, turned by θ", limit=1.3, tick_labels=False)
     right = fig.add_subplot(1, 2, 2, projection="3d")
-    _setup_axes3d(right, "its q, projected from −1", limit=SHOWN, tick_labels=False)
+    setup_axes3d(right, "its q, projected from −1", limit=SHOWN, tick_labels=False)
     for circle in _unit_circles():
         right.plot(*circle.T, color="0.8", lw=1)
     right.plot(*_axis_track().T, color="0.5", lw=1, ls="--")
@@ -275,7 +274,7 @@ def _ends() -> dict:
 
 def _build_slerp_on_s3(fig, state):
     ax = fig.add_subplot(1, 1, 1, projection="3d")
-    _setup_axes3d(ax, "slerp from q₁ to q₂, in projection", limit=SHOWN, tick_labels=False)
+    setup_axes3d(ax, "slerp from q₁ to q₂, in projection", limit=SHOWN, tick_labels=False)
     ax.plot(*slerp_circle().T, color="0.7", lw=1)
     for name, colour in (("short", "tab:blue"), ("long", "tab:orange")):
         ax.plot(*_slerp_arcs()[name].T, color=colour, lw=2)
@@ -319,17 +318,16 @@ def squad_paths_on_s3(samples: int = 401) -> dict:
             "squad": stereographic_projection(squad_path(keys, u)), "slerp": stereographic_projection(slerp_path(keys, u))}
 
 
-def _squad_text(u: float) -> list[str]:
-    keys = squad_keys()
-    return [f"u = {u:.2f}. SQUAD (blue): {readout(squad_path(keys, u))}",
-            f"piecewise slerp (orange): {readout(slerp_path(keys, u))}"]
+def _squad_text(u: float, on_squad, on_slerp) -> list[str]:
+    """The readouts at u: the quaternions at u on SQUAD and on piecewise slerp."""
+    return [f"u = {u:.2f}. SQUAD (blue): {readout(on_squad)}", f"piecewise slerp (orange): {readout(on_slerp)}"]
 
 
 def _build_squad_on_s3(fig, state):
     data = squad_paths_on_s3()
     ax = fig.add_subplot(1, 1, 1, projection="3d")
     limit = max(1.0, 1.05 * float(np.abs(data["keys"]).max()))
-    _setup_axes3d(ax, "SQUAD (blue) and piecewise slerp (orange), projected", limit=limit, tick_labels=False)
+    setup_axes3d(ax, "SQUAD (blue) and piecewise slerp (orange), projected", limit=limit, tick_labels=False)
     ax.plot(*data["squad"].T, color="tab:blue", lw=2)
     ax.plot(*data["slerp"].T, color="tab:orange", lw=2)
     ax.scatter(*data["keys"].T, color="k", s=14)
@@ -340,9 +338,10 @@ def draw_squad_on_s3(fig, u: float = 1.5):
     """Draw the point u of SQUAD and of piecewise slerp through the keys, in projection."""
     keys = squad_keys()
     ax = reuse_figure(fig, "squad-on-s3", _build_squad_on_s3)["axes"][0]
-    for path, colour in ((squad_path, "tab:blue"), (slerp_path, "tab:orange")):
-        ax.scatter(*stereographic_projection(path(keys, u)), color=colour, s=40)
-    fig.text(0.02, 0.02, "\n".join(_squad_text(u)), fontsize=8, family="monospace")
+    on_squad, on_slerp = squad_path(keys, u), slerp_path(keys, u)
+    for q, colour in ((on_squad, "tab:blue"), (on_slerp, "tab:orange")):
+        ax.scatter(*stereographic_projection(q), color=colour, s=40)
+    fig.text(0.02, 0.02, "\n".join(_squad_text(u, on_squad, on_slerp)), fontsize=8, family="monospace")
 
 
 def squad_on_s3_figure(steps: int = 401) -> go.Figure:
@@ -351,14 +350,15 @@ def squad_on_s3_figure(steps: int = 401) -> go.Figure:
     keys = squad_keys()
     limit = max(1.0, 1.05 * float(np.abs(data["keys"]).max()))
     fixed = [_line3d(data["squad"], "#1f77b4", width=5), _line3d(data["slerp"], "#ff7f0e", width=5),
-             go.Scatter3d(x=data["keys"][:, 0], y=data["keys"][:, 1], z=data["keys"][:, 2], mode="markers+text",
-                          text=[f"key {n}" for n in range(len(keys))], marker={"size": 4, "color": "#444444"},
-                          scene="scene", showlegend=False, hoverinfo="skip")]
+             dict(type="scatter3d", x=data["keys"][:, 0], y=data["keys"][:, 1], z=data["keys"][:, 2],
+                  mode="markers+text", text=[f"key {n}" for n in range(len(keys))],
+                  marker={"size": 4, "color": "#444444"}, scene="scene", showlegend=False, hoverinfo="skip")]
 
     def traces(u):
-        return fixed + [_point3d(stereographic_projection(squad_path(keys, u)), "#1f77b4", size=8),
-                        _point3d(stereographic_projection(slerp_path(keys, u)), "#ff7f0e", size=8),
-                        *(_readout_trace(line) for line in _squad_text(u))]
+        on_squad, on_slerp = squad_path(keys, u), slerp_path(keys, u)
+        return fixed + [_point3d(stereographic_projection(on_squad), "#1f77b4", size=8),
+                        _point3d(stereographic_projection(on_slerp), "#ff7f0e", size=8),
+                        *(_readout_trace(line) for line in _squad_text(u, on_squad, on_slerp))]
 
     return _explorable(traces, np.linspace(0, len(keys) - 1, steps), lambda u: f"{u:.2f}", "u = ", steps // 3, (limit,))
 
@@ -397,12 +397,12 @@ def _fibre_text(beta: float, gamma: float) -> str:
 
 def _build_fibre(fig, state):
     left = fig.add_subplot(1, 2, 1, projection="3d")
-    _setup_axes3d(left, "z and w on the unit sphere", limit=1.2, tick_labels=False)
+    setup_axes3d(left, "z and w on the unit sphere", limit=1.2, tick_labels=False)
     for circle in _unit_circles():
         left.plot(*circle.T, color="0.8", lw=1)
     left.plot([0, 0], [0, 0], [0, 1], color="k", lw=2)
     right = fig.add_subplot(1, 2, 2, projection="3d")
-    _setup_axes3d(right, "every q with q z q* = w, projected", limit=SHOWN, tick_labels=False)
+    setup_axes3d(right, "every q with q z q* = w, projected", limit=SHOWN, tick_labels=False)
     for curve in context_fibres():
         right.plot(*curve.T, color="0.8", lw=1)
     fig.subplots_adjust(bottom=0.12, top=0.9, left=0.0, right=0.97, wspace=0.05)
@@ -437,3 +437,8 @@ SLIDERS = {
     "squad-on-s3": LiveSlider("squad-on-s3", draw_squad_on_s3, {"u": (0.0, 4.0, 0.05, 1.5)}),
     "fibre": LiveSlider("fibre", draw_fibre, {"beta": (0.0, 180.0, 1.0, 60.0), "gamma": (0.0, 360.0, 5.0, 0.0)}),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"double-cover": double_cover_figure, "slerp-on-s3": slerp_on_s3_figure,
+                "squad-on-s3": squad_on_s3_figure, "fibre": fibre_figure}

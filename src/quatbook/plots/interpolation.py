@@ -19,11 +19,11 @@ from functools import lru_cache
 import numpy as np
 import plotly.graph_objects as go
 
-from ..interactive import LiveSlider, reuse_figure, slider_figure
-from ..interpolation import angular_speed, lerp, make_continuous, nlerp, slerp, slerp_path, squad_path
-from ..quaternion import Quaternion
-from ..rotation import from_axis_angle
-from .rotation import readout, _scene, _setup_axes3d, draw_object, object_traces
+from quatbook import (Quaternion, angular_speed, from_axis_angle, lerp, make_continuous, nlerp, slerp, slerp_path,
+                      squad_path)
+
+from .interactive import LiveSlider, reuse_figure, slider_figure
+from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 from .style import SMALLEST_PT, WIDTH
 
 #: The slerp example: q₂ is q₁ followed by 270° about a tilted axis, so q₁·q₂ = cos 135° < 0.
@@ -86,7 +86,7 @@ def _build_slerp(fig, state):
     """The two scenes of the slerp slider with the nose's whole trail (it does not depend on t)."""
     for n, (name, title) in enumerate(_SLERP_PANELS):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, title, limit=1.3, tick_labels=False)
+        setup_axes3d(ax, title, limit=1.3, tick_labels=False)
         ax.plot(*_slerp_trail(name == "short").T, color="0.5", lw=1)
     fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
 
@@ -95,7 +95,7 @@ def draw_slerp(fig, t: float = 0.5):
     """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t.
 
     The scenes are built on the first call; later calls on the same figure redraw the
-    object, its nose and the texts (:func:`quatbook.interactive.reuse_figure`).
+    object, its nose and the texts (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     data = slerp_ways(t)
     axes = reuse_figure(fig, "slerp", _build_slerp)["axes"]
@@ -122,11 +122,11 @@ def slerp_figure(steps: int = 101) -> go.Figure:
             trail = trails[name]
             tip = data[name].rotate(NOSE)
             out += object_traces(data[name], scene=scene, scale=0.55)
-            out.append(go.Scatter3d(x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
-                                    line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines+markers",
-                                    line={"color": "black", "width": 3}, marker={"size": [0, 4], "color": "black"},
-                                    scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
+                            line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines+markers",
+                            line={"color": "black", "width": 3}, marker={"size": [0, 4], "color": "black"},
+                            scene=scene, showlegend=False, hoverinfo="skip"))
         return out
 
     def annotations(t):
@@ -142,8 +142,8 @@ def slerp_figure(steps: int = 101) -> go.Figure:
     figure = slider_figure(
         traces, np.linspace(0, 1, steps), label=lambda t: f"{t:.3f}".rstrip("0").rstrip(".") if t else "0", prefix="t = ",
         annotations_at=annotations, active=steps // 2,
-        layout={"scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.0, 1.0), ticks=False),
-                "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.0, 1.0), ticks=False), "height": 420, "showlegend": False},
+        layout={"scene": scene_layout([0.0, 0.5], limit=1.1, domain_y=(0.0, 1.0), ticks=False),
+                "scene2": scene_layout([0.5, 1.0], limit=1.1, domain_y=(0.0, 1.0), ticks=False), "height": 420, "showlegend": False},
     )
     figure.update_layout(margin={"l": 10, "r": 10, "t": 10, "b": 10})
     return figure
@@ -247,7 +247,7 @@ def _build_squad(fig, state):
     key_tips = _trail(data["keys"])
     for n, name in enumerate(("squad", "slerp")):
         ax = fig.add_subplot(2, 2, n + 1, projection="3d")
-        _setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2,
+        setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2,
                       tick_labels=False)
         ax.plot(*_trail(data[name]).T, color="tab:blue" if name == "squad" else "tab:orange", lw=1.5)
         ax.scatter(*key_tips.T, color="k", s=12)
@@ -266,7 +266,7 @@ def draw_squad(fig, u: float = 1.5):
 
     The scenes and the speed plot are built on the first call; later calls on the same
     figure redraw the objects, move the u line and rewrite the texts
-    (:func:`quatbook.interactive.reuse_figure`).
+    (:func:`quatbook.plots.interactive.reuse_figure`).
     """
     keys = squad_comparison(samples=161)["keys"]
     state = reuse_figure(fig, "squad", _build_squad)
@@ -287,31 +287,38 @@ def squad_figure(steps: int = 401) -> go.Figure:
     colours = {"squad": "#1f77b4", "slerp": "#ff7f0e"}
     max_speed = float(max(data["squad_speed"].max(), data["slerp_speed"].max()))
 
+    @lru_cache(maxsize=None)
+    def on_paths(u):
+        """The orientation at u on SQUAD and on piecewise slerp, computed once for the traces and the readouts."""
+        return {"squad": squad_path(keys, u), "slerp": slerp_path(keys, u)}
+
     def traces(u):
         out = []
         for scene, name in (("scene", "squad"), ("scene2", "slerp")):
-            q = (squad_path if name == "squad" else slerp_path)(keys, u)
+            q = on_paths(u)[name]
             tip = q.rotate(NOSE)
             out += object_traces(q, scene=scene, opacity=0.7, scale=0.45)
-            out.append(go.Scatter3d(x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
-                                    line={"color": "black", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2], mode="lines",
-                                    line={"color": colours[name], "width": 4}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
-                                    marker={"size": 4, "color": "black"}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(go.Scatter3d(x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers",
-                                    marker={"size": 6, "color": colours[name]}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
+                            line={"color": "black", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2],
+                            mode="lines", line={"color": colours[name], "width": 4}, scene=scene, showlegend=False,
+                            hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
+                            marker={"size": 4, "color": "black"}, scene=scene, showlegend=False, hoverinfo="skip"))
+            out.append(dict(type="scatter3d", x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers",
+                            marker={"size": 6, "color": colours[name]}, scene=scene, showlegend=False,
+                            hoverinfo="skip"))
         for name, label in (("squad", "SQUAD"), ("slerp", "piecewise slerp")):
-            out.append(go.Scatter(x=data["u_mid"], y=data[name + "_speed"], mode="lines", name=label,
-                                  line={"color": colours[name], "width": 2}, xaxis="x", yaxis="y"))
-        out.append(go.Scatter(x=[u, u], y=[0, max_speed * 1.05], mode="lines", line={"color": "black", "width": 1},
-                              showlegend=False, xaxis="x", yaxis="y", hoverinfo="skip"))
+            out.append(dict(type="scatter", x=data["u_mid"], y=data[name + "_speed"], mode="lines", name=label,
+                            line={"color": colours[name], "width": 2}, xaxis="x", yaxis="y"))
+        out.append(dict(type="scatter", x=[u, u], y=[0, max_speed * 1.05], mode="lines",
+                        line={"color": "black", "width": 1}, showlegend=False, xaxis="x", yaxis="y", hoverinfo="skip"))
         return out
 
     def annotations(u):
         notes = []
         for x, name, title in ((0.25, "squad", "SQUAD (eq. 103)"), (0.75, "slerp", "piecewise slerp")):
-            q = (squad_path if name == "squad" else slerp_path)(keys, u)
+            q = on_paths(u)[name]
             notes.append({"x": x, "y": 0.4, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
                           "font": {"family": "monospace", "size": 11}, "text": f"<b>{title}</b><br>{readout(q)}"})
         return notes
@@ -320,8 +327,8 @@ def squad_figure(steps: int = 401) -> go.Figure:
         traces, np.linspace(0, len(keys) - 1, steps), label=lambda u: f"{u:.2f}", prefix="u = ",
         annotations_at=annotations, active=steps // 3,
         layout={
-            "scene": _scene([0.0, 0.5], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
-            "scene2": _scene([0.5, 1.0], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
+            "scene": scene_layout([0.0, 0.5], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
+            "scene2": scene_layout([0.5, 1.0], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
             "xaxis": {"domain": [0.08, 0.98], "anchor": "y", "title": {"text": "u (key i at u = i)"}},
             "yaxis": {"domain": [0.0, 0.28], "anchor": "x", "title": {"text": "|ω| (°/unit u)"}, "range": [0, max_speed * 1.05]},
             "height": 640, "legend": {"orientation": "h", "x": 0.0, "y": 0.31, "font": {"size": 10}},
@@ -333,3 +340,7 @@ SLIDERS = {
     "slerp": LiveSlider("slerp", draw_slerp, {"t": (0.0, 1.0, 0.02, 0.5)}),
     "squad": LiveSlider("squad", draw_squad, {"u": (0.0, float(len(SQUAD_KEYS_AXIS_ANGLE) - 1), 0.05, 1.5)}),
 }
+
+#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
+#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
+HTML_SLIDERS = {"slerp": slerp_figure, "squad": squad_figure}
