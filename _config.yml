@@ -57,8 +57,13 @@ sphinx:
     static_maths: book/_ext         # maths typeset at build time: no MathJax script in the pages
     figure_posters: book/_ext       # a picture of each explorable figure until plotly.js draws it, and in print
     student_edition: book/_ext      # quatbook_edition: student leaves the solutions out (make book builds both)
+    api_reference: book/_ext        # the API part (book/api/): docstrings' "eq. N" linked to the chapters, quatbook.X names
   extra_extensions:
     - sphinx_exercise
+    # The API reference (book/api/, one page per core module: a title and an automodule directive).
+    - sphinx.ext.autodoc
+    - sphinx.ext.viewcode           # "[source]" beside each entry: the module's source as a page of the book (_modules/)
+    - numpydoc                      # the docstrings' Parameters/Returns/Raises/Notes/Examples sections
   config:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
@@ -82,3 +87,25 @@ sphinx:
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book
     # renders the text/html. An output with nothing renderable still warns (mystnb.mime_priority).
     suppress_warnings: [mystnb.unknown_mime_type]
+    # The API reference (book/api/; book/_ext/api_reference.py). Each page documents its module's
+    # public names (its __all__ when it has one) in source order, with their signatures.
+    autodoc_default_options: {members: true, member-order: bysource}
+    autodoc_typehints: signature
+    add_function_parentheses: false   # a chapter's `slerp` linked stays `slerp`, not `slerp()`
+    numpydoc_show_class_members: false   # autodoc documents the methods; no autosummary stubs
+    numpydoc_attributes_as_param_list: false
+    # Types in Parameters/Returns link when they name one of the book's own classes (these aliases);
+    # every other word (array_like, ndarray, float, "shape (..., 4)") stays plain text
+    # (numpydoc_xref_ignore = "all", set in api_reference.py). That also turns off numpydoc's links
+    # to Python's and NumPy's docs: the book has no network to fetch their inventories (no
+    # intersphinx), so those links could not resolve under -n.
+    numpydoc_xref_param_type: true
+    numpydoc_xref_aliases:
+      Quaternion: quatbook.quaternion.Quaternion
+      ComplexNumber: quatbook.complex_plane.ComplexNumber
+      Verified: quatbook.symbolic.Verified
+    # Classes of other libraries named in signatures (``-> np.ndarray``): with no intersphinx they
+    # have no entry to link to. Everything else a reference names must resolve (-n).
+    nitpick_ignore:
+      - [py:class, numpy.ndarray]
+      - [py:class, sympy.algebras.quaternion.Quaternion]

@@ -24,3 +24,15 @@ parts:
     chapters:
       - file: book/appendix-errata-and-equation-index
       - file: book/teachers-guide
+  # One page per core module: book/api/<module>.md is a title and an automodule directive.
+  - caption: "API reference"
+    chapters:
+      - file: book/api/index
+      - file: book/api/complex_plane
+      - file: book/api/quaternion
+      - file: book/api/rotation
+      - file: book/api/euler
+      - file: book/api/interpolation
+      - file: book/api/hypersphere
+      - file: book/api/symbolic
+      - file: book/api/kinds
