@@ -52,6 +52,8 @@ kernelspec:
 
 Equation {eq}`eq-88` and {ref}`the intro <sec-intro>`.
 
+The core's {py:func}`quatbook.slerp`, {py:meth}`q.rotate(p) <quatbook.Quaternion.rotate>` and {py:func}`~quatbook.squad`.
+
 $$ q = [\\cos\\tfrac{\\theta}{2}, \\sin\\tfrac{\\theta}{2} \\hat v] $$ (eq-88)
 
 ```{code-cell} ipython3
@@ -152,6 +154,7 @@ def test_myst_becomes_markdown_that_jupyter_renders(sample):
     assert "Equation (88) and the intro." in text
     assert "\\tag{88} $$" in text and "(eq-88)" not in text
     assert "(sec-sample)=" not in text and "{eq}" not in text and "{ref}" not in text
+    assert "The core's `quatbook.slerp`, `q.rotate(p)` and `squad`." in text and "{py:" not in text
     assert "> **Note**" in text
 
 

@@ -53,6 +53,8 @@ WHEEL_FOLDER = "python"   # <site>/python/quatbook-<version>-py3-none-any.whl
 _OPEN = re.compile(r"^(?P<indent> {0,3})(?P<fence>`{3,}|:{3,})\{(?P<name>[a-zA-Z0-9_:-]+)\}\s*(?P<arg>.*)$")
 _OPTION = re.compile(r"^\s*:(?P<key>[a-zA-Z0-9_-]+):\s*(?P<value>.*)$")
 _ROLE = re.compile(r"\{(?P<name>[a-zA-Z0-9_:-]+)\}`(?P<text>[^`]*)`")
+#: Roles of Sphinx's Python domain (links to the API reference), also without their "py:".
+_PYTHON_ROLES = ("func", "class", "meth", "mod", "data", "attr", "obj", "exc")
 _EQUATION_LABEL = re.compile(r"\$\$\s*\((?P<label>[^)\s]+)\)\s*$")
 _TARGET = re.compile(r"^\s*\((?P<label>[^)\s]+)\)=\s*$")
 
@@ -312,7 +314,8 @@ def _parse_directive(lines: list[str], start: int):
 
 
 def _roles(text: str) -> str:
-    """Replace MyST roles by plain text: {eq}`eq-38` → (38), {math}`x` → $x$, {ref}`text <label>` → text."""
+    """Replace MyST roles by plain text: {eq}`eq-38` → (38), {math}`x` → $x$, {ref}`text <label>` → text,
+    {py:func}`quatbook.slerp` → `quatbook.slerp`, {py:meth}`q.rotate(p) <quatbook.Quaternion.rotate>` → `q.rotate(p)`."""
 
     def replace(match):
         name, text = match["name"], match["text"]
@@ -324,6 +327,8 @@ def _roles(text: str) -> str:
             return f"${text}$"
         if name in ("code", "kbd", "file", "command", "samp"):
             return f"`{text}`"
+        if name.startswith("py:") or name in _PYTHON_ROLES:  # a link to the API reference: the name, as code
+            return f"`{shown.rsplit('.', 1)[-1] if shown.startswith('~') else shown}`"
         if name in ("sub", "sup", "abbr"):
             return shown
         return shown.lstrip("~")
