@@ -92,6 +92,7 @@ sphinx:
     autodoc_default_options: {members: true, member-order: bysource}
     autodoc_typehints: signature
     add_function_parentheses: false   # a chapter's `slerp` linked stays `slerp`, not `slerp()`
+    add_module_names: false           # entries read from_axis_angle(axis, angle): the page is the module
     numpydoc_show_class_members: false   # autodoc documents the methods; no autosummary stubs
     numpydoc_attributes_as_param_list: false
     # Types in Parameters/Returns link when they name one of the book's own classes (these aliases);
