@@ -200,6 +200,23 @@ def resolve_reference(app: Sphinx, env, node, contnode):
     return None
 
 
+def source_of_property(app: Sphinx, modname: str, fullname: str) -> str | None:
+    """viewcode-follow-imported: the module of a property's getter, so that a property's entry gets
+    its "[source]" link too (viewcode looks for the ``__module__`` of the property, which has none)."""
+    if not modname or not modname.startswith("quatbook"):
+        return None
+    try:
+        obj = importlib.import_module(modname)
+    except ImportError:
+        return None
+    for part in fullname.split("."):
+        obj = inspect.getattr_static(obj, part, None)
+        if obj is None:
+            return None
+    getter = obj.fget if isinstance(obj, property) else None
+    return getattr(getter, "__module__", None)
+
+
 def settings(app: Sphinx, config) -> None:
     """config-inited: settings that _config.yml cannot give (a tuple, a set or its string form,
     which Jupyter Book's overrides refuse), then :func:`without_remote_type_links`."""
@@ -245,9 +262,11 @@ class PackageNames(Autosummary):
 def setup(app: Sphinx) -> dict:
     app.setup_extension("sphinx.ext.autodoc")
     app.setup_extension("sphinx.ext.autosummary")
+    app.setup_extension("sphinx.ext.viewcode")
     app.add_role(ROLE, EquationRole(innernodeclass=nodes.inline, warn_dangling=True))
     app.connect("autodoc-process-docstring", on_docstring, priority=600)  # after numpydoc's (500)
     app.connect("missing-reference", resolve_reference)
     app.connect("config-inited", settings, priority=400)  # before numpydoc reads its settings (500)
     app.add_directive("quatbook-names", PackageNames)
+    app.connect("viewcode-follow-imported", source_of_property)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
