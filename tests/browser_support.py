@@ -70,6 +70,24 @@ def toc_pages(book_root: Path = REPO) -> list[str]:
     return pages
 
 
+def source_pages(book_root: Path = REPO) -> list[str]:
+    """The pages of highlighted source that Sphinx's viewcode writes for the API reference
+    (``_modules/quatbook/rotation``, one per module that an API page documents with ``automodule``,
+    packages aside: their names are their modules'), and their index (``_modules/index``)."""
+    import importlib.util
+
+    toc = set(toc_pages(book_root))
+    modules = []
+    for page in sorted((Path(book_root) / "book" / "api").glob("*.md")):
+        if f"book/api/{page.stem}" not in toc:
+            continue
+        for name in re.findall(r"^\.\. automodule:: (\S+)", page.read_text(encoding="utf-8"), re.MULTILINE):
+            spec = importlib.util.find_spec(name)
+            if spec is not None and spec.origin and not spec.origin.endswith("__init__.py"):
+                modules.append("_modules/" + name.replace(".", "/"))
+    return ["_modules/index", *modules] if modules else []
+
+
 def page_url_path(page: str) -> str:
     """The URL path of a document's HTML page, e.g. ``book/intro`` → ``book/intro.html``."""
     return f"{page}.html"
@@ -714,10 +732,10 @@ PHONE = {"width": 390, "height": 844}
 # blocks and tables scroll sideways.
 _WIDE_INLINE_JS = f"""() => {{
   const limit = document.documentElement.clientWidth, wide = [];
-  for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"]), code')) {{
+  for (const m of {_ARTICLE}.querySelectorAll('mjx-container:not([display="true"]), code, dt.sig')) {{
     if (m.closest('table, pre, .cell_output, .pst-scrollable-table-container, .highlight')) continue;
-    const box = m.getBoundingClientRect();
-    if (box.width > 0 && box.right > limit + 1)
+    const box = m.getBoundingClientRect();  // dt.sig: an API entry's signature (book/api/)
+    if (box.width > 0 && (box.right > limit + 1 || (m.matches('dt.sig') && m.scrollWidth > m.clientWidth + 1)))
       wide.push(`${{Math.round(box.width)}} px: ${{(m.getAttribute('aria-label') || m.textContent).slice(0, 70)}}`);
   }}
   return wide;
@@ -1194,5 +1212,6 @@ __all__ = [
     "AXE_JS", "MIN_FIGURE_TEXT_PX", "PHONE", "REPO", "VIEWPORT", "Build", "LocalServer", "OfflineContext", "PageReport",
     "SliderResult", "StaticFigure", "axe_violations", "check_page", "check_search", "description_problems", "draw_figures",
     "ensure_build", "figures_on_a_phone", "header_icon_problems", "icon_problems", "in_chromium", "is_fresh", "launch_chromium",
-    "open_everything", "page_url_path", "printed_page_problems", "search_from_page", "toc_pages", "visible_search_controls",
+    "open_everything", "page_url_path", "printed_page_problems", "search_from_page", "source_pages", "toc_pages",
+    "visible_search_controls",
 ]

@@ -52,6 +52,7 @@ from browser_support import (
     render_every_section,
     scroll_to,
     search_from_page,
+    source_pages,
     toc_pages,
     visible_search_controls,
 )
@@ -59,6 +60,8 @@ from browser_support import _search_results  # noqa: E402 - a private helper, sh
 
 BOOK = Path(os.environ.get("QUATBOOK_BOOK", REPO)).resolve()
 PAGES = toc_pages(BOOK)
+#: The API reference's pages of module source (viewcode's "[source]" links), which no _toc.yml lists.
+SOURCE_PAGES = source_pages(BOOK)
 
 
 @pytest.fixture(scope="session")
@@ -95,7 +98,7 @@ def test_book_build_is_clean(book_build):
     assert book_build.returncode == 0, f"jupyter-book build -W failed:\n{book_build.log_tail}"
 
 
-@pytest.mark.parametrize("page", PAGES)
+@pytest.mark.parametrize("page", PAGES + SOURCE_PAGES)
 def test_page_works_offline(page, site, offline):
     report = check_page(offline, site.url + page_url_path(page))
     problems = report.problems()
@@ -223,7 +226,8 @@ _DROPPED_BUT_MATCHING_JS = r"""([whole, trimmed]) => {
 
 
 @pytest.mark.parametrize("scheme", ["light", "dark"])
-@pytest.mark.parametrize("page", ["book/intro", "book/04-quaternion-algebra", "book/06-slerp", "book/teachers-guide", "search"])
+@pytest.mark.parametrize("page", ["book/intro", "book/04-quaternion-algebra", "book/06-slerp", "book/teachers-guide",
+                                  "book/api/quaternion", "_modules/quatbook/quaternion", "search"])
 def test_the_css_rules_trimmed_away_match_no_element(page, scheme, site, browser, book_build):
     """lean_theme.trim_unused_css drops the theme's rules that nothing can match: no element of the
     page, every section rendered and every collapsed block opened, may match a rule it dropped.
@@ -291,7 +295,7 @@ def test_theme_icons_show(page, screen, site, browser):
 
 
 @pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
-@pytest.mark.parametrize("page", PAGES + ["search"])
+@pytest.mark.parametrize("page", PAGES + SOURCE_PAGES + ["search"])
 def test_no_serious_accessibility_violations(page, screen, site, browser):
     """axe-core finds nothing serious or critical: every collapsed block opened, every figure drawn."""
     assert AXE_JS.is_file(), f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it"
@@ -305,7 +309,7 @@ def test_no_serious_accessibility_violations(page, screen, site, browser):
     assert not violations, "\n".join(violations)
 
 
-@pytest.mark.parametrize("page", PAGES + ["search"])
+@pytest.mark.parametrize("page", PAGES + SOURCE_PAGES + ["search"])
 def test_page_has_a_description(page, site, browser):
     """Each page's <meta name="description"> says what it is about, in words (Lighthouse SEO)."""
     assert _problems_on(browser, site.url + page_url_path(page), description_problems) == []
@@ -330,6 +334,34 @@ def test_one_search_field_on_screen(viewport, site, browser):
     finally:
         context.close()
     assert len(controls) == 1, controls
+
+
+# ------------------------------------------------------------- the API reference
+def test_a_reader_goes_from_a_chapter_to_the_entry_its_equation_and_its_source(site, browser):
+    """Chapter 6's first `quatbook.slerp` links to slerp's entry in the API reference; the entry's
+    "eq. 98" links back to the chapter's equation; its [source] opens the module's source at
+    slerp's def, a page of the book; that page's [docs] leads back to the entry. All offline."""
+    context, tab = _open(browser, site.url + page_url_path("book/06-slerp"))
+    entry_url = "book/api/interpolation.html#quatbook.interpolation.slerp"
+    try:
+        def follow(locator, ends_with):
+            scroll_to(locator)
+            with tab.expect_navigation(wait_until="load"):
+                locator.click()
+            assert tab.url.endswith(ends_with), (tab.url, ends_with)
+
+        follow(tab.locator(f'article a[href$="{entry_url.removeprefix("book/")}"]').first, entry_url)
+        entry = tab.locator('[id="quatbook.interpolation.slerp"]')
+        assert "slerp(q1, q2, t" in entry.inner_text()
+        description = tab.locator('[id="quatbook.interpolation.slerp"] + dd').first
+        assert description.locator('a[href$="06-slerp.html#equation-eq-98"]').count() >= 1, "slerp's eq. 98 is not a link"
+        follow(entry.locator("a:has(.viewcode-link)"), "_modules/quatbook/interpolation.html#slerp")
+        block = tab.locator('div.viewcode-block[id="slerp"]')
+        assert block.is_visible() and "def slerp(q1, q2, t" in block.inner_text()
+        follow(block.locator("a.viewcode-back"), entry_url)
+    finally:
+        context.close()
+    assert not context.external(), context.external()
 
 
 # ------------------------------------------------------------- the checks can fail
