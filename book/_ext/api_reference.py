@@ -200,6 +200,21 @@ def resolve_reference(app: Sphinx, env, node, contnode):
     return None
 
 
+def adopt_nodes(app: Sphinx, doctree: nodes.document) -> None:
+    """doctree-read: make every node belong to the page's own document.
+
+    MyST parses an ``{eval-rst}`` block into a document of its own, which shares the page's
+    settings, and moves its nodes into the page; they keep pointing at that document, and through
+    its settings at the whole build environment. Sphinx drops the environment from the page's
+    settings when it saves the page's doctree, but not from that second document: each API page's
+    doctree held a copy of the environment, the chapters' outputs included (4.5 MB a page instead of
+    some 100 kB), and every build spent seconds loading them (it reads every doctree to number the
+    figures)."""
+    for node in doctree.findall():
+        if getattr(node, "_document", None) not in (None, doctree):
+            node.document = doctree
+
+
 def source_of_property(app: Sphinx, modname: str, fullname: str) -> str | None:
     """viewcode-follow-imported: the module of a property's getter, so that a property's entry gets
     its "[source]" link too (viewcode looks for the ``__module__`` of the property, which has none)."""
@@ -269,4 +284,5 @@ def setup(app: Sphinx) -> dict:
     app.connect("config-inited", settings, priority=400)  # before numpydoc reads its settings (500)
     app.add_directive("quatbook-names", PackageNames)
     app.connect("viewcode-follow-imported", source_of_property)
+    app.connect("doctree-read", adopt_nodes)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}
