@@ -311,3 +311,20 @@ def test_every_equation_link_lands_on_its_equation(html):
             assert target.parent.name == "book" and re.match(r"\d\d-|intro", target.name), f"{href}: not a chapter"
             links += 1
     assert links > 50
+
+
+def test_the_api_pages_doctrees_do_not_carry_the_build_environment(html):
+    """Nodes from an {eval-rst} block belong to the page (api_reference.adopt_nodes): before, each
+    API page's saved doctree held a copy of the whole build environment, 4.5 MB."""
+    import pickle
+
+    from docutils import nodes
+
+    doctrees = sorted((REPO / "_build" / ".doctrees" / "book" / "api").glob("*.doctree"))
+    if html != REPO / "_build" / "html" or not doctrees:
+        pytest.skip("no doctrees of the repository's own build")
+    for path in doctrees:
+        assert path.stat().st_size < 1_000_000, f"{path.name}: {path.stat().st_size} bytes"
+        doctree = pickle.loads(path.read_bytes())
+        strangers = [n for n in doctree.findall(nodes.Node) if vars(n).get("_document") not in (None, doctree)]
+        assert not strangers, f"{path.name}: {len(strangers)} nodes belong to another document"
