@@ -154,6 +154,7 @@ def test_the_package_page_summarises_each_name_in_one_sentence():
     assert api_reference.summary_of("from_axis_angle") == \
         "The rotation quaternion q = [cos θ/2, sin θ/2 v̂] (:article-eq:`eq. 88 <eq-88>`)."
     assert api_reference.summary_of("ONE").startswith("The quaternion units of :article-eq:`eq. 32 <eq-32>`")
+    assert api_reference.summary_of("I") == f"``{quatbook.I!r}``"  # no comment of its own: its value
 
 
 # ------------------------------------------------------------------ the chapters' links

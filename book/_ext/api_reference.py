@@ -154,7 +154,7 @@ def _documented(env, names: list[str]) -> str | None:
 
 def summary_of(name: str) -> str:
     """The first sentence of the docstring of ``quatbook.<name>`` (or of its ``#:`` comment, for a
-    constant), as reST: autosummary's own cut stops at the period of "eq. 88"."""
+    constant, else its value), as reST: autosummary's own cut stops at the period of "eq. 88"."""
     obj = _public(name)
     doc = inspect.getdoc(obj) if inspect.isclass(obj) or inspect.isroutine(obj) else None
     if doc is None:
@@ -167,6 +167,8 @@ def summary_of(name: str) -> str:
             if ("", name) in comments:
                 doc = "\n".join(comments[("", name)])
                 break
+    if doc is None and len(repr(obj)) <= 60:  # a constant with no comment of its own: its value
+        return f"``{obj!r}``"
     paragraph = " ".join((doc or "").strip().split("\n\n")[0].split())
     first = _SENTENCE_END.split(paragraph, maxsplit=1)[0]
     return prose_line(first if first.endswith(".") else first + ".") if first else ""
