@@ -277,6 +277,7 @@ def _is_lambda_property(entry: str) -> bool:
     return False
 
 
+@pytest.mark.book
 def test_every_function_class_and_method_has_its_source_one_click_away(html):
     """Each entry of a function, class, method or property has a "[source]" link to the book's own
     page of the module's source (viewcode), and that page has the entry's anchor."""
@@ -298,6 +299,7 @@ def test_every_function_class_and_method_has_its_source_one_click_away(html):
     assert checked > 100
 
 
+@pytest.mark.book
 def test_every_equation_link_lands_on_its_equation(html):
     links = 0
     for page in _api_pages(html):
@@ -312,6 +314,7 @@ def test_every_equation_link_lands_on_its_equation(html):
     assert links > 50
 
 
+@pytest.mark.book
 def test_the_api_pages_doctrees_do_not_carry_the_build_environment(html):
     """Nodes from an {eval-rst} block belong to the page (api_reference.adopt_nodes): before, each
     API page's saved doctree held a copy of the whole build environment, 4.5 MB."""

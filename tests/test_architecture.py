@@ -11,6 +11,7 @@ and few choices by kind outside quatbook.kinds.
 
 import ast
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -35,7 +36,7 @@ def _lint_imports():
 def test_import_linter_contracts_are_kept():
     result = _lint_imports()
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
-    assert "broken" not in result.stdout.lower().split("contracts:")[-1]
+    assert re.search(r"\b0 broken\b", result.stdout.lower().split("contracts:")[-1]), result.stdout[-3000:]
 
 
 def _module_name(path):

@@ -269,13 +269,21 @@ _AXES = "xyz"
 def euler_axes(seq):
     """The axis indices (0, 1, 2 for x, y, z) of an Euler sequence such as ``"ZYX"``, and whether it is intrinsic
     (upper case) or extrinsic (lower case); a ValueError for anything else."""
+    known = _SEQUENCES.get(seq) if type(seq) is str else None
+    if known is not None:
+        return known
     if not isinstance(seq, str) or len(seq) != 3 or not (seq.isupper() or seq.islower()) \
             or any(a not in _AXES for a in seq.lower()) or seq[0] == seq[1] or seq[1] == seq[2]:
         raise ValueError(
             f"seq must be three axes from 'xyz' (extrinsic) or 'XYZ' (intrinsic), with no axis twice "
             f"in a row, such as 'ZYX' or 'zxz'; got {seq!r}."
         )
-    return [_AXES.index(a) for a in seq.lower()], seq.isupper()
+    _SEQUENCES[seq] = known = tuple(_AXES.index(a) for a in seq.lower()), seq.isupper()
+    return known
+
+
+#: The sequences read so far (at most 24), so that a call in a loop reads its string once.
+_SEQUENCES = {}
 
 
 # ------------------------------------------------------------------------------ returns
@@ -358,21 +366,40 @@ class Guarded:
         self.quaternions = [n for n, role in enumerate(roles) if role.size == 4]
         self.value_class = returns if isinstance(returns, type) and issubclass(returns, Value) else None
         self.sizes = tuple(role.size for role in roles)
+        #: True when every argument is a quaternion (read by :func:`_value_floats`, the quickest check).
+        self.values_only = all(role.size == 4 for role in roles) and not self.checks
+        #: True when the formula returns only scalars (a tuple of floats on the fast road).
+        self.scalars = isinstance(returns, tuple) and all(shape is SCALAR for shape in returns)
         self.__doc__ = f"{formula.__name__}, behind the boundary: {', '.join(role.name for role in roles)}."
 
     def __repr__(self):
         return f"<{self.formula.__name__} behind the boundary>"
 
     def __call__(self, *values):
-        columns = _plain_floats(self.sizes, self.roles, values)
-        if columns is not None:  # the fast road: one float64 value, plain Python floats, no numpy
-            results = _on_floats(self, columns) if self.careful else FLOAT.evaluate(self.formula, columns, self.what)
-            if self.value_class is not None and not self._arrays_only(values):
-                value = object.__new__(self.value_class)
-                _SET_KIND(value, FLOAT)
-                _SET_COMPONENTS(value, tuple(results))
-                return value
-            return _build(self.returns, FLOAT, results, self._arrays_only(values))
+        columns = _value_floats(values) if self.values_only else _plain_floats(self.sizes, values)
+        if columns is None:  # a batch, float32, an exact value, or something to name in an error
+            return self._general(values)
+        # the fast road: one float64 value, plain Python floats, no numpy
+        results = _on_floats(self, columns) if self.careful else FLOAT.evaluate(self.formula, columns, self.what)
+        if self.value_class is None:
+            return self.build_floats(results)
+        if self._arrays_only(values):
+            return FLOAT.stack(results)
+        value = object.__new__(self.value_class)
+        _SET_KIND(value, FLOAT)
+        _SET_COMPONENTS(value, results if type(results) is tuple else tuple(results))
+        return value
+
+    def build_floats(self, results):
+        """What a call on plain floats returns, when it is not a Value: a scalar, a tuple of them, a vector …"""
+        if self.returns is SCALAR:
+            return results[0]
+        if self.scalars:
+            return tuple(results)
+        return _build(self.returns, FLOAT, results, False)
+
+    def _general(self, values):
+        """Every other call: read and check the arguments, pair their kinds, run the formula on their road."""
         kind, columns = read(self.roles, values)
         if self.numbers_only is not None:
             kind.refuse(self.numbers_only)
@@ -446,7 +473,21 @@ _BIG_INT = 2 ** 1000
 _SQRT_TINY, _SQRT_HUGE = math.sqrt(kinds.TINY), math.sqrt(kinds.HUGE)
 
 
-def _plain_floats(sizes, roles, values):
+def _value_floats(values):
+    """The components of the arguments when each is a single float64 Value (a Quaternion of plain floats), else
+    None: the general road then reads them."""
+    columns = ()
+    try:
+        for value in values:
+            if value._kind is not FLOAT:
+                return None
+            columns += value._c  # checked finite when it was built
+    except AttributeError:  # not a Value
+        return None
+    return columns
+
+
+def _plain_floats(sizes, values):
     """The columns when every argument is one float64 value held as plain Python floats (a single float64
     Quaternion, a float, a list of floats), else None: the general road then reads them."""
     if len(values) != len(sizes):

@@ -37,6 +37,7 @@ from __future__ import annotations
 import functools
 import math
 import numbers
+import operator
 
 import numpy as np
 import sympy
@@ -53,12 +54,14 @@ _RANGE = {np.dtype(np.float64): (TINY, HUGE),
 ROUNDINGS = 16
 
 
+@functools.lru_cache(maxsize=None)
 def epsilon(dtype) -> float:
     """The machine epsilon of a float type: 2.2e-16 for float64, 1.2e-7 for float32 (float64's for exact values)."""
     dtype = np.dtype(dtype)
     return float(np.finfo(dtype if dtype.kind == "f" else np.float64).eps)
 
 
+@functools.lru_cache(maxsize=None)
 def roundings(dtype) -> float:
     """The tolerance of a value the core computes to rounding error: :data:`ROUNDINGS` epsilons of its type.
 
@@ -67,6 +70,7 @@ def roundings(dtype) -> float:
     return ROUNDINGS * epsilon(dtype)
 
 
+@functools.lru_cache(maxsize=None)
 def half_the_digits(dtype) -> float:
     """The square root of the epsilon of a float type: 1.5e-8 for float64, 3.5e-4 for float32.
 
@@ -105,22 +109,18 @@ class Float:
         """a where the condition holds, else b."""
         return a if condition else b
 
-    @staticmethod
-    def is_zero(value):
-        return value == 0
-
-    @staticmethod
-    def sign(value):
-        """−1 where value < 0 (or is −0.0), else +1."""
-        return math.copysign(1.0, value)
-
+    # The helpers below that are builtins (C functions, not Python ones) cost one call each on the fast road.
+    #: True where the value is 0 (``not value`` for a float: 0.0 and −0.0 are false, NaN is not).
+    is_zero = operator.not_
+    #: −1 where value < 0 (or is −0.0), else +1: copysign(1, value).
+    sign = functools.partial(math.copysign, 1.0)
     #: The sign σ with which x − σy avoids cancellation (see :func:`quatbook.formulas.perpendicular_part`).
     cancellation_sign = sign
 
     @staticmethod
     def largest(*values):
         """The largest |value|."""
-        return max([abs(v) for v in values])
+        return max(map(abs, values))
 
     @staticmethod
     def nonnegative(value):
@@ -170,7 +170,7 @@ class Float:
     def scale_exponent(n2, *components):
         """``(k, zero)``: 2ᵏ times the components has its largest entry in [0.5, 1); ``zero`` is 0 (the
         index of the one value) when every component is zero (then k = 0), else None."""
-        largest = max([abs(c) for c in components])
+        largest = max(map(abs, components))
         return (0, 0) if largest == 0 else (-math.frexp(largest)[1], None)
 
     @staticmethod
@@ -300,28 +300,28 @@ class Array:
                 out = np.empty((len(results),) + shape, np.result_type(*results))
                 for n, result in enumerate(results):
                     out[n] = result
+                _require_finite(out, 0, shape, what)
             else:
-                out = self._in_blocks(formula, columns, shape, size)
-        finite = np.isfinite(out)
-        if not finite.all():
-            index = np.argwhere(~finite)[0][1:]
-            raise OverflowError(f"{what} overflows{_at(index, shape, flat=False)}: the result is larger than the largest float.")
+                out = self._in_blocks(formula, columns, shape, size, what)
         return tuple(out)
 
-    def _in_blocks(self, formula, columns, shape, size):
-        """The loop of :meth:`evaluate`: flatten the batch, run the formula on each block, gather the rows."""
+    def _in_blocks(self, formula, columns, shape, size, what):
+        """The loop of :meth:`evaluate`: flatten the batch, run the formula on each block (checking its results
+        while they are in the cache), gather the rows."""
         flat = [c if np.ndim(c) == 0 else np.broadcast_to(c, shape).reshape(-1) for c in columns]
         out = None
         for start in range(0, size, self.BLOCK):
             block = slice(start, start + self.BLOCK)
             try:
-                results = formula(self, *(c if np.ndim(c) == 0 else c[block] for c in flat))
+                results = formula(self, *[c if np.ndim(c) == 0 else c[block] for c in flat])
             except ElementError as error:
                 raise ValueError(error.message + _at(start + error.flat_index, shape)) from None
             if out is None:  # one buffer for all the results: k contiguous rows, written fast
                 out = np.empty((len(results), size), np.result_type(*results))
+            rows = out[:, block]
             for k, result in enumerate(results):
-                out[k, block] = result
+                rows[k] = result
+            _require_finite(rows, start, shape, what)
         return out.reshape((len(out),) + shape)
 
     @staticmethod
@@ -605,6 +605,18 @@ def read_only_view(array):
     view = array.view()
     view.flags.writeable = False
     return view
+
+
+def _require_finite(rows, start, shape, what):
+    """OverflowError naming the first element of ``rows`` (results k × elements, the first at ``start`` of the
+    batch) that is not finite: finite input gave a result beyond the largest float."""
+    total = rows.sum(axis=0) if rows.ndim > 1 else rows  # finite terms give a finite sum, but for overflow
+    if np.isfinite(total).all():
+        return
+    bad = (~np.isfinite(rows).all(axis=0)).reshape(-1) if rows.ndim > 1 else ~np.isfinite(rows).reshape(-1)
+    if bad.any():
+        index = start + int(np.argmax(bad))
+        raise OverflowError(f"{what} overflows{_at(index, shape)}: the result is larger than the largest float.")
 
 
 def _at(index, shape, flat=True) -> str:

@@ -297,11 +297,12 @@ class Quaternion(Value):
         """
         if isinstance(t, Quaternion):
             raise TypeError("a quaternion can only be raised to a real power t.")
-        t_kind, (t_value,) = kinds.arguments((t, "the exponent t"))
-        base = self * sympy.Integer(1) if t_kind.exact else self  # an exact power of a whole-number q is exact
+        exact_t = type(t) not in (float, int) and kinds.arguments((t, "the exponent t"))[0].exact
+        base = self * sympy.Integer(1) if exact_t else self  # an exact power of a whole-number q is exact
         zero = base._kind.zero_where(base._c)
-        if not np.any(zero):
-            return _POWER(base, t_value)
+        if zero is False or not np.any(zero):
+            return _POWER(base, t)
+        t_kind, (t_value,) = kinds.arguments((t, "the exponent t"))
         positive = base._kind.decide(t_value > 0, "0 ** t is defined only for t > 0")
         if not np.all(np.logical_or(positive, np.logical_not(zero))):
             raise ValueError("0 ** t is undefined for t ≤ 0: 0⁰ and negative powers of the zero quaternion do not exist.")
