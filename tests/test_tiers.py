@@ -15,6 +15,7 @@ one of the book tier's entry points below fails it.
 from __future__ import annotations
 
 import ast
+import functools
 import inspect
 
 import pytest
@@ -67,16 +68,26 @@ def book_tier_uses(source: str, roots: list[str]) -> list[str]:
     functions (fixtures and helpers) that they name are followed, and the code of each is read for
     the entry points above. Returns ``"function: what it calls"`` for each use.
     """
-    functions = {node.name: node for node in ast.parse(source).body if isinstance(node, ast.FunctionDef)}
+    functions = _module_functions(source)
     todo, seen, uses = [name for name in roots if name in functions], set(), []
     while todo:
         name = todo.pop()
         if name in seen:
             continue
         seen.add(name)
-        uses += [f"{name}: {use}" for use in _entry_points(functions[name])]
-        todo += [node.id for node in ast.walk(functions[name]) if isinstance(node, ast.Name) and node.id in functions]
+        entry_points, named = functions[name]
+        uses += [f"{name}: {use}" for use in entry_points]
+        todo += named
     return uses
+
+
+@functools.lru_cache(maxsize=None)
+def _module_functions(source: str) -> dict:
+    """Each top-level function of a module's source: its entry points, and the module's functions it names
+    (read once per module, not once per test)."""
+    nodes = {node.name: node for node in ast.parse(source).body if isinstance(node, ast.FunctionDef)}
+    return {name: (_entry_points(node), [n.id for n in ast.walk(node) if isinstance(n, ast.Name) and n.id in nodes])
+            for name, node in nodes.items()}
 
 
 def test_no_unmarked_test_needs_the_book_tier(request):
