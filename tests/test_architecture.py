@@ -10,6 +10,7 @@ and few choices by kind outside quatbook.kinds.
 """
 
 import ast
+import os
 import pathlib
 import re
 import shutil
@@ -37,6 +38,22 @@ def test_import_linter_contracts_are_kept():
     result = _lint_imports()
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
     assert re.search(r"\b0 broken\b", result.stdout.lower().split("contracts:")[-1]), result.stdout[-3000:]
+
+
+def test_the_circle_contract_can_fail(tmp_path):
+    """The same kind of contract, on a two-module package with a circle, is broken (so passing above means something)."""
+    package = tmp_path / "circle"
+    package.mkdir()
+    (package / "__init__.py").write_text("")
+    (package / "a.py").write_text("from . import b\n")
+    (package / "b.py").write_text("from . import a\n")
+    config = tmp_path / "pyproject.toml"
+    config.write_text('[tool.importlinter]\nroot_package = "circle"\n\n[[tool.importlinter.contracts]]\n'
+                      'name = "No circles"\ntype = "acyclic_siblings"\nancestors = ["circle"]\n')
+    executable = shutil.which("lint-imports", path=str(pathlib.Path(sys.executable).parent)) or shutil.which("lint-imports")
+    result = subprocess.run([executable, str(config)], cwd=tmp_path, capture_output=True, text=True,
+                            env={**os.environ, "PYTHONPATH": str(tmp_path)})
+    assert result.returncode != 0 and re.search(r"\b1 broken\b", result.stdout.lower()), result.stdout[-2000:]
 
 
 def _module_name(path):

@@ -276,6 +276,16 @@ class PackageNames(Autosummary):
                 for display, signature, _, real in super().get_items(names)]
 
 
+def skip_borrowed(app, what, name, obj, skip, options):
+    """Leave out a class's members that are another library's functions (the kinds' namespaces hold
+    ``math.hypot``, ``numpy.where`` ...): the reference documents the core's own code, and their
+    docstrings are written for their own sites."""
+    module = getattr(obj, "__module__", None) or ""
+    if what == "class" and callable(obj) and not inspect.isclass(obj) and not module.startswith("quatbook"):
+        return True
+    return None
+
+
 def setup(app: Sphinx) -> dict:
     app.setup_extension("sphinx.ext.autodoc")
     app.setup_extension("sphinx.ext.autosummary")
@@ -287,4 +297,5 @@ def setup(app: Sphinx) -> dict:
     app.add_directive("quatbook-names", PackageNames)
     app.connect("viewcode-follow-imported", source_of_property)
     app.connect("doctree-read", adopt_nodes)
+    app.connect("autodoc-skip-member", skip_borrowed)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -366,7 +366,7 @@ class Guarded:
         self.quaternions = [n for n, role in enumerate(roles) if role.size == 4]
         self.value_class = returns if isinstance(returns, type) and issubclass(returns, Value) else None
         self.sizes = tuple(role.size for role in roles)
-        #: True when every argument is a quaternion (read by :func:`_value_floats`, the quickest check).
+        #: True when every argument is a quaternion (then the fast road reads them with the quickest check).
         self.values_only = all(role.size == 4 for role in roles) and not self.checks
         #: True when the formula returns only scalars (a tuple of floats on the fast road).
         self.scalars = isinstance(returns, tuple) and all(shape is SCALAR for shape in returns)

@@ -4,7 +4,7 @@ Each function takes :class:`~quatbook.Quaternion` objects or arrays ``[..., 4]``
 and returns the same kind it was given (a Quaternion if any quaternion argument
 was one, else an array). The parameter ``t`` is a number, an array or a sympy
 expression, and broadcasts against the quaternions' batch shape like numpy.
-Each function is one call of the boundary (:func:`quatbook.boundary.compute`) on a
+Each function is one call of the boundary (:func:`quatbook.boundary.guard`) on a
 formula of :mod:`quatbook.formulas`, or a composition of such calls.
 """
 
