@@ -818,8 +818,10 @@ def test_from_matrix_nearest_rotation_for_a_batch():
         np.diag([1.0, 1.0, -1.0]),
         2 * np.eye(3),
         np.zeros((3, 3)),
+        np.full((3, 3), 1e200),
+        np.diag([1e300, 1.0, 1.0]),
     ],
-    ids=["1e-3 off", "reflection", "scaled", "zero"],
+    ids=["1e-3 off", "reflection", "scaled", "zero", "squares overflow", "one huge entry"],
 )
 def test_from_matrix_refuses_a_matrix_far_from_a_rotation(matrix):
     """A matrix that is not near any rotation is a ValueError, not a quaternion."""

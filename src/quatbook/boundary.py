@@ -36,7 +36,7 @@ import math
 import numpy as np
 import sympy
 
-from . import kinds
+from . import formulas, kinds
 from .kinds import ARRAY, EXACT, FLOAT, ElementError
 
 #: ln 2, for undoing a scaling by 2ᵏ inside a logarithm.
@@ -236,7 +236,8 @@ def nearest_rotation(value, name, atol):
 
     ``atol`` (how far R Rᵀ may be from I, and det R from 1) defaults to :func:`quatbook.kinds.half_the_digits`.
     """
-    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(np.asarray(value, dtype=object)):
+    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(
+            value if isinstance(value, np.ndarray) else np.asarray(value, dtype=object)):
         raise TypeError(
             "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
             "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
@@ -247,8 +248,12 @@ def nearest_rotation(value, name, atol):
     m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
     kinds.require_finite_array(m, name)
     atol = kinds.half_the_digits(m.dtype) if atol is None else kinds.tolerance(atol)
-    gram_error = np.abs(m @ np.swapaxes(m, -1, -2) - np.eye(3)).max(axis=(-2, -1))
-    not_rotation = (gram_error > atol) | (np.abs(np.linalg.det(m) - 1) > atol)
+    entries = [m[..., i, j] for i in range(3) for j in range(3)]
+    try:
+        gram_error, det_error = ARRAY.evaluate(formulas.rotation_defect, entries, name)
+    except OverflowError:  # entries whose squares overflow: a rotation's lie in [−1, 1], so clipped at ±2 they still fail
+        gram_error, det_error = ARRAY.evaluate(formulas.rotation_defect, [np.clip(e, -2, 2) for e in entries], name)
+    not_rotation = (gram_error > atol) | (det_error > atol)
     if np.any(not_rotation):
         where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
         raise ValueError(

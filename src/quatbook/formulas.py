@@ -297,6 +297,22 @@ def rotation_matrix(f, s, x, y, z):
     )
 
 
+def rotation_defect(f, m00, m01, m02, m10, m11, m12, m20, m21, m22):
+    """How far a 3×3 matrix is from a rotation (§8): the largest entry of |R Rᵀ − I|, and |det R − 1|.
+
+    R Rᵀ is symmetric, so its six entries on and above the diagonal are all there is to check; det R
+    is the triple product of the rows, r₀ · (r₁ × r₂).
+    """
+    g00 = m00 * m00 + m01 * m01 + m02 * m02 - 1
+    g11 = m10 * m10 + m11 * m11 + m12 * m12 - 1
+    g22 = m20 * m20 + m21 * m21 + m22 * m22 - 1
+    g01 = m00 * m10 + m01 * m11 + m02 * m12
+    g02 = m00 * m20 + m01 * m21 + m02 * m22
+    g12 = m10 * m20 + m11 * m21 + m12 * m22
+    det = m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20) + m02 * (m10 * m21 - m11 * m20)
+    return f.largest(g00, g11, g22, g01, g02, g12), f.abs(det - 1)
+
+
 def matrix_quaternion(f, m00, m01, m02, m10, m11, m12, m20, m21, m22):
     """The unit quaternion q (with s ≥ 0) whose :func:`rotation_matrix` is R, by Shepperd's method (1978).
 

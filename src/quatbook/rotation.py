@@ -324,23 +324,18 @@ def mean_rotation(q, weights=None) -> Quaternion:
     quaternions = as_quaternion(q, "the rotations")
     quaternions.kind.refuse("mean_rotation needs numbers: it takes an eigenvector, which is not exact for symbols.")
     dtype = quaternions.dtype
-    units = _orientation_array(quaternions)
-    if len(units) == 0:
+    units = [np.asarray(c, dtype=np.float64).reshape(-1) for c in _ORIENTATIONS(quaternions).components]
+    if units[0].size == 0:
         raise ValueError("mean_rotation needs at least one rotation.")
-    w = _weights(weights, len(units))
-    m = (units * w[:, None]).T @ units
+    w = _weights(weights, units[0].size)
+    weighted = [c * w for c in units]
+    m = np.array([[np.dot(a, b) for b in units] for a in weighted])  # Σ wₖ qₖ qₖᵀ, the 4×4 matrix of Markley's method
     _, vectors = np.linalg.eigh(m)
     mean = vectors[:, -1]
     if mean[0] < 0:
         mean = -mean
     result = Quaternion.from_array(mean.astype(dtype))
     return result if isinstance(q, Quaternion) else result.as_array()
-
-
-def _orientation_array(quaternions):
-    """The unit quaternions of a batch, as a float64 array (n, 4); a zero one is refused by index."""
-    units = _ORIENTATIONS(quaternions)
-    return np.asarray(units.as_array(), dtype=np.float64).reshape(-1, 4)
 
 
 def _weights(weights, n):
