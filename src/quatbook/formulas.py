@@ -132,7 +132,7 @@ def norm_squared(f, s, x, y, z):
 
 
 def norm(f, s, x, y, z):
-    """The norm |q| = √(s² + x² + y² + z²) (eq. 56), by the kind's hypot (rounded once for floats)."""
+    """The norm |q| = √(s² + x² + y² + z²) (eq. 56), by the kind's hypot, which neither overflows nor underflows."""
     return (f.hypot(s, x, y, z),)
 
 

@@ -231,9 +231,15 @@ class Array:
     #: hand out fresh pages from the operating system (slow) instead of reusing its own.
     BLOCK = 16000
 
-    @staticmethod
-    def hypot(*values):
-        """√(a² + b² + …) without overflow or underflow."""
+    @classmethod
+    def hypot(cls, *values):
+        """√(a² + b² + …) without overflow or underflow: the square root of the sum of squares where that
+        sum is in range (one rounding more than numpy's hypot, and many times faster), numpy's hypot elsewhere."""
+        squares = values[0] * values[0]
+        for v in values[1:]:
+            squares = squares + v * v
+        if cls.in_range(squares):
+            return np.sqrt(squares)
         return functools.reduce(np.hypot, values)
 
     @staticmethod
