@@ -381,14 +381,15 @@ class Guarded:
         return f"<{self.formula.__name__} behind the boundary>"
 
     def __call__(self, *values):
-        columns = _value_floats(values) if self.values_only else _plain_floats(self.sizes, values)
+        values_only = self.values_only  # then each argument is a Quaternion (or the general road reads it)
+        columns = _value_floats(values) if values_only else _plain_floats(self.sizes, values)
         if columns is None:  # a batch, float32, an exact value, or something to name in an error
             return self._general(values)
         # the fast road: one float64 value, plain Python floats, no numpy
         results = _on_floats(self, columns) if self.careful else FLOAT.evaluate(self.formula, columns, self.what)
         if self.value_class is None:
             return self.build_floats(results)
-        if self._arrays_only(values):
+        if not values_only and self._arrays_only(values):
             return FLOAT.stack(results)
         value = object.__new__(self.value_class)
         _SET_KIND(value, FLOAT)
