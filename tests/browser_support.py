@@ -128,6 +128,16 @@ class Build:
     log_tail: str = ""
 
 
+#: The builds this test session made, by book root and edition: the first test that needs the book builds
+#: it, and every later one (the build's own -W check among them) is handed that build, with its result.
+_BUILT_THIS_SESSION: dict[tuple[Path, str], Build] = {}
+
+
+def _made_this_session(book_root: Path, edition: str, html: Path) -> Build | None:
+    build = _BUILT_THIS_SESSION.get((Path(book_root).resolve(), edition))
+    return build if build is not None and is_fresh(html, book_root) else None
+
+
 def ensure_build(book_root: Path = REPO) -> Build:
     """The HTML to test: $QUATBOOK_HTML as it is, else the repository's _build/html, rebuilt if stale."""
     if os.environ.get("QUATBOOK_HTML"):
@@ -136,6 +146,9 @@ def ensure_build(book_root: Path = REPO) -> Build:
             raise FileNotFoundError(f"QUATBOOK_HTML={html} holds no built book (no index.html).")
         return Build(html, built_now=False)
     html = Path(book_root) / "_build" / "html"
+    made = _made_this_session(book_root, "teacher", html)
+    if made is not None:
+        return made
     if is_fresh(html, book_root):
         return Build(html, built_now=False)
     # --all: re-read every chapter, since a change in src/quatbook does not mark chapters outdated.
@@ -145,7 +158,9 @@ def ensure_build(book_root: Path = REPO) -> Build:
     tail = "\n".join(line for line in log.splitlines()[-60:])
     if not (html / "index.html").is_file():
         raise RuntimeError(f"`{' '.join(command)}` produced no HTML:\n{tail}")
-    return Build(html, built_now=True, returncode=result.returncode, log_tail=tail)
+    build = _BUILT_THIS_SESSION[Path(book_root).resolve(), "teacher"] = Build(
+        html, built_now=True, returncode=result.returncode, log_tail=tail)
+    return build
 
 
 def student_html(teacher_html: Path) -> Path:
@@ -173,11 +188,16 @@ def ensure_student_build(book_root: Path = REPO) -> Build:
         if not (html / "index.html").is_file():
             raise FileNotFoundError(f"no student edition beside QUATBOOK_HTML={teacher.html} (looked in {html}).")
         return Build(html, built_now=False)
+    made = _made_this_session(book_root, "student", html)
+    if made is not None:
+        return made
     if is_fresh(html, book_root) and build_time(html) >= build_time(teacher.html):
         return Build(html, built_now=False)
     import student_edition  # book/_ext: on the tests' pythonpath
 
-    return Build(html, built_now=True, returncode=student_edition.build(book_root))
+    build = _BUILT_THIS_SESSION[Path(book_root).resolve(), "student"] = Build(
+        html, built_now=True, returncode=student_edition.build(book_root))
+    return build
 
 
 # ----------------------------------------------------------------------------- the server

@@ -279,9 +279,12 @@ class PackageNames(Autosummary):
 def skip_borrowed(app, what, name, obj, skip, options):
     """Leave out a class's members that are another library's functions (the kinds' namespaces hold
     ``math.hypot``, ``numpy.where`` ...): the reference documents the core's own code, and their
-    docstrings are written for their own sites."""
+    docstrings are written for their own sites. Leave out a second name for a member too: it is
+    documented under its own name, where its source link is."""
     module = getattr(obj, "__module__", None) or ""
     if what == "class" and callable(obj) and not inspect.isclass(obj) and not module.startswith("quatbook"):
+        return True
+    if what == "class" and inspect.isfunction(obj) and obj.__name__ != name:  # an alias (cancellation_sign = sign)
         return True
     return None
 
