@@ -279,13 +279,13 @@ class PackageNames(Autosummary):
 def skip_borrowed(app, what, name, obj, skip, options):
     """Leave out a class's members that are another library's functions (the kinds' namespaces hold
     ``math.hypot``, ``numpy.where`` ...): the reference documents the core's own code, and their
-    docstrings are written for their own sites. Leave out a second name for a member too: it is
-    documented under its own name, where its source link is."""
+    docstrings are written for their own sites. Leave out a member that is a function defined elsewhere
+    or under another name too: it is documented there, where its source link is."""
     module = getattr(obj, "__module__", None) or ""
     if what == "class" and callable(obj) and not inspect.isclass(obj) and not module.startswith("quatbook"):
         return True
-    if what == "class" and inspect.isfunction(obj) and obj.__name__ != name:  # an alias (cancellation_sign = sign)
-        return True
+    if what == "class" and inspect.isfunction(obj) and not obj.__qualname__.endswith("." + name):
+        return True  # defined elsewhere, or under another name (cancellation_sign = sign, decide = staticmethod(decide))
     return None
 
 
