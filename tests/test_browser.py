@@ -771,6 +771,24 @@ def _luminance(css_colour: str) -> float:
     return 0.2126 * r + 0.7152 * g + 0.0722 * b
 
 
+@pytest.mark.parametrize("scheme, chosen", [("light", None), ("dark", None), ("light", "dark"), ("dark", "light")])
+def test_a_page_is_in_the_readers_theme_before_the_themes_script_runs(scheme, chosen, site, browser):
+    """The head settles light or dark before the first paint (book/_ext/lean_theme.py): with the theme's
+    own script blocked, a page still takes the mode the reader chose, or else the system's, and its
+    code blocks have their border from the start (their growing by it later was a layout shift)."""
+    context = OfflineContext(browser, color_scheme=scheme)
+    if chosen:
+        context.context.add_init_script(f"localStorage.setItem('mode', '{chosen}');")
+    tab = context.context.new_page()
+    tab.route("**/pydata-sphinx-theme.js*", lambda route: route.abort())
+    try:
+        tab.goto(site.url + page_url_path("book/api/boundary"), wait_until="load")
+        assert tab.evaluate("document.documentElement.dataset.theme") == (chosen or scheme)
+        assert tab.evaluate("getComputedStyle(document.querySelector('div.highlight pre')).borderTopStyle") == "solid"
+    finally:
+        context.close()
+
+
 #: The chapters with plotly figures.
 FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"03", "04", "05", "06", "07", "08", "09"}]
 

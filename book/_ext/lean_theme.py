@@ -21,6 +21,13 @@ pydata-sphinx-theme (under sphinx-book-theme) puts on every page:
   the same job on the same blocks, reading every size before it sets any tab stop, and the
   theme's pass is turned off at the end of each build (``without_theme_tab_stops``);
 
+The theme shows a page in "auto" mode (its default) until its deferred script has read the reader's
+system setting and written ``data-theme="light"`` or ``"dark"``; until then no colour rule of its CSS
+applies, so the first paint has black text, unbordered code blocks with a shorter line height, and a
+code block near the top grows by some 6 px a moment later (a layout shift of 0.14 on an API page).
+``THEME_BEFORE_FIRST_PAINT``, a line in the page's head, settles the theme the same way before the
+page is drawn; the theme's script, when it runs, writes the same value again.
+
 and Jupyter Book adds sphinx-design's style sheet and script (62 kB) to every page: a page that
 uses none of sphinx-design's components (none does today) goes without them.
 
@@ -66,6 +73,14 @@ TRIM_JS = Path(__file__).resolve().parent / "trim_css" / "trim.mjs"
 PURGECSS = TRIM_JS.parent / "node_modules" / "purgecss" / "package.json"
 _THEME_TAB_STOPS = 'document.querySelectorAll(["pre",".nboutput > .output_area",".cell_output > .output",".jp-RenderedHTMLCommon",".pst-scrollable-table-container"].join(", "))'
 _NO_BLOCKS = 'document.querySelectorAll("quatbook-tab-stops-in-quatbook-js")'
+
+#: Settles the theme before the first paint, as the theme's script (pydata-sphinx-theme.js, setTheme)
+#: does once it runs: the mode the reader chose ("light" or "dark"), or else what the system prefers.
+THEME_BEFORE_FIRST_PAINT = """(function (root) {
+  var mode = root.dataset.mode;
+  root.dataset.theme = mode === "light" || mode === "dark" ? mode
+    : window.matchMedia("(prefers-color-scheme: dark)").matches ? "dark" : "light";
+})(document.documentElement);"""
 
 #: One CSS rule: its selectors and its declarations (the theme's CSS is minified, with no nesting
 #: left but @media/@supports wrappers, whose inner rules this still finds).
@@ -261,6 +276,7 @@ def without_theme_tab_stops(app: Sphinx, exception) -> None:
 
 def setup(app: Sphinx) -> dict:
     app.connect("builder-inited", register_filter)
+    app.add_js_file(None, body=THEME_BEFORE_FIRST_PAINT, priority=1)  # first of the head's scripts
     app.connect("html-page-context", without_unused_sphinx_design)
     # The CSS is trimmed last, once every page is written as it will be served (static_maths adds
     # MathJax's elements, figure_posters the posters) and MyST-NB has copied its sheet (these run at
