@@ -691,8 +691,13 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict, reachabl
     if end != info["steps"] - 1:
         problems.append(f"End took it to step {end}, not the last ({info['steps'] - 1})")
     page.keyboard.press("Home")
-    for _ in range(info["active"]):  # back where it started, so that the buttons are tried there
-        page.keyboard.press("ArrowRight")
+    home = page.evaluate(f"Number(document.getElementById('{info['id']}').value)")
+    if home != 0:
+        problems.append(f"Home took it to step {home}, not the first (0)")
+    # Back where it started, so that the buttons are tried there: set as the slider's own input event
+    # does, since the keys are tried above (one key press per step was a redraw per step, 40 s a page).
+    page.evaluate("([id, step]) => { const range = document.getElementById(id); range.value = step; "
+                  "range.dispatchEvent(new Event('input')); }", [info["id"], info["active"]])
     result.note = "; ".join(problems)  # any problem is reported (PageReport.problems)
     return result
 
@@ -1173,7 +1178,8 @@ def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...]
     """
     if not AXE_JS.is_file():
         raise FileNotFoundError(f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it.")
-    page.add_script_tag(path=str(AXE_JS))
+    if page.evaluate("typeof axe === 'undefined'"):
+        page.add_script_tag(path=str(AXE_JS))
     return [
         f"{v['impact']} {v['rule']} ({v['help']}): {v['target']}" + (f" - {v['why']}" if v["why"] else "")
         for v in page.evaluate(_AXE_RUN_JS, list(exclude))

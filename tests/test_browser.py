@@ -295,16 +295,36 @@ def test_theme_icons_show(page, screen, site, browser):
     assert not problems, "\n".join(problems)
 
 
-@pytest.mark.parametrize("screen", SCREENS, ids=SCREEN_IDS)
+#: The figures' font colours, to see when a change of theme has reached every drawn figure.
+_FIGURE_FONT_COLOURS = "Array.from(document.querySelectorAll('.quatbook-plotly[data-quatbook-drawn]')).map(d => d._fullLayout.font.color)"
+
+
+def switch_theme(tab, scheme: str) -> None:
+    """The reader's system turns light or dark while the page is open: wait until the theme and every
+    drawn figure have followed (the figures restyle themselves, src/quatbook/plots/explorable.js)."""
+    before = tab.evaluate(_FIGURE_FONT_COLOURS)
+    tab.emulate_media(color_scheme=scheme)
+    tab.wait_for_function("(scheme) => document.documentElement.dataset.theme === scheme", arg=scheme)
+    tab.wait_for_function(f"(before) => {{ const now = {_FIGURE_FONT_COLOURS}; "
+                          "return now.length === before.length && now.every((c, n) => c !== before[n]); }", arg=before)
+
+
+@pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
 @pytest.mark.parametrize("page", PAGES + SOURCE_PAGES + ["search"])
-def test_no_serious_accessibility_violations(page, screen, site, browser):
-    """axe-core finds nothing serious or critical: every collapsed block opened, every figure drawn."""
+def test_no_serious_accessibility_violations(page, viewport, site, browser):
+    """axe-core finds nothing serious or critical, in light and in dark mode: every collapsed block
+    opened, every figure drawn. The page is opened once per screen width, in one mode, and then the
+    system's mode changes under it (at 1280 px it opens light, at 390 px dark), so both first
+    draws and both live switches are looked at."""
     assert AXE_JS.is_file(), f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it"
-    viewport, scheme = screen
-    context, tab = _open(browser, site.url + page_url_path(page), viewport, scheme)
+    first, then = ("light", "dark") if viewport is VIEWPORT else ("dark", "light")
+    context, tab = _open(browser, site.url + page_url_path(page), viewport, first)
     try:
+        assert tab.evaluate("document.documentElement.dataset.theme") == first
         open_everything(tab)
-        violations = axe_violations(tab)
+        violations = [f"{first}: {v}" for v in axe_violations(tab)]
+        switch_theme(tab, then)
+        violations += [f"{then}: {v}" for v in axe_violations(tab)]
     finally:
         context.close()
     assert not violations, "\n".join(violations)
