@@ -819,7 +819,7 @@ _WIDE_DISPLAY_JS = f"""() => {{
 
 def _on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str], float, str]:
     """The page loaded afresh at 390 px, as a phone loads it: its layout shift while scrolling, then
-    (every block opened) its too-wide inline and display maths."""
+    (every block opened, every section laid out) its too-wide inline and display maths."""
     page = offline.context.new_page()
     try:
         page.set_viewport_size(PHONE)
@@ -827,7 +827,7 @@ def _on_a_phone(offline: OfflineContext, url: str) -> tuple[list[str], list[str]
         page.evaluate(_READY_JS)
         shift, cause = layout_shift_while_scrolling(page)
         _reveal_hidden_content(page)
-        _scroll_through_page(page)
+        render_every_section(page)  # widths need layout only: no second scroll through the page
         return page.evaluate(_WIDE_INLINE_JS), page.evaluate(_WIDE_DISPLAY_JS), shift, cause
     finally:
         page.close()
