@@ -94,8 +94,11 @@ assignments: install
 lab: install
 	jupyter lab book/ $$([ "$$(id -u)" = 0 ] && echo --allow-root)
 
+# pytest-xdist runs the tests in one worker per core (4 at most); the modules that share a costly
+# fixture (a JupyterLab server, otter assign) keep to one worker (xdist_group), in collection order
+# (tests/conftest.py puts the tests that need the built book last, and starts building it first).
 test: install browser axe
-	$(PYTHON) -m pytest
+	$(PYTHON) -m pytest -n auto --maxprocesses=4 --dist loadgroup --no-loadscope-reorder
 
 # The everyday tier: the tests that need no built book, Jupyter kernel, Chromium, Node, otter or pip
 # (those carry the marker `book`, registered in pyproject.toml; tests/test_tiers.py keeps it honest).

@@ -19,16 +19,19 @@ import functools
 import gzip
 import http.server
 import io
+import json
 import os
 import re
 import subprocess
 import sys
 import threading
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
 
 import yaml
+from filelock import FileLock
 
 REPO = Path(__file__).resolve().parents[1]
 CHROMIUM = "/usr/bin/chromium"
@@ -128,39 +131,74 @@ class Build:
     log_tail: str = ""
 
 
-#: The builds this test session made, by book root and edition: the first test that needs the book builds
-#: it, and every later one (the build's own -W check among them) is handed that build, with its result.
-_BUILT_THIS_SESSION: dict[tuple[Path, str], Build] = {}
+#: One test run, shared by its pytest-xdist workers (``PYTEST_XDIST_TESTRUNUID``), or this process alone.
+RUN_ID = os.environ.get("PYTEST_XDIST_TESTRUNUID") or uuid.uuid4().hex
+
+
+def _build_lock(book_root: Path) -> FileLock:
+    """One build of a book root at a time, across the processes of a test run (pytest-xdist's workers)."""
+    folder = Path(book_root) / "_build"
+    folder.mkdir(exist_ok=True)
+    return FileLock(folder / ".tests-build.lock")
+
+
+def _record_path(book_root: Path) -> Path:
+    return Path(book_root) / "_build" / ".tests-builds.json"
 
 
 def _made_this_session(book_root: Path, edition: str, html: Path) -> Build | None:
-    build = _BUILT_THIS_SESSION.get((Path(book_root).resolve(), edition))
-    return build if build is not None and is_fresh(html, book_root) else None
+    """The build of this edition that this test run made, with its result, if it is still fresh.
+
+    The first test that needs the book builds it and writes down how the build went (in
+    ``_build/.tests-builds.json``, for the run's other workers too); every later test, the build's own
+    -W check among them, is handed that build.
+    """
+    try:
+        made = json.loads(_record_path(book_root).read_text(encoding="utf-8")).get(edition)
+    except (OSError, ValueError):
+        return None
+    if made is None or made["run"] != RUN_ID or not is_fresh(html, book_root):
+        return None
+    return Build(html, built_now=True, returncode=made["returncode"], log_tail=made["log_tail"])
+
+
+def _write_down(book_root: Path, edition: str, build: Build) -> Build:
+    path = _record_path(book_root)
+    try:
+        records = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        records = {}
+    records[edition] = {"run": RUN_ID, "returncode": build.returncode, "log_tail": build.log_tail}
+    path.write_text(json.dumps(records), encoding="utf-8")
+    return build
 
 
 def ensure_build(book_root: Path = REPO) -> Build:
-    """The HTML to test: $QUATBOOK_HTML as it is, else the repository's _build/html, rebuilt if stale."""
+    """The HTML to test: $QUATBOOK_HTML as it is, else the repository's _build/html, rebuilt if stale.
+
+    While another process or thread of the test run is building it (:func:`start_building`), this
+    waits for that build and returns it.
+    """
     if os.environ.get("QUATBOOK_HTML"):
         html = Path(os.environ["QUATBOOK_HTML"]).resolve()
         if not (html / "index.html").is_file():
             raise FileNotFoundError(f"QUATBOOK_HTML={html} holds no built book (no index.html).")
         return Build(html, built_now=False)
     html = Path(book_root) / "_build" / "html"
-    made = _made_this_session(book_root, "teacher", html)
-    if made is not None:
-        return made
-    if is_fresh(html, book_root):
-        return Build(html, built_now=False)
-    # --all: re-read every chapter, since a change in src/quatbook does not mark chapters outdated.
-    command = ["jupyter-book", "build", str(book_root), "--all", "-W", "-n", "--keep-going"]
-    result = subprocess.run(command, cwd=book_root, capture_output=True, text=True)
-    log = result.stdout + result.stderr
-    tail = "\n".join(line for line in log.splitlines()[-60:])
-    if not (html / "index.html").is_file():
-        raise RuntimeError(f"`{' '.join(command)}` produced no HTML:\n{tail}")
-    build = _BUILT_THIS_SESSION[Path(book_root).resolve(), "teacher"] = Build(
-        html, built_now=True, returncode=result.returncode, log_tail=tail)
-    return build
+    with _build_lock(book_root):
+        made = _made_this_session(book_root, "teacher", html)
+        if made is not None:
+            return made
+        if is_fresh(html, book_root):
+            return Build(html, built_now=False)
+        # --all: re-read every chapter, since a change in src/quatbook does not mark chapters outdated.
+        command = ["jupyter-book", "build", str(book_root), "--all", "-W", "-n", "--keep-going"]
+        result = subprocess.run(command, cwd=book_root, capture_output=True, text=True)
+        log = result.stdout + result.stderr
+        tail = "\n".join(line for line in log.splitlines()[-60:])
+        if not (html / "index.html").is_file():
+            raise RuntimeError(f"`{' '.join(command)}` produced no HTML:\n{tail}")
+        return _write_down(book_root, "teacher", Build(html, built_now=True, returncode=result.returncode, log_tail=tail))
 
 
 def student_html(teacher_html: Path) -> Path:
@@ -188,16 +226,50 @@ def ensure_student_build(book_root: Path = REPO) -> Build:
         if not (html / "index.html").is_file():
             raise FileNotFoundError(f"no student edition beside QUATBOOK_HTML={teacher.html} (looked in {html}).")
         return Build(html, built_now=False)
-    made = _made_this_session(book_root, "student", html)
-    if made is not None:
-        return made
-    if is_fresh(html, book_root) and build_time(html) >= build_time(teacher.html):
-        return Build(html, built_now=False)
-    import student_edition  # book/_ext: on the tests' pythonpath
+    with _build_lock(book_root):
+        made = _made_this_session(book_root, "student", html)
+        if made is not None:
+            return made
+        if is_fresh(html, book_root) and build_time(html) >= build_time(teacher.html):
+            return Build(html, built_now=False)
+        import student_edition  # book/_ext: on the tests' pythonpath
 
-    build = _BUILT_THIS_SESSION[Path(book_root).resolve(), "student"] = Build(
-        html, built_now=True, returncode=student_edition.build(book_root))
-    return build
+        return _write_down(book_root, "student", Build(html, built_now=True, returncode=student_edition.build(book_root)))
+
+
+_BACKGROUND: list[threading.Thread] = []
+
+
+def start_building(book_root: Path = REPO, student: bool = False) -> None:
+    """Build the book (and the student edition) in a background thread if it is stale, so that the
+    tests that need no book run meanwhile.
+
+    Every build goes through :func:`ensure_build` and :func:`ensure_student_build`, which hold a lock
+    file while they check and build: a test that needs the book waits for this build, and a second
+    process of the run (a pytest-xdist worker) that starts building too finds the book fresh and built
+    by this run once it has waited, and builds nothing. :func:`finish_building` waits for the thread
+    at the end of the session, so that no process leaves a build half written.
+    """
+    if os.environ.get("QUATBOOK_HTML"):
+        return
+
+    def build():
+        try:
+            ensure_build(book_root)
+            if student:
+                ensure_student_build(book_root)
+        except Exception:  # noqa: BLE001 - the first test that needs the build builds it again, and reports why
+            pass
+
+    thread = threading.Thread(target=build, name="book build", daemon=True)
+    thread.start()
+    _BACKGROUND.append(thread)
+
+
+def finish_building() -> None:
+    """Wait for the background builds of :func:`start_building`."""
+    while _BACKGROUND:
+        _BACKGROUND.pop().join()
 
 
 # ----------------------------------------------------------------------------- the server

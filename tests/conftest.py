@@ -1,6 +1,7 @@
 """Named edge cases and hypothesis strategies shared by the tests (style of quaternionic's conftest)."""
 
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -144,3 +145,33 @@ KINDS = ["float", "float32", "batch", "exact"]
 def kind(request):
     """The same quaternions as one float64 value, float32, a batch of three, and exact sympy values."""
     return _kind(request.param)
+
+
+# ------------------------------------------------------------------ the built book, made while other tests run
+#: Fixtures that hand a test the built book (teacher edition) or the student edition beside it.
+BUILD_FIXTURES = {"book_build": 1, "student_build": 2}
+
+
+def _needs_build(item) -> int:
+    """0 for a test that needs no built book, 1 for one that needs the book, 2 for the student edition too."""
+    return max((BUILD_FIXTURES.get(name, 0) for name in getattr(item, "fixturenames", ())), default=0)
+
+
+def pytest_collection_modifyitems(items):
+    """The tests that need no built book first, then those that read the book, then the student edition:
+    the book builds in the background meanwhile (pytest_collection_finish)."""
+    items.sort(key=_needs_build)  # stable: the order within each group is pytest's own
+
+
+def pytest_collection_finish(session):
+    """Start building the book, when a test collected needs it and it is stale (browser_support.start_building)."""
+    needed = max(map(_needs_build, session.items), default=0)
+    if needed:
+        from browser_support import start_building
+
+        start_building(student=needed == 2)
+
+
+def pytest_sessionfinish(session):
+    if "browser_support" in sys.modules:
+        sys.modules["browser_support"].finish_building()

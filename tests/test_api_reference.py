@@ -253,10 +253,15 @@ def _parse(path: Path) -> _Links:
 
 
 @pytest.fixture(scope="module")
-def html():
+def book_build():
     from browser_support import ensure_build
 
-    return ensure_build(REPO).html
+    return ensure_build(REPO)
+
+
+@pytest.fixture(scope="module")
+def html(book_build):
+    return book_build.html
 
 
 def _api_pages(html: Path) -> list[Path]:

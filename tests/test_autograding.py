@@ -22,6 +22,9 @@ from notebook_editions import published_wheel, toc_sources
 
 from quatbook.exercises import check, exercise_ids
 
+#: Under pytest-xdist the module's tests run in one worker: otter assign runs once per module (masters, rotations).
+pytestmark = pytest.mark.xdist_group("autograding")
+
 REPO = Path(__file__).resolve().parents[1]
 
 WHEEL, VERSION = published_wheel(REPO)

@@ -32,7 +32,8 @@ from browser_support import LocalServer, ensure_build
 REPO = Path(__file__).resolve().parents[1]
 
 #: The test here installs packages with pip into a new environment and reads the built book.
-pytestmark = pytest.mark.book
+#: Under pytest-xdist the module's tests run in one worker: one environment without quatbook.
+pytestmark = [pytest.mark.book, pytest.mark.xdist_group("install-from-site")]
 
 COLAB_LIKE = ["numpy", "sympy", "matplotlib", "ipywidgets", "plotly", "scipy", "ipykernel"]
 CHAPTER = "05-rotations"
@@ -79,8 +80,13 @@ def _errors(notebook) -> list[str]:
     return [f"{o.ename}: {o.evalue}" for c in notebook.cells for o in c.get("outputs", []) if o.output_type == "error"]
 
 
-def test_a_student_notebook_installs_quatbook_from_the_site_and_runs(kernel_without_quatbook, tmp_path):
-    build = ensure_build(REPO)
+@pytest.fixture(scope="module")
+def book_build():
+    return ensure_build(REPO)
+
+
+def test_a_student_notebook_installs_quatbook_from_the_site_and_runs(kernel_without_quatbook, book_build, tmp_path):
+    build = book_build
     published, version = notebooks.published_wheel(REPO)
     assert (build.html / notebooks.WHEEL_FOLDER / notebooks.wheel_name(version)).is_file()
     offered = nbformat.read(build.html / "notebooks" / f"{CHAPTER}-student.ipynb", as_version=4)

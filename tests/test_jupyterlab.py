@@ -30,7 +30,8 @@ from browser_support import in_chromium
 REPO = Path(__file__).resolve().parents[1]
 
 #: Every test here runs JupyterLab and a kernel, and drives them in Chromium.
-pytestmark = pytest.mark.book
+#: Under pytest-xdist the module's tests run in one worker: one JupyterLab server.
+pytestmark = [pytest.mark.book, pytest.mark.xdist_group("jupyterlab")]
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"

@@ -434,18 +434,25 @@ def test_the_wheel_is_built_from_the_books_sources_into_the_site(tmp_path):
 
 
 # ------------------------------------------------------------- in the browser
+@pytest.fixture(scope="module")
+def book_build():
+    from browser_support import ensure_build
+
+    return ensure_build(REPO)
+
+
 @pytest.mark.book
-def test_built_pages_link_both_notebooks_and_launch_buttons_fetch_nothing():
+def test_built_pages_link_both_notebooks_and_launch_buttons_fetch_nothing(book_build):
     """Every chapter page of the built book: two download links that serve valid notebooks, and
     launch buttons (Binder, Colab) that are plain links, so nothing goes to their hosts on page load.
     (Uses the browser tests' build: ``_build/html``, or ``$QUATBOOK_HTML``.)"""
     playwright_api = pytest.importorskip("playwright.sync_api")
-    from browser_support import LocalServer, OfflineContext, ensure_build, launch_chromium
+    from browser_support import LocalServer, OfflineContext, launch_chromium
 
     # nbclient, run by the tests above, can leave an asyncio loop behind in this thread, and
     # Playwright's sync API refuses to run inside one: browse from a fresh thread instead.
     def browse():
-        build = ensure_build(REPO)
+        build = book_build
         launch_hosts = ("mybinder.org", "colab.research.google.com")
         with LocalServer(build.html) as server, playwright_api.sync_playwright() as playwright:
             browser = launch_chromium(playwright)

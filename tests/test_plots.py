@@ -35,6 +35,9 @@ from quatbook.plots import (CHAPTER_MODULES, HTML_SLIDERS, SLIDERS, algebra, eul
 from quatbook.plots.interactive import show  # noqa: E402
 from quatbook.plots.style import phone_problems  # noqa: E402
 
+#: Under pytest-xdist the module's tests run in one worker: the book's figures are built once (book_figure).
+pytestmark = pytest.mark.xdist_group("plots")
+
 #: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
