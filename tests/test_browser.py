@@ -149,6 +149,25 @@ def test_search_page_works_from_disk(book_build, offline):
     assert results > 0, "search.html?q=slerp from disk found nothing"
 
 
+def test_the_launch_menu_shows_only_where_it_can_work(book_build, site, browser):
+    """Binder and Colab need the network: the launch menu is hidden offline and from disk, and shows again online."""
+    context = OfflineContext(browser)  # other hosts are blocked, but the browser believes it is online
+    shown = "() => { const m = document.querySelector('.dropdown-launch-buttons'); return !!m && m.checkVisibility(); }"
+    try:
+        tab = context.context.new_page()
+        tab.goto(site.url + "book/05-rotations.html", wait_until="load")
+        assert tab.evaluate(shown), "the launch menu is hidden on a served page with the network up"
+        context.context.set_offline(True)
+        tab.wait_for_function(f"() => !({shown})()")
+        context.context.set_offline(False)
+        tab.wait_for_function(shown)
+        tab.goto((Path(book_build.html) / "book" / "05-rotations.html").as_uri(), wait_until="load")
+        assert tab.locator(".dropdown-launch-buttons").count() == 1 and not tab.evaluate(shown), \
+            "the launch menu shows in the copy opened from disk"
+    finally:
+        context.close()
+
+
 @pytest.mark.parametrize("where", ["served", "disk"])
 def test_search_field_of_a_chapter_page(where, book_build, site, offline):
     """A reader on a chapter clicks the search button, types slerp, presses Enter: the results page."""

@@ -6,10 +6,12 @@ a fresh virtual environment with what Colab has (numpy, sympy, matplotlib, ipywi
 scipy and ipykernel, from the package index) but not quatbook. It serves the built site on
 127.0.0.1 and, in that kernel,
 
-1. runs the setup cell with the site down: one plain message, no traceback, nothing installed;
-2. runs the site's student notebook of chapter 5 top to bottom, its setup cell pointing at the
-   local site (made by the same function as the site's, with the local address in place of
-   ``html.baseurl``): quatbook is installed from the site's wheel and every cell runs.
+1. runs the site's student notebook of chapter 5 with its site down: Run All stops at the setup
+   cell, with one short exception that gives pip's own error line, and nothing is installed;
+2. runs the site's student notebook of chapter 5 top to bottom, unchanged (its setup cell names
+   the public address), with the environment variable QUATBOOK_WHEEL pointing at the local site,
+   as the teacher's guide says to test a local copy: quatbook is installed from the local
+   site's wheel and every cell runs.
 
 It needs the package index (about a minute for the environment) and the built book (the browser
 tests' build: ``_build/html``, rebuilt when stale, or ``$QUATBOOK_HTML``).
@@ -25,6 +27,7 @@ from pathlib import Path
 import nbformat
 import pytest
 from nbclient import NotebookClient
+from nbclient.exceptions import CellExecutionError
 
 import notebook_editions as notebooks
 from browser_support import LocalServer, ensure_build
@@ -64,9 +67,9 @@ def monkeypatch_module():
         yield patch
 
 
-def _run(notebook, folder: Path):
+def _run(notebook, folder: Path, allow_errors: bool = True):
     notebook.metadata["kernelspec"] = {"name": "colab-like", "display_name": "Colab-like", "language": "python"}
-    client = NotebookClient(notebook, timeout=600, kernel_name="colab-like", allow_errors=True,
+    client = NotebookClient(notebook, timeout=600, kernel_name="colab-like", allow_errors=allow_errors,
                             resources={"metadata": {"path": str(folder)}})
     return client.execute()
 
@@ -85,7 +88,7 @@ def book_build():
     return ensure_build(REPO)
 
 
-def test_a_student_notebook_installs_quatbook_from_the_site_and_runs(kernel_without_quatbook, book_build, tmp_path):
+def test_a_student_notebook_installs_quatbook_from_the_site_and_runs(kernel_without_quatbook, book_build, monkeypatch_module, tmp_path):
     build = book_build
     published, version = notebooks.published_wheel(REPO)
     assert (build.html / notebooks.WHEEL_FOLDER / notebooks.wheel_name(version)).is_file()
@@ -94,16 +97,25 @@ def test_a_student_notebook_installs_quatbook_from_the_site_and_runs(kernel_with
 
     with LocalServer(build.html) as server:
         site_down = notebooks.wheel_url("http://127.0.0.1:9/", version)  # nothing listens on port 9
-        alone = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(notebooks.setup_source(site_down, version))])
-        failed = _run(alone, tmp_path)
-        printed = _printed(failed.cells[0])
-        assert _errors(failed) == [], "the setup cell showed a traceback when the site was down"
-        assert "quatbook could not be installed (pip said:" in printed and f"pip install {site_down}" in printed
-        assert "is ready" not in printed
+        down = nbformat.from_dict(json.loads(json.dumps(offered)))
+        down.cells[0].source = notebooks.setup_source(site_down, version)
+        with pytest.raises(CellExecutionError) as stopped:
+            _run(down, tmp_path, allow_errors=False)  # as Run All runs it
+        code = [cell for cell in down.cells if cell.cell_type == "code"]
+        assert [c.get("execution_count") is not None for c in code[:2]] == [True, False], "Run All did not stop at cell 1"
+        (error,) = [o for o in code[0].outputs if o.output_type == "error"]
+        assert error.ename == "QuatbookNotInstalled" and "pip said ERROR:" in error.evalue, error.evalue
+        assert f"pip install {site_down}" in error.evalue and "\x1b" not in error.evalue and "is ready" not in _printed(code[0])
+        assert "QuatbookNotInstalled" in str(stopped.value)
+        print(error.evalue)  # what a student sees, for the test's log
+        assert subprocess.run([kernel_without_quatbook, "-c", "import quatbook"], capture_output=True).returncode != 0
 
         local = notebooks.wheel_url(server.url, version)
-        offered.cells[0].source = notebooks.setup_source(local, version)
-        executed = _run(offered, tmp_path)
+        monkeypatch_module.setenv("QUATBOOK_WHEEL", local)  # the kernel starts with it: the guide's local test
+        try:
+            executed = _run(offered, tmp_path)
+        finally:
+            monkeypatch_module.delenv("QUATBOOK_WHEEL")
 
     assert _errors(executed) == []
     printed = _printed(executed.cells[0])

@@ -20,7 +20,9 @@ from __future__ import annotations
 import concurrent.futures
 import os
 import re
+import subprocess
 import sys
+import textwrap
 from pathlib import Path
 
 import jupytext
@@ -29,6 +31,7 @@ import pytest
 from nbclient import NotebookClient
 
 import notebook_editions as notebooks  # book tooling (book/_ext), not part of quatbook
+from edition_blocks import edition_only_words
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -147,6 +150,48 @@ def test_teacher_edition_has_everything_but_the_html_only_cells(sample):
     for kept in ("SOLUTION TEXT", "SOLUTION WORDS", "SOLUTION CODE", "SOLUTION TAGGED", "<details>"):
         assert kept in text
     assert "HTML ONLY" not in text and "BOOK ONLY" not in text
+
+
+def test_a_block_for_one_edition_is_left_out_of_the_others_notebook():
+    chapter = jupytext.reads(textwrap.dedent("""\
+        ---
+        kernelspec: {name: python3, display_name: Python 3, language: python}
+        ---
+        # A chapter
+
+        :::{admonition} For the teacher: a lesson plan
+        :class: tip dropdown teacher-only
+        Ten minutes of TEACHER NOTES.
+        :::
+
+        :::{div} student-only
+        STUDENT WORDS, for this edition alone.
+        :::
+
+        :::{div} teacher-only
+        TEACHER WORDS.
+        :::
+
+        Everyone reads this.
+        """), fmt="md:myst")
+    student = _text(notebooks.make_edition(chapter, "student", WHEEL, "9.9.9"))
+    teacher = _text(notebooks.make_edition(chapter, "teacher", WHEEL, "9.9.9"))
+    assert "STUDENT WORDS" in student and "TEACHER NOTES" not in student and "TEACHER WORDS" not in student
+    assert "TEACHER NOTES" in teacher and "TEACHER WORDS" in teacher and "STUDENT WORDS" not in teacher
+    assert "Everyone reads this." in student and "Everyone reads this." in teacher
+    assert "student-only" not in student + teacher and "teacher-only" not in student + teacher  # no class shows as a title
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS, ids=lambda p: p.stem)
+def test_no_note_for_the_teacher_in_a_student_notebook(chapter):
+    """Every chapter's student notebook, as the site and the student edition offer it (both are made by
+    make_edition): none of the chapter's teacher-only blocks, and the teacher's notebook keeps them."""
+    notes = edition_only_words(chapter, "teacher-only")
+    student = _text(notebooks.make_edition(jupytext.read(chapter), "student", WHEEL, "9.9.9"))
+    teacher = _text(notebooks.make_edition(jupytext.read(chapter), "teacher", WHEEL, "9.9.9"))
+    assert [note for note in notes if note in student] == []
+    assert [note for note in notes if note not in teacher] == []
+    assert "For the teacher" not in student
 
 
 def test_myst_becomes_markdown_that_jupyter_renders(sample):
@@ -362,8 +407,13 @@ def test_pages_without_a_notebook_get_no_links_and_no_launch_buttons():
     assert [g["label"] for g in context["header_buttons"]] == ["download-buttons"]
 
 
-def _run_setup_cell(monkeypatch, installed: dict, pip_returncode: int, pip_error: str = "") -> tuple[list, str]:
-    """Run the setup cell's Python (its magics left out) with faked package versions and pip."""
+def _run_setup_cell(monkeypatch, installed: dict, pip_returncode: int = 0, pip_error: str = "",
+                    works: tuple[str, ...] | None = None):
+    """Run the setup cell's Python (its magics left out) with faked package versions and pip.
+
+    pip installs an address in ``works`` (every address when it is None) and fails on the others with
+    ``pip_returncode`` and ``pip_error``. Returns pip's calls (each its arguments and environment),
+    what the cell printed, and the exception it raised (or None)."""
     import importlib.metadata
     import subprocess
 
@@ -374,38 +424,108 @@ def _run_setup_cell(monkeypatch, installed: dict, pip_returncode: int, pip_error
 
     calls = []
 
-    def pip(args, **kwargs):
-        calls.append(args)
-        if pip_returncode == 0:  # quatbook and its dependencies
-            installed.update(quatbook="9.9.9", ipywidgets=installed.get("ipywidgets") or "8.1.5")
-        return subprocess.CompletedProcess(args, pip_returncode, stdout="", stderr=pip_error)
+    def pip(args, env=None, **kwargs):
+        calls.append((args, env))
+        if (works is None and pip_returncode == 0) or (works is not None and args[-1] in works):
+            installed.update(quatbook="9.9.9", ipywidgets=installed.get("ipywidgets") or "8.1.5")  # and its dependencies
+            return subprocess.CompletedProcess(args, 0, stdout="", stderr="")
+        return subprocess.CompletedProcess(args, pip_returncode or 1, stdout="", stderr=pip_error)
 
     monkeypatch.setattr(importlib.metadata, "version", version)
     monkeypatch.setattr(subprocess, "run", pip)
     source = notebooks.setup_source(WHEEL, "9.9.9")
     python = "\n".join(line for line in source.splitlines() if not line.lstrip().startswith("%"))
-    python = python.replace("    import quatbook\n", "    quatbook = __import__('types').SimpleNamespace(__version__='9.9.9')\n")
-    printed = []
-    exec(compile(python, "setup-cell", "exec"), {"print": lambda *a, **k: printed.append(" ".join(map(str, a)))})
-    return calls, "\n".join(printed)
+    python = python.replace("\nimport quatbook\n", "\nquatbook = __import__('types').SimpleNamespace(__version__='9.9.9')\n")
+    printed, raised = [], None
+    try:
+        exec(compile(python, "setup-cell", "exec"), {"print": lambda *a, **k: printed.append(" ".join(map(str, a)))})
+    except Exception as error:  # noqa: BLE001 - what the cell raises is what the student sees
+        raised = error
+    return calls, "\n".join(printed), raised
 
 
-def test_setup_cell_installs_the_books_wheel_only_when_the_kernel_lacks_that_version(monkeypatch):
-    install = [sys.executable, "-m", "pip", "install", "--quiet", WHEEL]
-    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": "8.1.0"}, 0)
-    assert calls == [install] and "quatbook 9.9.9 is ready" in printed and "reload" not in printed
-    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": "0.1.0", "ipywidgets": "8.1.0"}, 0)
-    assert calls == [install] and "is ready" in printed  # another version is replaced by the book's
-    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": "9.9.9", "ipywidgets": "8.1.0"}, 0)
+@pytest.mark.parametrize("chapter", CHAPTERS, ids=lambda p: p.stem)
+def test_a_chapter_opened_as_it_is_starts_by_checking_its_kernel(chapter):
+    """The chapter's MyST source (opened in JupyterLab with Jupytext, or in VS Code) starts with the
+    kernel check; the downloadable notebooks start with the setup cell instead."""
+    first = next(c for c in jupytext.read(chapter).cells if c.cell_type == "code")
+    assert first.source == notebooks.KERNEL_CHECK and first.metadata.get("tags") == notebooks.KERNEL_CHECK_TAGS
+    for edition in notebooks.EDITIONS:
+        made = notebooks.make_edition(jupytext.read(chapter), edition, WHEEL, "9.9.9")
+        assert not any(notebooks.KERNEL_CHECK in c.source for c in made.cells), edition
+
+
+def test_the_kernel_check_names_the_kernels_python_and_the_fix(tmp_path):
+    """Run in a Python that cannot import quatbook (-S: no site-packages), it stops with one error."""
+    ran = subprocess.run([sys.executable, "-S", "-c", notebooks.KERNEL_CHECK], capture_output=True, text=True, cwd=tmp_path)
+    last = ran.stderr.strip().splitlines()[-1]
+    assert ran.returncode == 1 and last.startswith(f"ModuleNotFoundError: This kernel's Python, {sys.executable}, has no quatbook")
+    assert f"{sys.executable} -m pip install -e" in last and "make lab" in last
+    assert subprocess.run([sys.executable, "-c", notebooks.KERNEL_CHECK], capture_output=True, cwd=tmp_path).returncode == 0
+
+
+def _install(address):
+    return [sys.executable, "-m", "pip", "install", "--quiet", address]
+
+
+def test_setup_cell_installs_the_books_wheel_only_when_the_kernel_lacks_that_version(monkeypatch, tmp_path):
+    monkeypatch.chdir(tmp_path)  # no python/ folder here
+    monkeypatch.delenv("QUATBOOK_WHEEL", raising=False)
+    calls, printed, raised = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": "8.1.0"})
+    assert [args for args, _ in calls] == [_install(WHEEL)] and "quatbook 9.9.9 is ready" in printed and "reload" not in printed
+    assert raised is None
+    calls, printed, _ = _run_setup_cell(monkeypatch, {"quatbook": "0.1.0", "ipywidgets": "8.1.0"})
+    assert [args for args, _ in calls] == [_install(WHEEL)] and "is ready" in printed  # another version is replaced
+    calls, printed, _ = _run_setup_cell(monkeypatch, {"quatbook": "9.9.9", "ipywidgets": "8.1.0"})
     assert calls == [] and "is ready" in printed  # already there: nothing to do
 
 
-def test_setup_cell_says_plainly_when_the_install_fails_or_a_reload_is_needed(monkeypatch):
-    calls, printed = _run_setup_cell(monkeypatch, {"quatbook": None}, 1, "ERROR: Could not install: Network is unreachable")
-    assert "quatbook could not be installed (pip said: ERROR: Could not install: Network is unreachable)" in printed
-    assert f"pip install {WHEEL}" in printed and "is ready" not in printed
-    _, printed = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": None}, 0)
-    assert "is ready" in printed  # pip brought ipywidgets with quatbook, but the page must load its script:
+def test_setup_cell_runs_pip_without_colour(monkeypatch, tmp_path):
+    """ipykernel sets FORCE_COLOR=1; pip's last line would then be an escape code, not its error."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("FORCE_COLOR", "1")
+    calls, _, _ = _run_setup_cell(monkeypatch, {"quatbook": None})
+    (_, env), = calls
+    assert "FORCE_COLOR" not in env and env["NO_COLOR"] == env["PIP_NO_COLOR"] == "1"
+
+
+def test_setup_cell_tries_the_variable_then_a_python_folder_then_the_site(monkeypatch, tmp_path):
+    name = WHEEL.rsplit("/", 1)[-1]
+    (tmp_path / "python").mkdir()
+    (tmp_path / "python" / name).write_bytes(b"a wheel")
+    (tmp_path / "notebooks").mkdir()
+    monkeypatch.chdir(tmp_path / "notebooks")  # a copy of the site: the notebook's folder, python/ beside it
+    monkeypatch.setenv("QUATBOOK_WHEEL", "http://127.0.0.1:8000/python/" + name)
+    beside = str(Path("..", "python", name))
+    calls, printed, raised = _run_setup_cell(monkeypatch, {"quatbook": None}, works=(beside,), pip_error="ERROR: not found")
+    assert [args[-1] for args, _ in calls] == ["http://127.0.0.1:8000/python/" + name, beside]
+    assert raised is None and f"Installing quatbook 9.9.9 from {beside}" in printed and "is ready" in printed
+    calls, _, _ = _run_setup_cell(monkeypatch, {"quatbook": None})
+    assert [args[-1] for args, _ in calls] == ["http://127.0.0.1:8000/python/" + name]  # the variable first
+    monkeypatch.delenv("QUATBOOK_WHEEL")
+    monkeypatch.chdir(tmp_path)
+    calls, _, _ = _run_setup_cell(monkeypatch, {"quatbook": None}, works=())
+    assert [args[-1] for args, _ in calls] == [str(Path("python", name)), WHEEL]
+
+
+def test_setup_cell_stops_with_pips_error_when_nothing_installs(monkeypatch, tmp_path):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("QUATBOOK_WHEEL", raising=False)
+    escape = "\x1b[0m"
+    error = f"\x1b[31mERROR: Could not install packages: Network is unreachable{escape}\nnote: a hint after it"
+    calls, printed, raised = _run_setup_cell(monkeypatch, {"quatbook": None}, 1, error)
+    assert type(raised).__name__ == "QuatbookNotInstalled" and "is ready" not in printed
+    message = str(raised)
+    assert f"{WHEEL}: pip said ERROR: Could not install packages: Network is unreachable" in message
+    assert "\x1b" not in message and f"pip install {WHEEL}" in message and "run this cell again" in message
+    _, _, raised = _run_setup_cell(monkeypatch, {"quatbook": None}, 1, "")
+    assert "pip said nothing (exit code 1)" in str(raised)
+
+
+def test_setup_cell_says_when_a_reload_is_needed(monkeypatch, tmp_path):
+    monkeypatch.chdir(tmp_path)
+    _, printed, raised = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": None})
+    assert raised is None and "is ready" in printed  # pip brought ipywidgets with quatbook, but the page must load its script:
     assert "ipywidgets, which draws the sliders, was just installed: reload this page" in printed
 
 

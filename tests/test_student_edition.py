@@ -16,9 +16,11 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import nbformat
 import pytest
 
 import student_edition
+from edition_blocks import edition_only_words
 from browser_support import (PHONE, LocalServer, OfflineContext, axe_violations, check_page, ensure_build,
                              ensure_student_build, in_chromium, open_everything, page_url_path)
 
@@ -87,6 +89,25 @@ def test_the_student_edition_has_no_teacher_files_or_pages(editions):
     index_teacher, index_student = ((e / "searchindex.js").read_text() for e in (teacher, student))
     assert "Solution to Exercise" in index_teacher and "Solution to Exercise" not in index_student
     assert "teachers-guide" in index_teacher and "teachers-guide" not in index_student
+
+
+@pytest.mark.book
+def test_no_student_notebook_of_either_site_has_a_note_for_the_teacher(editions):
+    """Every student notebook that either site offers: none of the chapters' teacher-only blocks."""
+    notes = [note for chapter in (REPO / "book").glob("*.md") for note in edition_only_words(chapter, "teacher-only")]
+    offered = [path for site in editions for path in sorted((site / "notebooks").glob("*-student.ipynb"))]
+    assert notes and len(offered) >= 2 * 10
+    for path in offered:
+        text = "\n".join(cell.source for cell in nbformat.read(path, as_version=4).cells)
+        assert [note for note in notes if note in text] == [], path
+
+
+@pytest.mark.book
+def test_each_edition_says_what_it_holds_of_the_solutions(editions):
+    teacher, student = ((site / "book" / "intro.html").read_text(encoding="utf-8") for site in editions)
+    folded, none = "only after you have tried", "This edition has no solutions"
+    assert folded in teacher and none not in teacher
+    assert none in student and folded not in student
 
 
 #: The student pages read in the browser: the start, a chapter whose solutions hold code cells and

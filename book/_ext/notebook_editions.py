@@ -236,15 +236,44 @@ def build_wheel(root: Path | str, out_dir: Path | str) -> Path:
 
 
 # ============================================================ the setup cell
+#: The first code cell of every chapter's MyST source (tagged ``remove-cell`` and ``book-only``: not in the
+#: HTML, and the downloadable notebooks have the setup cell instead). A chapter opened in JupyterLab
+#: or VS Code with a kernel that lacks quatbook stops here, saying which Python that kernel runs and
+#: how to give it the package; tests/test_notebooks.py holds every chapter to this text.
+KERNEL_CHECK = """import sys
+try:
+    import quatbook
+except ModuleNotFoundError:
+    raise ModuleNotFoundError(
+        f"This kernel's Python, {sys.executable}, has no quatbook, the book's package. Choose the kernel "
+        "of the book's environment (Kernel → Change Kernel; `make lab` starts JupyterLab with it), or install "
+        f"the package into this Python: {sys.executable} -m pip install -e <the book's folder>") from None"""
+KERNEL_CHECK_TAGS = ["remove-cell", "book-only"]
+
+
 def setup_source(wheel: str, version: str) -> str:
     """The first cell of every notebook: install the book's quatbook if this kernel lacks it,
-    inline plots, import the checker. Any failure is one plain message, never a traceback."""
+    inline plots, import the checker.
+
+    It installs from, in this order: the address in the environment variable ``QUATBOOK_WHEEL``
+    (a teacher's local server or file), the wheel in a ``python/`` folder beside the notebook or one
+    level up (a copy of the site, or its branch pulled onto a hub), then ``wheel``, the book's site.
+    pip runs without colour (ipykernel sets ``FORCE_COLOR``, which would leave an escape code as
+    pip's last line), and its ``ERROR:`` line is reported. When nothing installs, the cell raises one
+    short exception, so that Run All stops at this cell with the reason in view.
+    """
     return f'''# Run this cell first. If this kernel lacks quatbook {version}, the book's Python package, the cell
-# installs it from the book's site (on Colab, Binder or a new JupyterHub account), then imports it.
+# installs it, then imports it. It tries, in order: the address in the environment variable
+# QUATBOOK_WHEEL (a teacher's own copy), a python/ folder beside this notebook or one level up
+# (a copy of the book's site), then the book's site.
 QUATBOOK_VERSION = "{version}"
 QUATBOOK_WHEEL = "{wheel}"
 
-import importlib, importlib.metadata, subprocess, sys
+import importlib, importlib.metadata, os, re, subprocess, sys
+from pathlib import Path
+
+class QuatbookNotInstalled(Exception):
+    """quatbook could not be installed, and the cells below need it."""
 
 def installed_version(package):
     try:
@@ -252,35 +281,56 @@ def installed_version(package):
     except importlib.metadata.PackageNotFoundError:
         return None
 
+def wheel_addresses():
+    """Where quatbook may come from, in the order tried."""
+    name = QUATBOOK_WHEEL.rsplit("/", 1)[-1]
+    chosen = [os.environ["QUATBOOK_WHEEL"]] if os.environ.get("QUATBOOK_WHEEL") else []
+    beside = [str(folder / name) for folder in (Path("python"), Path("..", "python")) if (folder / name).is_file()]
+    return chosen + beside + [QUATBOOK_WHEEL]
+
+def pip_install(address):
+    """Install one address with pip: None if it worked, else pip's error line."""
+    plain = {{key: value for key, value in os.environ.items() if key != "FORCE_COLOR"}}
+    plain.update(NO_COLOR="1", PIP_NO_COLOR="1", PIP_NO_INPUT="1")
+    pip = subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", address],
+                         capture_output=True, text=True, env=plain)
+    if pip.returncode == 0:
+        return None
+    said = [re.sub(r"\\x1b\\[[0-9;]*[A-Za-z]", "", line).strip() for line in (pip.stderr + pip.stdout).splitlines()]
+    errors = [line for line in said if line.startswith("ERROR:")] or [line for line in said if line]
+    return errors[-1] if errors else f"nothing (exit code {{pip.returncode}})"
+
 had_widgets = installed_version("ipywidgets") is not None
-ready = installed_version("quatbook") == QUATBOOK_VERSION
-if not ready:
-    print(f"Installing quatbook {{QUATBOOK_VERSION}} from {{QUATBOOK_WHEEL}} ...")
-    pip = subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", QUATBOOK_WHEEL],
-                         capture_output=True, text=True)
+if installed_version("quatbook") != QUATBOOK_VERSION:
+    failures = []
+    for address in wheel_addresses():
+        print(f"Installing quatbook {{QUATBOOK_VERSION}} from {{address}} ...")
+        failure = pip_install(address)
+        if failure is None:
+            break
+        failures.append(f"  {{address}}: pip said {{failure}}")
     import site  # on a read-only hub pip installs for the user only: make that folder importable now
     if site.ENABLE_USER_SITE and site.getusersitepackages() not in sys.path:
         site.addsitedir(site.getusersitepackages())
     importlib.invalidate_caches()
-    ready = pip.returncode == 0 and installed_version("quatbook") == QUATBOOK_VERSION
-    if not ready:
-        said = (pip.stderr or pip.stdout).strip().splitlines() or ["nothing"]
-        print(f"quatbook could not be installed (pip said: {{said[-1]}}).\\n"
-              "The cells below need it. Check that this computer can open the address above in a browser, "
-              f"or install it in a terminal with: pip install {{QUATBOOK_WHEEL}}\\n"
-              "(on a class hub, ask whoever runs it to add quatbook for everyone). Then run this cell again.")
+    if installed_version("quatbook") != QUATBOOK_VERSION:
+        raise QuatbookNotInstalled(
+            f"quatbook {{QUATBOOK_VERSION}} could not be installed, and the cells below need it.\\n"
+            + "\\n".join(failures or ["  pip said it was installed, but this kernel cannot see it: restart the kernel"])
+            + f"\\nCheck that this computer can open the address in a browser, or install it in a terminal with: "
+            f"pip install {{QUATBOOK_WHEEL}}\\n(on a class hub, ask whoever runs it to add quatbook for everyone). "
+            "Then run this cell again.") from None
 
-if ready:
-    if "google.colab" in sys.modules:  # Colab shows ipywidgets 8 sliders with its custom widget manager
-        from google.colab import output
-        output.enable_custom_widget_manager()
-    %matplotlib inline
-    import quatbook
-    from quatbook.exercises import check
-    print(f"quatbook {{quatbook.__version__}} is ready. The sliders redraw with plain inline matplotlib (no ipympl needed).")
-    if not had_widgets and installed_version("ipywidgets"):
-        print("ipywidgets, which draws the sliders, was just installed: reload this page in the browser once "
-              "(the kernel keeps running). If the sliders still show as text, the Jupyter server needs ipywidgets too.")'''
+if "google.colab" in sys.modules:  # Colab shows ipywidgets 8 sliders with its custom widget manager
+    from google.colab import output
+    output.enable_custom_widget_manager()
+%matplotlib inline
+import quatbook
+from quatbook.exercises import check
+print(f"quatbook {{quatbook.__version__}} is ready. The sliders redraw with plain inline matplotlib (no ipympl needed).")
+if not had_widgets and installed_version("ipywidgets"):
+    print("ipywidgets, which draws the sliders, was just installed: reload this page in the browser once "
+          "(the kernel keeps running). If the sliders still show as text, the Jupyter server needs ipywidgets too.")'''
 
 
 # ======================================================= MyST → Markdown
@@ -384,8 +434,23 @@ def myst_to_markdown(text: str, edition: str = "teacher", state: dict | None = N
     return re.sub(r"\n{3,}", "\n\n", _roles(result)).strip("\n")
 
 
+#: The class that keeps a block in one edition only, by the edition it is left out of: a note for the
+#: teacher (``:class: tip dropdown teacher-only``) is not in the student's notebook or pages, and a
+#: sentence for students alone (``:::{div} student-only``) is not in the teacher's.
+ONLY_IN = {"student": "teacher-only", "teacher": "student-only"}
+
+
+def _classes(name: str, argument: str, options: dict) -> set[str]:
+    """A directive's classes: its ``:class:`` option, and a ``{div}``'s argument."""
+    return set(str(options.get("class", "")).split()) | (set(argument.split()) if name == "div" else set())
+
+
 def _directive(name, argument, options, body, edition, state) -> list[str]:
+    if ONLY_IN[edition] in _classes(name, argument, options):
+        return []
     inner = myst_to_markdown("\n".join(body), edition, {"in_solution": False}).split("\n") if body else []
+    if name == "div":
+        return ["", *inner, ""]
     title = _roles(argument)
     if name in ("exercise", "exercise-start"):
         heading = "**✏️ Exercise" + (f": {title}**" if title else "**")

@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import argparse
 import ast
+import os
 import re
 import shutil
 import subprocess
@@ -244,7 +245,7 @@ def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = F
     if not any(_ANSWERED_CALL.search(c.source) for c in section if c.cell_type == "code"):
         return None
     title = _title(notebook) or source.stem
-    imports = next(c.source for c in notebook.cells if c.cell_type == "code")
+    imports = next(c.source for c in notebook.cells if c.cell_type == "code" and "book-only" not in c.metadata.get("tags", []))
     kind = "test: the answer cells do not say whether you are right" if exam else "homework"
     cells = [
         _raw(_assignment_config(source.stem, wheel)),
@@ -353,6 +354,7 @@ def main(argv=None) -> None:
     root = find_book_root()
     if args.command == "assign":
         wheel, version = published_wheel(root)
+        wheel = os.environ.get("QUATBOOK_WHEEL") or wheel  # the setup cell's rule (notebook_editions.setup_source)
         chapters = [Path(c) for c in args.chapters] or toc_sources(root)
         for chapter in chapters:
             dist = assign(chapter, root / args.out, wheel, version, args.exam)

@@ -8,7 +8,8 @@ In the student edition
   ``{solution-start}`` and ``{solution-end}`` (text and code cells alike), and code
   cells tagged ``solution``; so are the notes for the teacher (anything with the class
   ``teacher-only``, e.g. ``:class: tip dropdown teacher-only``). The search index is
-  built without them;
+  built without them. What is written for students alone (the class ``student-only``, e.g. a
+  ``:::{div} student-only``) is in this edition and left out of the teacher's;
 * the pages' MyST sources (``_sources/``, which hold the solutions) are not copied;
 * :mod:`notebook_downloads` offers and writes the student notebook only.
 
@@ -46,11 +47,15 @@ def _is_solution(node: nodes.Node) -> bool:
             or (isinstance(node, nodes.container) and "tag_solution" in classes))
 
 
+def _is_for_students_only(node: nodes.Node) -> bool:
+    return isinstance(node, nodes.Element) and "student-only" in node.get("classes", [])
+
+
 def remove_solutions(app: Sphinx, doctree: nodes.document) -> None:
-    """doctree-read: in the student edition, take every solution and note for the teacher out of the page."""
-    if app.config.quatbook_edition != "student":
-        return
-    for node in list(doctree.findall(_is_solution)):
+    """doctree-read: in the student edition, take every solution and note for the teacher out of the page;
+    in the teacher edition, what is written for the student edition alone (the class ``student-only``)."""
+    unwanted = _is_solution if app.config.quatbook_edition == "student" else _is_for_students_only
+    for node in list(doctree.findall(unwanted)):
         node.parent.remove(node)
 
 

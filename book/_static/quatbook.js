@@ -30,3 +30,14 @@ document.addEventListener("DOMContentLoaded", () => {
     formulas.observe(block);
   });
 });
+
+/* The launch menu (Binder, Colab, a JupyterHub) opens the chapter's notebook on a server out on the
+   network: offline it cannot work, so it is hidden while the browser is offline, and in a copy of the
+   book opened from disk (file://), and it comes back when the network does. */
+const showLaunchMenuWhereItWorks = () => {
+  const works = navigator.onLine && location.protocol !== "file:";
+  document.querySelectorAll(".dropdown-launch-buttons").forEach((menu) => { menu.style.display = works ? "" : "none"; });
+};
+document.addEventListener("DOMContentLoaded", showLaunchMenuWhereItWorks);
+window.addEventListener("online", showLaunchMenuWhereItWorks);
+window.addEventListener("offline", showLaunchMenuWhereItWorks);
