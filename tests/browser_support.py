@@ -1215,15 +1215,16 @@ AXE_JS = Path(__file__).resolve().parent / "node_modules" / "axe-core" / "axe.mi
 #: The impacts that count: axe's "serious" and "critical" (its "minor" and "moderate" are advice).
 AXE_IMPACTS = ("serious", "critical")
 
-_AXE_RUN_JS = """async (exclude) => {
+_AXE_RUN_JS = """async ([exclude, rules]) => {
   // The page at rest, as a reader sees it: axe blends a colour with its element's opacity, so a
   // fade still under way reads as too faint (CI once measured links at about 4.4:1 in colours
   // like the links' own, blended). Finite transitions and animations are waited for, not skipped.
   await Promise.all(document.getAnimations()
     .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity)
     .map(a => a.finished.catch(() => null)));
-  const result = await axe.run(exclude.length ? {exclude: exclude.map(s => [s])} : document,
-                               {resultTypes: ['violations']});
+  const options = {resultTypes: ['violations']};
+  if (rules.length) options.runOnly = {type: 'rule', values: rules};
+  const result = await axe.run(exclude.length ? {exclude: exclude.map(s => [s])} : document, options);
   return result.violations.flatMap(v => v.nodes.map(n => ({
       rule: v.id, impact: n.impact || v.impact, help: v.help, target: n.target.join(' '),
       why: (n.failureSummary || '').split('\\n').slice(1).join(' ').trim()})));
@@ -1243,10 +1244,17 @@ def open_everything(page) -> None:
     draw_figures(page)
 
 
-def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...] = AXE_IMPACTS) -> list[str]:
+#: axe-core's rules whose verdict depends on the page's colours: after a change between light and dark,
+#: these are the rules to run again (the page's elements, names and roles are the same in both modes).
+AXE_COLOUR_RULES = ("color-contrast", "link-in-text-block")
+
+
+def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...] = AXE_IMPACTS,
+                   rules: tuple[str, ...] = ()) -> list[str]:
     """axe-core's violations of the given impacts on the page as it is now, one line per element.
 
-    ``exclude``: CSS selectors of parts axe should not look into.
+    ``exclude``: CSS selectors of parts axe should not look into. ``rules``: only these of axe's rules
+    (all of them when empty).
     """
     if not AXE_JS.is_file():
         raise FileNotFoundError(f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it.")
@@ -1254,7 +1262,7 @@ def axe_violations(page, exclude: tuple[str, ...] = (), impacts: tuple[str, ...]
         page.add_script_tag(path=str(AXE_JS))
     return [
         f"{v['impact']} {v['rule']} ({v['help']}): {v['target']}" + (f" - {v['why']}" if v["why"] else "")
-        for v in page.evaluate(_AXE_RUN_JS, list(exclude))
+        for v in page.evaluate(_AXE_RUN_JS, [list(exclude), list(rules)])
         if v["impact"] in impacts
     ]
 

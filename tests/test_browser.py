@@ -33,6 +33,7 @@ from browser_support import (
     REPO,
     VIEWPORT,
     LocalServer,
+    AXE_COLOUR_RULES,
     OfflineContext,
     axe_violations,
     check_page,
@@ -334,7 +335,8 @@ def test_no_serious_accessibility_violations(page, viewport, site, browser):
     """axe-core finds nothing serious or critical, in light and in dark mode: every collapsed block
     opened, every figure drawn. The page is opened once per screen width, in one mode, and then the
     system's mode changes under it (at 1280 px it opens light, at 390 px dark), so both first
-    draws and both live switches are looked at."""
+    draws and both live switches are looked at. After the switch axe runs its colour rules again
+    (contrast, links told apart from text): a change of mode changes colours, not elements or names."""
     assert AXE_JS.is_file(), f"{AXE_JS} is missing: `make axe` (npm ci --prefix tests) installs it"
     first, then = ("light", "dark") if viewport is VIEWPORT else ("dark", "light")
     context, tab = _open(browser, site.url + page_url_path(page), viewport, first)
@@ -343,7 +345,7 @@ def test_no_serious_accessibility_violations(page, viewport, site, browser):
         open_everything(tab)
         violations = [f"{first}: {v}" for v in axe_violations(tab)]
         switch_theme(tab, then)
-        violations += [f"{then}: {v}" for v in axe_violations(tab)]
+        violations += [f"{then}: {v}" for v in axe_violations(tab, rules=AXE_COLOUR_RULES)]
     finally:
         context.close()
     assert not violations, "\n".join(violations)
@@ -710,6 +712,13 @@ def test_search_check_catches_two_search_fields(broken_shell, browser):
 def test_axe_check_catches_what_it_should(broken_shell, browser, name, rule):
     violations = _problems_on(browser, broken_shell.url + name, axe_violations)
     assert [v for v in violations if f" {rule} " in v], violations
+
+
+def test_axe_check_of_the_colours_alone_runs_those_rules_alone(broken_shell, browser):
+    """The run after a change of mode: faint text is still caught, an unnamed button is left to the first run."""
+    colours = lambda page: axe_violations(page, rules=AXE_COLOUR_RULES)  # noqa: E731
+    assert [v for v in _problems_on(browser, broken_shell.url + "axe-faint-text.html", colours) if " color-contrast " in v]
+    assert _problems_on(browser, broken_shell.url + "axe-unnamed-button.html", colours) == []
 
 
 def test_code_opened_in_a_collapsed_cell_can_be_scrolled_with_the_keyboard(broken_shell, browser):
