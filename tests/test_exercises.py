@@ -212,7 +212,7 @@ def test_right_and_hint_words_of_an_exercise():
     assert ex.same_number(5, 13, **kwargs) == (False, "you have 5; that is not the value. |z| = √(a² + b²).")
     assert ex.same_complex(1j, 1j, right="i.")[1] == "i."
     assert ex.same_complex(-2 - 1j, 2 + 1j, hint="Count again.")[1].endswith("(a half turn away). Count again.")
-    assert ex.same_quaternion(2, Quaternion(1, 0, 0, 0), hint="Use k j = −i.")[1] == "you have [2, (0, 0, 0)]; that is not the quaternion. Use k j = −i."
+    assert ex.same_quaternion([0, 0, 1, 1], Quaternion(1, 0, 0, 0), hint="Use k j = −i.")[1] == "you have [0, (0, 1, 1)]; that is not the quaternion. Use k j = −i."
     assert ex.same_product([0, 0, 0, 0], Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0), right="i j = k.")[0] is False
 
 
@@ -364,10 +364,11 @@ def test_rotations_1_wants_a_unit_quaternion_and_diagnoses_degrees_and_order():
     assert check("rotations-1", [-np.sqrt(0.5), 0, -np.sqrt(0.5), 0])  # −q
 
 
-def test_slerp_1_names_the_mistake_of_t_two_thirds_and_of_lerp():
+def test_slerp_1_names_both_mistakes_that_give_60_degrees_and_lerp():
+    """60° about z is slerp at t = 2/3, and also slerp towards a q₂ built without the half angle: both are named."""
     two_thirds = [np.cos(np.pi / 6), 0, 0, np.sin(np.pi / 6)]  # slerp at t = 2/3: 60° about z
     message = check("slerp-1", two_thirds).message
-    assert "1 − t" in message and "half angle" not in message
+    assert "1 − t" in message and "without the half angle" in message
     lerp = [1 - 1 / 3 * (1 - np.sqrt(0.5)), 0, 0, np.sqrt(0.5) / 3]
     assert "lerp" in check("slerp-1", lerp).message
     rounded_two_thirds = [0.866, 0, 0, 0.5]
@@ -392,3 +393,51 @@ def test_part_one_checkers_add_the_general_diagnoses_to_their_own_hints():
     assert check("quaternion-algebra-2", inverse)
     minus = [-c for c in inverse]  # not one of the exercise's own slips: the general diagnosis names it
     assert "minus the answer" in check("quaternion-algebra-2", minus).message
+
+
+# ------------------------------------------------------------------ messages that point the right way
+def _cases_of_the_class_review():
+    """The answers a review, tried as a teacher grading a class, found answered wrongly or vaguely:
+    each with words its message must have and words it must not."""
+    from quatbook.exercises.part2 import ROTATIONS_4
+
+    qx, qy = from_axis_angle(*ROTATIONS_4["first"]), from_axis_angle(*ROTATIONS_4["second"])
+    p, q120 = np.array([1.0, 0.0, 0.0]), from_axis_angle((1, 1, 1), 2 * np.pi / 3)
+    return [
+        ("rotations-4", (qy * qx).conjugate(), ["the other way", "inverse"], []),
+        ("rotations-2", (q120 * Quaternion.pure(p)).vector, ["vector part of q p", "sandwich"], ["normalise"]),
+        ("slerp-1", [np.cos(np.pi / 6), 0, 0, np.sin(np.pi / 6)], ["without the half angle", "1 − t"], []),
+        ("comparison-2", tuple(np.radians([40.0, 90.0, 0.0])), ["radians", "degrees"], []),
+        ("rotations-2", from_axis_angle((1, 1, 1), 120.0).rotate(p), ["degrees", "radians"], []),
+        ("rotations-4", from_axis_angle((0, 1, 0), 90.0) * from_axis_angle((1, 0, 0), 90.0), ["degrees", "radians"], []),
+        ("comparison-1", from_axis_angle((0, 0, 1), 90.0).to_matrix(), ["90 radians", "degrees"], []),
+        ("complex-plane-and-rotors-1", (3 + 4j) * np.exp(-90j), ["90 radians"], []),
+        ("intro-2", [8, 2, 4, 4], ["10 times the answer", "right order"], ["scalar first"]),
+        ("complex-numbers-2", -0.29 + 0.82j, ["rounded"], ["Multiply top and bottom", "turned by"]),
+        ("rotations-1", ([0, 1, 0], np.pi / 2), ["axis and an angle", "the right rotation", "from_axis_angle"], ["inhomogeneous"]),
+        ("rotations-1", ([0, 0, 1], np.pi / 2), ["axis and an angle", "about (0, 0, 1)", "from_axis_angle"], []),
+    ]
+
+
+@pytest.mark.parametrize("exercise, answer, has, has_not", _cases_of_the_class_review(),
+                         ids=lambda c: c if isinstance(c, str) else "")
+def test_a_known_wrong_answer_gets_the_message_that_explains_it(exercise, answer, has, has_not):
+    feedback = check(exercise, answer)
+    assert not feedback.correct
+    assert [words for words in has if words not in feedback.message] == [], feedback.message
+    assert [words for words in has_not if words in feedback.message] == [], feedback.message
+
+
+def test_an_axis_angle_pair_is_refused_by_name_wherever_a_quaternion_is_read():
+    with pytest.raises(AnswerError, match="an axis and an angle.*from_axis_angle"):
+        ex.as_quaternion_answer(([0, 1, 0], np.pi / 2))
+    assert ex.axis_angle_pair(([0, 1, 0], np.pi / 2))[1] == pytest.approx(np.pi / 2)
+    assert ex.axis_angle_pair([1, 0, 0, 0]) is None and ex.axis_angle_pair(([1, 0], 1.0)) is None
+
+
+def test_a_rounded_quaternion_or_number_is_called_rounded_and_a_far_one_is_not():
+    q = from_axis_angle((0, 0, 1), np.pi / 3)
+    near = np.round(q.as_array(), 2) + [0, 0, 0, 0.004]  # rounded to 2 decimals, then a little more
+    assert "rounded" in ex.same_quaternion(near, q, atol=1e-9)[1]
+    assert "rounded" not in ex.same_quaternion(q.as_array() + 0.05, q, atol=1e-9)[1]
+    assert "rounded" in ex.same_number(1.05, 1.0472, atol=1e-9)[1]

@@ -273,6 +273,25 @@ def _finite(values: np.ndarray, what: str) -> np.ndarray:
     return values
 
 
+def axis_angle_pair(answer) -> tuple[np.ndarray, float] | None:
+    """The answer read as an (axis, angle) pair, ``([x, y, z], θ)``, or None if it is not one."""
+    if not isinstance(answer, (tuple, list)) or len(answer) != 2 or isinstance(answer[1], (list, tuple, np.ndarray)):
+        return None
+    try:
+        axis = np.array([float(sympy.N(c)) if isinstance(c, sympy.Basic) else float(c) for c in answer[0]])
+        angle = float(sympy.N(answer[1])) if isinstance(answer[1], sympy.Basic) else float(answer[1])
+    except (TypeError, ValueError):
+        return None
+    return (axis, angle) if axis.shape == (3,) and np.all(np.isfinite(axis)) and math.isfinite(angle) else None
+
+
+def _pair_refused(pair: tuple[np.ndarray, float]) -> AnswerError:
+    axis, angle = pair
+    return AnswerError(
+        f"you gave an axis and an angle, {vector_text(axis)} and {_num(angle)} rad; the exercise asks for the "
+        f"quaternion [s, x, y, z] itself: from_axis_angle({vector_text(axis)}, {_num(angle)}) turns the pair into it.")
+
+
 def as_quaternion_answer(answer) -> Quaternion:
     """Read a single numeric quaternion from a student's answer.
 
@@ -286,6 +305,9 @@ def as_quaternion_answer(answer) -> Quaternion:
         If the answer is not one quaternion with four finite numbers.
     """
     _reject_odd(answer, "a quaternion [s, x, y, z]")
+    pair = axis_angle_pair(answer)
+    if pair is not None:
+        raise _pair_refused(pair)
     if isinstance(answer, numbers.Real):  # int, float, numpy and sympy real numbers: λ = [λ, 0]
         answer = [as_number_answer(answer), 0, 0, 0]
     if isinstance(answer, sympy.algebras.quaternion.Quaternion):
@@ -426,12 +448,33 @@ def close(a, b, atol: float) -> bool:
     return bool(np.allclose(a, b, rtol=0, atol=atol))
 
 
-def _wrong(own: str | None, general: str | None, fallback: str, hint: str):
+def _wrong(own: str | None, general: str | None, fallback: str, hint: str, method_right: str | None = None):
     """The verdict on a wrong answer: the exercise's own diagnosis ``own`` (from ``mistakes=``) alone;
-    otherwise the helper's ``general`` diagnosis (or its ``fallback``), followed by the exercise's ``hint``."""
+    otherwise the helper's ``general`` diagnosis, followed by the exercise's ``hint``; otherwise
+    ``method_right`` alone, a diagnosis that says the method was right (rounded numbers, a scale
+    factor), which a hint about the method would contradict; otherwise the ``fallback`` and the hint."""
     if own:
         return False, own
-    return False, f"{general or fallback} {hint}".strip()
+    if general:
+        return False, f"{general} {hint}".strip()
+    if method_right:
+        return False, method_right
+    return False, f"{fallback} {hint}".strip()
+
+
+#: Numbers this close to the right ones, though not within :data:`ROUNDED_WITHIN`, look rounded to
+#: 2 decimals: the diagnosis says so, and no hint about the method follows.
+LOOKS_ROUNDED_WITHIN = 1e-2
+
+
+def rounded_note(shown: str, distance: float, atol: float) -> str | None:
+    """The diagnosis of an answer ``distance`` from the right one, when that is more than the run's
+    tolerance ``atol`` but within :data:`LOOKS_ROUNDED_WITHIN`: it was rounded (or None)."""
+    if atol < distance <= LOOKS_ROUNDED_WITHIN:
+        return (f"you have {shown}, {_num(distance)} from the answer: the method looks right, but the numbers were "
+                "rounded too far (about 3 significant digits are accepted). Keep every digit Python gives, or an "
+                "exact form such as (-5 + 14j) / 17 or np.sqrt(2) / 2.")
+    return None
 
 
 def same_number(answer, expected, *, atol: float | None = None, what: str = "the value", mistakes: Iterable = (),
@@ -460,7 +503,8 @@ def same_number(answer, expected, *, atol: float | None = None, what: str = "the
     if close(value, expected, atol):
         return True, right or f"{what} is {_num(expected)}."
     own = _matches(lambda w: close(value, float(w), atol), mistakes)
-    return _wrong(own, _number_mistake(value, expected, atol, what), f"you have {_num(value)}; that is not {what}.", hint)
+    return _wrong(own, _number_mistake(value, expected, atol, what), f"you have {_num(value)}; that is not {what}.", hint,
+                  rounded_note(_num(value), abs(value - expected), atol))
 
 
 def _number_mistake(value: float, expected: float, atol: float, what: str) -> str | None:
@@ -556,7 +600,8 @@ def same_complex(answer, expected, *, atol: float | None = None, mistakes: Itera
 
     if same(e):
         return True, right or f"the number is {_cplx(e)}."
-    return _wrong(_matches(same, mistakes), complex_mistake(z, e, atol), f"you have {_cplx(z)}; that is not the answer.", hint)
+    return _wrong(_matches(same, mistakes), complex_mistake(z, e, atol), f"you have {_cplx(z)}; that is not the answer.", hint,
+                  rounded_note(_cplx(z), abs(z - e), atol))
 
 
 def complex_mistake(z: complex, e: complex, atol: float | None = None) -> str | None:
@@ -577,7 +622,7 @@ def complex_mistake(z: complex, e: complex, atol: float | None = None) -> str | 
             return f"you have {_cplx(z)}: a quarter turn (a factor ±i) away from the answer; count the powers of i again."
         if same(complex(e.imag, e.real)):
             return f"you have {_cplx(z)}: the real and imaginary parts are swapped."
-        if abs(abs(z) - abs(e)) <= atol:
+        if abs(abs(z) - abs(e)) <= atol and abs(z - e) > LOOKS_ROUNDED_WITHIN:  # nearer: rounded (same_complex)
             turn = math.degrees(cmath.phase(z / e))
             return (f"you have {_cplx(z)}: the right length |z| = {_num(abs(e))}, but turned by {_num(turn)}° "
                     "from the answer.")
@@ -626,6 +671,9 @@ def same_vector(answer, expected, *, atol: float | None = None, what: str = "the
         return False, message
     if close(v, -expected, atol):
         return False, f"you have {vector_text(v)}, which points the opposite way."
+    rounded = rounded_note(vector_text(v), float(np.max(np.abs(v - expected))), atol)
+    if rounded:
+        return False, rounded
     if abs(np.linalg.norm(v) - np.linalg.norm(expected)) <= atol:
         return False, f"you have {vector_text(v)}: the right length, the wrong direction."
     return False, f"you have {vector_text(v)}; that is not {what}."
@@ -674,7 +722,8 @@ def same_quaternion(answer, expected, *, atol: float | None = None, what: str = 
     if _qclose(q, e, atol):
         return True, right or f"{what} is {quaternion_text(e)}."
     own = _matches(lambda w: _qclose(q, as_quaternion_answer(w), atol), mistakes)
-    return _wrong(own, quaternion_mistake(q, e, atol), f"you have {quaternion_text(q)}; that is not {what}.", hint)
+    return _wrong(own, quaternion_mistake(q, e, atol), f"you have {quaternion_text(q)}; that is not {what}.", hint,
+                  _scaled_or_rounded(q, e, atol))
 
 
 def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) -> str | None:
@@ -688,6 +737,16 @@ def quaternion_mistake(q: Quaternion, e: Quaternion, atol: float | None = None) 
     if _qclose(q, _scalar_last(e), atol):
         return f"you have {quaternion_text(q)}: the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]."
     return None
+
+
+def _scaled_or_rounded(q: Quaternion, e: Quaternion, atol: float) -> str | None:
+    """The diagnosis of a quaternion whose method looks right: λ times the answer, or the answer rounded."""
+    qa, ea = np.asarray(q.as_array(), dtype=float), np.asarray(e.as_array(), dtype=float)
+    scale = float(qa @ ea) / float(ea @ ea) if float(ea @ ea) > 0 else 0.0
+    if abs(scale) > atol and not close(abs(scale), 1.0, atol) and close(qa, scale * ea, atol):
+        return (f"you have {quaternion_text(q)}, which is {_num(scale)} times the answer: the components are in the "
+                "right order and the right proportions, but not the right size. Use the numbers as given.")
+    return rounded_note(quaternion_text(q), float(np.max(np.abs(qa - ea))), atol)
 
 
 def same_product(answer, a, b, *, atol: float | None = None, names: tuple[str, str] = ("a", "b"), mistakes: Iterable = (),
@@ -752,9 +811,12 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
         If True (the default), a non-unit answer is wrong, with a hint to normalise it.
     """
     atol = tolerance() if atol is None else atol
-    q = _rotation_from_answer(answer)
     e = expected if isinstance(expected, Quaternion) else Quaternion.from_array(expected)
     e = e.normalized()
+    pair = axis_angle_pair(answer)
+    if pair is not None:
+        return _pair_verdict(pair, e, atol)
+    q = _rotation_from_answer(answer)
     norm = float(q.norm())
     if norm < atol:
         return False, "the zero quaternion is not a rotation; a rotation quaternion has length 1."
@@ -778,6 +840,15 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
         return False, message + length_note
     axis, angle = _turn(e)
     got_axis, got_angle = _turn(unit)
+    if angle > 1e-9 and same_turn(unit, e.conjugate(), atol):
+        also = ("" if not same_turn(unit, e * e, atol) else
+                f" (For {_deg(angle)}, forgetting the half angle gives this same quaternion: [cos θ, sin θ v̂] turns "
+                f"by {_deg(2 * angle)}, which is {_deg(2 * math.pi - 2 * angle)} the other way.)")
+        return False, (
+            f"your quaternion turns by the right angle, {_deg(angle)}, but the other way: it is the inverse q* of the "
+            "answer. Check the sign of the angle, the direction of the axis (right-hand rule) and, for a product, "
+            "the order of its factors." + also + length_note
+        )
     if same_turn(unit, e * e, atol) and angle > 1e-9:
         return False, (
             f"your quaternion rotates by {_deg(got_angle)}, the exercise asks for {_deg(angle)}: did you forget "
@@ -796,11 +867,6 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
                     f"it looks as if the angle went into cos and sin in degrees ({_num(math.degrees(turn))}); "
                     f"numpy's functions take radians: use np.radians({_num(math.degrees(turn))})." + length_note
                 )
-    if angle > 1e-9 and same_turn(unit, e.conjugate(), atol):
-        return False, (
-            f"your quaternion turns by the right angle, {_deg(angle)}, but the other way: it is the inverse q* of the "
-            "answer. Check the sign of the angle and the direction of the axis (right-hand rule)." + length_note
-        )
     if same_turn(unit, _scalar_last(e).normalized(), atol):
         return False, "the scalar is written last (SciPy's order); quatbook writes [s, x, y, z]." + length_note
     if angle > 1e-9 and got_angle > 1e-9 and abs(abs(float(axis @ got_axis)) - 1) <= 1e-6:
@@ -808,6 +874,28 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
     if abs(got_angle - angle) <= 1e-6 and angle > 1e-9:
         return False, f"the angle is right ({_deg(angle)}), but the axis is {vector_text(got_axis)}; the exercise asks for {vector_text(axis)}." + length_note
     return False, f"your quaternion is {_describe(unit)}; the exercise asks for {_describe(e)}." + length_note
+
+
+def _pair_verdict(pair: tuple[np.ndarray, float], e: Quaternion, atol: float):
+    """An (axis, angle) pair given where a rotation quaternion is asked for: what it turns, and how to give q."""
+    axis, angle = pair
+    ask = f" Give the quaternion itself: from_axis_angle({vector_text(axis)}, {_num(angle)}) makes it from the pair."
+    if np.linalg.norm(axis) <= atol:
+        return False, "you gave an axis of length zero, which has no direction, and an angle." + ask
+    q = Quaternion.from_axis_angle(axis, angle)
+    if same_turn(q, e, atol):
+        return False, f"you gave an axis and an angle: the right rotation, {_describe(e)}." + ask
+    return False, f"you gave an axis and an angle, {_describe(q)}; the exercise asks for {_describe(e)}." + ask
+
+
+def _in_degrees(q: Quaternion) -> Quaternion:
+    """The rotation q would be if its angle, in degrees, had gone into cos and sin as radians."""
+    axis, angle = _turn(q)
+    return Quaternion.from_axis_angle(axis, math.degrees(angle)) if angle > 1e-9 else q
+
+
+DEGREES_FOR_RADIANS = ("it looks as if an angle went into cos and sin in degrees; numpy's functions (and the "
+                       "core's) take radians: use np.radians(…).")
 
 
 def same_composition(answer, first, second, *, atol: float | None = None, mistakes: Iterable = ()):
@@ -824,7 +912,8 @@ def same_composition(answer, first, second, *, atol: float | None = None, mistak
         "you multiplied in the wrong order: q₁ q₂ applies q₂ first. To apply q₁ first and then q₂, "
         "write q₂ q₁ (the rotation applied first stands on the right, next to p).",
     )
-    return same_rotation(answer, second * first, atol=atol, mistakes=[*mistakes, wrong_order])
+    degrees = (_in_degrees(second) * _in_degrees(first), DEGREES_FOR_RADIANS)
+    return same_rotation(answer, second * first, atol=atol, mistakes=[*mistakes, wrong_order, degrees])
 
 
 def same_rotated_vector(answer, q, p, *, atol: float | None = None, mistakes: Iterable = ()):
@@ -841,6 +930,7 @@ def same_rotated_vector(answer, q, p, *, atol: float | None = None, mistakes: It
         (q.conjugate().rotate(p), "you rotated the other way: that is q⁻¹ p q. The rotation is p′ = q p q⁻¹ (eq. 86)."),
         (np.asarray(qp, dtype=float), "that is the vector part of q p alone: the rotation needs the whole sandwich q p q⁻¹ (eq. 86)."),
         ((q * q).rotate(p), "your vector turned by twice the angle: did you build q without the half angle? q = [cos θ/2, sin θ/2 v̂] (eq. 88)."),
+        (_in_degrees(q.normalized()).rotate(p), DEGREES_FOR_RADIANS),
     ]
     return same_vector(answer, q.rotate(p), atol=atol, what="the rotated vector", mistakes=[*mistakes, *known])
 

@@ -141,6 +141,8 @@ def _rotors_1(answer):
         (cp.multiply(z, cp.I_UNIT), "that is a 90° turn counter-clockwise (multiplying by i). Clockwise is −i."),
         (cp.scale(-1, z), "that is a half turn (180°), multiplying by −1 = i²."),
         (cp.conjugate(z), "that is the mirror image in the real axis (the conjugate), not a turn. Multiply by −i."),
+        (cp.rotate(z, -90.0), "you turned by 90 radians, not 90°: the core's angles are in radians. Use −np.pi / 2 "
+                              "or np.radians(-90), or simply multiply by −i."),
     ], right="(3 + 4i)(−i) = −3i − 4i² = 4 − 3i.", hint="A clockwise quarter turn multiplies by −i.")
 
 

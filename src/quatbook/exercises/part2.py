@@ -16,7 +16,7 @@ from ..interpolation import make_continuous, slerp, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
 from ..rotation import from_axis_angle, from_matrix, to_matrix
-from . import (AnswerError, close as _close_within, same_turn, as_quaternion_answer, as_vector_answer, checker,
+from . import (DEGREES_FOR_RADIANS, AnswerError, close as _close_within, same_turn, as_quaternion_answer, as_vector_answer, checker,
                same_composition, same_quaternion, same_rotated_vector, same_rotation, same_slerp, tolerance)
 
 
@@ -86,12 +86,16 @@ def _rotations_2(answer):
              "that is p turned by 240° (or by −120°: the same here). Either the angle was not halved "
              "in q = [cos θ/2, sin θ/2 v̂], or you computed q⁻¹ p q, which turns the other way.")
     unturned = (p, "that is p itself, not turned: compute q [0, p] q⁻¹ (eq. 86).")
-    verdict = same_rotated_vector(v, q, p, mistakes=[unturned, twice])
+    half = ROTATIONS_2["angle"] / 2  # q built from the axis (1, 1, 1) as it is, and p′ = q p q* (not q⁻¹)
+    long_q = Quaternion.from_scalar_vector(np.cos(half), np.sin(half) * np.array(ROTATIONS_2["axis"]))
+    unnormalised = ((long_q * Quaternion.pure(p) * long_q.conjugate()).vector,
+                    f"your vector has length {np.linalg.norm(p) * float(long_q.norm_squared()):.4f}, |q|² times too long: "
+                    "q was built from the axis (1, 1, 1) itself. Normalise it first, v̂ = (1, 1, 1)/√3, so that |q| = 1.")
+    verdict = same_rotated_vector(v, q, p, mistakes=[unturned, twice, unnormalised])
     if verdict[0]:
         return True, f"120° about (1, 1, 1) cycles the axes: i goes to j, so p′ = {np.round(q.rotate(p), 6) + 0.0}."
-    if not _close(np.linalg.norm(v), np.linalg.norm(p)):
-        return False, (f"your vector has length {np.linalg.norm(v):.4f}, but a rotation keeps the length 1 of p. "
-                       "Did you normalise the axis (1, 1, 1) to v̂ = (1, 1, 1)/√3?")
+    if verdict[1].endswith("; that is not the rotated vector.") and not _close(np.linalg.norm(v), np.linalg.norm(p)):
+        return False, verdict[1] + f" Its length is {np.linalg.norm(v):.4f}, but a rotation keeps the length 1 of p."
     return verdict
 
 
@@ -124,7 +128,14 @@ SLERP_1 = {"q1": Quaternion(1.0, 0.0, 0.0, 0.0), "q2": from_axis_angle((0.0, 0.0
 @checker("slerp-1")
 def _slerp_1(answer):
     """slerp(1, 90° about z, 1/3) = 30° about z (eq. 98); lerp, nlerp, swapped ends diagnosed."""
-    return same_slerp(answer, SLERP_1["q1"], SLERP_1["q2"], SLERP_1["t"])
+    q1, t = SLERP_1["q1"], SLERP_1["t"]
+    no_half = Quaternion(0.0, 0.0, 0.0, 1.0)  # [cos 90°, sin 90° k]: 90° about z built without the half angle
+    return same_slerp(answer, q1, SLERP_1["q2"], t, mistakes=[
+        (slerp(q1, no_half, t), "that is 60° about z, twice the answer. Either q₂ was built without the half angle "
+                                "([cos 90°, sin 90° k] = k turns by 180°, and a third of that is 60°), or the ends "
+                                "are swapped, or 1 − t was used (t = 2/3 of the way is 60° too). q₂ = [cos 45°, sin 45° k], "
+                                "and at t = 0 slerp starts at q₁."),
+    ])
 
 
 #: slerp-2: the halfway orientation between two quaternions whose dot product is negative.
@@ -236,6 +247,9 @@ def _comparison_1(answer):
         return True, "90° about z sends x to y and y to −x: the columns of R are the images of the axes."
     if _close(m, expected.T):
         return False, "that is the transpose, the inverse rotation: the columns (not the rows) are the rotated axes."
+    axis, angle = COMPARISON_1["q"].to_axis_angle()
+    if _close(m, to_matrix(from_axis_angle(axis, np.degrees(angle)))):
+        return False, "that is the matrix of a turn by 90 radians: " + DEGREES_FOR_RADIANS
     return False, "apply q to i, j and k and put the results in the columns of R."
 
 
@@ -256,6 +270,9 @@ def _comparison_2(answer):
                       f"{(yaw - roll + 180) % 360 - 180:.0f}°), so infinitely many triples give this orientation.")
     if np.isclose(pitch, 90.0) and np.isclose((yaw + roll - 40.0 + 180) % 360 - 180, 0.0):
         return False, "close: at pitch +90° the difference yaw − roll is what counts, not the sum."
+    if _same_rotation(target, from_euler(yaw, pitch, roll)) or np.isclose(pitch, np.pi / 2):
+        return False, (f"your angles ({yaw:.4g}, {pitch:.4g}, {roll:.4g}) look like radians; the exercise asks for "
+                       f"degrees: np.degrees gives ({np.degrees(yaw):.4g}°, {np.degrees(pitch):.4g}°, {np.degrees(roll):.4g}°).")
     return False, "keep pitch at 90° and change yaw and roll by the same amount."
 
 
