@@ -15,6 +15,7 @@ import re
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pytest
 
 import otter_assignments as oa
@@ -154,3 +155,58 @@ def test_a_solution_its_checker_rejects_stops_otter_assign(tmp_path):
     (tmp_path / "05-rotations.md").write_text(chapter.replace("qy * qx)", "qx * qy)"), encoding="utf-8")
     with pytest.raises(RuntimeError, match="(?s)rotations-4.*wrong multiplication order"):
         oa.assign(tmp_path / "05-rotations.md", tmp_path / "out", WHEEL, VERSION)
+
+
+def test_the_commands_take_the_books_folder_from_anywhere(tmp_path, monkeypatch):
+    """``--book`` (the option find_book_root's message names): the book is found from another folder."""
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ValueError, match="no _toc.yml"):
+        oa.main(["grade", "05-rotations", "a.ipynb"])  # not inside the book, and no --book
+    with pytest.raises(FileNotFoundError, match="no autograder zip in .*nowhere"):
+        oa.main(["grade", "05-rotations", "a.ipynb", "--book", str(REPO), "--out", "nowhere"])
+
+
+def _solutions(masters) -> dict:
+    """Every checked exercise's right answer, computed by the chapter's own solution code (no kernel)."""
+    answers = {}
+    for master in masters.values():
+        if master is None:
+            continue
+        namespace: dict = {}
+        exec(_without_magics(master.cells[3].source), namespace)
+        for exercise, cell in _questions(master).items():
+            exec(_without_magics(re.sub(r"^# (BEGIN|END) SOLUTION.*$", "", cell, flags=re.M).replace("# SOLUTION", "")), namespace)
+            answers[exercise] = namespace[oa.answer_name(exercise)]
+    return answers
+
+
+def test_every_quaternion_checker_names_the_conjugate_and_every_rotation_checker_degrees(masters):
+    """Through every checker whose right answer is a quaternion: its conjugate (for a rotation, the same
+    angle the other way) is named as such; and where the answer is a rotation (−q is right too), the
+    angle given in degrees to radian functions is named."""
+    from quatbook import Quaternion
+    from quatbook.exercises import AnswerError, as_quaternion_answer, same_turn
+
+    problems, rotation_exercises = [], []
+    for exercise, right in _solutions(masters).items():
+        try:
+            q = as_quaternion_answer(right)
+        except (AnswerError, TypeError, ValueError):
+            continue  # a number, a vector, a matrix, an expression
+        conjugate = q.conjugate()
+        is_rotation = abs(float(q.norm()) - 1) < 1e-9 and check(exercise, -q).correct
+        pure = abs(float(q.s)) < 1e-9  # then q* = −q, and "minus the answer" is the right name for it
+        if not pure and (not same_turn(conjugate, q, 1e-9) if is_rotation else not np.allclose(conjugate.as_array(), q.as_array())):
+            message = check(exercise, conjugate).message
+            if not any(words in message for words in ("other way", "inverse", "conjugate")):
+                problems.append(f"{exercise}, its conjugate: {message}")
+        if is_rotation:
+            rotation_exercises.append(exercise)
+            axis, angle = q.to_axis_angle() if float(q.s) >= 0 else (-q).to_axis_angle()
+            in_degrees = Quaternion.from_axis_angle(axis, np.degrees(angle))
+            if not same_turn(in_degrees, q, 1e-6):
+                message = check(exercise, in_degrees).message
+                if "degrees" not in message:
+                    problems.append(f"{exercise}, its angle in degrees: {message}")
+    assert len(rotation_exercises) >= 5, rotation_exercises
+    assert problems == [], "\n".join(problems)

@@ -69,8 +69,12 @@ def test_checker_may_return_bool_or_feedback_and_a_broken_one_is_reported(regist
 
 def test_registry_rejects_duplicates_bad_ids_and_unknown_exercises(registered):
     registered("test-once", lambda a: True)
+
+    def another_checker(answer):  # defined elsewhere than the first: not a cell run again
+        return True
+
     with pytest.raises(ValueError, match="already has a checker"):
-        checker("test-once")(lambda a: True)
+        checker("test-once")(another_checker)
     for bad in ("", "two words", None, "-leading"):
         with pytest.raises(ValueError, match="exercise id"):
             checker(bad)
@@ -441,3 +445,18 @@ def test_a_rounded_quaternion_or_number_is_called_rounded_and_a_far_one_is_not()
     assert "rounded" in ex.same_quaternion(near, q, atol=1e-9)[1]
     assert "rounded" not in ex.same_quaternion(q.as_array() + 0.05, q, atol=1e-9)[1]
     assert "rounded" in ex.same_number(1.05, 1.0472, atol=1e-9)[1]
+
+
+def test_a_checker_cell_run_again_replaces_its_checker_and_a_taken_id_is_refused():
+    source = ("from quatbook.exercises import checker\n"
+              "@checker('my-class-rerun')\n"
+              "def _(answer):\n    return answer == {n}, 'checked'\n")
+    cell = {"__name__": "__main__"}
+    try:
+        exec(source.format(n=1), cell)
+        exec(source.format(n=2), cell)  # the teacher edits the cell and runs it again
+        assert check("my-class-rerun", 2).correct and not check("my-class-rerun", 1).correct
+        with pytest.raises(ValueError, match="'rotations-1' already has a checker"):
+            exec(source.replace("my-class-rerun", "rotations-1").format(n=1), {"__name__": "__main__"})
+    finally:
+        ex._CHECKERS.pop("my-class-rerun", None)

@@ -6,6 +6,8 @@ Run at the root of the book (or ``make assignments``)::
     python book/_ext/otter_assignments.py assign            # every chapter with checked exercises
     python book/_ext/otter_assignments.py grade 05-rotations submissions/*.ipynb --csv grades.csv
 
+(with ``--book <folder>`` it runs from anywhere).
+
 ``assign`` writes, for each chapter, ``_build/assignments/<chapter>/``:
 
 * ``<chapter>.ipynb``, the source in otter-grader's "Otter Assign" format,
@@ -350,8 +352,10 @@ def main(argv=None) -> None:
     marking.add_argument("--out", default="_build/assignments")
     marking.add_argument("--csv", default="final_grades.csv")
     marking.add_argument("--reports", help="a folder for one report per submission (the checkers' messages)")
+    for command in (make, marking):
+        command.add_argument("--book", default=".", help="the book's folder, or one inside it (default: this folder)")
     args = parser.parse_args(argv)
-    root = find_book_root()
+    root = find_book_root(args.book)
     if args.command == "assign":
         wheel, version = published_wheel(root)
         wheel = os.environ.get("QUATBOOK_WHEEL") or wheel  # the setup cell's rule (notebook_editions.setup_source)

@@ -143,10 +143,13 @@ def checker(exercise_id: str):
     The function may also return a bare ``bool`` or a :class:`Feedback`. Ids are
     short and stable, e.g. ``"rotations-2"``: letters, digits, ``-``, ``_`` and ``.``.
 
+    Defining the checker again, in the same module and under the same name (a notebook cell run a
+    second time), replaces it.
+
     Raises
     ------
     ValueError
-        If the id is malformed or already has a checker.
+        If the id is malformed, or already has a checker defined elsewhere.
     """
     if not isinstance(exercise_id, str) or not _ID_PATTERN.match(exercise_id):
         raise ValueError(
@@ -154,8 +157,11 @@ def checker(exercise_id: str):
         )
 
     def register(function):
-        if exercise_id in _CHECKERS:
-            raise ValueError(f"exercise {exercise_id!r} already has a checker.")
+        known = _CHECKERS.get(exercise_id)
+        where = lambda f: (getattr(f, "__module__", None), getattr(f, "__qualname__", None))  # noqa: E731
+        if known is not None and where(known) != where(function):
+            raise ValueError(f"exercise {exercise_id!r} already has a checker ({'.'.join(map(str, where(known)))}); "
+                             "give yours another id.")
         _CHECKERS[exercise_id] = function
         return function
 
