@@ -291,11 +291,17 @@ def axis_angle_pair(answer) -> tuple[np.ndarray, float] | None:
     return (axis, angle) if axis.shape == (3,) and np.all(np.isfinite(axis)) and math.isfinite(angle) else None
 
 
+def _from_pair(pair: tuple[np.ndarray, float]) -> str:
+    """The call that makes the quaternion of an (axis, angle) pair, as a student would type it."""
+    axis, angle = pair
+    return f"from_axis_angle({vector_text(axis)}, {_num(angle)})"
+
+
 def _pair_refused(pair: tuple[np.ndarray, float]) -> AnswerError:
     axis, angle = pair
     return AnswerError(
         f"you gave an axis and an angle, {vector_text(axis)} and {_num(angle)} rad; the exercise asks for the "
-        f"quaternion [s, x, y, z] itself: from_axis_angle({vector_text(axis)}, {_num(angle)}) turns the pair into it.")
+        f"quaternion [s, x, y, z] itself: {_from_pair(pair)} turns the pair into it.")
 
 
 def as_quaternion_answer(answer) -> Quaternion:
@@ -885,7 +891,7 @@ def same_rotation(answer, expected, *, atol: float | None = None, require_unit: 
 def _pair_verdict(pair: tuple[np.ndarray, float], e: Quaternion, atol: float):
     """An (axis, angle) pair given where a rotation quaternion is asked for: what it turns, and how to give q."""
     axis, angle = pair
-    ask = f" Give the quaternion itself: from_axis_angle({vector_text(axis)}, {_num(angle)}) makes it from the pair."
+    ask = f" Give the quaternion itself: {_from_pair(pair)} makes it from the pair."
     if np.linalg.norm(axis) <= atol:
         return False, "you gave an axis of length zero, which has no direction, and an angle." + ask
     q = Quaternion.from_axis_angle(axis, angle)
