@@ -57,9 +57,12 @@ def _without_magics(code: str) -> str:
     return "\n".join(line for line in code.split("\n") if not line.lstrip().startswith(("%", "!")))
 
 
-def test_each_chapters_own_solution_is_right_when_run_as_the_assignment_runs_it(masters):
-    """The answer cells with their solutions, in order after the chapter's imports (no kernel)."""
-    for chapter, master in masters.items():
+@pytest.fixture(scope="module")
+def solutions(masters) -> dict:
+    """Every checked exercise's answer, as the assignment's answer cells with their solutions compute it:
+    in order, after the chapter's imports (no kernel)."""
+    answers = {}
+    for master in masters.values():
         if master is None:
             continue
         namespace: dict = {}
@@ -67,8 +70,14 @@ def test_each_chapters_own_solution_is_right_when_run_as_the_assignment_runs_it(
         for exercise, cell in _questions(master).items():
             code = re.sub(r"^# (BEGIN|END) SOLUTION.*$", "", cell, flags=re.M).replace("# SOLUTION", "")
             exec(_without_magics(code), namespace)
-            feedback = check(exercise, namespace[oa.answer_name(exercise)])
-            assert feedback.correct, f"{chapter}, {exercise}: {feedback.message}"
+            answers[exercise] = namespace[oa.answer_name(exercise)]
+    return answers
+
+
+def test_each_chapters_own_solution_is_right_when_run_as_the_assignment_runs_it(solutions):
+    for exercise, answer in solutions.items():
+        feedback = check(exercise, answer)
+        assert feedback.correct, f"{exercise}: {feedback.message}"
 
 
 def test_the_answer_cell_hides_the_solution_behind_otters_markers_and_keeps_the_given_data(masters):
@@ -166,21 +175,7 @@ def test_the_commands_take_the_books_folder_from_anywhere(tmp_path, monkeypatch)
         oa.main(["grade", "05-rotations", "a.ipynb", "--book", str(REPO), "--out", "nowhere"])
 
 
-def _solutions(masters) -> dict:
-    """Every checked exercise's right answer, computed by the chapter's own solution code (no kernel)."""
-    answers = {}
-    for master in masters.values():
-        if master is None:
-            continue
-        namespace: dict = {}
-        exec(_without_magics(master.cells[3].source), namespace)
-        for exercise, cell in _questions(master).items():
-            exec(_without_magics(re.sub(r"^# (BEGIN|END) SOLUTION.*$", "", cell, flags=re.M).replace("# SOLUTION", "")), namespace)
-            answers[exercise] = namespace[oa.answer_name(exercise)]
-    return answers
-
-
-def test_every_quaternion_checker_names_the_conjugate_and_every_rotation_checker_degrees(masters):
+def test_every_quaternion_checker_names_the_conjugate_and_every_rotation_checker_degrees(solutions):
     """Through every checker whose right answer is a quaternion: its conjugate (for a rotation, the same
     angle the other way) is named as such; and where the answer is a rotation (−q is right too), the
     angle given in degrees to radian functions is named."""
@@ -188,7 +183,7 @@ def test_every_quaternion_checker_names_the_conjugate_and_every_rotation_checker
     from quatbook.exercises import AnswerError, as_quaternion_answer, same_turn
 
     problems, rotation_exercises = [], []
-    for exercise, right in _solutions(masters).items():
+    for exercise, right in solutions.items():
         try:
             q = as_quaternion_answer(right)
         except (AnswerError, TypeError, ValueError):
