@@ -198,8 +198,12 @@ def wheel_digest(root: Path | str) -> str:
     return digest.hexdigest()[:16]
 
 
-def build_wheel(root: Path | str, out_dir: Path | str) -> Path:
+def build_wheel(root: Path | str, out_dir: Path | str, answer_free: bool = False) -> Path:
     """Build quatbook's wheel from the book at ``root`` into ``out_dir``; return its path.
+
+    With ``answer_free``, the wheel is the answer-free edition (for exams and for the grader's
+    sandbox): ``quatbook.exercises`` is ``answer_free_exercises.py``, with no checker and no
+    exercise's data.
 
     pip builds it (no network: ``--no-build-isolation`` uses the installed setuptools and
     wheel) from a copy of the sources in a temporary folder, so nothing is written into the
@@ -220,6 +224,11 @@ def build_wheel(root: Path | str, out_dir: Path | str) -> Path:
             else:
                 (copy_of_book / source).parent.mkdir(parents=True, exist_ok=True)
                 shutil.copy2(root / source, copy_of_book / source)
+        if answer_free:
+            exercises = copy_of_book / "src" / "quatbook" / "exercises"
+            shutil.rmtree(exercises)
+            exercises.mkdir()
+            shutil.copy2(Path(__file__).with_name("answer_free_exercises.py"), exercises / "__init__.py")
         built = Path(scratch) / "wheel"
         pip = subprocess.run(
             [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",

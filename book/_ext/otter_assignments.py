@@ -17,26 +17,27 @@ Run at the root of the book (or ``make assignments``)::
   that ``grade`` (or ``otter run``, or Gradescope) uses.
 
 Every exercise that the chapter checks with ``check("id", answer)`` becomes a graded
-question worth one point, with two tests:
-
-* a public one, worth 0 points: the question has been answered (its ``...`` is gone);
-* a hidden one, worth the point: ``check("id", answer)`` says it is right, under the
-  book's tolerance policy. If not, the grade report gives the checker's own message.
-
-The student's answer goes into ``answer_<id>`` (``answer_rotations_1``), so that the
-answers of one notebook do not overwrite each other. With ``--exam`` the student
-notebook has no ``check(...)`` lines, so students cannot see whether they are right
-before grading; without it (the default, for homework), each answer cell ends with
-``check(...)``, as in the book.
+question worth one point. The student's answer goes into ``answer_<id>``
+(``answer_rotations_1``), so that the answers of one notebook do not overwrite each other.
+Every other exercise ("show", "prove", "explain why") becomes a question marked by hand, with
+a text cell and a code cell for the answer.
 
 The solutions come from the chapter too: each exercise's solution code calls
 ``check("id", <expression>)``, and that expression (with the solution's other lines)
 becomes the solution. ``otter assign`` runs the tests against the solutions, so a
 solution that the checker rejects stops the assignment.
 
-Grading runs the notebooks on this machine, in this Python environment, without
-Docker (``otter.api.grade_submission``), and writes the grades as ``otter grade``
-would (``final_grades.csv``: one row per submission, one column per question).
+With ``--exam`` the student notebook has no ``check(...)`` lines and does not import
+``check``, and its folder carries quatbook's answer-free wheel (no checker, no exercise's
+data), which its setup cell installs. Without it (the default, for homework), each answer
+cell ends with ``check(...)``, as in the book.
+
+``grade`` (``class_grades.py``) runs each submission in a sandbox of its own
+(``grading_sandbox.py``: bubblewrap, else a watched throwaway venv), reads its answers as
+data, and decides right or wrong in the grader's own process with the book's checkers: the
+student's code never runs where the checkers are. The autograder zip's hidden tests are
+otter's own, for Gradescope or ``otter run``: those run in the student's kernel, which the
+student's code can change, so they are for practice, not for marks.
 """
 
 from __future__ import annotations
@@ -56,18 +57,17 @@ import jupytext
 import nbformat
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from notebook_editions import (_OPEN, _clean_metadata, _parse_directive, _title, find_book_root,  # noqa: E402
-                               myst_to_markdown, published_wheel, setup_source, toc_sources)
+import class_grades  # noqa: E402
+import grading_sandbox  # noqa: E402
+from class_grades import MANUAL_PROMPT, answer_name  # noqa: E402
+from notebook_editions import (_OPEN, _clean_metadata, _parse_directive, _title, build_wheel,  # noqa: E402
+                               checked_exercises, find_book_root, myst_to_markdown, published_wheel,
+                               setup_source, toc_sources, wheel_name)
 
 POINTS_PER_QUESTION = 1
 _ANSWERED_CALL = re.compile(r"""^check\(\s*["'](?P<id>[^"']+)["']\s*,\s*answer\s*\)\s*$""", re.MULTILINE)
 _INLINE_CHECK = re.compile(r"""`(check\(\s*["'][^"']+["']\s*,.*?\))`""")
 _ANSWER = re.compile(r"(?<![\w.])answer(?!\w)")
-
-
-def answer_name(exercise_id: str) -> str:
-    """The variable that holds a question's answer: ``answer_rotations_1`` for ``rotations-1``."""
-    return "answer_" + re.sub(r"\W", "_", exercise_id)
 
 
 @dataclass
@@ -186,6 +186,44 @@ def question_cells(exercise_id: str, given: list[str], solution: Solution, exam:
     ]
 
 
+def manual_question_cells(exercise_id: str, title: str) -> list:
+    """One question marked by hand (a "show", "prove" or "explain why" exercise), in Otter Assign's
+    format: a prompt, then a text cell and a code cell for the student's answer."""
+    config = {"name": exercise_id, "manual": "true", "points": POINTS_PER_QUESTION}
+    return [
+        _raw("# BEGIN QUESTION\n" + "\n".join(f"{k}: {v}" for k, v in config.items())),
+        nbformat.v4.new_markdown_cell(MANUAL_PROMPT.format(title=title or "the exercise", exercise=exercise_id)),
+        _raw("# BEGIN SOLUTION"),
+        nbformat.v4.new_markdown_cell("See the chapter's solution to this exercise."),
+        _code(f"# your working for {exercise_id} here (if any)"),
+        _raw("# END SOLUTION"),
+        _raw("# END QUESTION"),
+    ]
+
+
+_EXERCISE = re.compile(r"^ {0,3}(?:`{3,}|:{3,})\{exercise(?:-start)?\}\s*(?P<title>.*)$")
+_LABEL = re.compile(r"^:label:\s*(?P<id>\S+)\s*$")
+
+
+def _split_at_exercises(text: str) -> list[str]:
+    """A markdown cell's text, cut before each exercise, so that each exercise starts a cell."""
+    parts, current = [], []
+    for line in text.split("\n"):
+        if _EXERCISE.match(line) and any(l.strip() for l in current):
+            parts.append("\n".join(current))
+            current = []
+        current.append(line)
+    return parts + ["\n".join(current)]
+
+
+def _exercise_of(text: str) -> tuple[str, str] | None:
+    """(id, title) of the exercise that ``text`` starts with, if it starts with one."""
+    lines = [line for line in text.split("\n") if line.strip()]
+    opening = _EXERCISE.match(lines[0]) if lines else None
+    label = next((_LABEL.match(line) for line in lines[1:6] if _LABEL.match(line)), None)
+    return (label["id"], opening["title"].strip()) if opening and label else None
+
+
 _HEADING = re.compile(r"^(?P<level>#{1,6})\s+(?P<title>.*)$")
 
 
@@ -232,6 +270,14 @@ def _assignment_config(name: str, wheel: str) -> str:
     ])
 
 
+_CHECK_IMPORT = re.compile(r"^from quatbook\.exercises import check\n", re.MULTILINE)
+
+
+def _without_check(code: str) -> str:
+    """A setup or imports cell without ``from quatbook.exercises import check`` (for an exam)."""
+    return _CHECK_IMPORT.sub("", code)
+
+
 def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = False):
     """The Otter Assign source notebook of one chapter, or None if it has no checked exercise.
 
@@ -248,6 +294,10 @@ def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = F
         return None
     title = _title(notebook) or source.stem
     imports = next(c.source for c in notebook.cells if c.cell_type == "code" and "book-only" not in c.metadata.get("tags", []))
+    setup = setup_source(wheel, version)
+    if exam:  # no check in an exam: not imported, and not in the answer-free wheel handed out beside it
+        imports = _without_check(imports)
+        setup = _without_check(setup_source(f"python/{wheel_name(version)}", version))
     kind = "test: the answer cells do not say whether you are right" if exam else "homework"
     cells = [
         _raw(_assignment_config(source.stem, wheel)),
@@ -255,15 +305,20 @@ def master_notebook(source: Path | str, wheel: str, version: str, exam: bool = F
             f"# Exercises: {title}\n\nAn autograded {kind}. Replace each `...` in `answer_… = ...` by your "
             "answer and run the cell. Run every cell from the top before you hand the notebook in: "
             "Kernel → Restart Kernel and Run All Cells."),
-        _code(setup_source(wheel, version)),
+        _code(setup),
         _code(imports),
     ]
     state = {"in_solution": False}
+    checked = set(checked_exercises(source))
     for cell in section:
         if cell.cell_type == "markdown":
-            text = myst_to_markdown(cell.source, "student", state)
-            if text.strip():
-                cells.append(nbformat.v4.new_markdown_cell(text))
+            for part in _split_at_exercises(cell.source):
+                text = myst_to_markdown(part, "student", state)
+                if text.strip():
+                    cells.append(nbformat.v4.new_markdown_cell(text))
+                exercise = _exercise_of(part)
+                if exercise and exercise[0] not in checked:
+                    cells += manual_question_cells(*exercise)
             continue
         if state["in_solution"] or "solution" in cell.metadata.get("tags", []):
             continue
@@ -304,39 +359,9 @@ def assign(source: Path | str, out_dir: Path | str, wheel: str, version: str, ex
         # otter's own message, without the traceback above it
         message = done.stderr.split("RuntimeError: ", 1)[-1] if "RuntimeError: " in done.stderr else done.stderr
         raise RuntimeError(f"otter assign failed for {Path(source).name}: {message}")
+    if exam:  # the student folder carries the answer-free wheel, which its setup cell installs
+        build_wheel(find_book_root(source), dist / "student" / "python", answer_free=True)
     return dist
-
-
-def autograder_zip(dist: Path | str) -> Path:
-    """The autograder zip file that ``otter assign`` wrote into ``dist/autograder``."""
-    found = sorted(Path(dist, "autograder").glob("*-autograder_*.zip"))
-    if not found:
-        raise FileNotFoundError(f"no autograder zip in {Path(dist, 'autograder')}: run the assign step first.")
-    return found[-1]
-
-
-def grade(zip_path: Path | str, submissions: list[Path | str], csv_path: Path | str,
-          reports: Path | str | None = None):
-    """Grade notebooks locally (no Docker) and write ``otter grade``'s CSV; return the table.
-
-    Each notebook runs from the top in this Python environment, in a temporary folder.
-    With ``reports``, each submission's report (every test, with the checker's message
-    where an answer is wrong) is written there as ``<submission>.txt``.
-    """
-    from otter.api import grade_submission
-    from otter.grade.utils import merge_scores_to_df
-
-    results = []
-    for submission in submissions:
-        result = grade_submission(str(submission), str(zip_path), quiet=True)
-        result.file = Path(submission).name
-        results.append(result)
-        if reports is not None:
-            Path(reports).mkdir(parents=True, exist_ok=True)
-            Path(reports, Path(submission).stem + ".txt").write_text(result.summary(), encoding="utf-8")
-    table = merge_scores_to_df(results)
-    table.to_csv(csv_path, index=False)
-    return table
 
 
 def main(argv=None) -> None:
@@ -346,12 +371,25 @@ def main(argv=None) -> None:
     make.add_argument("chapters", nargs="*", help="chapter files (default: every chapter in _toc.yml)")
     make.add_argument("--out", default="_build/assignments")
     make.add_argument("--exam", action="store_true", help="leave the check(...) lines out of the student notebook")
-    marking = commands.add_parser("grade", help="grade submissions and write a CSV of grades")
+    marking = commands.add_parser("grade", help="grade submissions, each in a sandbox of its own, into a CSV of grades")
     marking.add_argument("chapter", help="the chapter's name, e.g. 05-rotations")
     marking.add_argument("submissions", nargs="+")
-    marking.add_argument("--out", default="_build/assignments")
-    marking.add_argument("--csv", default="final_grades.csv")
-    marking.add_argument("--reports", help="a folder for one report per submission (the checkers' messages)")
+    marking.add_argument("--out", default="_build/assignments", help="where assign wrote the assignments")
+    marking.add_argument("--csv", default="final_grades.csv", help="the grades (rewritten after every submission)")
+    marking.add_argument("--reports", help="a folder for each submission's report (.txt) and answers to mark by hand (.html)")
+    marking.add_argument("--roster", help="a CSV with a column 'id' (and any others, a name say): one row per student")
+    marking.add_argument("--id-pattern", default=class_grades.DEFAULT_ID_PATTERN,
+                         help="a regular expression with a group 'id' that finds the student's id in a file's name "
+                              "(default: the name up to its first '_')")
+    marking.add_argument("--isolation", choices=grading_sandbox.ISOLATIONS, default="auto",
+                         help="bubblewrap (a sandbox per submission), venv (no sandbox: a watched throwaway venv), "
+                              "or auto: bubblewrap if it works here (default)")
+    defaults = grading_sandbox.Limits()
+    for name, help_text in (("cell_timeout", "seconds a cell may run"), ("timeout", "seconds a submission may take"),
+                            ("memory_mb", "memory of each process, in MB"), ("processes", "processes and threads"),
+                            ("output_mb", "output kept from a notebook, in MB")):
+        marking.add_argument(f"--{name.replace('_', '-')}", type=int, default=getattr(defaults, name),
+                             help=f"{help_text} (default {getattr(defaults, name)})")
     for command in (make, marking):
         command.add_argument("--book", default=".", help="the book's folder, or one inside it (default: this folder)")
     args = parser.parse_args(argv)
@@ -363,12 +401,23 @@ def main(argv=None) -> None:
         for chapter in chapters:
             dist = assign(chapter, root / args.out, wheel, version, args.exam)
             if dist is not None:
-                print(f"{chapter.name}: {dist.relative_to(root)}")
+                print(f"{chapter.name}: {dist}")
     else:
-        table = grade(autograder_zip(root / args.out / args.chapter / "dist"), args.submissions, args.csv, args.reports)
-        print(table.to_string(index=False))
-        print(f"wrote {args.csv}")
-
+        master = root / args.out / args.chapter / f"{args.chapter}.ipynb"
+        if not master.is_file():
+            raise SystemExit(f"no assignment {master.relative_to(root)}: run `python book/_ext/otter_assignments.py assign` "
+                             f"(or `make assignments`) first, or pass --out with the folder it wrote.")
+        limits = grading_sandbox.Limits(**{name: getattr(args, name) for name in
+                                           ("cell_timeout", "timeout", "memory_mb", "processes", "output_mb")})
+        try:
+            table, failed = class_grades.grade_class(
+                root, master, [Path(s) for s in args.submissions], Path(args.csv),
+                Path(args.reports) if args.reports else None, Path(args.roster) if args.roster else None,
+                args.id_pattern, args.isolation, limits)
+        except (ValueError, grading_sandbox.GraderFilesChanged) as error:
+            raise SystemExit(f"grading stopped: {error}") from None
+        print(f"wrote {args.csv}: {len(table)} rows; {failed} submission(s) could not be graded")
+        raise SystemExit(class_grades.exit_status(failed))
 
 if __name__ == "__main__":
     main()
