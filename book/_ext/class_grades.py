@@ -17,7 +17,8 @@ column per question, ``total`` and ``possible``. The questions marked by hand ("
 "explain why") have an empty column each, ``<id> (by hand)``, for the teacher to fill in; grading
 again keeps what was filled in, and counts it in ``total``. With a reports folder, each
 submission also gets ``<id>.txt`` (every question: points and the checker's message) and
-``<id>.html``, the answers to mark by hand, to read in a browser.
+``<id>.html``, the answers to mark by hand, to read in a browser, and ``<id>-as-run.ipynb``, the
+notebook with the outputs it gave.
 """
 
 from __future__ import annotations
@@ -406,9 +407,14 @@ def _watched(root: Path, master: Path, submissions: list[Path], roster: Path | N
 
 def _write_reports(folder: Path, row: Row, questions: list[Question], notebook) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    name = _safe_name(row.student if row.file == "" else f"{row.student}")
+    name = _safe_name(row.student)
     (folder / f"{name}.txt").write_text(text_report(row, questions), encoding="utf-8")
     (folder / f"{name}.html").write_text(html_report(row, questions, notebook), encoding="utf-8")
+    if notebook:  # as it ran, every output kept (Jupyter opens it untrusted: none of its scripts run)
+        try:
+            nbformat.write(nbformat.from_dict(notebook), folder / f"{name}-as-run.ipynb")
+        except Exception as error:  # noqa: BLE001 - a malformed notebook is noted, not raised
+            (folder / f"{name}-as-run.txt").write_text(f"the notebook as run could not be written: {error}\n")
 
 
 def exit_status(failed: int) -> int:

@@ -263,7 +263,7 @@ def _result(path: Path, errors: Path, code: int, isolation: str) -> Run:
         found = json.loads(lines[-1][len(submission_runner.RESULT_MARK):])
     except ValueError:
         return Run("error", "the runner's result could not be read")
-    if not isinstance(found, dict) or found.get("status") not in ("ran", "kernel died", "unreadable", "error"):
+    if not isinstance(found, dict) or found.get("status") not in ("ran", "kernel died", "timed out", "unreadable", "error"):
         return Run("error", "the runner's result could not be read")
     return Run(found["status"], str(found.get("reason", ""))[:500], found.get("answers") or {},
                found.get("failing_cells") or [], found.get("notebook"))

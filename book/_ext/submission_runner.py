@@ -64,24 +64,44 @@ def run(job: dict) -> dict:
 
     class Client(NotebookClient):
         def output(self, outs, msg, display_id, cell_index):
-            if cell_index == len(notebook.cells) - 1:  # the answers: always kept
+            if cell_index == len(notebook.cells) - 1 or msg["msg_type"] == "error":  # the answers, and errors: kept
                 return super().output(outs, msg, display_id, cell_index)
-            budget["left"] -= len(json.dumps(msg.get("content", {})))
-            if budget["left"] < 0:
-                if cell_index not in budget["cut"]:
-                    budget["cut"].add(cell_index)
-                    outs.append(nbformat.v4.new_output("stream", name="stderr",
-                                                       text="[the grader kept no more output of this notebook]\n"))
-                return None
-            return super().output(outs, msg, display_id, cell_index)
+            size = len(json.dumps(msg.get("content", {})))
+            if size <= budget["left"]:
+                budget["left"] -= size
+                return super().output(outs, msg, display_id, cell_index)
+            if budget["left"] > 0 and msg["msg_type"] == "stream":  # the start of a message too large to keep whole
+                msg["content"]["text"] = msg["content"]["text"][: budget["left"]]
+                super().output(outs, msg, display_id, cell_index)
+            budget["left"] = 0
+            if cell_index not in budget["cut"]:
+                budget["cut"].add(cell_index)
+                outs.append(nbformat.v4.new_output("stream", name="stderr",
+                                                   text="[the grader kept no more output of this notebook]\n"))
+            return None
 
     seconds = job["cell_timeout"]
+    stuck = []
+
+    def after_cell(cell, cell_index, execute_reply):
+        """Note a cell's error in its outputs when the output itself was not kept (a cell stopped by the
+        time limit gets a reply that nbclient makes up; a flood of output can outrun its error)."""
+        content = (execute_reply or {}).get("content", {})
+        if content.get("status") != "error":
+            return
+        if content.get("ename") == "CellTimeout":
+            stuck.append(cell_index)
+        elif any(out.get("output_type") == "error" for out in cell.get("outputs", [])):
+            return
+        cell.setdefault("outputs", []).append(nbformat.v4.new_output(
+            "error", ename=str(content.get("ename")), evalue=str(content.get("evalue"))[:500], traceback=[]))
+
     client = Client(
         notebook, timeout=seconds, interrupt_on_timeout=True, allow_errors=True, kernel_name="python3",
-        error_on_timeout={"ename": "CellTimeout", "evalue": f"the cell ran for more than {seconds} s and was stopped",
-                          "traceback": [f"CellTimeout: the cell ran for more than {seconds} s and was stopped"]},
+        error_on_timeout={"ename": "CellTimeout", "evalue": f"the cell ran for more than {seconds} s and was interrupted",
+                          "traceback": []},
         resources={"metadata": {"path": os.getcwd()}}, record_timing=False,
-        on_cell_start=lambda cell, cell_index: current.update(cell=cell_index))
+        on_cell_start=lambda cell, cell_index: current.update(cell=cell_index), on_cell_executed=after_cell)
     status, reason = "ran", ""
     try:
         client.execute()
@@ -101,12 +121,22 @@ def run(job: dict) -> dict:
         if lines:
             answers = json.loads(lines[-1][len(ANSWERS_MARK):])
         else:
-            errors = [f"{out.get('ename')}: {out.get('evalue')}" for out in answers_cell.get("outputs", [])
-                      if out.get("output_type") == "error"]
-            status, reason = "error", "the answers could not be read" + (f" ({errors[0][:200]})" if errors else "")
-    failing = [{"cell": _code_cell_number(notebook, i), "error": f"{out.get('ename')}: {str(out.get('evalue'))[:200]}"}
-               for i, cell in enumerate(notebook.cells) if cell.cell_type == "code"
-               for out in cell.get("outputs", []) if out.get("output_type") == "error"]
+            errors = [out for out in answers_cell.get("outputs", []) if out.get("output_type") == "error"]
+            if stuck and stuck[-1] == len(notebook.cells):  # the answers' own cell waited behind a stuck one
+                status = "timed out"
+                reason = (f"code cell {_code_cell_number(notebook, stuck[0])} ran past {seconds} s and did not stop "
+                          "when interrupted; no answer could be read")
+            else:
+                status = "error"
+                reason = "the answers could not be read" + (
+                    f" ({errors[0].get('ename')}: {str(errors[0].get('evalue'))[:200]})" if errors else "")
+    failing = []  # one entry per failing cell: its time limit if it ran past it, else its first error
+    for i, cell in enumerate(notebook.cells):
+        errors = [out for out in cell.get("outputs", []) if out.get("output_type") == "error"]
+        if cell.cell_type == "code" and errors:
+            first = next((out for out in errors if out.get("ename") == "CellTimeout"), errors[0])
+            failing.append({"cell": _code_cell_number(notebook, i),
+                            "error": f"{first.get('ename')}: {str(first.get('evalue'))[:200]}"})
     return {"status": status, "reason": reason, "answers": answers, "failing_cells": failing,
             "notebook": notebook}
 
