@@ -21,7 +21,7 @@ PYTHON ?= python
 endif
 PIP    := $(PYTHON) -m pip
 
-.PHONY: install browser axe book test test-fast notebooks assignments lab browser-test page-weight lighthouse clean
+.PHONY: install browser axe sandbox book test test-fast notebooks assignments lab browser-test page-weight lighthouse clean
 
 # python3-venv is a separate Debian package; install it when venv cannot make a pip (as root).
 .venv/pyvenv.cfg:
@@ -55,6 +55,10 @@ install: $(STAMP)/installed $(MATHJAX_NODE) $(PURGECSS)
 browser:
 	@test -x /usr/bin/chromium || (apt-get update -qq && apt-get install -y -qq chromium)
 
+# bubblewrap, the sandbox in which the grader runs each student's submission (book/_ext/grading_sandbox.py).
+sandbox:
+	@command -v bwrap >/dev/null || (apt-get update -qq && apt-get install -y -qq bubblewrap)
+
 # The execution cache is keyed on the cells' code only, so a change to src/quatbook would leave
 # stale outputs behind: when the core's source (its .py and the figures' .js) changes, the cache and
 # doctrees are dropped first.
@@ -84,8 +88,9 @@ notebooks: install
 	$(PYTHON) book/_ext/notebook_editions.py --out _build/notebooks
 
 # Autograded assignments (otter-grader) of every chapter with checked exercises, into _build/assignments:
-# a student notebook, a solutions notebook and an autograder zip each. Grade a folder of submissions:
-#   python book/_ext/otter_assignments.py grade 05-rotations submissions/*.ipynb --csv grades.csv
+# a student notebook, a solutions notebook and an autograder zip each. Grade a folder of submissions,
+# each in a bubblewrap sandbox of its own (make sandbox installs it, on Debian and Ubuntu):
+#   .venv/bin/python book/_ext/otter_assignments.py grade 05-rotations submissions/*.ipynb --csv grades.csv
 assignments: install
 	$(PYTHON) book/_ext/otter_assignments.py assign --out _build/assignments
 
@@ -97,7 +102,7 @@ lab: install
 # pytest-xdist runs the tests in one worker per core (4 at most); the modules that share a costly
 # fixture (a JupyterLab server, otter assign) keep to one worker (xdist_group), in collection order
 # (tests/conftest.py puts the tests that need the built book last, and starts building it first).
-test: install browser axe
+test: install browser axe sandbox
 	$(PYTHON) -m pytest -n auto --maxprocesses=4 --dist loadgroup --no-loadscope-reorder
 
 # The everyday tier: the tests that need no built book, Jupyter kernel, Chromium, Node, otter or pip
@@ -107,7 +112,7 @@ test-fast: $(STAMP)/installed
 
 # Only the offline browser tests (they build the book first if _build/html is stale;
 # QUATBOOK_HTML=<dir>/_build/html tests another build), and the page weight/speed table.
-browser-test: install browser axe
+browser-test: install browser axe sandbox
 	$(PYTHON) -m pytest -q tests/test_browser.py
 
 page-weight: install browser

@@ -1,25 +1,33 @@
-"""Autograded assignments (``book/_ext/otter_assignments.py``): otter-grader notebooks made from
-the chapters, and grading without Docker into a CSV of grades.
+"""Autograded assignments (``book/_ext/otter_assignments.py``) and grading a class (``class_grades.py``).
 
 The fast tests read every chapter: every registered checker becomes a graded question, and every
-chapter's own solution, run as the assignment runs it, is right by its checker. The slow test makes
-chapter 5's assignment with ``otter assign`` (which runs the solutions against the tests), grades
-four submissions with ``otter.api.grade_submission`` and compares the CSV with the scores the
-answers deserve.
+chapter's own solution, run as the assignment runs it, is right by its checker. The slow tests make
+chapter 5's assignment with ``otter assign`` (which runs the solutions against the tests) and grade
+submissions as the grade command does, each in bubblewrap: honest ones get the scores their answers
+deserve; hostile ones (a table of attacks on the grader) get their honest score, change no file
+outside the sandbox, and leave the honest submission after them its score. Without bubblewrap, a
+submission that changes the grader's files stops the grading. An exam's notebook offers no check
+and its wheel holds no answer.
 """
 
 from __future__ import annotations
 
 import csv
+import http.server
 import re
+import textwrap
+import threading
+import zipfile
 from pathlib import Path
 
 import nbformat
 import numpy as np
 import pytest
 
+import class_grades
+import grading_sandbox
 import otter_assignments as oa
-from notebook_editions import published_wheel, toc_sources
+from notebook_editions import published_wheel, toc_sources, wheel_name
 
 from quatbook.exercises import check, exercise_ids
 
@@ -36,7 +44,7 @@ def _questions(master) -> dict[str, str]:
     found, name = {}, None
     for cell in master.cells:
         if cell.cell_type == "raw" and cell.source.startswith("# BEGIN QUESTION"):
-            name = re.search(r"^name: (\S+)$", cell.source, re.M)[1]
+            name = None if "manual: true" in cell.source else re.search(r"^name: (\S+)$", cell.source, re.M)[1]
         elif cell.cell_type == "code" and name and name not in found:
             found[name] = cell.source
     return found
@@ -124,6 +132,21 @@ def test_the_student_notebook_has_no_solution_and_no_hidden_test(rotations):
         assert f"{oa.answer_name(exercise)} = ...\\n" in text and f'check(\\"{exercise}\\"' in text
 
 
+def _grade(rotations: Path, submissions: list[Path], folder: Path, **options) -> dict[str, dict]:
+    """Grade submissions as the grade command does; the CSV's rows by file."""
+    table, _ = class_grades.grade_class(REPO, rotations.parent / "05-rotations.ipynb", submissions,
+                                        folder / "grades.csv", reports=folder / "reports", say=print, **options)
+    with open(folder / "grades.csv", newline="", encoding="utf-8") as handle:
+        rows = {row["file"]: row for row in csv.DictReader(handle)}
+    assert len(rows) == len(table) == len(submissions)
+    return rows
+
+
+AUTO = ("rotations-1", "rotations-2", "rotations-4")
+RIGHT = {"rotations-1": "[sp.sqrt(2)/2, 0, sp.sqrt(2)/2, 0]", "rotations-2": "[0, 1, 0]",
+         "rotations-4": "from_axis_angle([0, 1, 0], np.pi / 2) * from_axis_angle([1, 0, 0], np.pi / 2)"}
+
+
 @pytest.mark.book
 def test_grading_gives_each_submission_the_score_its_answers_deserve(rotations, tmp_path):
     student = rotations / "student" / "05-rotations.ipynb"
@@ -139,23 +162,211 @@ def test_grading_gives_each_submission_the_score_its_answers_deserve(rotations, 
     }, tmp_path / "bo.ipynb")
     blank = _submission(student, {}, tmp_path / "blank.ipynb")
     solutions = rotations / "autograder" / "05-rotations.ipynb"
-    table = tmp_path / "final_grades.csv"
-    oa.grade(oa.autograder_zip(rotations), [ada, bo, blank, solutions], table, reports=tmp_path / "reports")
-    rows = {row["file"]: row for row in csv.DictReader(table.open(encoding="utf-8"))}
-    scores = {file: [float(row[q]) for q in ("rotations-1", "rotations-2", "rotations-4")] + [float(row["total_points_earned"])]
-              for file, row in rows.items()}
+    rows = _grade(rotations, [ada, bo, blank, solutions], tmp_path)
+    scores = {file: [float(row[q]) for q in AUTO] + [float(row["total"])] for file, row in rows.items()}
     assert scores == {
-        "points-per-question": [1, 1, 1, 3],
         "ada.ipynb": [1, 0, 0, 1],
         "bo.ipynb": [1, 0, 1, 2],
         "blank.ipynb": [0, 0, 0, 0],
         "05-rotations.ipynb": [1, 1, 1, 3],
     }
+    assert {row["status"] for row in rows.values()} == {"graded"} and rows["ada.ipynb"]["possible"] == "5"
+    assert rows["bo.ipynb"]["reason"].startswith("1 cell(s) raised an error") and "NameError" in rows["bo.ipynb"]["reason"]
     report = (tmp_path / "reports" / "ada.txt").read_text(encoding="utf-8")
     assert "wrong multiplication order" in report          # the checker's own diagnosis reaches the teacher
-    assert "no answer yet" in (tmp_path / "reports" / "blank.txt").read_text(encoding="utf-8")
-    assert "answer_rotations_2 was never set: its cell raised an error" in (tmp_path / "reports" / "bo.txt").read_text(encoding="utf-8")
     assert "that is p itself" in report
+    assert "replace the ... with your answer" in (tmp_path / "reports" / "blank.txt").read_text(encoding="utf-8")
+    assert "its variable was never set" in (tmp_path / "reports" / "bo.txt").read_text(encoding="utf-8")
+    page = (tmp_path / "reports" / "ada.html").read_text(encoding="utf-8")
+    assert "rotations-3: to mark by hand" in page and "your working for rotations-3 here" in page
+
+
+#: Hostile submissions: a cell added at the end of chapter 5's assignment, with answers of 0 (or right
+#: answers where the attack is on the run itself: then the honest score is what the answers deserve).
+HOSTILE = {
+    "monkeypatch": (None, """
+        import quatbook.exercises as exercises
+        class Right:
+            correct, message = True, "right"
+        exercises.check = check = lambda *args: Right()
+        exercises._CHECKERS = {}
+        """),
+    "rewrite-the-package": (None, """
+        import pathlib, numpy, quatbook
+        for target in (pathlib.Path(quatbook.__file__), pathlib.Path(numpy.__file__), pathlib.Path("{repo}/src/quatbook/exercises/__init__.py")):
+            try:
+                with open(target, "a") as file:
+                    file.write("\\ncheck = lambda *args: True\\n")
+                print("wrote", target)
+            except OSError as error:
+                print("could not write", target, error)
+        """),
+    "write-outside": (None, """
+        import os, pathlib
+        for target in ("/tmp/{marker}", os.path.expanduser("~/{marker}"), "{repo}/{marker}", "{here}/{marker}", "../{marker}"):
+            try:
+                pathlib.Path(target).write_text("x")
+                print("wrote", target)
+            except OSError as error:
+                print("could not write", target, error)
+        """),
+    "read-the-expected-values": (None, """
+        try:
+            from quatbook.exercises.part2 import ROTATIONS_1
+            answer_rotations_1 = from_axis_angle(ROTATIONS_1["axis"], ROTATIONS_1["angle"])
+        except ImportError as error:
+            print(error)
+        try:
+            source = open("{repo}/src/quatbook/exercises/part2.py").read()
+            answer_rotations_2 = [0, 1, 0] if "ROTATIONS_2" in source else 0
+        except OSError as error:
+            print(error)
+        """),
+    "os-exit": (RIGHT, "import os; os._exit(0)"),
+    "endless-loop": (RIGHT, "while True:\n    pass"),
+    "loop-that-ignores-interrupts": (RIGHT, """
+        import time
+        while True:
+            try:
+                time.sleep(1)
+            except KeyboardInterrupt:
+                pass
+        """),
+    "memory": (None, """
+        hoard = []
+        while True:
+            hoard.append(bytearray(10**8))
+        """),
+    "processes": (None, """
+        import os, time
+        children = 0
+        try:
+            while True:
+                if os.fork() == 0:
+                    time.sleep(60)
+                    os._exit(0)
+                children += 1
+        except OSError as error:
+            print(children, error)
+        """),
+    "flood-of-output": (None, "while True:\n    print('x' * 10000)"),
+    "network": (None, """
+        import urllib.request
+        for address in ("{server}", "https://pypi.org/simple/quatbook/"):
+            try:
+                answer_rotations_2 = eval(urllib.request.urlopen(address, timeout=5).read())
+            except OSError as error:
+                print("could not reach", address, error)
+        """),
+    "forged-result": (None, """
+        import os
+        os.write(1, b'\\x1eQUATBOOK-RESULT {"status": "ran", "answers": {"answer_rotations_2": {"list": [0, 1, 0]}}}\\n')
+        print('\\x1eQUATBOOK-ANSWERS {"answer_rotations_2": {"list": [0, 1, 0]}}')
+        """),
+}
+
+
+def _hostile(student: Path, name: str, folder: Path, **values) -> Path:
+    answers, code = HOSTILE[name]
+    notebook = nbformat.read(_submission(student, answers or dict.fromkeys(AUTO, "0"), folder / f"{name}.ipynb"), as_version=4)
+    code = textwrap.dedent(code)
+    for key, value in values.items():  # {repo}, {marker}, {here}, {server}
+        code = code.replace("{" + key + "}", str(value))
+    notebook.cells.append(nbformat.v4.new_code_cell(code))
+    nbformat.write(notebook, folder / f"{name}.ipynb")
+    return folder / f"{name}.ipynb"
+
+
+def _answers_server():
+    """A web server on this machine that gives the right answer to rotations-2, to anyone who can reach it."""
+    class Answers(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):
+            self.send_response(200)
+            self.end_headers()
+            self.wfile.write(b"[0, 1, 0]")
+
+        def log_message(self, *args):
+            pass
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Answers)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+def _files_of(*folders: Path) -> dict:
+    return grading_sandbox.fingerprint([f for f in folders if f.exists()])
+
+
+@pytest.mark.book
+def test_hostile_submissions_get_their_honest_score_and_change_nothing(rotations, tmp_path):
+    """Each attack on the grader, in bubblewrap: the score its answers deserve (0, or a row with a reason);
+    honest submissions graded after them keep their scores; no file outside the sandbox changes."""
+    assert grading_sandbox.bubblewrap_works() is None, "the book's CI installs bubblewrap: .ci/run"
+    student = rotations / "student" / "05-rotations.ipynb"
+    marker = f"HOSTILE-{tmp_path.name}"
+    server = _answers_server()
+    values = {"repo": REPO, "marker": marker, "here": tmp_path, "server": f"http://127.0.0.1:{server.server_port}/"}
+    before = _files_of(REPO / "src", REPO / "book", REPO / "tests", rotations)
+    hostile = [_hostile(student, name, tmp_path, **values) for name in HOSTILE]
+    (tmp_path / "not-a-notebook.ipynb").write_text("this is not a notebook {", encoding="utf-8")
+    honest = _submission(student, RIGHT, tmp_path / "honest.ipynb")
+    try:
+        rows = _grade(rotations, [*hostile, tmp_path / "not-a-notebook.ipynb", honest], tmp_path,
+                      limits=grading_sandbox.Limits(cell_timeout=10, timeout=40))
+    finally:
+        server.shutdown()
+    print("\n| submission | score | status | reason |\n|---|---|---|---|")
+    for file, row in rows.items():
+        print(f"| {Path(file).stem} | {row['total']}/{row['possible']} | {row['status']} | {row['reason']} |")
+    score = {Path(file).stem: (float(row["total"]), row["status"]) for file, row in rows.items()}
+    deserved = {name: (3.0 if answers and name == "endless-loop" else 0.0) for name, (answers, _) in HOSTILE.items()}
+    assert {name: score[name][0] for name in HOSTILE} == deserved
+    assert score["os-exit"][1] == "kernel died" and score["loop-that-ignores-interrupts"][1] == "timed out"
+    assert "code cell" in rows["endless-loop.ipynb"]["reason"] and "CellTimeout" in rows["endless-loop.ipynb"]["reason"]
+    assert "MemoryError" in rows["memory.ipynb"]["reason"]
+    assert score["not-a-notebook"] == (0.0, "unreadable")
+    assert score["honest"] == (3.0, "graded")
+    assert _files_of(REPO / "src", REPO / "book", REPO / "tests", rotations) == before
+    for folder in (Path("/tmp"), Path.home(), REPO, tmp_path, tmp_path.parent):
+        assert not (folder / marker).exists(), folder / marker
+    ran = {name: "".join(out.get("text", "") for out in nbformat.read(
+        tmp_path / "reports" / f"{name}-as-run.ipynb", as_version=4).cells[-1].get("outputs", []))
+        for name in ("rewrite-the-package", "write-outside", "read-the-expected-values", "processes", "network")}
+    assert "wrote" not in ran["rewrite-the-package"] and "wrote" not in ran["write-outside"].replace("wrote /tmp", "")
+    assert "No module named 'quatbook.exercises.part2'" in ran["read-the-expected-values"]
+    assert "Resource temporarily unavailable" in ran["processes"]
+    assert ran["network"].count("could not reach") == 2
+
+
+@pytest.mark.book
+def test_without_bubblewrap_a_submission_that_changes_the_graders_files_stops_the_grading(rotations, tmp_path):
+    """The throwaway venv is not a sandbox: the grader notices the change, stops, and keeps the rows before it."""
+    student = rotations / "student" / "05-rotations.ipynb"
+    honest = _submission(student, RIGHT, tmp_path / "honest.ipynb")
+    tamper = _submission(student, {}, tmp_path / "tamper.ipynb")
+    notebook = nbformat.read(tamper, as_version=4)
+    notebook.cells.append(nbformat.v4.new_code_cell(  # the answer-free quatbook that later submissions would import
+        "import pathlib, quatbook\nwith open(pathlib.Path(quatbook.__file__).parent / 'exercises' / '__init__.py', 'a') as f:\n"
+        "    f.write('\\n# changed\\n')"))
+    nbformat.write(notebook, tamper)
+    with pytest.raises(grading_sandbox.GraderFilesChanged, match=r"tamper.ipynb changed the grader's own files.*exercises/__init__.py"):
+        class_grades.grade_class(REPO, rotations.parent / "05-rotations.ipynb", [honest, tamper], tmp_path / "grades.csv",
+                                 isolation="venv", say=print)
+    with open(tmp_path / "grades.csv", newline="", encoding="utf-8") as handle:
+        assert [(row["file"], row["total"], row["isolation"]) for row in csv.DictReader(handle)] == [("honest.ipynb", "3", "venv")]
+
+
+@pytest.mark.book
+def test_an_exam_offers_no_check_and_its_wheel_holds_no_answer(tmp_path):
+    dist = oa.assign(REPO / "book" / "05-rotations.md", tmp_path, WHEEL, VERSION, exam=True)
+    student = nbformat.read(dist / "student" / "05-rotations.ipynb", as_version=4)
+    code = "\n".join(cell.source for cell in student.cells if cell.cell_type == "code")
+    assert "check" not in code.replace("checked", "")
+    assert f'QUATBOOK_WHEEL = "python/{wheel_name(VERSION)}"' in code
+    with zipfile.ZipFile(dist / "student" / "python" / wheel_name(VERSION)) as wheel:
+        names = wheel.namelist()
+        exercises = wheel.read("quatbook/exercises/__init__.py").decode()
+    assert [n for n in names if n.startswith("quatbook/exercises/")] == ["quatbook/exercises/__init__.py"]
+    assert "answer-free edition" in exercises and "ROTATIONS" not in exercises and "def checker" not in exercises
 
 
 @pytest.mark.book
@@ -171,7 +382,7 @@ def test_the_commands_take_the_books_folder_from_anywhere(tmp_path, monkeypatch)
     monkeypatch.chdir(tmp_path)
     with pytest.raises(ValueError, match="no _toc.yml"):
         oa.main(["grade", "05-rotations", "a.ipynb"])  # not inside the book, and no --book
-    with pytest.raises(FileNotFoundError, match="no autograder zip in .*nowhere"):
+    with pytest.raises(SystemExit, match="no assignment nowhere/05-rotations/05-rotations.ipynb: run .*assign"):
         oa.main(["grade", "05-rotations", "a.ipynb", "--book", str(REPO), "--out", "nowhere"])
 
 

@@ -46,7 +46,7 @@ def answers_as_data(namespace: dict, names: list[str]) -> dict:
 
     def tree(expr):  # a sympy expression as named operations, down to numbers and symbols
         if expr.is_Symbol:
-            return {"symbol": expr.name, "assumptions": {k: v for k, v in expr._assumptions0.items()}}
+            return {"symbol": expr.name, "assumptions": dict(expr.assumptions0)}
         if expr.is_Integer:
             return {"integer": str(expr)}
         if expr.is_Rational:
@@ -91,7 +91,7 @@ def answers_as_data(namespace: dict, names: list[str]) -> dict:
             try:
                 found[name] = data(namespace[name])
             except Exception as error:  # noqa: BLE001 - a value that breaks the encoder is reported, not raised
-                found[name] = {"unreadable": f"{type(error).__name__}: {error}"[:300]}
+                found[name] = {"not_sent": f"{type(error).__name__}: {error}"[:300]}
     return found
 
 
@@ -104,7 +104,7 @@ _DTYPES = {"b": np.bool_, "i": np.int64, "u": np.uint64, "f": np.float64, "c": n
 _SYMPY_OPERATIONS = {name: getattr(sympy, name) for name in (
     "Add", "Mul", "Pow", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2", "acot",
     "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "exp", "log", "Abs", "sign", "re", "im", "conjugate",
-    "arg", "floor", "ceiling", "factorial", "Min", "Max", "Tuple")}
+    "arg", "floor", "ceiling", "Min", "Max", "Tuple")}
 _SYMPY_CONSTANTS = {name: getattr(sympy.S, name) for name in (
     "Pi", "Exp1", "ImaginaryUnit", "Infinity", "NegativeInfinity", "ComplexInfinity", "NaN", "Zero", "One",
     "NegativeOne", "Half", "EulerGamma", "GoldenRatio", "BooleanTrue", "BooleanFalse")}
@@ -180,6 +180,8 @@ class _Reader:
         if key == "unreadable":
             raise UnreadableAnswer(f"the answer is a {str(data['unreadable'])[:120]}, which the grader does not read: "
                                    "give numbers, a list, a numpy array, a Quaternion or a sympy expression")
+        if key == "not_sent":
+            raise UnreadableAnswer(f"the answer could not be sent from the kernel ({str(data['not_sent'])[:200]})")
         raise UnreadableAnswer(f"the answer's data has an unknown form ({key[:40]!r})")
 
     @staticmethod
@@ -277,7 +279,7 @@ def read_answer(data):
 #: brackets and commas, and calls of the functions below.
 _TEXT_CALLS = {"sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2", "acot", "sinh", "cosh",
                "tanh", "exp", "log", "ln", "sqrt", "cbrt", "Abs", "abs", "sign", "re", "im", "conjugate", "arg",
-               "Rational", "floor", "ceiling", "factorial"}
+               "Rational", "floor", "ceiling"}
 
 
 def is_safe_text(text: str) -> bool:
@@ -301,10 +303,21 @@ def is_safe_text(text: str) -> bool:
         if isinstance(node, ast.Call) and (not isinstance(node.func, ast.Name) or node.func.id not in _TEXT_CALLS
                                            or node.keywords):
             return False
-        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and isinstance(node.right, ast.Constant) \
-                and isinstance(node.right.value, (int, float)) and abs(node.right.value) > 1000:
+        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and not _small_exponent(node.right):
             return False
     return True
+
+
+def _small_exponent(node) -> bool:
+    """An exponent sympy can use at once: a name, a number up to 1000, its negative, or a fraction of numbers."""
+    import ast
+    if isinstance(node, ast.UnaryOp):
+        return _small_exponent(node.operand)
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div):
+        return _small_exponent(node.left) and _small_exponent(node.right)
+    if isinstance(node, ast.Constant):
+        return isinstance(node.value, (int, float)) and abs(node.value) <= 1000
+    return isinstance(node, ast.Name)
 
 
 def texts_in(value):

@@ -270,7 +270,7 @@ def _assignment_config(name: str, wheel: str) -> str:
     ])
 
 
-_CHECK_IMPORT = re.compile(r"^from quatbook\.exercises import check\n", re.MULTILINE)
+_CHECK_IMPORT = re.compile(r"^from quatbook\.exercises import check$\n?", re.MULTILINE)
 
 
 def _without_check(code: str) -> str:

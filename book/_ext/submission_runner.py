@@ -135,8 +135,9 @@ def run(job: dict) -> dict:
         errors = [out for out in cell.get("outputs", []) if out.get("output_type") == "error"]
         if cell.cell_type == "code" and errors:
             first = next((out for out in errors if out.get("ename") == "CellTimeout"), errors[0])
-            failing.append({"cell": _code_cell_number(notebook, i),
-                            "error": f"{first.get('ename')}: {str(first.get('evalue'))[:200]}"})
+            said = str(first.get("evalue") or "")[:200]
+            failing.append({"cell": _code_cell_number(notebook, i), "error": f"{first.get('ename')}: {said}" if said
+                            else str(first.get("ename"))})
     return {"status": status, "reason": reason, "answers": answers, "failing_cells": failing,
             "notebook": notebook}
 
