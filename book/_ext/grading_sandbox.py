@@ -130,6 +130,9 @@ def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Li
     for folder in _python_folders():
         if not any(folder.is_relative_to(b) for b in bound):
             command += _folders_leading_to(folder, made) + ["--ro-bind", str(folder), str(folder)]
+    for given in {Path(p).absolute() for p in (sys.prefix, sys.exec_prefix)}:  # a venv reached through a link
+        if given.resolve() != given and not any(given.is_relative_to(b) for b in bound):
+            command += _folders_leading_to(given, made) + ["--ro-bind", str(given.resolve()), str(given)]
     checkers = teachers_quatbook()
     if checkers is not None and any(checkers.is_relative_to(f) for f in _python_folders() + bound):
         command += ["--tmpfs", str(checkers)]  # the checkers' own quatbook, hidden even where its folder is bound
