@@ -126,7 +126,8 @@ def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Li
             command += ["--symlink", os.readlink(target), str(target)]
         elif target.is_dir():
             command += ["--ro-bind", str(target), str(target)]
-    made: set = set()
+    command += ["--proc", "/proc", "--dev", "/dev", "--perms", "01777", "--tmpfs", "/tmp"]  # before a venv in /tmp
+    made: set = {Path("/tmp")}
     for folder in _python_folders():
         if not any(folder.is_relative_to(b) for b in bound):
             command += _folders_leading_to(folder, made) + ["--ro-bind", str(folder), str(folder)]
@@ -137,7 +138,7 @@ def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Li
     if checkers is not None and any(checkers.is_relative_to(f) for f in _python_folders() + bound):
         command += ["--tmpfs", str(checkers)]  # the checkers' own quatbook, hidden even where its folder is bound
     command += [
-        "--proc", "/proc", "--dev", "/dev", "--perms", "01777", "--tmpfs", "/tmp", "--perms", "0755", "--dir", "/grader",
+        "--perms", "0755", "--dir", "/grader",
         "--ro-bind", str(site_dir), "/grader/site", "--ro-bind", str(RUNNER), "/grader/submission_runner.py",
         "--ro-bind", str(job_file), "/grader/job.json",
         "--perms", "0777", "--size", str(limits.disk_mb << 20), "--tmpfs", "/submission",
