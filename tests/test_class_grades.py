@@ -86,6 +86,15 @@ def test_the_roster_names_every_student_and_the_missing_ones_get_a_row(graded):
     assert "not in the roster" in by_student["zed"]["reason"]
 
 
+def test_two_files_with_one_id_are_both_graded_and_both_say_so(graded):
+    runs, grade, _ = graded
+    runs.update({"ada_first.ipynb": Run("ran", answers=RIGHT, failing_cells=[]),
+                 "ada_second.ipynb": Run("ran", answers={}, failing_cells=[])})
+    rows, _ = grade(["ada_first.ipynb", "ada_second.ipynb"])
+    assert [(r["file"], r["total"], r["reason"]) for r in rows] == [
+        ("ada_first.ipynb", "3", "2 submissions have this id"), ("ada_second.ipynb", "0", "2 submissions have this id")]
+
+
 def test_a_roster_without_an_id_column_or_with_an_id_twice_is_refused(tmp_path):
     (tmp_path / "a.csv").write_text("name\nAda\n", encoding="utf-8")
     with pytest.raises(ValueError, match="a column named 'id'"):

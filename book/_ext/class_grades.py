@@ -365,7 +365,12 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
                 _write_reports(Path(reports), row, questions, run.notebook)
             say(f"[{number}/{len(submissions)}] {row.student}: {row.status}, {table[-1]['total']}/{table[-1]['possible']}"
                 + (f" ({row.reason})" if row.reason else ""))
-    seen = {r["student"] for r in table}
+    ids = [r["student"] for r in table]
+    for values in table:  # two files with one id: both graded, and both say so
+        if ids.count(values["student"]) > 1:
+            values["reason"] = (values["reason"] + "; " if values["reason"] else "") + \
+                f"{ids.count(values['student'])} submissions have this id"
+    seen = set(ids)
     for student in students:
         if student["id"] not in seen:
             missing = Row(student["id"], status="missing", reason="no submission has this id",
