@@ -15,6 +15,7 @@ from __future__ import annotations
 import csv
 import http.server
 import re
+import subprocess
 import textwrap
 import threading
 import zipfile
@@ -335,6 +336,28 @@ def test_hostile_submissions_get_their_honest_score_and_change_nothing(rotations
     assert "No module named 'quatbook.exercises.part2'" in ran["read-the-expected-values"]
     assert "Resource temporarily unavailable" in ran["processes"]
     assert ran["network"].count("could not reach") == 2
+
+
+@pytest.mark.book
+def test_a_submission_past_its_time_is_killed_with_all_it_started_and_a_refused_sandbox_is_a_row(rotations, tmp_path, monkeypatch):
+    """The grader's own limit (the runner's cell limit set past it), and bubblewrap refusing to start."""
+    student = rotations / "student" / "05-rotations.ipynb"
+    slow = _submission(student, RIGHT, tmp_path / "slow.ipynb")
+    notebook = nbformat.read(slow, as_version=4)
+    notebook.cells.append(nbformat.v4.new_code_cell("import subprocess, time\nsubprocess.Popen(['sleep', '600'])\ntime.sleep(600)"))
+    nbformat.write(notebook, slow)
+    site = grading_sandbox.answer_free_site(REPO, tmp_path / "scratch")
+    names = [oa.answer_name(q) for q in AUTO]
+    run = grading_sandbox.run_submission(slow, names, grading_sandbox.Limits(cell_timeout=300, timeout=20), "bubblewrap", site)
+    assert (run.status, run.reason) == ("timed out", "the notebook ran for more than 20 s and was stopped; no answer could be read")
+    left = subprocess.run(["pgrep", "-f", "sleep 600"], capture_output=True, text=True)
+    assert left.stdout.strip() == "", "a process the submission started outlived it"
+
+    made = grading_sandbox.bubblewrap_command
+    monkeypatch.setattr(grading_sandbox, "bubblewrap_command",
+                        lambda *args: made(*args)[:1] + ["--ro-bind", str(tmp_path / "nowhere"), "/nowhere"] + made(*args)[1:])
+    run = grading_sandbox.run_submission(slow, names, grading_sandbox.Limits(), "bubblewrap", site)
+    assert run.status == "sandbox refused" and "bwrap: Can't find source path" in run.reason, run
 
 
 @pytest.mark.book
