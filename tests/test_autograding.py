@@ -179,7 +179,7 @@ def test_grading_gives_each_submission_the_score_its_answers_deserve(rotations, 
     assert "replace the ... with your answer" in (tmp_path / "reports" / "blank.txt").read_text(encoding="utf-8")
     assert "its variable was never set" in (tmp_path / "reports" / "bo.txt").read_text(encoding="utf-8")
     page = (tmp_path / "reports" / "ada.html").read_text(encoding="utf-8")
-    assert "rotations-3: to mark by hand" in page and "your working for rotations-3 here" in page
+    assert "rotations-3, “The other way round”: to mark by hand" in page and "your working for rotations-3 here" in page
 
 
 #: Hostile submissions: a cell added at the end of chapter 5's assignment, with answers of 0 (or right

@@ -45,7 +45,7 @@ DEFAULT_ID_PATTERN = r"^(?P<id>[^_]+?)(?:_.*)?\.ipynb$"
 #: The prompt of a question marked by hand, in the assignment; the export finds each one's answer by it.
 MANUAL_PROMPT = ("**Your answer to “{title}” ({exercise})**, marked by hand: your reasoning in the text cell below, "
                  "any code in the code cell.")
-MANUAL_PROMPT_ID = re.compile(r"\*\*Your answer to .*\((?P<id>[A-Za-z0-9_.-]+)\)\*\*, marked by hand")
+MANUAL_PROMPT_ID = re.compile(r"\*\*Your answer to “(?P<title>.*)” \((?P<id>[A-Za-z0-9_.-]+)\)\*\*, marked by hand")
 #: Seconds the checker may take over one answer (a sympy expression can be made slow to simplify).
 CHECK_SECONDS = 20
 GRADED = ("graded", "missing")
@@ -250,14 +250,15 @@ def text_report(row: Row, questions: list[Question]) -> str:
 
 
 def manual_answers(notebook: dict | None) -> dict[str, list]:
-    """Each question marked by hand → the student's cells for it (between otter's question markers)."""
+    """Each question marked by hand → the student's cells for it (between otter's question markers),
+    after its title (a str)."""
     found, current = {}, None
     for cell in (notebook or {}).get("cells", []):
         source = cell.get("source", "")
         source = "".join(source) if isinstance(source, list) else str(source)
         prompt = MANUAL_PROMPT_ID.search(source)
         if cell.get("cell_type") == "markdown" and source.startswith("<!-- BEGIN QUESTION -->") and prompt:
-            current = found.setdefault(prompt["id"], [])
+            current = found.setdefault(prompt["id"], [prompt["title"]])
             continue
         if source.startswith("<!-- END QUESTION -->"):
             current = None
@@ -285,11 +286,12 @@ def html_report(row: Row, questions: list[Question], notebook: dict | None) -> s
                          f"{_points(question.points)}</td><td>{escape(row.messages.get(question.name, ''))}</td></tr>")
     parts.append("</table>")
     for question in (q for q in questions if q.manual):
-        parts.append(f"<h2>{escape(question.name)}: to mark by hand ({_points(question.points)} point(s))</h2>")
-        cells = answers.get(question.name)
+        title, *cells = answers.get(question.name) or [""]
+        parts.append(f"<h2>{escape(question.name)}{(', “' + escape(title) + '”') if title else ''}: to mark by hand "
+                     f"({_points(question.points)} point{'s' if question.points != 1 else ''})</h2>")
         if not cells:
             parts.append("<p><em>No answer cells for this question were found in the notebook.</em></p>")
-        for cell in cells or []:
+        for cell in cells:
             source = cell.get("source", "")
             source = "".join(source) if isinstance(source, list) else str(source)
             label = "text" if cell.get("cell_type") == "markdown" else "code"
