@@ -16,8 +16,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
+import answer_checker
 import answer_data
-import class_grades
+import grading_sandbox
 from answer_data import UnreadableAnswer, answers_as_data, read_answer
 
 from quatbook import Quaternion, from_axis_angle
@@ -117,11 +118,25 @@ def test_a_text_answer_that_would_run_code_is_marked_wrong_without_running(tmp_p
     """sympy's sympify evaluates text with Python's eval: the grader must never hand it such text."""
     marker = tmp_path / "ran"
     text = f"__import__('pathlib').Path({str(marker)!r}).touch()"
-    question = class_grades.Question("complex-numbers-2")
-    points, message = class_grades.mark(question, {"list": [text]})
+    points, message = answer_checker.mark("complex-numbers-2", 1, {"list": [text]})
     assert points == 0 and "is not read by the grader" in message
-    points, message = class_grades.mark(question, text)
+    points, message = answer_checker.mark("complex-numbers-2", 1, text)
     assert points == 0 and not marker.exists()
+    hidden = {"array": [{"tuple": [1.0, text]}] * 20, "dtype": "<f8,|O", "shape": [5, 4]}  # strings in a structured array
+    points, message = answer_checker.mark("squad-2", 1, hidden)
+    assert points == 0 and "does not read" in message and not marker.exists()
+
+
+def test_an_answer_that_keeps_the_checker_busy_costs_only_its_own_marks():
+    """A C-level computation that SIGALRM cannot stop: the checker's process is killed at its time limit,
+    and the question it was on, and those after it, are marked as not reached."""
+    slow = {"list": [{"sympy": {"apply": "floor", "args": [{"apply": "Pow", "args": [
+        {"integer": "10"}, {"apply": "Mul", "args": [{"integer": "1000"}] * 3}]}]}}, 0, 0, 0]}
+    right = {"list": [0, 1, 0]}
+    questions = [{"name": "rotations-2", "points": 1, "answer": "a"}, {"name": "rotations-1", "points": 1, "answer": "b"},
+                 {"name": "rotations-4", "points": 1, "answer": "c"}]
+    verdicts = grading_sandbox.check_answers(questions, {"a": right, "b": slow, "c": right}, "venv", timeout=8)
+    assert verdicts["rotations-2"][0] == 1 and set(verdicts) == {"rotations-2"}
 
 
 def test_the_kernel_side_uses_nothing_but_the_standard_library_numpy_and_sympy():

@@ -8,6 +8,7 @@ alone; tests/test_autograding.py runs real submissions, honest and hostile, in b
 from __future__ import annotations
 
 import csv
+import sys
 from pathlib import Path
 
 import nbformat
@@ -38,6 +39,7 @@ def graded(tmp_path, monkeypatch):
     monkeypatch.setattr(grading_sandbox, "answer_free_site", lambda root, scratch: scratch)
     monkeypatch.setattr(grading_sandbox, "bubblewrap_works", lambda: None)
     monkeypatch.setattr(grading_sandbox, "run_submission", lambda path, *args: runs[Path(path).name])
+    monkeypatch.setattr(grading_sandbox, "checker_command", lambda: [sys.executable, str(grading_sandbox.CHECKER)])
 
     def grade(files, **options):
         paths = []
@@ -160,3 +162,43 @@ def test_an_isolation_that_cannot_run_here_is_refused_with_what_to_do(graded, mo
         grade([], isolation="bubblewrap")
     with pytest.raises(ValueError, match="one of auto, bubblewrap, venv"):
         grade([], isolation="docker")
+
+
+@pytest.mark.parametrize("line", [
+    '{"status": "ran", "answers": [1]}', '{"status": "ran", "answers": {"a": 1}, "failing_cells": ["x"]}',
+    '[1]', '{"status": "owned"}', '{"answers": ' + "[" * 990 + "]" * 990 + "}", '{"status": "ran", "notebook": 3}',
+])
+def test_a_malformed_result_from_the_sandbox_is_an_error_row_not_a_crash(tmp_path, line):
+    (tmp_path / "result.txt").write_text("noise\n" + grading_sandbox.submission_runner.RESULT_MARK + line + "\n")
+    (tmp_path / "errors.txt").write_text("")
+    run = grading_sandbox._result(tmp_path / "result.txt", tmp_path / "errors.txt", 0, "bubblewrap")
+    assert (run.status, run.reason) == ("error", "the runner's result could not be read")
+
+
+def test_a_submission_that_is_a_symbolic_link_is_not_followed(tmp_path):
+    (tmp_path / "secret.txt").write_text("TOP SECRET: the expected answer is [0, 1, 0]")
+    (tmp_path / "s1_05.ipynb").symlink_to(tmp_path / "secret.txt")
+    run = grading_sandbox.run_submission(tmp_path / "s1_05.ipynb", [], grading_sandbox.Limits(), "bubblewrap", tmp_path)
+    assert run.status == "unreadable" and "symbolic link" in run.reason and "SECRET" not in run.reason
+
+
+def test_no_cell_of_the_csv_is_a_formula_and_reports_of_look_alike_ids_do_not_overwrite_each_other(graded):
+    runs, grade, folder = graded
+    names = ['=HYPERLINK("https:example.org","click")_x.ipynb', "x y_1.ipynb", "x?y_1.ipynb"]
+    runs.update({name: Run("ran", answers=RIGHT, failing_cells=[]) for name in names})
+    rows, _ = grade(names, reports=folder / "reports")
+    assert rows[0]["student"] == "'=HYPERLINK(\"https:example.org\",\"click\")"
+    assert sorted(p.name for p in (folder / "reports").glob("*.txt"))[-2:] == ["x_y-2.txt", "x_y.txt"]
+    table = (folder / "grades.csv").read_text(encoding="utf-8")  # a mark by hand for the first row, then again
+    (folder / "grades.csv").write_text(table.replace(",graded,,0,2,,1,", ",graded,,0,2,1,1,", 1), encoding="utf-8")
+    rows, _ = grade(names)
+    assert rows[0]["rotations-3 (by hand)"] == "1" and rows[0]["total"] == "4"
+
+
+def test_the_fingerprint_sees_a_changed_cache_file(tmp_path):
+    cache = tmp_path / "__pycache__"
+    cache.mkdir()
+    (cache / "check.cpython-311.pyc").write_bytes(b"old")
+    before = grading_sandbox.fingerprint([tmp_path])
+    (cache / "check.cpython-311.pyc").write_bytes(b"new")
+    assert grading_sandbox.changed_files(before, grading_sandbox.fingerprint([tmp_path])) == [str(cache / "check.cpython-311.pyc")]

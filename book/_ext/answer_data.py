@@ -100,7 +100,10 @@ ENCODER = inspect.getsource(answers_as_data)
 
 
 # ------------------------------------------------------------------------------ in the grader
-_DTYPES = {"b": np.bool_, "i": np.int64, "u": np.uint64, "f": np.float64, "c": np.complex128, "O": object}
+#: The arrays the grader reads: these dtypes exactly (no fields, no sub-arrays, no strings).
+_DTYPES = {np.dtype(name).str: np.dtype(name) for name in (
+    "bool", "int8", "int16", "int32", "int64", "uint8", "uint16", "uint32", "uint64", "float16", "float32", "float64",
+    "complex64", "complex128")} | {"|O": object}
 _SYMPY_OPERATIONS = {name: getattr(sympy, name) for name in (
     "Add", "Mul", "Pow", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "atan2", "acot",
     "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "exp", "log", "Abs", "sign", "re", "im", "conjugate",
@@ -201,9 +204,9 @@ class _Reader:
 
     @staticmethod
     def _dtype(text):
-        if not isinstance(text, str) or len(text) < 2 or text[1] not in _DTYPES:
+        if not isinstance(text, str) or text not in _DTYPES:
             raise UnreadableAnswer(f"an array of {str(text)[:20]!r}, which the grader does not read")
-        return np.dtype(text) if text[1] != "O" else object
+        return _DTYPES[text]
 
     def _array(self, data, depth: int):
         kind = self._dtype(data.get("dtype"))
@@ -270,7 +273,7 @@ def read_answer(data):
         return _Reader().value(data)
     except UnreadableAnswer:
         raise
-    except (ValueError, TypeError, OverflowError, RecursionError, KeyError) as error:
+    except (ValueError, TypeError, OverflowError, RecursionError, KeyError, AttributeError, MemoryError) as error:
         raise UnreadableAnswer(f"the grader could not read the answer ({type(error).__name__}: {str(error)[:200]})") from None
 
 

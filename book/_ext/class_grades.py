@@ -4,9 +4,9 @@ For each submission, in turn:
 
 1. the notebook runs in a sandbox of its own (``grading_sandbox.py``: bubblewrap, or a watched
    throwaway venv where bubblewrap is missing), and its answers come back as data;
-2. this process, which never runs a line of a submission's code, reads that data
+2. a process of its own, which never runs a line of a submission's code, reads that data
    (``answer_data.py``) and asks the book's checkers, ``quatbook.exercises.check``, whether
-   each answer is right;
+   each answer is right (``answer_checker.py``: in bubblewrap too, with limits on memory and time);
 3. its row is written to the CSV at once (the file is rewritten after every submission), so
    that an interrupted run keeps what it graded.
 
@@ -28,15 +28,12 @@ import datetime
 import html
 import os
 import re
-import signal
 import tempfile
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import nbformat
 
-import answer_data
 import grading_sandbox as sandbox
 
 #: A student's id, from the file's name, when there is no roster to say otherwise: everything before
@@ -46,8 +43,6 @@ DEFAULT_ID_PATTERN = r"^(?P<id>[^_]+?)(?:_.*)?\.ipynb$"
 MANUAL_PROMPT = ("**Your answer to “{title}” ({exercise})**, marked by hand: your reasoning in the text cell below, "
                  "any code in the code cell.")
 MANUAL_PROMPT_ID = re.compile(r"\*\*Your answer to “(?P<title>.*)” \((?P<id>[A-Za-z0-9_.-]+)\)\*\*, marked by hand")
-#: Seconds the checker may take over one answer (a sympy expression can be made slow to simplify).
-CHECK_SECONDS = 20
 GRADED = ("graded", "missing")
 
 
@@ -121,56 +116,19 @@ def handed_in(path: Path) -> str:
 
 
 # --------------------------------------------------------------------------------- right or wrong
-class _TooSlow(Exception):
-    pass
-
-
-@contextmanager
-def _at_most(seconds: int):
-    """Stop the block after ``seconds`` (SIGALRM: the grader runs in its main thread)."""
-    def stop(signum, frame):
-        raise _TooSlow
-    previous = signal.signal(signal.SIGALRM, stop)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
-
-
-def mark(question: Question, data) -> tuple[float, str]:
-    """The points and the message for one answer's data, from the book's own checker."""
-    from quatbook.exercises import check
-    if data is None:
-        return 0, "not answered: its variable was never set (its cell raised an error, or was deleted)."
-    try:
-        answer = answer_data.read_answer(data)
-    except answer_data.UnreadableAnswer as error:
-        return 0, f"{error}."
-    unsafe = [text for text in answer_data.texts_in(answer) if not answer_data.is_safe_text(text)]
-    if unsafe:
-        return 0, (f"the text {unsafe[0][:60]!r} is not read by the grader: give a number, a list or a sympy "
-                   "expression (text answers may hold only names, numbers, + − * / ^, brackets and maths functions).")
-    try:
-        with _at_most(CHECK_SECONDS):
-            feedback = check(question.name, answer)
-    except _TooSlow:
-        return 0, f"the checker gave up after {CHECK_SECONDS} s on this answer (an expression too large to compare)."
-    except Exception as error:  # noqa: BLE001 - one answer never stops the class's grading
-        return 0, f"the checker could not read this answer ({type(error).__name__}: {str(error)[:200]})."
-    return (question.points if feedback.correct else 0), feedback.message
-
-
-def grade_run(run: sandbox.Run, questions: list[Question]) -> tuple[dict, dict]:
-    """Points and messages for every automatically graded question of one run."""
-    points, messages = {}, {}
-    for question in questions:
-        if question.manual:
-            continue
-        data = (run.answers or {}).get(answer_name(question.name))
-        points[question.name], messages[question.name] = mark(question, data)
+def grade_run(run: sandbox.Run, questions: list[Question], isolation: str) -> tuple[dict, dict]:
+    """Points and messages for every automatically graded question of one run, from the book's
+    checkers in a process of their own (``answer_checker.py``)."""
+    auto = [q for q in questions if not q.manual]
+    job = [{"name": q.name, "points": q.points, "answer": answer_name(q.name)} for q in auto]
+    verdicts = sandbox.check_answers(job, run.answers or {}, isolation)
+    points = {q.name: verdicts.get(q.name, (0, ""))[0] for q in auto}
+    messages = {q.name: verdicts.get(q.name, (0, GAVE_UP))[1] for q in auto}
     return points, messages
+
+
+GAVE_UP = ("the checker was stopped before it marked this answer (this answer, or one before it, took all its "
+           "time or memory).")
 
 
 def answer_name(exercise_id: str) -> str:
@@ -190,8 +148,13 @@ def marks_by_hand(csv_path: Path, questions: list[Question]) -> dict:
         return {}
     manual = [q.column for q in questions if q.manual]
     with open(csv_path, newline="", encoding="utf-8") as handle:
-        return {(row.get("student", ""), row.get("file", "")): {c: row[c] for c in manual if (row.get(c) or "").strip()}
-                for row in csv.DictReader(handle)}
+        return {(_plain(row.get("student", "")), _plain(row.get("file", ""))):
+                {c: _plain(row[c]) for c in manual if (row.get(c) or "").strip()} for row in csv.DictReader(handle)}
+
+
+def _plain(text: str) -> str:
+    """A cell as it was before :func:`_inert`."""
+    return text[1:] if text.startswith("'") and text[1:2] in ("=", "+", "-", "@", "\t", "\r") else text
 
 
 def _number(text: str) -> float | None:
@@ -221,8 +184,17 @@ def _points(value: float) -> str:
     return f"{value:g}"
 
 
+def _inert(value: str) -> str:
+    """A cell a spreadsheet shows as text: one that starts with = + - @ (a formula) gets a ' before it."""
+    text = str(value)
+    if text[:1] in ("=", "+", "-", "@", "\t", "\r") and _number(text) is None:
+        return "'" + text
+    return text
+
+
 def write_csv(path: Path, rows: list[dict], header: list[str]) -> None:
-    """Write the whole table to ``path`` at once (a temporary file renamed over it)."""
+    """Write the whole table to ``path`` at once (a temporary file renamed over it); no cell is a formula."""
+    rows = [{key: _inert(value) for key, value in row.items()} for row in rows]
     path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", newline="", encoding="utf-8", dir=path.parent, delete=False,
                                      suffix=".csv.part") as handle:
@@ -334,8 +306,10 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
         scratch = Path(scratch)
         site_dir = sandbox.answer_free_site(root, scratch)
         python = sandbox.throwaway_venv(scratch, site_dir) if isolation == "venv" else None
-        watched = _watched(root, master, submissions, roster, site_dir, python)
+        watched = _watched(root, master, submissions, roster, site_dir, python) + [Path(csv_path)] + \
+            ([Path(reports)] if reports is not None else [])
         by_id = {s["id"]: s for s in students}
+        used: set = set()
         for number, path in enumerate(submissions, start=1):
             path = Path(path)
             row = Row(student_id(path, id_pattern), path.name, handed_in(path))
@@ -353,10 +327,11 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
             row.status = "graded" if run.status == "ran" else run.status
             row.reason = run.reason
             if run.status == "ran":
-                row.points, row.messages = grade_run(run, questions)
+                row.points, row.messages = grade_run(run, questions, isolation)
                 if run.failing_cells:
-                    row.reason = f"{len(run.failing_cells)} cell(s) raised an error, the first: code cell " \
-                                 f"{run.failing_cells[0]['cell']}, {run.failing_cells[0]['error']}"
+                    first = run.failing_cells[0]
+                    row.reason = (f"{len(run.failing_cells)} cell(s) raised an error, the first: code cell "
+                                  f"{str(first.get('cell'))[:10]}, {str(first.get('error'))[:300]}")
             else:
                 failed += 1
             if students and row.student not in by_id:
@@ -364,7 +339,7 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
             table.append(csv_row(row, questions, kept, isolation))
             write_csv(csv_path, table, header)
             if reports is not None:
-                _write_reports(Path(reports), row, questions, run.notebook)
+                _write_reports(Path(reports), _report_name(row.student, used), row, questions, run.notebook)
             say(f"[{number}/{len(submissions)}] {row.student}: {row.status}, {table[-1]['total']}/{table[-1]['possible']}"
                 + (f" ({row.reason})" if row.reason else ""))
     ids = [r["student"] for r in table]
@@ -412,9 +387,18 @@ def _watched(root: Path, master: Path, submissions: list[Path], roster: Path | N
     return [Path(p) for p in found]
 
 
-def _write_reports(folder: Path, row: Row, questions: list[Question], notebook) -> None:
+def _report_name(student: str, used: set) -> str:
+    """The reports' file name for a student: their id made safe for a file, numbered if already taken."""
+    name, number = _safe_name(student), 1
+    while name.lower() in used:
+        number += 1
+        name = f"{_safe_name(student)}-{number}"
+    used.add(name.lower())
+    return name
+
+
+def _write_reports(folder: Path, name: str, row: Row, questions: list[Question], notebook) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    name = _safe_name(row.student)
     (folder / f"{name}.txt").write_text(text_report(row, questions), encoding="utf-8")
     (folder / f"{name}.html").write_text(html_report(row, questions, notebook), encoding="utf-8")
     if notebook:  # as it ran, every output kept (Jupyter opens it untrusted: none of its scripts run)

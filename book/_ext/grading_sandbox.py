@@ -11,6 +11,10 @@ own sandbox (:func:`bubblewrap_command`):
 * it runs as nobody, with limits on memory, processes, file size, CPU time and output
   (:class:`Limits`), and is killed with everything it started when it runs past its time.
 
+The book's checkers then mark the answers (``answer_checker.py``) in a second sandbox of the same
+kind (:func:`checker_command`), which sees the checkers, read-only, and nothing of the submission
+but its answers' data.
+
 **Without bubblewrap** (macOS, or a system without it), the submission runs in a throwaway venv
 that sees this Python's packages and the answer-free quatbook, with the same limits on memory,
 processes, file size and time, but with the teacher's permissions: it can read and write what the
@@ -20,6 +24,7 @@ submission, and stops with a clear message when they change. Reading cannot be d
 
 from __future__ import annotations
 
+import compileall
 import hashlib
 import importlib.util
 import json
@@ -38,6 +43,10 @@ import submission_runner
 
 HERE = Path(__file__).resolve().parent
 RUNNER = HERE / "submission_runner.py"
+CHECKER = HERE / "answer_checker.py"
+#: The checkers' process, for one submission: its memory, its CPU seconds, and the grader's clock on it.
+CHECKER_LIMITS = {"memory_mb": 2048, "cpu_seconds": 60}
+CHECKER_TIMEOUT = 120
 ISOLATIONS = ("auto", "bubblewrap", "venv")
 
 
@@ -81,6 +90,7 @@ def answer_free_site(root: Path, scratch: Path) -> Path:
     folder = scratch / "site"
     with zipfile.ZipFile(wheel) as unpacked:
         unpacked.extractall(folder)
+    compileall.compile_dir(folder, quiet=1)  # once here: the sandboxes cannot write it, and nothing else may
     return folder
 
 
@@ -109,9 +119,16 @@ def _folders_leading_to(folder: Path, made: set) -> list[str]:
     return options
 
 
-def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Limits) -> list[str]:
-    """The ``bwrap`` command line that runs the runner on ``job_file`` in a sandbox of its own."""
-    bound = [Path(p) for p in ("/usr", "/etc", "/opt") if Path(p).is_dir()]
+#: What the sandboxes see of /etc: what Python, the dynamic linker and Jupyter read; not the machine's settings.
+ETC = ("alternatives", "ld.so.cache", "ld.so.conf", "ld.so.conf.d", "localtime", "passwd", "group", "nsswitch.conf",
+       "hosts", "fonts", "ssl", "mime.types")
+
+
+def _sandbox(hide_checkers: bool) -> list[str]:
+    """bwrap's options for what every sandbox of the grader has: no network, a private /tmp, nobody
+    without capabilities, and read-only: the system's programs and libraries, a few files of /etc, and
+    this Python with its packages (with quatbook's checkers hidden if ``hide_checkers``)."""
+    bound = [Path(p) for p in ("/usr", "/opt") if Path(p).is_dir()]
     command = ["bwrap", "--unshare-ipc", "--unshare-pid", "--unshare-net", "--unshare-uts", "--unshare-cgroup-try",
                "--die-with-parent", "--new-session"]
     if os.geteuid() != 0:  # a user namespace, in which the submission is nobody, without capabilities
@@ -120,6 +137,8 @@ def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Li
     # as root, no user namespace: the runner becomes nobody itself (then no process limit would bind root)
     for folder in bound:
         command += ["--ro-bind", str(folder), str(folder)]
+    for name in ETC:
+        command += ["--ro-bind-try", f"/etc/{name}", f"/etc/{name}"]
     for link in ("bin", "lib", "lib64", "sbin"):
         target = Path("/", link)
         if target.is_symlink():
@@ -135,10 +154,17 @@ def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Li
         if given.resolve() != given and not any(given.is_relative_to(b) for b in bound):
             command += _folders_leading_to(given, made) + ["--ro-bind", str(given.resolve()), str(given)]
     checkers = teachers_quatbook()
-    if checkers is not None and any(checkers.is_relative_to(f) for f in _python_folders() + bound):
+    if checkers is not None and hide_checkers and any(checkers.is_relative_to(f) for f in _python_folders() + bound):
         command += ["--tmpfs", str(checkers)]  # the checkers' own quatbook, hidden even where its folder is bound
-    command += [
-        "--perms", "0755", "--dir", "/grader",
+    if checkers is not None and not hide_checkers and not any(checkers.is_relative_to(f) for f in _python_folders() + bound):
+        command += _folders_leading_to(checkers.parent, made) + ["--ro-bind", str(checkers.parent), str(checkers.parent)]
+    return command + ["--perms", "0755", "--dir", "/grader"]
+
+
+def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Limits) -> list[str]:
+    """The ``bwrap`` command line that runs the runner on ``job_file`` in a sandbox of its own: the
+    answer-free quatbook, and one small writable folder, ``/submission``."""
+    command = _sandbox(hide_checkers=True) + [
         "--ro-bind", str(site_dir), "/grader/site", "--ro-bind", str(RUNNER), "/grader/submission_runner.py",
         "--ro-bind", str(job_file), "/grader/job.json",
         "--perms", "0777", "--size", str(limits.disk_mb << 20), "--tmpfs", "/submission",
@@ -150,13 +176,24 @@ def bubblewrap_command(workdir: Path, job_file: Path, site_dir: Path, limits: Li
     return command + [sys.executable, "/grader/submission_runner.py", "/grader/job.json"]
 
 
+def checker_command() -> list[str]:
+    """The ``bwrap`` command line that runs ``answer_checker.py`` (reading its job on stdin) in a sandbox of
+    its own: the book's checkers, read-only, and nothing writable but a private /tmp."""
+    command = _sandbox(hide_checkers=False) + ["--ro-bind", str(HERE), "/grader/ext", "--chdir", "/tmp",
+                                               "--remount-ro", "/", "--clearenv"]
+    for name, value in _environment("", "/tmp").items():
+        if name != "PYTHONPATH":
+            command += ["--setenv", name, value]
+    return command + [sys.executable, "/grader/ext/answer_checker.py"]
+
+
 def _environment(site_dir: str, home: str) -> dict:
     path = os.pathsep.join([str(Path(sys.executable).parent), "/usr/local/bin", "/usr/bin", "/bin"])
     return {"PATH": path, "HOME": home, "PYTHONPATH": site_dir, "PYTHONNOUSERSITE": "1", "MPLBACKEND": "Agg",
             "MPLCONFIGDIR": f"{home}/matplotlib", "JUPYTER_DATA_DIR": f"{home}/jupyter", "IPYTHONDIR": f"{home}/ipython",
             "JUPYTER_RUNTIME_DIR": f"{home}/jupyter-runtime", "JUPYTER_CONFIG_DIR": f"{home}/jupyter-config",
             "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "LANG": "C.UTF-8",
-            "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
+            "PYDEVD_DISABLE_FILE_VALIDATION": "1", "PYTHONDONTWRITEBYTECODE": "1"}
 
 
 def bubblewrap_works() -> str | None:
@@ -193,8 +230,7 @@ def fingerprint(paths: list[Path]) -> dict[str, str]:
     """Each file under ``paths``: a hash of its content (files up to 4 MB), else its size and time."""
     prints = {}
     for top in paths:
-        files = [top] if top.is_file() else sorted(p for p in top.rglob("*") if p.is_file() and "__pycache__" not in p.parts) \
-            if top.is_dir() else []
+        files = [top] if top.is_file() else sorted(p for p in top.rglob("*") if p.is_file()) if top.is_dir() else []
         for path in files:
             stat = path.stat()
             prints[str(path)] = (hashlib.sha256(path.read_bytes()).hexdigest() if stat.st_size <= 4 << 20
@@ -213,8 +249,13 @@ def run_submission(notebook: Path, names: list[str], limits: Limits, isolation: 
     return how it went, with its answers as data. Never raises for anything the submission does."""
     with tempfile.TemporaryDirectory(prefix="submission-") as scratch:
         workdir = Path(scratch)
+        if Path(notebook).is_symlink():  # it could point at any file the teacher can read
+            return Run("unreadable", "the file is a symbolic link, which the grader does not follow: "
+                                     "hand in the notebook itself")
         try:
-            shutil.copyfile(notebook, workdir / "submission.ipynb")
+            with open(os.open(notebook, os.O_RDONLY | os.O_NOFOLLOW), "rb") as source, \
+                    open(workdir / "submission.ipynb", "wb") as copy:
+                shutil.copyfileobj(source, copy)
         except OSError as error:
             return Run("unreadable", f"the file could not be read ({error.strerror or error})")
         job = {"notebook": "submission.ipynb", "names": names, "cell_timeout": limits.cell_timeout,
@@ -265,9 +306,44 @@ def _result(path: Path, errors: Path, code: int, isolation: str) -> Run:
                             "the submission may have exhausted its memory or processes")
     try:
         found = json.loads(lines[-1][len(submission_runner.RESULT_MARK):])
-    except ValueError:
+    except (ValueError, RecursionError, MemoryError):
         return Run("error", "the runner's result could not be read")
-    if not isinstance(found, dict) or found.get("status") not in ("ran", "kernel died", "timed out", "unreadable", "error"):
+    if not isinstance(found, dict):
         return Run("error", "the runner's result could not be read")
-    return Run(found["status"], str(found.get("reason", ""))[:500], found.get("answers") or {},
-               found.get("failing_cells") or [], found.get("notebook"))
+    answers, failing = found.get("answers") or {}, found.get("failing_cells") or []
+    if (found.get("status") not in ("ran", "kernel died", "timed out", "unreadable", "error")
+            or not isinstance(answers, dict) or not all(isinstance(k, str) for k in answers)
+            or not isinstance(failing, list) or not all(isinstance(f, dict) for f in failing)
+            or not isinstance(found.get("notebook") or {}, dict)):
+        return Run("error", "the runner's result could not be read")
+    return Run(found["status"], str(found.get("reason", ""))[:500], answers, failing, found.get("notebook"))
+
+
+# ------------------------------------------------------------------------------------- right or wrong
+def check_answers(questions: list[dict], answers: dict, isolation: str, timeout: int = CHECKER_TIMEOUT) -> dict:
+    """Run ``answer_checker.py`` on one submission's answers (in bubblewrap, with ``isolation``
+    ``bubblewrap``) and return its verdicts: exercise id → (points, message). A question it did not
+    reach before it was stopped (time, memory) has no verdict."""
+    command = checker_command() if isolation == "bubblewrap" else [sys.executable, str(CHECKER)]
+    job = json.dumps({"questions": questions, "answers": answers, "limits": CHECKER_LIMITS,
+                      "give_up_root": command[0] == "bwrap"}).encode()
+    with tempfile.TemporaryFile() as out:
+        process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=out, stderr=subprocess.DEVNULL,
+                                   start_new_session=True, env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})
+        try:
+            process.communicate(job, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            _kill(process)
+        out.seek(0)
+        lines = out.read(16 << 20).decode("utf-8", "replace").splitlines()
+    most = {q["name"]: q["points"] for q in questions}
+    verdicts = {}
+    for line in lines:
+        try:
+            found = json.loads(line)
+            name, points, message = found["name"], float(found["points"]), str(found["message"])[:2000]
+        except (ValueError, TypeError, KeyError, RecursionError):
+            continue
+        if name in most and 0 <= points <= most[name]:
+            verdicts[name] = (points, message)
+    return verdicts

@@ -34,7 +34,7 @@ cell ends with ``check(...)``, as in the book.
 
 ``grade`` (``class_grades.py``) runs each submission in a sandbox of its own
 (``grading_sandbox.py``: bubblewrap, else a watched throwaway venv), reads its answers as
-data, and decides right or wrong in the grader's own process with the book's checkers: the
+data, and decides right or wrong with the book's checkers in a second sandbox (``answer_checker.py``): the
 student's code never runs where the checkers are. The autograder zip's hidden tests are
 otter's own, for Gradescope or ``otter run``: those run in the student's kernel, which the
 student's code can change, so they are for practice, not for marks.

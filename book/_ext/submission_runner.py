@@ -163,6 +163,8 @@ def main() -> None:
         result = run(job)
     except MemoryError:
         result = {"status": "error", "reason": "the grader ran out of memory reading this notebook's output"}
+    except Exception as error:  # noqa: BLE001 - a notebook that breaks nbclient or nbformat is a row with a reason
+        result = {"status": "error", "reason": f"the notebook could not be run ({type(error).__name__}: {str(error)[:300]})"}
     os.write(report, (RESULT_MARK + json.dumps(result, default=str) + "\n").encode())
 
 
