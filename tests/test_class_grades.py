@@ -202,3 +202,28 @@ def test_the_fingerprint_sees_a_changed_cache_file(tmp_path):
     before = grading_sandbox.fingerprint([tmp_path])
     (cache / "check.cpython-311.pyc").write_bytes(b"new")
     assert grading_sandbox.changed_files(before, grading_sandbox.fingerprint([tmp_path])) == [str(cache / "check.cpython-311.pyc")]
+
+
+def test_a_malformed_notebook_text_that_cannot_be_written_and_escape_codes_still_give_rows(graded):
+    """The notebook is the student's data: odd shapes, a lone surrogate, a terminal's escape codes."""
+    runs, grade, folder = graded
+    odd = {"cells": [{"cell_type": "markdown", "source": "<!-- BEGIN QUESTION -->\n\n" + class_grades.MANUAL_PROMPT.format(
+        title="t", exercise="rotations-3")}, {"cell_type": "code", "source": ["x"], "outputs": [{"output_type": "display_data",
+        "data": [1]}, "not an output"]}, "not a cell"]}
+    runs.update({"odd_1.ipynb": Run("ran", answers={"answer_rotations_2": {"unreadable": "\ud800"}}, failing_cells=[],
+                                    notebook=odd),
+                 "esc_1.ipynb": Run("ran", answers={}, failing_cells=[{"cell": 1, "error": "\x1b]0;owned\x07\x1b[2K[9/9] x: graded"}])})
+    rows, _ = grade(["odd_1.ipynb", "esc_1.ipynb"], reports=folder / "reports")
+    assert [r["status"] for r in rows] == ["graded", "graded"]
+    assert "\x1b" not in (folder / "grades.csv").read_text(encoding="utf-8") and "?]0;owned?" in rows[1]["reason"]
+    assert "could not be sent" in (folder / "reports" / "odd.txt").read_text(encoding="utf-8") or \
+        "does not read" in (folder / "reports" / "odd.txt").read_text(encoding="utf-8")
+
+
+def test_a_pipe_or_a_folder_handed_in_is_unreadable_and_does_not_block(tmp_path):
+    import os
+    os.mkfifo(tmp_path / "pipe_1.ipynb")
+    (tmp_path / "folder_1.ipynb").mkdir()
+    for name in ("pipe_1.ipynb", "folder_1.ipynb"):
+        run = grading_sandbox.run_submission(tmp_path / name, [], grading_sandbox.Limits(), "bubblewrap", tmp_path)
+        assert run.status == "unreadable" and "not a file" in run.reason

@@ -123,7 +123,7 @@ def grade_run(run: sandbox.Run, questions: list[Question], isolation: str) -> tu
     job = [{"name": q.name, "points": q.points, "answer": answer_name(q.name)} for q in auto]
     verdicts = sandbox.check_answers(job, run.answers or {}, isolation)
     points = {q.name: verdicts.get(q.name, (0, ""))[0] for q in auto}
-    messages = {q.name: verdicts.get(q.name, (0, GAVE_UP))[1] for q in auto}
+    messages = {q.name: clean(verdicts.get(q.name, (0, GAVE_UP))[1]) for q in auto}
     return points, messages
 
 
@@ -225,9 +225,10 @@ def manual_answers(notebook: dict | None) -> dict[str, list]:
     """Each question marked by hand → the student's cells for it (between otter's question markers),
     after its title (a str)."""
     found, current = {}, None
-    for cell in (notebook or {}).get("cells", []):
+    cells = (notebook or {}).get("cells", []) if isinstance(notebook, dict) else []
+    for cell in (c for c in cells if isinstance(c, dict)) if isinstance(cells, list) else []:
         source = cell.get("source", "")
-        source = "".join(source) if isinstance(source, list) else str(source)
+        source = "".join(map(str, source)) if isinstance(source, list) else str(source)
         prompt = MANUAL_PROMPT_ID.search(source)
         if cell.get("cell_type") == "markdown" and source.startswith("<!-- BEGIN QUESTION -->") and prompt:
             current = found.setdefault(prompt["id"], [prompt["title"]])
@@ -237,6 +238,23 @@ def manual_answers(notebook: dict | None) -> dict[str, list]:
         elif current is not None:
             current.append(cell)
     return found
+
+
+def _output_text(out) -> str:
+    """The text of one output of the student's notebook (whatever its shape: it is the student's data)."""
+    if not isinstance(out, dict):
+        return ""
+    data = out.get("data") if isinstance(out.get("data"), dict) else {}
+    text = out.get("text") or data.get("text/plain") or (
+        f"{out.get('ename')}: {out.get('evalue')}" if out.get("output_type") == "error" else "")
+    return "".join(map(str, text)) if isinstance(text, list) else str(text)
+
+
+def clean(text) -> str:
+    """Text from a submission, safe to print, to write as UTF-8 and to open in a spreadsheet's cell:
+    control characters (a terminal's escape sequences) and lone surrogates become "?"."""
+    text = str(text).encode("utf-8", "replace").decode("utf-8")
+    return "".join(c if c in "\n\t" or (c.isprintable() or c == " ") else "?" for c in text)
 
 
 def html_report(row: Row, questions: list[Question], notebook: dict | None) -> str:
@@ -263,17 +281,15 @@ def html_report(row: Row, questions: list[Question], notebook: dict | None) -> s
                      f"({_points(question.points)} point{'s' if question.points != 1 else ''})</h2>")
         if not cells:
             parts.append("<p><em>No answer cells for this question were found in the notebook.</em></p>")
-        for cell in cells:
+        for cell in (c for c in cells if isinstance(c, dict)):
             source = cell.get("source", "")
-            source = "".join(source) if isinstance(source, list) else str(source)
+            source = "".join(map(str, source)) if isinstance(source, list) else str(source)
             label = "text" if cell.get("cell_type") == "markdown" else "code"
-            parts.append(f"<p><strong>{label}</strong></p><pre>{escape(source)}</pre>")
+            parts.append(f"<p><strong>{label}</strong></p><pre>{escape(clean(source))}</pre>")
             for out in cell.get("outputs", []) if label == "code" else []:
-                text = out.get("text") or (out.get("data", {}) or {}).get("text/plain") or \
-                    (f"{out.get('ename')}: {out.get('evalue')}" if out.get("output_type") == "error" else "")
-                text = "".join(text) if isinstance(text, list) else str(text)
+                text = _output_text(out)
                 if text:
-                    parts.append(f"<pre>{escape(text[:20000])}</pre>")
+                    parts.append(f"<pre>{escape(clean(text[:20000]))}</pre>")
     return "\n".join(parts) + "\n</html>\n"
 
 
@@ -312,7 +328,7 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
         used: set = set()
         for number, path in enumerate(submissions, start=1):
             path = Path(path)
-            row = Row(student_id(path, id_pattern), path.name, handed_in(path))
+            row = Row(clean(student_id(path, id_pattern)), clean(path.name), handed_in(path))
             if students:
                 row.extra = {c: by_id.get(row.student, {}).get(c, "") for c in roster_columns}
             before = sandbox.fingerprint(watched) if isolation == "venv" else None
@@ -325,13 +341,13 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
                         f"{number - 1} submissions before it are in {csv_path}): {', '.join(changed[:5])}. Grade with "
                         "bubblewrap, where a submission cannot reach them, and restore these files before grading again.")
             row.status = "graded" if run.status == "ran" else run.status
-            row.reason = run.reason
+            row.reason = clean(run.reason)
             if run.status == "ran":
                 row.points, row.messages = grade_run(run, questions, isolation)
                 if run.failing_cells:
                     first = run.failing_cells[0]
-                    row.reason = (f"{len(run.failing_cells)} cell(s) raised an error, the first: code cell "
-                                  f"{str(first.get('cell'))[:10]}, {str(first.get('error'))[:300]}")
+                    row.reason = clean(f"{len(run.failing_cells)} cell(s) raised an error, the first: code cell "
+                                       f"{str(first.get('cell'))[:10]}, {str(first.get('error'))[:300]}")
             else:
                 failed += 1
             if students and row.student not in by_id:
@@ -339,7 +355,10 @@ def grade_class(root: Path, master: Path, submissions: list[Path], csv_path: Pat
             table.append(csv_row(row, questions, kept, isolation))
             write_csv(csv_path, table, header)
             if reports is not None:
-                _write_reports(Path(reports), _report_name(row.student, used), row, questions, run.notebook)
+                try:
+                    _write_reports(Path(reports), _report_name(row.student, used), row, questions, run.notebook)
+                except (Exception, RecursionError) as error:  # noqa: BLE001 - a report never stops the class's grading
+                    say(f"{row.student}: its report could not be written ({type(error).__name__}: {clean(error)[:200]})")
             say(f"[{number}/{len(submissions)}] {row.student}: {row.status}, {table[-1]['total']}/{table[-1]['possible']}"
                 + (f" ({row.reason})" if row.reason else ""))
     ids = [r["student"] for r in table]
@@ -375,7 +394,8 @@ def _choose(isolation: str, say) -> str:
 UNSANDBOXED = ("Grading WITHOUT a sandbox: each submission runs in a throwaway venv, with limits on time, memory "
                "and processes, but with your permissions. It can read any file you can (the expected answers too) "
                "and write where you can; the grader stops if its own files change. For a class, install bubblewrap "
-               "(sudo apt install bubblewrap) and grade again.")
+               "(sudo apt install bubblewrap) and grade again. A process a submission starts may also outlive it, and "
+               "change files after the grader has looked.")
 
 
 def _watched(root: Path, master: Path, submissions: list[Path], roster: Path | None, site_dir: Path,

@@ -32,6 +32,7 @@ import os
 import shutil
 import signal
 import site
+import stat
 import subprocess
 import sys
 import tempfile
@@ -253,7 +254,9 @@ def run_submission(notebook: Path, names: list[str], limits: Limits, isolation: 
             return Run("unreadable", "the file is a symbolic link, which the grader does not follow: "
                                      "hand in the notebook itself")
         try:
-            with open(os.open(notebook, os.O_RDONLY | os.O_NOFOLLOW), "rb") as source, \
+            if not stat.S_ISREG(os.lstat(notebook).st_mode):  # a folder, a FIFO (which would block), a device
+                return Run("unreadable", "this is not a file (a folder, a pipe or a device): hand in the notebook itself")
+            with open(os.open(notebook, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK), "rb") as source, \
                     open(workdir / "submission.ipynb", "wb") as copy:
                 shutil.copyfileobj(source, copy)
         except OSError as error:
