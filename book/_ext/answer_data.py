@@ -12,6 +12,7 @@ What the kernel sends is only data: a forged value is an answer like any other, 
 
 from __future__ import annotations
 
+import ast
 import inspect
 import math
 import re
@@ -287,7 +288,6 @@ _TEXT_CALLS = {"sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan",
 
 def is_safe_text(text: str) -> bool:
     """True if ``text`` is safe to hand to sympy: a word, or arithmetic on names, numbers and the functions above."""
-    import ast
     if len(text) > 2000:
         return False
     try:
@@ -313,7 +313,6 @@ def is_safe_text(text: str) -> bool:
 
 def _small_exponent(node) -> bool:
     """An exponent sympy can use at once: a name, a number up to 1000, its negative, or a fraction of numbers."""
-    import ast
     if isinstance(node, ast.UnaryOp):
         return _small_exponent(node.operand)
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div):

@@ -154,7 +154,7 @@ def marks_by_hand(csv_path: Path, questions: list[Question]) -> dict:
 
 def _plain(text: str) -> str:
     """A cell as it was before :func:`_inert`."""
-    return text[1:] if text.startswith("'") and text[1:2] in ("=", "+", "-", "@", "\t", "\r") else text
+    return text[1:] if text.startswith("'") and text[1:2] in FORMULA_STARTS else text
 
 
 def _number(text: str) -> float | None:
@@ -184,10 +184,14 @@ def _points(value: float) -> str:
     return f"{value:g}"
 
 
+#: The first characters that make a spreadsheet read a cell as a formula.
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
 def _inert(value: str) -> str:
     """A cell a spreadsheet shows as text: one that starts with = + - @ (a formula) gets a ' before it."""
     text = str(value)
-    if text[:1] in ("=", "+", "-", "@", "\t", "\r") and _number(text) is None:
+    if text[:1] in FORMULA_STARTS and _number(text) is None:
         return "'" + text
     return text
 
@@ -221,14 +225,19 @@ def text_report(row: Row, questions: list[Question]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _source(cell: dict) -> str:
+    """A cell's source as one text (nbformat allows a list of lines; it is the student's data)."""
+    source = cell.get("source", "")
+    return "".join(map(str, source)) if isinstance(source, list) else str(source)
+
+
 def manual_answers(notebook: dict | None) -> dict[str, list]:
     """Each question marked by hand → the student's cells for it (between otter's question markers),
     after its title (a str)."""
     found, current = {}, None
     cells = (notebook or {}).get("cells", []) if isinstance(notebook, dict) else []
     for cell in (c for c in cells if isinstance(c, dict)) if isinstance(cells, list) else []:
-        source = cell.get("source", "")
-        source = "".join(map(str, source)) if isinstance(source, list) else str(source)
+        source = _source(cell)
         prompt = MANUAL_PROMPT_ID.search(source)
         if cell.get("cell_type") == "markdown" and source.startswith("<!-- BEGIN QUESTION -->") and prompt:
             current = found.setdefault(prompt["id"], [prompt["title"]])
@@ -282,8 +291,7 @@ def html_report(row: Row, questions: list[Question], notebook: dict | None) -> s
         if not cells:
             parts.append("<p><em>No answer cells for this question were found in the notebook.</em></p>")
         for cell in (c for c in cells if isinstance(c, dict)):
-            source = cell.get("source", "")
-            source = "".join(map(str, source)) if isinstance(source, list) else str(source)
+            source = _source(cell)
             label = "text" if cell.get("cell_type") == "markdown" else "code"
             parts.append(f"<p><strong>{label}</strong></p><pre>{escape(clean(source))}</pre>")
             for out in cell.get("outputs", []) if label == "code" else []:
