@@ -3,7 +3,7 @@
 #               and _build/student/_build/html (student edition: no solutions)
 #   make test   installs everything (Chromium included), then runs the whole test suite
 #   make test-fast  the everyday tier: every test without the marker `book` (no built book, kernel,
-#               Chromium, Node, otter or pip), in under 3 minutes
+#               Chromium, otter or pip), in under 3 minutes
 #   make lab    opens the chapters in JupyterLab (they open as notebooks: jupytext)
 STAMP  := .make
 
@@ -105,7 +105,7 @@ lab: install
 test: install browser axe sandbox
 	$(PYTHON) -m pytest -n auto --maxprocesses=4 --dist loadgroup --no-loadscope-reorder
 
-# The everyday tier: the tests that need no built book, Jupyter kernel, Chromium, Node, otter or pip
+# The everyday tier: the tests that need no built book, Jupyter kernel, Chromium, otter or pip
 # (those carry the marker `book`, registered in pyproject.toml; tests/test_tiers.py keeps it honest).
 test-fast: $(STAMP)/installed
 	$(PYTHON) -m pytest -m "not book"

@@ -86,6 +86,9 @@ sphinx:
                                                  # live widgets are notebook-only (remove-cell)
     # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book
     # renders the text/html. An output with nothing renderable still warns (mystnb.mime_priority).
+    # An explorable (quatbook.explorables) is a widget in a notebook and its text/html in the book:
+    # the same module on a model in the page, so the widget view is never rendered here.
+    nb_mime_priority_overrides: [[html, application/vnd.jupyter.widget-view+json, null]]
     suppress_warnings: [mystnb.unknown_mime_type]
     # The API reference (book/api/; book/_ext/api_reference.py). Each page documents its module's
     # public names (its __all__ when it has one) in source order, with their signatures.

@@ -35,6 +35,7 @@ parts:
       - file: book/api/interpolation
       - file: book/api/hypersphere
       - file: book/api/symbolic
+      - file: book/api/explorables
       - file: book/api/formulas
       - file: book/api/boundary
       - file: book/api/kinds

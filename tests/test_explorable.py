@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from quatbook.plots import algebra, euler, explorable, interpolation, plane, rotation
+from quatbook.plots import algebra, euler, explorable, interpolation, rotation
 from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
 from quatbook.plots.interactive import show, slider_figure
 
@@ -172,7 +172,7 @@ def test_each_figure_asks_for_the_smallest_plotly_bundle():
     assert explorable.bundle_for({"scatter", "bar"}) == "basic"
     assert explorable.bundle_for({"scatter3d", "mesh3d", "scatter"}) == "gl3d"
     assert explorable.bundle_for({"bar", "mesh3d"}) == "full"
-    assert 'data-quatbook-bundle="basic"' in show(plane.rotor_slider_figure(step_degrees=30))._repr_html_()
+    assert 'data-quatbook-bundle="basic"' in show(algebra.product_order_figure(step_degrees=30))._repr_html_()
     assert 'data-quatbook-bundle="gl3d"' in show(rotation.axis_angle_figure(step_degrees=30))._repr_html_()
 
 

@@ -310,7 +310,7 @@ print("redrawn:", ", ".join(images))
     notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
     executed = _execute(notebook, tmp_path)
     printed = _outputs(executed.cells[0])
-    assert "redrawn:" in printed and "rotor" in printed and "fibre" in printed
+    assert "redrawn:" in printed and "product-order" in printed and "fibre" in printed
     widget_views = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert widget_views == []  # the boxes were built but not displayed; displaying is the notebook's job
     pictures = [o for o in executed.cells[0].outputs if any(k.startswith("image/") for k in o.get("data", {}))]

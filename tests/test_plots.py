@@ -41,7 +41,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 #: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
-    "rotor": (361, "0°", "360°", {"step_degrees": 30}),
     "product-order": (361, "0°", "360°", {"step_degrees": 15}),
     "half-angle": (361, "0°", "360°", {"step_degrees": 15}),
     "axis-angle": (361, "0°", "360°", {"step_degrees": 30}),
@@ -289,7 +288,7 @@ def test_each_step_moves_something_and_keeps_the_traces(name):
     assert any(steps[0].args[0][key] != steps[1].args[0][key] for key in steps[0].args[0])
 
 
-@pytest.mark.parametrize("build, bad", [(plane.rotor_slider_figure, {"step_degrees": 0}),
+@pytest.mark.parametrize("build, bad", [(algebra.product_order_figure, {"step_degrees": 0}),
                                         (algebra.product_order_figure, {"step_degrees": -5})])
 def test_slider_figures_reject_bad_steps(build, bad):
     with pytest.raises(ValueError):
@@ -321,31 +320,6 @@ def test_phone_problems_names_a_wide_figure_and_its_small_text():
 
 
 # =================================================================== the complex plane (chapters 1-3)
-def test_rotor_state_matches_the_core_and_closes_at_360():
-    at0, at90, at360 = plane.rotor_state(0), plane.rotor_state(90), plane.rotor_state(360)
-    assert np.allclose(complex(*at90["q"]), 1j)
-    assert np.allclose(complex(*at90["p_rotated"]), complex(*cp.multiply(plane.P, cp.I_UNIT)))
-    assert np.allclose(complex(*at360["p_rotated"]), complex(*at0["p_rotated"]))
-    assert np.allclose(at360["flag"].re, plane.FLAG.re) and np.allclose(at360["flag"].im, plane.FLAG.im)
-    # a rotation keeps every distance to the origin
-    assert np.allclose(np.hypot(*at90["flag"]), np.hypot(*plane.FLAG))
-
-
-def test_rotor_readout_has_no_negative_zero():
-    assert "-0.000" not in plane.rotor_readout(plane.rotor_state(180))
-    assert "nan" not in plane.rotor_readout(plane.rotor_state(360)).lower()
-
-
-def test_rotor_state_rejects_non_finite_angles():
-    with pytest.raises(ValueError):
-        plane.rotor_state(float("nan"))
-
-
-def test_the_rotor_figure_turns_the_point():
-    steps = steps_of(coarse_figure("rotor"))  # 30° apart
-    assert steps[3].label == "90°" and steps[0].args[0]["x"] != steps[3].args[0]["x"]
-
-
 def test_quarter_turns_walk_back_to_p():
     walk = plane.quarter_turns(cp.ComplexNumber(2, 1), 4)
     assert [complex(*z) for z in walk] == [2 + 1j, -1 + 2j, -2 - 1j, 1 - 2j, 2 + 1j]

@@ -1,7 +1,9 @@
 """The two tiers of the test suite, and a check that keeps them apart.
 
 ``make test-fast`` runs ``pytest -m "not book"``: every test that needs no built book, no Jupyter
-kernel, no Chromium, no Node, no otter and no pip, in under 3 minutes. The tests that need one of
+kernel, no Chromium, no otter and no pip, in under 3 minutes. Node may run there, for plain scripts
+(tests/test_formulas_in_javascript.py runs the compiled formulas in it; ``make install`` installs Node
+for MathJax), but MathJax's typesetting stays in the book tier. The tests that need one of
 them carry the marker ``book`` (registered in pyproject.toml): a whole module with
 ``pytestmark = pytest.mark.book`` (test_browser, test_jupyterlab, test_install_from_site), single
 tests with ``@pytest.mark.book`` elsewhere. ``make test`` runs both tiers.
@@ -40,7 +42,7 @@ BOOK_TIER_CALLS = {
     ("venv", "create"): "makes an environment for pip",
 }
 #: Programs that a test's ``subprocess.run([...])`` must not start in the everyday tier.
-BOOK_TIER_PROGRAMS = {"node", "npm", "pip", "jupyter-book", "otter"}
+BOOK_TIER_PROGRAMS = {"npm", "pip", "jupyter-book", "otter"}
 
 
 def _entry_points(function: ast.AST) -> list[str]:
@@ -129,8 +131,8 @@ def test_typesets_through_two_helpers():
     _run_later = _typeset_twice
     return _run_later()
 
-def test_runs_node():
-    subprocess.run(["node", "check.mjs"], check=True)
+def test_runs_npm():
+    subprocess.run(["npm", "ci"], check=True)
 
 def test_makes_the_student_edition():
     student_edition.build(".")
@@ -144,7 +146,7 @@ def test_is_plain_python(tmp_path):
     ("test_asks_for_the_build", ["site: ensure_build builds the book (browser_support.ensure_build)"]),
     ("test_runs_a_kernel_through_a_helper", ["_run: NotebookClient runs a Jupyter kernel"]),
     ("test_typesets_through_two_helpers", ["_typeset_twice: typeset runs MathJax in Node (static_maths.typeset)"]),
-    ("test_runs_node", ["test_runs_node: subprocess starts node"]),
+    ("test_runs_npm", ["test_runs_npm: subprocess starts npm"]),
     ("test_makes_the_student_edition", ["test_makes_the_student_edition: student_edition.build builds the student edition"]),
     ("test_is_plain_python", []),
 ])

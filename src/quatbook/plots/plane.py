@@ -7,19 +7,17 @@ only decides where the ink goes. It holds
   :func:`quarter_turns_figure` (§4, eq. 16–20), each at most :data:`~quatbook.plots.style.WIDTH`
   inches wide with no text under :data:`~quatbook.plots.style.SMALLEST_PT` points, so that a phone
   can read them;
-* the live notebook slider ``SLIDERS["rotor"]`` (§4.1, eq. 21–22), drawn by :func:`draw_rotor`;
-* its kernel-free plotly twin for the HTML book, :func:`rotor_slider_figure`.
+The figures a reader grabs (z₁ and z₂, the powers of i, the rotor of §4.1) are the explorables of
+:mod:`quatbook.explorables.plane`.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import plotly.graph_objects as go
 from matplotlib.figure import Figure
 
 from quatbook import complex_plane as cp
 
-from .interactive import LiveSlider, reuse_figure, slider_figure
 from .style import SMALLEST_PT, WIDTH
 
 #: Colours used consistently in Part I.
@@ -223,136 +221,7 @@ def quarter_turns_figure(p=cp.ComplexNumber(2, 1)) -> Figure:
 
 # ------------------------------------------------------------------ the rotor slider (§4.1)
 
-#: A small flag, as complex numbers, standing near p = 2 + i. Its pennant points one
-#: way only, so a rotation (which keeps it) can be told from a reflection (which flips it).
-FLAG = cp.ComplexNumber(
-    np.array([2.0, 2.0, 2.7, 2.0, 2.0]),
-    np.array([1.0, 2.0, 1.75, 1.5, 1.0]),
-)
-#: The point the slider follows: the article's p = 2 + i (eq. 16).
-P = cp.ComplexNumber(2.0, 1.0)
-
-
-def rotor_state(theta_degrees: float) -> dict:
-    """Everything the rotor slider shows at angle θ (degrees), computed by :mod:`quatbook.complex_plane`.
-
-    Returns a dict with the rotor ``q`` (eq. 21), the rotated point ``p_rotated`` = p q and the
-    rotated ``flag`` (eq. 22), and the rotation ``matrix`` (eq. 23).
-    """
-    theta = np.radians(float(theta_degrees))
-    if not np.isfinite(theta):
-        raise ValueError(f"the angle must be a finite number of degrees; got {theta_degrees!r}.")
-    return {
-        "theta": theta,
-        "q": cp.rotor(theta),
-        "p_rotated": cp.rotate(P, theta),
-        "flag": cp.rotate(FLAG, theta),
-        "matrix": cp.rotor_matrix(theta),
-    }
-
-
-def rotor_readout(state: dict, separator: str = "     ") -> str:
-    """'q = cos θ + i sin θ = …, p q = …' with three decimals (−0 shown as 0).
-
-    ``separator`` goes between the two parts, e.g. ``"<br>"`` for two lines in plotly.
-    """
-    qa, qb = (float(c) + 0.0 for c in state["q"])
-    pa, pb = (float(c) + 0.0 for c in state["p_rotated"])
-    return f"q = cos θ + i sin θ = {qa:+.3f} {qb:+.3f}i{separator}p q = {pa:+.3f} {pb:+.3f}i"
-
-
-def _build_rotor(fig: Figure, state: dict) -> None:
-    """The parts of the rotor slider that never move: the plane, the two circles, the flag at θ = 0, p."""
-    ax = state["ax"] = fig.add_subplot()
-    setup_plane(ax, 3.2)
-    t = np.linspace(0, 2 * np.pi, 120)
-    ax.plot(np.cos(t), np.sin(t), color=GREY, lw=0.8, ls="--")
-    r = float(cp.absolute(P))
-    ax.plot(r * np.cos(t), r * np.sin(t), color="#cccccc", lw=0.6)
-    ax.fill(FLAG.re, FLAG.im, color=BLUE, alpha=0.15, lw=0)
-    ax.plot(FLAG.re, FLAG.im, color=BLUE, lw=0.8, alpha=0.5)
-    arrow(ax, P, color=BLUE, label="p = 2 + i", offset=(6, -14))
-
-
-def draw_rotor(fig: Figure, theta: float = 30.0) -> None:
-    """Draw the rotor q = cos θ + i sin θ turning p = 2 + i and a flag (θ in degrees, eq. 21–22).
-
-    The axes and what does not move are built on the first call; later calls on the
-    same figure only redraw what θ changes (:func:`quatbook.plots.interactive.reuse_figure`).
-    """
-    state = rotor_state(theta)
-    ax = reuse_figure(fig, "rotor", _build_rotor)["ax"]
-    arc = np.linspace(0, state["theta"], 60)
-    ax.plot(0.45 * np.cos(arc), 0.45 * np.sin(arc), color=ORANGE, lw=1.5)
-    fx, fy = (np.asarray(c, dtype=float) for c in state["flag"])
-    ax.fill(fx, fy, color=GREEN, alpha=0.35, lw=0)
-    ax.plot(fx, fy, color=GREEN, lw=1.5)
-    arrow(ax, state["p_rotated"], color=GREEN, label="p q", offset=(6, -14))
-    arrow(ax, state["q"], color=ORANGE, label="q", offset=(5, 3))
-    ax.set_title(f"θ = {float(theta):.0f}°", fontsize=11)
-    fig.text(0.5, 0.01, rotor_readout(state), ha="center", fontsize=9, family="monospace")
-
-
-SLIDERS = {
-    "rotor": LiveSlider("rotor", draw_rotor, {"theta": (0.0, 360.0, 1.0, 30.0)}),
-}
-
-
-def rotor_slider_figure(step_degrees: float = 1.0) -> go.Figure:
-    """The kernel-free rotor slider for the HTML book: θ from 0° to 360° in 1° steps (eq. 21–22).
-
-    Each step's picture is computed at build time by :func:`rotor_state`, i.e. by the core.
-    """
-    if not step_degrees > 0:
-        raise ValueError(f"the step must be a positive number of degrees; got {step_degrees!r}.")
-    degrees = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
-    t = np.linspace(0, 2 * np.pi, 90)
-
-    def traces_at(deg):
-        state = rotor_state(deg)
-        arc = np.linspace(0, state["theta"], 40)
-        fx, fy = (np.asarray(c, dtype=float) for c in state["flag"])
-        qa, qb = xy(state["q"])
-        pa, pb = xy(state["p_rotated"])
-        return [
-            dict(type="scatter", x=np.cos(t), y=np.sin(t), mode="lines",
-                 line={"color": GREY, "dash": "dash", "width": 1}, name="unit circle", hoverinfo="skip"),
-            dict(type="scatter", x=FLAG.re, y=FLAG.im, mode="lines", fill="toself", line={"color": BLUE, "width": 1},
-                 opacity=0.4, name="flag at θ = 0", hoverinfo="skip"),
-            dict(type="scatter", x=fx, y=fy, mode="lines", fill="toself", line={"color": GREEN, "width": 2},
-                 name="flag turned by θ", hoverinfo="skip"),
-            dict(type="scatter", x=0.45 * np.cos(arc), y=0.45 * np.sin(arc), mode="lines",
-                 line={"color": ORANGE, "width": 2}, name="θ", hoverinfo="skip"),
-            dict(type="scatter", x=[0, 2], y=[0, 1], mode="lines+markers+text", text=["", "p"],
-                 textposition="bottom right", line={"color": BLUE}, name="p = 2 + i"),
-            dict(type="scatter", x=[0, pa], y=[0, pb], mode="lines+markers+text", text=["", "pq"],
-                 textposition="bottom right", line={"color": GREEN}, name="p q"),
-            dict(type="scatter", x=[0, qa], y=[0, qb], mode="lines+markers+text", text=["", "q"],
-                 textposition="top left", line={"color": ORANGE}, name="q = cos θ + i sin θ"),
-        ]
-
-    def readout(deg):
-        return [{"text": rotor_readout(rotor_state(deg), "<br>"), "x": 0.5, "y": 1.02, "xref": "paper", "yref": "paper",
-                 "xanchor": "center", "yanchor": "bottom", "showarrow": False, "font": {"family": "monospace", "size": 12}}]
-
-    figure = slider_figure(
-        traces_at,
-        degrees,
-        label=lambda d: f"{d:.0f}°",
-        prefix="θ = ",
-        annotations_at=readout,
-        active=int(np.argmin(np.abs(degrees - 30))),
-        layout={
-            "xaxis": {"range": [-3.2, 3.2], "zeroline": True, "title": "real part"},
-            "yaxis": {"range": [-3.2, 3.2], "scaleanchor": "x", "scaleratio": 1, "title": "imaginary part"},
-            "height": 560,
-            "showlegend": True,
-            "legend": {"orientation": "h", "y": -0.2},
-        },
-    )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 20, "b": 10})
-    return figure
-
-#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
-#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
-HTML_SLIDERS = {"rotor": rotor_slider_figure}
+#: The live notebook sliders and kernel-free HTML figures of chapters 1–3: none now. Their explorables
+#: (drag z₁ and z₂, the powers of i, the rotor) are quatbook.explorables.plane, one widget for both.
+SLIDERS: dict = {}
+HTML_SLIDERS: dict = {}

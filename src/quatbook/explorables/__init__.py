@@ -1,0 +1,17 @@
+"""The book's explorables: figures you grab, computing in the page with the core's own formulas.
+
+Each explorable is one `anywidget <https://anywidget.dev>`_ widget (:class:`~quatbook.explorables.base.Explorable`):
+in a notebook (JupyterLab, Notebook 7, VS Code, Colab) it is a live widget whose state a cell can
+read and set (``w = RotorExplorable(); w.theta = 90``); in the HTML book, where no kernel runs, the
+same JavaScript module runs on a model in the page. Its numbers come from :mod:`quatbook.formulas`
+compiled to JavaScript (:mod:`quatbook.explorables.javascript`), so the page computes with the very
+functions that the chapters' proofs run on.
+
+* :class:`ComplexOperations` (chapter 1): drag z₁ and z₂; their sum, difference, product or quotient.
+* :class:`PowersOfI` (chapter 2): the powers iⁿ, and i·z as a quarter turn of any z.
+* :class:`RotorExplorable` (chapter 3): drag the rotor q = cos θ + i sin θ and the point p it turns.
+"""
+
+from .plane import ComplexOperations, PowersOfI, RotorExplorable
+
+__all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable"]

@@ -1,0 +1,383 @@
+// The explorables' shared runtime: the figure frame, the plane, the handles, the readouts, Play.
+// It comes after the compiled formulas (javascript.py) and before the figure's own file.
+//
+// Every explorable is an anywidget module: render({ model, el }) draws into el and reads and writes
+// its state through model.get / model.set / model.save_changes. In a notebook that model is
+// anywidget's, synced with the kernel's traits; in the HTML book it is pageModel(state), below.
+
+const SVG = "http://www.w3.org/2000/svg";
+const QUIET_MS = 500; // the live region speaks this long after the last input
+
+/** anywidget's model API on a plain object, for the HTML book (no kernel). */
+export function pageModel(state) {
+  const listeners = {};
+  return {
+    get: (name) => state[name],
+    set(name, value) {
+      state[name] = value;
+      (listeners[`change:${name}`] || []).forEach((callback) => callback());
+    },
+    save_changes() {},
+    on(event, callback) { (listeners[event] = listeners[event] || []).push(callback); },
+    off(event, callback) { listeners[event] = (listeners[event] || []).filter((c) => c !== callback); },
+    send() {},
+  };
+}
+
+let counter = 0;
+const uniqueId = (stem) => `${stem}-${Date.now().toString(36)}-${(counter++).toString(36)}`;
+
+function element(tag, attributes = {}, parent = null, text = null) {
+  const node = tag.startsWith("svg:") ? document.createElementNS(SVG, tag.slice(4)) : document.createElement(tag);
+  for (const [key, value] of Object.entries(attributes)) node.setAttribute(key, value);
+  if (text !== null) node.textContent = text;
+  if (parent) parent.appendChild(node);
+  return node;
+}
+
+// ---------------------------------------------------------------- numbers as text
+/** x with `digits` decimals and a true minus sign; −0.000 reads 0.000. */
+function decimal(x, digits = 3) {
+  const text = x.toFixed(digits);
+  return Number(text) === 0 ? (0).toFixed(digits) : text.replace("-", "−");
+}
+
+/** a + bi as the book writes it: "3.000 + 1.000i", "0.500 − 0.866i". */
+function complexText(a, b, digits = 3) {
+  const imaginary = decimal(Math.abs(b), digits);
+  const negative = b < 0 && Number(imaginary) !== 0;
+  return `${decimal(a, digits)} ${negative ? "−" : "+"} ${imaginary}i`;
+}
+
+/** n as a superscript, for iⁿ: 3 → ³, −2 → ⁻². */
+const superscript = (n) => String(n).replace(/[-0-9]/g, (c) => "⁻⁰¹²³⁴⁵⁶⁷⁸⁹"["-0123456789".indexOf(c)]);
+
+const degrees = (radians) => (radians * 180) / Math.PI;
+const radians = (deg) => (deg * Math.PI) / 180;
+
+// ---------------------------------------------------------------- the frame
+/**
+ * A <figure> with a caption, a drawing hidden from screen readers, controls, the state as text
+ * (which every control points to with aria-describedby), notes that follow the state, and a
+ * live region that speaks a short summary once input pauses (and never while playing).
+ */
+function figureFrame(el, { caption, label }) {
+  el.classList.add("qb-explorable-host");
+  const figure = element("figure", { class: "qb-explorable", "aria-label": label }, el);
+  const drawing = element("div", { class: "qb-drawing" }, figure);
+  const controls = element("div", { class: "qb-controls" }, figure);
+  const stateId = uniqueId("qb-state");
+  const state = element("div", { class: "qb-state", id: stateId }, figure);
+  const notes = element("p", { class: "qb-notes" }, figure);
+  const live = element("p", { class: "qb-live", "aria-live": "polite" }, figure);
+  element("figcaption", {}, figure, caption);
+  let timer = null;
+  const frame = {
+    figure, drawing, controls, state, notes, stateId, playing: false,
+    /** The state as lines of text; notes are the sentences for the state reached. */
+    show(lines, noteLines, summary) {
+      state.replaceChildren(...lines.map((line) => element("span", { class: "qb-line" }, null, line)));
+      notes.replaceChildren(...noteLines.map((line) => element("span", { class: "qb-note" }, null, line)));
+      clearTimeout(timer);
+      if (frame.playing) return;
+      timer = setTimeout(() => { live.textContent = summary; }, QUIET_MS);
+    },
+  };
+  return frame;
+}
+
+// ---------------------------------------------------------------- controls
+/** A labelled <input type="range">: exact values from the keyboard (arrows, Page Up/Down, Home, End). */
+function rangeControl(frame, { label, min, max, step, get, set, format }) {
+  const wrapper = element("label", { class: "qb-range" }, frame.controls);
+  element("span", { class: "qb-range-label" }, wrapper, label);
+  const input = element("input", { type: "range", min, max, step, "aria-describedby": frame.stateId }, wrapper);
+  const output = element("output", { "aria-hidden": "true" }, wrapper);
+  const update = () => {
+    input.value = get();
+    input.setAttribute("aria-valuetext", format(get()));
+    output.textContent = format(get());
+  };
+  input.addEventListener("input", () => set(Number(input.value)));
+  return { input, update };
+}
+
+/** Two number fields for a + bi, for exact values. */
+function complexControl(frame, { label, get, set, step = 0.1, limit }) {
+  const group = element("fieldset", { class: "qb-complex" }, frame.controls);
+  element("legend", {}, group, label);
+  const fields = ["real part", "imaginary part"].map((part, n) => {
+    const wrapper = element("label", {}, group);
+    element("span", {}, wrapper, part);
+    const input = element("input", { type: "number", step, min: -limit, max: limit, inputmode: "decimal",
+                                     "aria-describedby": frame.stateId }, wrapper);
+    input.addEventListener("change", () => {
+      const value = Number(input.value);
+      if (input.value === "" || !Number.isFinite(value)) { // bad input: the point stays, and the field says where
+        input.value = Number(get()[n].toFixed(3));
+        return;
+      }
+      const z = [...get()];
+      z[n] = Math.max(-limit, Math.min(limit, value));
+      set(z);
+    });
+    return input;
+  });
+  const update = () => fields.forEach((input, n) => {
+    if (document.activeElement !== input) input.value = Number(get()[n].toFixed(3));
+  });
+  return { update };
+}
+
+/**
+ * Play: moves a value by elapsed time (not by frame count), so its speed is the same on a slow
+ * machine; its name follows its state; it is not offered when the reader asks for reduced motion.
+ */
+function playControl(frame, { what, advance }) {
+  const button = element("button", { type: "button", class: "qb-play", "aria-describedby": frame.stateId }, frame.controls);
+  const reduced = window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)");
+  let last = null;
+  const name = () => {
+    button.textContent = frame.playing ? "Pause" : "Play";
+    button.setAttribute("aria-label", frame.playing ? `Pause: stop moving ${what}` : `Play: move ${what} through its range`);
+  };
+  const step = (now) => {
+    if (!frame.playing) return;
+    if (last !== null) advance((now - last) / 1000);
+    last = now;
+    requestAnimationFrame(step);
+  };
+  const stop = () => { frame.playing = false; last = null; name(); };
+  button.addEventListener("click", () => {
+    if (frame.playing) { stop(); advance(0); return; }
+    frame.playing = true; name();
+    requestAnimationFrame(step);
+  });
+  const offer = () => {
+    button.hidden = Boolean(reduced && reduced.matches);
+    if (button.hidden && frame.playing) stop();
+  };
+  if (reduced) reduced.addEventListener("change", offer);
+  offer(); name();
+  return { button, stop };
+}
+
+// ---------------------------------------------------------------- the plane
+/**
+ * An SVG of the complex plane, x and y in [−limit, limit]; the drawing is hidden from screen readers.
+ * The picture is always 6 units across (view.at maps a point of the plane to it), so that text,
+ * strokes and the handles' 44 px targets keep their size whatever the limit.
+ */
+function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
+  const k = 3 / limit;
+  const at = ([a, b]) => [k * a, -k * b];
+  // The drawing is hidden from screen readers, all but its handles, whose names and values are read
+  // out (the state itself is the text that every control points to).
+  const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane", role: "group",
+                                   "aria-label": "Drag handles of the figure" }, frame.drawing);
+  const grid = element("svg:g", { class: "qb-grid", "aria-hidden": "true" }, svg);
+  for (let t = -Math.floor(limit / ticks) * ticks; t <= limit; t += ticks) {
+    if (Math.abs(t) < 1e-9) continue;
+    element("svg:line", { x1: k * t, y1: -3, x2: k * t, y2: 3 }, grid);
+    element("svg:line", { x1: -3, y1: k * t, x2: 3, y2: k * t }, grid);
+  }
+  const axes = element("svg:g", { class: "qb-axes", "aria-hidden": "true" }, svg);
+  element("svg:line", { x1: -3, y1: 0, x2: 3, y2: 0 }, axes);
+  element("svg:line", { x1: 0, y1: -3, x2: 0, y2: 3 }, axes);
+  element("svg:text", { x: 2.9, y: -0.12, "text-anchor": "end" }, axes, "real");
+  element("svg:text", { x: 0.12, y: -2.7 }, axes, "imaginary");
+  if (tickLabels) {
+    element("svg:text", { x: k * ticks - 0.05, y: 0.3, "text-anchor": "end" }, axes, String(ticks));
+    element("svg:text", { x: -0.08, y: -k * ticks - 0.06, "text-anchor": "end" }, axes, `${ticks}i`);
+  }
+  const layers = { drawn: element("svg:g", { "aria-hidden": "true" }, svg), handles: element("svg:g", {}, svg) };
+  const defs = element("svg:defs", { "aria-hidden": "true" }, svg);
+  const markerId = uniqueId("qb-head");
+  const marker = element("svg:marker", { id: markerId, viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 5,
+                                         markerHeight: 5, orient: "auto-start-reverse" }, defs);
+  element("svg:path", { d: "M0,0 L10,5 L0,10 z", fill: "context-stroke" }, marker);
+  const clamp = (v) => Math.max(-limit, Math.min(limit, v));
+  /** The point of the plane under a pointer event, kept inside the picture. */
+  const pointAt = (event) => {
+    const p = new DOMPoint(event.clientX, event.clientY).matrixTransform(svg.getScreenCTM().inverse());
+    return [clamp(p.x / k), clamp(-p.y / k)];
+  };
+  return { svg, limit, layers, markerId, pointAt, at, clamp, inside: ([a, b]) => Math.abs(a) <= limit && Math.abs(b) <= limit };
+}
+
+/** An arrow from a to b (points of the plane) with a label near its tip; update(a, b) moves it. */
+function arrow(view, { tone, label, dashed = false }) {
+  const group = element("svg:g", { class: `qb-tone-${tone}` }, view.layers.drawn);
+  const line = element("svg:line", { "marker-end": `url(#${view.markerId})`, class: dashed ? "qb-dashed" : "" }, group);
+  const text = element("svg:text", { class: "qb-label" }, group, label);
+  return {
+    group,
+    /** Draws it, or hides it where b is outside the picture; returns whether it is shown. */
+    update(from, to) {
+      const visible = view.inside(to);
+      group.style.display = visible ? "" : "none";
+      const [x1, y1] = view.at(from), [x2, y2] = view.at(to);
+      line.setAttribute("x1", x1); line.setAttribute("y1", y1);
+      line.setAttribute("x2", x2); line.setAttribute("y2", y2);
+      const length = Math.hypot(x2 - x1, y2 - y1) || 1;
+      placeLabel(text, x2 + (0.4 * (x2 - x1)) / length, y2 + (0.4 * (y2 - y1)) / length, x2 - x1);
+      return visible;
+    },
+  };
+}
+
+/** Puts a label at (x, y) of the picture, kept inside it: anchored on the side away from its arrow. */
+function placeLabel(text, x, y, direction) {
+  const anchor = x > 1.6 ? "end" : x < -1.6 ? "start" : direction < -0.05 ? "end" : "start";
+  text.setAttribute("x", Math.max(-2.9, Math.min(2.9, x)));
+  text.setAttribute("y", Math.max(-2.75, Math.min(2.9, y + 0.08)));
+  text.setAttribute("text-anchor", anchor);
+}
+
+/** A dot with a label, for a point that is drawn but not grabbed. */
+function pointMark(view, { tone, label }) {
+  const group = element("svg:g", { class: `qb-tone-${tone}` }, view.layers.drawn);
+  const circle = element("svg:circle", { r: 0.08 }, group);
+  const text = element("svg:text", { class: "qb-label" }, group, label);
+  return {
+    update(point) {
+      group.style.display = view.inside(point) ? "" : "none";
+      const [x, y] = view.at(point);
+      circle.setAttribute("cx", x); circle.setAttribute("cy", y);
+      text.setAttribute("x", x + 0.14); text.setAttribute("y", y - 0.14);
+    },
+  };
+}
+
+/** A circle of the plane (centre, radius), e.g. the unit circle. */
+function planeCircle(view, { tone, centre = [0, 0], radius = 1, dashed = false }) {
+  const [x, y] = view.at(centre);
+  return element("svg:circle", { cx: x, cy: y, r: (radius * 3) / view.limit,
+                                 class: `qb-curve qb-tone-${tone}${dashed ? " qb-dashed" : ""}` }, view.layers.drawn);
+}
+
+/** An arc of the circle of `radius` about 0, counter-clockwise from angle `from` to `to` (radians). */
+function planeArc(view, { tone, dashed = false }) {
+  const path = element("svg:path", { class: `qb-curve qb-tone-${tone}${dashed ? " qb-dashed" : ""}` }, view.layers.drawn);
+  return {
+    update(radius, from, to) {
+      const sweep = (((to - from) % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+      const [x1, y1] = view.at([radius * Math.cos(from), radius * Math.sin(from)]);
+      const [x2, y2] = view.at([radius * Math.cos(from + sweep), radius * Math.sin(from + sweep)]);
+      const r = (radius * 3) / view.limit;
+      path.setAttribute("d", sweep < 1e-9 || r === 0 ? "" : `M${x1},${y1} A${r},${r} 0 ${sweep > Math.PI ? 1 : 0} 0 ${x2},${y2}`);
+    },
+  };
+}
+
+/**
+ * A handle the reader grabs: with a pointer (mouse, pen or finger: only the handle takes the
+ * touch, so the page still scrolls elsewhere), or with the keyboard (Tab to it; the arrow keys
+ * move it by `step`, with Shift by `bigStep`). Its target is at least 44 px across on a phone.
+ * `moveTo(point)` receives the wanted point of the plane and applies the figure's own rule;
+ * `keys(direction, size)`, when given, replaces the arrow keys' plain move.
+ */
+function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, keys = null }) {
+  const group = element("svg:g", { class: `qb-handle qb-tone-${tone}`, tabindex: "0", role: "button",
+                                   "aria-roledescription": "draggable point", "aria-label": name,
+                                   "aria-describedby": frame.stateId }, view.layers.handles);
+  const target = element("svg:circle", { r: 0.42, class: "qb-target", "aria-hidden": "true" }, group);
+  const ring = element("svg:circle", { r: 0.16, class: "qb-ring", "aria-hidden": "true" }, group);
+  let dragging = null;
+  group.addEventListener("pointerdown", (event) => {
+    dragging = event.pointerId;
+    group.setPointerCapture(event.pointerId);
+    group.focus({ preventScroll: true });
+    event.preventDefault();
+  });
+  group.addEventListener("pointermove", (event) => {
+    if (event.pointerId === dragging) moveTo(view.pointAt(event));
+  });
+  const release = (event) => { if (event.pointerId === dragging) dragging = null; };
+  group.addEventListener("pointerup", release);
+  group.addEventListener("pointercancel", release);
+  group.addEventListener("keydown", (event) => {
+    const direction = { ArrowRight: [1, 0], ArrowLeft: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[event.key];
+    if (!direction) return;
+    event.preventDefault();
+    const size = event.shiftKey ? bigStep : step;
+    if (keys) { keys(direction, size); return; }
+    const [a, b] = group.point;
+    moveTo([view.clamp(a + direction[0] * size), view.clamp(b + direction[1] * size)]);
+  });
+  return {
+    group,
+    update(point, valueText) {
+      group.point = point;
+      const [x, y] = view.at(point);
+      for (const c of [target, ring]) { c.setAttribute("cx", x); c.setAttribute("cy", y); }
+      group.setAttribute("aria-label", `${name}: ${valueText}`);
+    },
+  };
+}
+
+/** Rounds a dragged coordinate to the grid of the keyboard's step, so that values read cleanly. */
+const snap = (value, step = 0.05) => Math.round(value / step) * step;
+
+// ---------------------------------------------------------------- the style, once per document
+const STYLE = `
+.qb-explorable { margin: 1rem 0; --qb-ink: #1f2328; --qb-grid: #d0d7de; --qb-blue: #0b5fa5; --qb-orange: #a84a00;
+  --qb-green: #00745a; --qb-purple: #8f3b75; --qb-grey: #57606a; }
+html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-explorable {
+  --qb-ink: #e6edf3; --qb-grid: #3d444d; --qb-blue: #6cb8f0; --qb-orange: #f0a44c; --qb-green: #3fcfa4;
+  --qb-purple: #e59ad0; --qb-grey: #a0a8b2; color-scheme: dark; }
+.qb-explorable { color: var(--qb-ink); }
+.qb-explorable-host { container-type: inline-size; }
+.qb-drawing { max-width: 30rem; margin: 0 auto; }
+/* Wide enough (a desktop's column, a notebook's output): the drawing on the left, the rest beside it. */
+@container (min-width: 620px) {
+  .qb-explorable { display: grid; grid-template-columns: minmax(0, 26rem) minmax(14rem, 1fr); column-gap: 1.5rem;
+    align-items: start; }
+  .qb-explorable > .qb-drawing { grid-row: 1 / span 5; margin: 0; width: 100%; }
+  .qb-explorable > figcaption { grid-column: 1 / -1; }
+  .qb-controls { margin-top: 0; }
+}
+.qb-plane { width: 100%; height: auto; display: block; font-size: 0.24px; touch-action: auto; }
+.qb-plane text { fill: var(--qb-ink); font-size: 0.24px; font-family: inherit; }
+.qb-grid line { stroke: var(--qb-grid); stroke-width: 0.012; }
+.qb-axes line { stroke: var(--qb-grey); stroke-width: 0.02; }
+.qb-plane line { stroke-linecap: round; }
+.qb-plane g > line { stroke-width: 0.05; }
+.qb-plane .qb-dashed { stroke-dasharray: 0.1 0.08; stroke-width: 0.03; }
+.qb-plane .qb-curve { fill: none; stroke-width: 0.03; }
+.qb-tone-blue { color: var(--qb-blue); } .qb-tone-orange { color: var(--qb-orange); }
+.qb-tone-green { color: var(--qb-green); } .qb-tone-purple { color: var(--qb-purple); }
+.qb-tone-grey { color: var(--qb-grey); }
+.qb-plane [class^="qb-tone"] line, .qb-plane [class^="qb-tone"] path, .qb-plane [class*=" qb-tone"] line { stroke: currentColor; }
+.qb-plane [class*="qb-tone"] circle { fill: currentColor; }
+.qb-plane path.qb-curve, .qb-plane circle.qb-curve { fill: none; stroke: currentColor; }
+.qb-plane [class*="qb-tone"] text.qb-label { fill: currentColor; font-weight: 600; }
+.qb-handle { cursor: grab; touch-action: none; outline: none; }
+.qb-handle .qb-target { fill: transparent !important; }
+.qb-handle .qb-ring { stroke: var(--qb-ink); stroke-width: 0.03; }
+.qb-handle:focus-visible .qb-target, .qb-handle:hover .qb-target { fill: currentColor !important; fill-opacity: 0.18; }
+.qb-handle:focus-visible .qb-ring { stroke-width: 0.06; }
+.qb-controls { display: flex; flex-wrap: wrap; gap: 0.5rem 1.25rem; align-items: end; margin: 0.5rem 0; }
+.qb-controls input[type="range"] { width: 14rem; max-width: 100%; min-height: 44px; }
+.qb-controls button, .qb-complex input { min-height: 44px; min-width: 44px; font: inherit; }
+.qb-complex { border: 1px solid var(--qb-grid); border-radius: 0.3rem; padding: 0.2rem 0.6rem 0.5rem; margin: 0; }
+.qb-complex legend { font-size: 1em; padding: 0 0.25rem; margin: 0; float: none; width: auto; }
+.qb-complex label { display: inline-flex; flex-direction: column; margin-right: 0.5rem; font-size: 0.9em; }
+.qb-complex input { width: 6rem; }
+.qb-range { display: flex; flex-direction: column; }
+.qb-choice { display: flex; flex-wrap: wrap; gap: 0.25rem; }
+.qb-controls button { border: 1px solid var(--qb-grey); border-radius: 0.3rem; background: transparent; color: inherit;
+  padding: 0 0.75rem; cursor: pointer; }
+.qb-controls button[aria-pressed="true"] { border: 2px solid var(--qb-green); font-weight: 700; }
+.qb-state { font-variant-numeric: tabular-nums; }
+.qb-state .qb-line, .qb-notes .qb-note { display: block; }
+.qb-notes { font-style: italic; min-height: 1.5em; margin: 0.25rem 0; }
+.qb-live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
+.qb-explorable figcaption { font-size: 0.95em; color: var(--qb-grey); margin-top: 0.5rem; }
+@media print { .qb-controls, .qb-live { display: none; } .qb-explorable { break-inside: avoid; } }
+`;
+
+function addStyle() {
+  if (document.getElementById("qb-explorable-style")) return;
+  element("style", { id: "qb-explorable-style" }, document.head, STYLE);
+}

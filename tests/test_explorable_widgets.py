@@ -1,0 +1,127 @@
+"""The explorables' Python side (quatbook.explorables), without a browser.
+
+* each explorable's module parses in Node as an ES module (a name of the runtime or of a figure that
+  clashes with a compiled formula, such as ``dot``, is a SyntaxError there);
+* a cell that shows one offers the widget (for JupyterLab, Notebook 7, VS Code, Colab) and the
+  page's figure as text/html (for the HTML book), started on the widget's state;
+* the state is the widget's traits, which a notebook can read and set, and a bad value is refused
+  with a message that names it, keeping the old value;
+* the readout computed by the Python core, at the edges: no NaN, no −0.000.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+
+import pytest
+import traitlets
+
+from quatbook.explorables import ComplexOperations, PowersOfI, RotorExplorable
+from quatbook.explorables.base import Explorable
+from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
+
+NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
+ALL = [ComplexOperations, PowersOfI, RotorExplorable]
+
+
+@pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
+def test_each_module_parses_as_an_es_module(cls, tmp_path):
+    path = tmp_path / f"{cls.figure}.mjs"
+    path.write_text(cls._esm, encoding="utf-8")
+    result = subprocess.run([NODE, "--check", str(path)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert "export default { render }" in cls._esm and f"const LIMIT = {json.dumps(cls.limit)};" in cls._esm
+
+
+def test_the_formulas_module_exports_every_formula(tmp_path):
+    path = tmp_path / "formulas.mjs"
+    path.write_text(formulas_module(), encoding="utf-8")
+    listed = subprocess.run([NODE, "--input-type=module", "-e",
+                             f"import * as m from {json.dumps(path.as_uri())}; console.log(JSON.stringify(Object.keys(m)))"],
+                            capture_output=True, text=True, check=True)
+    assert set(json.loads(listed.stdout)) == {"f", *FORMULA_NAMES}
+
+
+@pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
+def test_a_cell_offers_the_widget_and_the_pages_figure(cls):
+    widget = cls()
+    data, metadata = widget._repr_mimebundle_()
+    assert data["application/vnd.jupyter.widget-view+json"]["model_id"] == widget.model_id
+    page = data["text/html"]
+    assert page.count("<script") == 1 and "render({ model: pageModel(" in page
+    start = json.loads(re.search(r"pageModel\((\{.*?\})\)", page).group(1))
+    assert start == widget.state and start  # the page starts where the widget is
+
+
+def test_the_page_cannot_be_closed_early_by_the_state_or_the_module():
+    widget = ComplexOperations()
+    page = widget.page_html()
+    assert page.count("</script>") == 1  # the module's own text cannot end the script
+
+
+def test_the_state_is_the_figures_traits_and_nothing_of_the_widgets_machinery():
+    assert ComplexOperations().state == {"z1": [3.0, 1.0], "z2": [1.0, 2.0], "operation": "sum"}
+    assert RotorExplorable(theta=90).state == {"theta": 90.0, "p": [2.0, 1.0]}
+    assert PowersOfI(n=-3).state == {"n": -3, "z": [2.0, 1.0]}
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"z1": [float("nan"), 1]}, "z1 must be finite"),
+    ({"z1": [1, 2, 3]}, "z1 must be two numbers"),
+    ({"z1": None}, "z1"),
+    ({"z2": [6, 0]}, "outside the picture"),
+    ({"operation": "power"}, "operation"),
+])
+def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
+    widget = ComplexOperations()
+    before = widget.state
+    with pytest.raises((ValueError, traitlets.TraitError), match=message):
+        (name, value), = change.items()
+        setattr(widget, name, value)
+    assert widget.state == before
+
+
+@pytest.mark.parametrize("cls, state, message", [
+    (PowersOfI, {"n": 9}, "from −8 to 8"), (PowersOfI, {"n": 1.5}, "int"),
+    (RotorExplorable, {"theta": float("inf")}, "finite angle"), (RotorExplorable, {"theta": None}, "float"),
+    (RotorExplorable, {"p": [3.5, 0]}, "outside the picture"),
+])
+def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
+    with pytest.raises((ValueError, traitlets.TraitError), match=message):
+        cls(**state)
+
+
+@pytest.mark.parametrize("widget", [
+    RotorExplorable(theta=0), RotorExplorable(theta=360), RotorExplorable(theta=180, p=[0, 0]),
+    ComplexOperations(operation="quotient", z2=[0, 0]), ComplexOperations(operation="product", z1=[0, 0]),
+    PowersOfI(n=-8, z=[0, 0]), PowersOfI(n=7),
+], ids=repr)
+def test_the_readout_at_the_edges_has_numbers_and_no_negative_zero(widget):
+    text = " ".join(widget.describe())
+    assert "nan" not in text.lower() and "−0.000" not in text and "-0.000" not in text, text
+
+
+def test_the_readout_is_the_cores():
+    assert RotorExplorable(theta=90).describe()[-1] == "p q = −1.000 + 2.000i"  # eq. 17: (2 + i) i = −1 + 2i
+    assert ComplexOperations(operation="product").describe()[-1] == "z₁z₂ = 1.000 + 7.000i"  # (3 + i)(1 + 2i)
+    assert ComplexOperations(operation="quotient", z2=[0, 0]).describe()[-1] == "z₁/z₂: none, since z₂ = 0"
+    assert PowersOfI(n=-1).describe()[0] == "i⁻¹ = 0 − 1i"
+
+
+def test_the_signature_names_the_state():
+    import inspect
+    assert str(inspect.signature(RotorExplorable)) == "(*, theta=30.0, p=[2.0, 1.0])"
+
+
+def test_a_new_explorable_needs_its_readout():
+    class Bare(Explorable):
+        pass
+    with pytest.raises(NotImplementedError, match="Bare must say"):
+        Bare().describe()
+
+
+def test_a_constant_is_written_once_into_the_module():
+    assert "const LIMIT = 7;" in explorable_module("rotor", {"LIMIT": 7})

@@ -1,0 +1,303 @@
+"""The explorables (quatbook.explorables), used as readers use them: with a mouse, a finger and the keyboard.
+
+Each figure runs on a page of its own, as the HTML book runs it (the widget's ``text/html``: the
+module on a model in the page, no kernel). A test grabs a handle with Playwright's mouse, with touch
+events (Chrome's DevTools protocol, as a phone sends them) or with the keyboard, then reads the
+state the figure reached and checks that every number of its readout equals the Python core's at
+that state (:meth:`Explorable.describe`), to the readout's last digit. Others check what every reader
+needs: a caption, the drawing hidden from screen readers with its state as text, targets of 44 px,
+figure text of at least 12 px on a phone, Play's name, no motion when reduced motion is asked for,
+a live region that is quiet while playing, and no serious axe violation in light or dark.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+from browser_support import axe_violations, in_chromium
+
+from quatbook.explorables import ComplexOperations, PowersOfI, RotorExplorable
+
+pytestmark = pytest.mark.book
+
+EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable}
+#: The handles of each figure, by the name the page gives them (the start of their aria-label).
+HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"]}
+PHONE = {"width": 390, "height": 844}
+DESKTOP = {"width": 1280, "height": 900}
+NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
+
+
+def _page_html(widgets, theme="light") -> str:
+    background, ink = ("#121212", "#e6edf3") if theme == "dark" else ("#ffffff", "#1f2328")
+    body = "".join(w.page_html() for w in widgets)
+    return (f'<!doctype html><html lang="en" data-theme="{theme}"><head><meta charset="utf-8">'
+            f'<meta name="viewport" content="width=device-width, initial-scale=1"><title>Explorables</title>'
+            f'<style>body {{ background: {background}; color: {ink}; font-family: sans-serif; margin: 1rem; }}</style>'
+            f'</head><body><main><h1>Explorables</h1>{body}<p style="height: 1500px">End.</p></main></body></html>')
+
+
+@pytest.fixture
+def explorable_page(tmp_path):
+    """``open(browser, name, viewport, theme, **context)``: a page with one explorable, loaded, with no page errors."""
+    def open_page(browser, name, viewport=DESKTOP, theme="light", **context):
+        path = tmp_path / f"{name}-{theme}.html"
+        path.write_text(_page_html([EXPLORABLES[name]()], theme), encoding="utf-8")
+        page = browser.new_page(viewport=viewport, **context)
+        page.errors = []
+        page.on("pageerror", lambda error: page.errors.append(str(error)))
+        page.on("console", lambda message: page.errors.append(message.text) if message.type == "error" else None)
+        page.goto(path.as_uri())
+        page.wait_for_selector(".qb-explorable figcaption")
+        return page
+    return open_page
+
+
+def _state(page) -> dict:
+    return json.loads(page.eval_on_selector(".qb-explorable-page", "el => el.dataset.state"))
+
+
+def _readout(page) -> list[str]:
+    return page.eval_on_selector_all(".qb-state .qb-line", "lines => lines.map(l => l.textContent)")
+
+
+def _assert_readout_is_the_cores(page, name):
+    """The page's readout, line by line, is the Python core's at the state the page reached."""
+    state = _state(page)
+    expected = EXPLORABLES[name](**state).describe()
+    shown = _readout(page)
+    assert len(shown) == len(expected), (shown, expected)
+    for got, want in zip(shown, expected):
+        assert NUMBER.sub("#", got) == NUMBER.sub("#", want), (got, want)
+        got_numbers = [float(n.replace("−", "-")) for n in NUMBER.findall(got)]
+        want_numbers = [float(n.replace("−", "-")) for n in NUMBER.findall(want)]
+        # equal to the last printed digit (JavaScript rounds a tie up, Python to even)
+        assert all(abs(g - w) <= 1.0001e-3 for g, w in zip(got_numbers, want_numbers)), (got, want)
+    assert "NaN" not in " ".join(shown) and "Infinity" not in " ".join(shown)
+    return state
+
+
+def _handle(page, label):
+    return page.locator(f'.qb-handle[aria-label^="{label}:"]')
+
+
+def _centre(locator):
+    box = locator.locator(".qb-ring").bounding_box()
+    return box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+
+
+@pytest.mark.parametrize("name", EXPLORABLES)
+def test_each_handle_follows_the_mouse(explorable_page, name):
+    def work(browser):
+        page = explorable_page(browser, name)
+        for label in HANDLES[name]:
+            before = _state(page)
+            handle = _handle(page, label)
+            handle.scroll_into_view_if_needed()
+            x, y = _centre(handle)
+            page.mouse.move(x, y)
+            page.mouse.down()
+            page.mouse.move(x - 37, y + 23, steps=5)
+            page.mouse.up()
+            assert _state(page) != before, f"{name}: dragging {label} changed nothing"
+            _assert_readout_is_the_cores(page, name)
+        assert page.errors == []
+    in_chromium(work)
+
+
+def _touch_drag(page, x, y, dx, dy):
+    """A finger put down at (x, y), moved by (dx, dy) in five steps and lifted, as a phone sends it."""
+    cdp = page.context.new_cdp_session(page)
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchStart", "touchPoints": [{"x": x, "y": y}]})
+    for step in range(1, 6):
+        cdp.send("Input.dispatchTouchEvent",
+                 {"type": "touchMove", "touchPoints": [{"x": x + dx * step / 5, "y": y + dy * step / 5}]})
+    cdp.send("Input.dispatchTouchEvent", {"type": "touchEnd", "touchPoints": []})
+
+
+@pytest.mark.parametrize("name", EXPLORABLES)
+def test_each_handle_follows_a_finger_on_a_phone(explorable_page, name):
+    def work(browser):
+        page = explorable_page(browser, name, viewport=PHONE, has_touch=True, is_mobile=True)
+        for label in HANDLES[name]:
+            before = _state(page)
+            handle = _handle(page, label)
+            handle.scroll_into_view_if_needed()
+            x, y = _centre(handle)
+            _touch_drag(page, x, y, 30, -20)
+            assert _state(page) != before, f"{name}: a finger dragging {label} changed nothing"
+            _assert_readout_is_the_cores(page, name)
+        # only the handles take the touch: elsewhere on the drawing a finger scrolls the page
+        actions = page.eval_on_selector_all(".qb-plane, .qb-handle", "els => els.map(e => getComputedStyle(e).touchAction)")
+        assert actions[0] == "auto" and set(actions[1:]) == {"none"}, actions
+        assert page.errors == []
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("name", EXPLORABLES)
+def test_each_handle_moves_with_the_keyboard(explorable_page, name):
+    def work(browser):
+        page = explorable_page(browser, name)
+        for label in HANDLES[name]:
+            for _ in range(40):  # Tab until the handle has the focus, as a keyboard user would
+                page.keyboard.press("Tab")
+                if page.evaluate("document.activeElement.getAttribute('aria-label') || ''").startswith(label + ":"):
+                    break
+            else:
+                pytest.fail(f"{name}: Tab never reached {label}")
+            before = _state(page)
+            page.keyboard.press("ArrowRight")
+            page.keyboard.press("ArrowRight")
+            page.keyboard.press("Shift+ArrowUp")
+            after = _state(page)
+            assert after != before, f"{name}: the arrow keys did not move {label}"
+            _assert_readout_is_the_cores(page, name)
+            page.keyboard.press("Shift+Tab")
+            page.evaluate("document.activeElement.blur()")
+        assert page.errors == []
+    in_chromium(work)
+
+
+def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorable_page):
+    def work(browser):
+        page = explorable_page(browser, "rotor")
+        _handle(page, "the rotor q").focus()
+        page.keyboard.press("ArrowRight")
+        assert _state(page)["theta"] == 31
+        page.keyboard.press("Shift+ArrowRight")
+        assert _state(page)["theta"] == 46
+        _assert_readout_is_the_cores(page, "rotor")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("name, state", [
+    ("rotor", {"theta": 0.0}), ("rotor", {"theta": 360.0}), ("rotor", {"theta": 90.0, "p": [0.0, 0.0]}),
+    ("complex_operations", {"operation": "quotient", "z2": [0.0, 0.0]}),
+    ("complex_operations", {"operation": "product", "z1": [0.0, 0.0], "z2": [0.0, 0.0]}),
+    ("complex_operations", {"operation": "product", "z1": [5.0, 5.0], "z2": [5.0, 5.0]}),
+    ("powers_of_i", {"n": -8, "z": [0.0, 0.0]}), ("powers_of_i", {"n": 8, "z": [-3.0, 3.0]}),
+])
+def test_the_extremes_read_out_numbers_not_nan(tmp_path, name, state):
+    def work(browser):
+        path = tmp_path / "extreme.html"
+        path.write_text(_page_html([EXPLORABLES[name](**state)]), encoding="utf-8")
+        page = browser.new_page()
+        errors = []
+        page.on("pageerror", lambda error: errors.append(str(error)))
+        page.goto(path.as_uri())
+        page.wait_for_selector(".qb-explorable figcaption")
+        _assert_readout_is_the_cores(page, name)
+        text = page.inner_text(".qb-explorable")
+        assert "NaN" not in text and "undefined" not in text and errors == []
+    in_chromium(work)
+
+
+def test_a_typed_value_moves_the_point_and_bad_input_loses_nothing(explorable_page):
+    def work(browser):
+        page = explorable_page(browser, "complex_operations")
+        real = page.locator(".qb-complex").first.locator("input").first
+        real.fill("-2.5")
+        real.press("Enter")
+        assert _state(page)["z1"] == [-2.5, 1]
+        real.fill("")
+        real.press("Enter")
+        assert _state(page)["z1"] == [-2.5, 1] and real.input_value() == "-2.5"
+        real.fill("99")
+        real.press("Enter")
+        assert _state(page)["z1"] == [5, 1]  # kept inside the picture
+        _assert_readout_is_the_cores(page, "complex_operations")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("name", EXPLORABLES)
+def test_each_figure_is_described_for_every_reader(explorable_page, name):
+    """A caption; the drawing hidden from screen readers; every control pointing to the state as text;
+    targets of at least 44 px and figure text of at least 12 px on a phone."""
+    def work(browser):
+        page = explorable_page(browser, name, viewport=PHONE)
+        facts = page.evaluate("""() => {
+          const figure = document.querySelector('figure.qb-explorable');
+          const state = figure.querySelector('.qb-state');
+          const controls = [...figure.querySelectorAll('input, button, [tabindex="0"]')].filter(c => !c.hidden);
+          return {
+            caption: figure.querySelector('figcaption').textContent.trim(),
+            // every part of the drawing but its handles is hidden from screen readers
+            hidden: [...figure.querySelector('svg').children].every(part => part.getAttribute('aria-hidden') === 'true'
+                                                                           || part.querySelector('.qb-handle')),
+            handlesOnly: [...figure.querySelectorAll('svg .qb-handle')].every(h => [...h.children].every(
+                                                                           c => c.getAttribute('aria-hidden') === 'true')),
+            focusableInHidden: figure.querySelectorAll('[aria-hidden="true"] [tabindex], [aria-hidden="true"] input').length,
+            described: controls.every(c => c.getAttribute('aria-describedby') === state.id || c.closest('[role=group]')),
+            targets: [...figure.querySelectorAll('.qb-target')].map(t => t.getBoundingClientRect().width),
+            controls: controls.filter(c => c.localName !== 'g').map(c => c.getBoundingClientRect().height),
+            text: [...figure.querySelectorAll('svg text')].filter(t => t.textContent && getComputedStyle(t).display !== 'none')
+                    .map(t => t.getBoundingClientRect().height),
+            live: figure.querySelector('[aria-live]').getAttribute('aria-live'),
+          };
+        }""")
+        assert len(facts["caption"]) > 40 and facts["hidden"] and facts["handlesOnly"], facts
+        assert facts["focusableInHidden"] == 0, facts
+        assert facts["described"] and facts["live"] == "polite", facts
+        assert min(facts["targets"]) >= 44, facts["targets"]
+        assert min(facts["controls"]) >= 24, facts["controls"]
+        # a text box's height is about 1.2 times its font size: 12 px type is a box of 14 px or more
+        assert min(facts["text"]) >= 14, facts["text"]
+    in_chromium(work)
+
+
+def test_play_names_its_state_is_quiet_while_playing_and_keeps_time(explorable_page):
+    def work(browser):
+        page = explorable_page(browser, "rotor")
+        play = page.locator(".qb-play")
+        assert play.get_attribute("aria-label").startswith("Play")
+        page.wait_for_timeout(700)
+        spoken = page.inner_text(".qb-live")
+        start = _state(page)["theta"]
+        play.click()
+        assert play.get_attribute("aria-label").startswith("Pause") and play.inner_text() == "Pause"
+        page.wait_for_timeout(1500)
+        assert page.inner_text(".qb-live") == spoken, "the live region spoke while playing"
+        play.click()
+        turned = (_state(page)["theta"] - start) % 360
+        assert 60 <= turned <= 130, f"θ moved {turned}° in 1.5 s at 60°/s"  # by elapsed time, not frames
+        assert play.get_attribute("aria-label").startswith("Play")
+        page.wait_for_timeout(700)
+        assert page.inner_text(".qb-live") != spoken and "θ" in page.inner_text(".qb-live") or "degrees" in page.inner_text(".qb-live")
+        _assert_readout_is_the_cores(page, "rotor")
+    in_chromium(work)
+
+
+def test_reduced_motion_offers_no_play_and_nothing_moves(explorable_page):
+    def work(browser):
+        page = explorable_page(browser, "rotor", reduced_motion="reduce")
+        assert not page.locator(".qb-play").is_visible()
+        start = _state(page)
+        page.wait_for_timeout(1000)
+        assert _state(page) == start
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+@pytest.mark.parametrize("viewport", [DESKTOP, PHONE], ids=["1280", "390"])
+def test_no_serious_accessibility_violations(tmp_path, theme, viewport):
+    def work(browser):
+        path = tmp_path / f"all-{theme}.html"
+        path.write_text(_page_html([cls() for cls in EXPLORABLES.values()], theme), encoding="utf-8")
+        page = browser.new_page(viewport=viewport, color_scheme=theme)
+        page.goto(path.as_uri())
+        page.wait_for_selector(".qb-explorable figcaption")
+        assert axe_violations(page) == []
+    in_chromium(work)
+
+
+def test_the_figure_follows_the_books_mode_when_the_reader_switches_it(explorable_page):
+    def work(browser):
+        page = explorable_page(browser, "rotor")
+        ink = "() => getComputedStyle(document.querySelector('.qb-tone-green line')).stroke"
+        light = page.evaluate(ink)
+        page.evaluate("document.documentElement.dataset.theme = 'dark'")
+        dark = page.evaluate(ink)
+        assert light != dark and dark == "rgb(63, 207, 164)", (light, dark)
+    in_chromium(work)
