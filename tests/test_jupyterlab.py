@@ -36,6 +36,7 @@ pytestmark = [pytest.mark.book, pytest.mark.xdist_group("jupyterlab")]
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"
 SAVED = "saved-sliders.ipynb"
+EXPLORABLE = "explorable.ipynb"
 
 
 def _free_port() -> int:
@@ -79,6 +80,7 @@ def jupyterlab(tmp_path_factory):
     for name in ("_toc.yml", "_config.yml"):
         shutil.copy2(REPO / name, home / name)
     _save_a_run_notebook(home / "book" / SAVED)
+    _write_an_explorable_notebook(home / "book" / EXPLORABLE)
     env = {**os.environ, "JUPYTER_CONFIG_DIR": str(home / "config"), "JUPYTERLAB_WORKSPACES_DIR": str(home / "ws")}
     settings = home / "config" / "lab" / "user-settings" / "@jupyterlab"
     for extension, name, values in [
@@ -112,6 +114,69 @@ def jupyterlab(tmp_path_factory):
         except subprocess.TimeoutExpired:
             server.kill()
         log.close()
+
+
+def _write_an_explorable_notebook(path: Path) -> None:
+    """A notebook that shows an explorable, then reads its state back in the kernel."""
+    cells = [nbformat.v4.new_code_cell("from quatbook.explorables import RotorExplorable\nw = RotorExplorable()\nw"),
+             nbformat.v4.new_code_cell('print(f"theta from the page: {w.theta}")'),
+             nbformat.v4.new_code_cell("w.theta = 90.0")]
+    notebook = nbformat.v4.new_notebook(cells=cells)
+    notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
+    nbformat.write(notebook, path)
+
+
+def _run_the_explorable_in(page, output) -> None:
+    """Run the explorable's cell, turn the rotor with the keyboard, and read θ back in the kernel; then
+    set θ from the kernel and see the page follow."""
+    page.wait_for_function(
+        "() => document.querySelector('.jp-Notebook-ExecutionIndicator')?.getAttribute('data-status') === 'idle'",
+        timeout=60_000)
+    dialog = page.locator(".jp-Dialog")  # JupyterLab may ask which kernel: the one it offers
+    try:
+        dialog.wait_for(timeout=3000)
+        dialog.locator(".jp-Dialog-button.jp-mod-accept").first.click()
+    except playwright_api.TimeoutError:
+        pass
+    cells = page.locator(".jp-CodeCell")
+    cells.nth(0).click()
+    page.keyboard.press("Shift+Enter")  # run it; the focus moves to the next cell
+    rotor = page.locator('.qb-handle[aria-label^="the rotor q:"]')
+    rotor.wait_for(timeout=60_000)
+    assert "q = cos θ + i sin θ = 0.866 + 0.500i" in page.locator(".qb-state").inner_text()
+    rotor.focus()
+    page.keyboard.press("ArrowRight")
+    page.keyboard.press("ArrowRight")
+    assert "θ = 32.0°" in page.locator(".qb-state").inner_text()
+    slider = page.locator('.qb-explorable input[type="range"]')
+    slider.focus()
+    page.keyboard.press("ArrowLeft")  # a slider's own keys work too, in the notebook's page
+    assert "θ = 31.0°" in page.locator(".qb-state").inner_text()
+    cells.nth(1).click()
+    page.keyboard.press("Shift+Enter")
+    printed = output(cells.nth(1))
+    printed.wait_for(timeout=60_000)
+    assert "theta from the page: 31.0" in printed.inner_text(), printed.inner_text()
+    page.keyboard.press("Shift+Enter")  # the third cell: w.theta = 90 in the kernel
+    page.wait_for_function("() => document.querySelector('.qb-state')?.textContent.includes('θ = 90.0°')", timeout=30_000)
+    assert "p q = −1.000 + 2.000i" in page.locator(".qb-state").inner_text()
+
+
+def test_an_explorable_runs_in_jupyterlab_and_syncs_with_the_kernel(jupyterlab):
+    def work(page):
+        item = page.locator(".jp-DirListing-item", has_text=EXPLORABLE).first
+        item.wait_for(timeout=60_000)
+        item.dblclick()
+        _run_the_explorable_in(page, lambda cell: cell.locator(".jp-OutputArea-output").first)
+    _in_lab(jupyterlab, work, "jupyterlab-explorable-failure.png")
+
+
+def test_an_explorable_runs_in_notebook_7_and_syncs_with_the_kernel(jupyterlab):
+    notebook_7 = jupyterlab.replace("/lab?", f"/notebooks/{EXPLORABLE}?")
+    def work(page):
+        page.goto(notebook_7)
+        _run_the_explorable_in(page, lambda cell: cell.locator(".jp-OutputArea-output").first)
+    _in_lab(jupyterlab, work, "notebook7-explorable-failure.png")
 
 
 def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):

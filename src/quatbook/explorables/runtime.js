@@ -63,7 +63,9 @@ const radians = (deg) => (deg * Math.PI) / 180;
  */
 function figureFrame(el, { caption, label }) {
   el.classList.add("qb-explorable-host");
-  const figure = element("figure", { class: "qb-explorable", "aria-label": label }, el);
+  // data-lm-suppress-shortcuts: in JupyterLab and Notebook 7, the arrow keys move the figure's handles,
+  // not the notebook's cells
+  const figure = element("figure", { class: "qb-explorable", "aria-label": label, "data-lm-suppress-shortcuts": "true" }, el);
   const drawing = element("div", { class: "qb-drawing" }, figure);
   const controls = element("div", { class: "qb-controls" }, figure);
   const stateId = uniqueId("qb-state");
@@ -296,7 +298,7 @@ function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, ke
   const release = (event) => { if (event.pointerId === dragging) dragging = null; };
   group.addEventListener("pointerup", release);
   group.addEventListener("pointercancel", release);
-  group.addEventListener("keydown", (event) => {
+  MOVE_KEYS.set(group, (event) => {
     const direction = { ArrowRight: [1, 0], ArrowLeft: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[event.key];
     if (!direction) return;
     event.preventDefault();
@@ -305,6 +307,7 @@ function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, ke
     const [a, b] = group.point;
     moveTo([view.clamp(a + direction[0] * size), view.clamp(b + direction[1] * size)]);
   });
+  listenForMoveKeys();
   return {
     group,
     update(point, valueText) {
@@ -314,6 +317,25 @@ function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, ke
       group.setAttribute("aria-label", `${name}: ${valueText}`);
     },
   };
+}
+
+/**
+ * The keys that move a figure's handles and sliders. They are caught on the window, before anything
+ * else: JupyterLab and Notebook 7 listen on the document (capturing) for their own shortcuts, and
+ * would otherwise take the arrow keys from the figure. A handle's own rule runs here; a slider's
+ * keys keep their native meaning; other keys (Tab, Shift+Enter …) go on as usual.
+ */
+const MOVE_KEYS = new WeakMap();
+const ARROWS = new Set(["ArrowRight", "ArrowLeft", "ArrowUp", "ArrowDown", "PageUp", "PageDown", "Home", "End"]);
+function listenForMoveKeys() {
+  if (window.qbMoveKeys) return;
+  window.qbMoveKeys = true;
+  window.addEventListener("keydown", (event) => {
+    const target = event.target;
+    if (!ARROWS.has(event.key) || !(target instanceof Element) || !target.closest(".qb-explorable")) return;
+    event.stopPropagation();
+    if (MOVE_KEYS.has(target)) MOVE_KEYS.get(target)(event);
+  }, true);
 }
 
 /** Rounds a dragged coordinate to the grid of the keyboard's step, so that values read cleanly. */
