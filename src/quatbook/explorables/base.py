@@ -61,6 +61,9 @@ class Explorable(anywidget.AnyWidget):
         return {name: getattr(self, name) for name in self.trait_names(sync=lambda v: v)
                 if name not in own and not name.startswith("_")}
 
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({', '.join(f'{k}={v!r}' for k, v in self.state.items())})"
+
     def describe(self) -> list[str]:
         """The readout's lines at this state, computed by the Python core."""
         raise NotImplementedError(f"{type(self).__name__} must say what its figure reads out")
