@@ -113,19 +113,6 @@ def test_annotations_become_html_readouts_in_reading_order():
     assert "annotations" not in spec["layout"]
 
 
-def test_readout_text_traces_follow_the_buttons():
-    figure = rotation.axis_angle_figure(step_degrees=30)
-    spec = explorable_spec(_dict(figure))
-    assert len(spec["readouts"]) == len(rotation.PRESET_AXES)
-    assert all(r["trace"] is not None for r in spec["readouts"])
-    row = spec["buttons"][0]
-    assert row["labels"] == [f"axis: {name}" for name in rotation.PRESET_AXES]
-    for b in range(len(row["labels"])):
-        assert row["readoutVisible"][b] == [r == b for r in range(len(row["labels"]))]
-        assert len(row["visible"][b]) == len(spec["data"])  # the readout traces are not drawn
-    assert not any(t.get("meta") == "readout" for t in spec["data"])
-
-
 def test_gimbal_lock_readout_is_flagged():
     spec = explorable_spec(_dict(euler.gimbal_figure(step=10)))
     labels = spec["slider"]["labels"]
@@ -173,7 +160,7 @@ def test_each_figure_asks_for_the_smallest_plotly_bundle():
     assert explorable.bundle_for({"scatter3d", "mesh3d", "scatter"}) == "gl3d"
     assert explorable.bundle_for({"bar", "mesh3d"}) == "full"
     assert 'data-quatbook-bundle="basic"' in show(algebra.product_order_figure(step_degrees=30))._repr_html_()
-    assert 'data-quatbook-bundle="gl3d"' in show(rotation.axis_angle_figure(step_degrees=30))._repr_html_()
+    assert 'data-quatbook-bundle="gl3d"' in show(rotation.half_angle_figure(step_degrees=30))._repr_html_()
 
 
 def test_the_html_has_labelled_keyboard_controls_and_no_plotly_slider():

@@ -19,12 +19,12 @@ import subprocess
 import pytest
 import traitlets
 
-from quatbook.explorables import ComplexOperations, PowersOfI, RotorExplorable
+from quatbook.explorables import AxisAngleExplorable, ComplexOperations, PowersOfI, RotorExplorable
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
-ALL = [ComplexOperations, PowersOfI, RotorExplorable]
+ALL = [ComplexOperations, PowersOfI, RotorExplorable, AxisAngleExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -88,6 +88,9 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (PowersOfI, {"n": 9}, "from −8 to 8"), (PowersOfI, {"n": 1.5}, "int"),
     (RotorExplorable, {"theta": float("inf")}, "finite angle"), (RotorExplorable, {"theta": None}, "float"),
     (RotorExplorable, {"p": [3.5, 0]}, "outside the picture"),
+    (AxisAngleExplorable, {"axis": [0, 0, 0]}, "no direction"), (AxisAngleExplorable, {"axis": [1, 2]}, "three numbers"),
+    (AxisAngleExplorable, {"p": [0, float("nan"), 0]}, "finite"), (AxisAngleExplorable, {"p": [0, 0, 9]}, "outside the scene"),
+    (AxisAngleExplorable, {"angle": float("nan")}, "finite angle"),
 ])
 def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     with pytest.raises((ValueError, traitlets.TraitError), match=message):
@@ -98,6 +101,8 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     RotorExplorable(theta=0), RotorExplorable(theta=360), RotorExplorable(theta=180, p=[0, 0]),
     ComplexOperations(operation="quotient", z2=[0, 0]), ComplexOperations(operation="product", z1=[0, 0]),
     PowersOfI(n=-8, z=[0, 0]), PowersOfI(n=7),
+    AxisAngleExplorable(angle=0), AxisAngleExplorable(angle=360), AxisAngleExplorable(angle=720, p=[0, 0, 0]),
+    AxisAngleExplorable(axis=[1e-300, 0, 0], angle=180), AxisAngleExplorable(axis=[1e300, 1e300, 0], angle=90),
 ], ids=repr)
 def test_the_readout_at_the_edges_has_numbers_and_no_negative_zero(widget):
     text = " ".join(widget.describe())
@@ -109,6 +114,9 @@ def test_the_readout_is_the_cores():
     assert ComplexOperations(operation="product").describe()[-1] == "z₁z₂ = 1.000 + 7.000i"  # (3 + i)(1 + 2i)
     assert ComplexOperations(operation="quotient", z2=[0, 0]).describe()[-1] == "z₁/z₂: none, since z₂ = 0"
     assert PowersOfI(n=-1).describe()[0] == "i⁻¹ = 0 − 1i"
+    # a quarter turn about z takes x to y (eq. 88); 360° gives q = −1 and p back
+    assert AxisAngleExplorable(angle=90, p=[1, 0, 0]).describe()[-1] == "p′ = q p q⁻¹ = (0.000, 1.000, 0.000)"
+    assert AxisAngleExplorable(angle=360).describe()[1].endswith("[−1.000, 0.000, 0.000, 0.000]")
 
 
 def test_the_signature_names_the_state():

@@ -18,13 +18,15 @@ import re
 import pytest
 from browser_support import axe_violations, in_chromium
 
-from quatbook.explorables import ComplexOperations, PowersOfI, RotorExplorable
+from quatbook.explorables import AxisAngleExplorable, ComplexOperations, PowersOfI, RotorExplorable
 
 pytestmark = pytest.mark.book
 
-EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable}
+EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
+               "axis_angle": AxisAngleExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
-HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"]}
+HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
+           "axis_angle": ["the axis v̂", "the vector p"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -178,6 +180,9 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("complex_operations", {"operation": "product", "z1": [0.0, 0.0], "z2": [0.0, 0.0]}),
     ("complex_operations", {"operation": "product", "z1": [5.0, 5.0], "z2": [5.0, 5.0]}),
     ("powers_of_i", {"n": -8, "z": [0.0, 0.0]}), ("powers_of_i", {"n": 8, "z": [-3.0, 3.0]}),
+    ("axis_angle", {"angle": 0.0}), ("axis_angle", {"angle": 360.0}), ("axis_angle", {"angle": 720.0, "p": [0.0, 0.0, 0.0]}),
+    ("axis_angle", {"axis": [1e300, 1e300, 0.0], "angle": 90.0}), ("axis_angle", {"axis": [1e-300, 0.0, 0.0], "angle": 180.0}),
+    ("axis_angle", {"axis": [0.0, 0.0, -1.0], "p": [0.0, 0.0, 2.0]}),
 ])
 def test_the_extremes_read_out_numbers_not_nan(tmp_path, name, state):
     def work(browser):
@@ -223,9 +228,9 @@ def test_each_figure_is_described_for_every_reader(explorable_page, name):
           const controls = [...figure.querySelectorAll('input, button, [tabindex="0"]')].filter(c => !c.hidden);
           return {
             caption: figure.querySelector('figcaption').textContent.trim(),
-            // every part of the drawing but its handles is hidden from screen readers
-            hidden: [...figure.querySelector('svg').children].every(part => part.getAttribute('aria-hidden') === 'true'
-                                                                           || part.querySelector('.qb-handle')),
+            // every part of the drawing but its handles (and a 3D scene's view, which turns) is hidden from screen readers
+            hidden: [...figure.querySelectorAll('svg')].every(svg => [...svg.children].every(part =>
+                      part.getAttribute('aria-hidden') === 'true' || part.querySelector('.qb-handle') || part.matches('.qb-view'))),
             handlesOnly: [...figure.querySelectorAll('svg .qb-handle')].every(h => [...h.children].every(
                                                                            c => c.getAttribute('aria-hidden') === 'true')),
             focusableInHidden: figure.querySelectorAll('[aria-hidden="true"] [tabindex], [aria-hidden="true"] input').length,
@@ -300,4 +305,29 @@ def test_the_figure_follows_the_books_mode_when_the_reader_switches_it(explorabl
         page.evaluate("document.documentElement.dataset.theme = 'dark'")
         dark = page.evaluate(ink)
         assert light != dark and dark == "rgb(63, 207, 164)", (light, dark)
+    in_chromium(work)
+
+
+def test_a_scene_turns_with_the_mouse_and_the_keyboard_and_comes_back_with_reset(explorable_page):
+    """The view turns (the drawing changes, the state and readout do not), and Reset view brings it back."""
+    def work(browser):
+        page = explorable_page(browser, "axis_angle")
+        view = page.locator(".qb-view")
+        arrow = "() => document.querySelector('.qb-tone-green line').getAttribute('x2')"
+        start, state, readout = page.evaluate(arrow), _state(page), _readout(page)
+        name = view.get_attribute("aria-label")
+        box = view.bounding_box()
+        page.mouse.move(box["x"] + 30, box["y"] + box["height"] - 30)  # the background, away from the handles
+        page.mouse.down()
+        page.mouse.move(box["x"] + 90, box["y"] + box["height"] - 50, steps=4)
+        page.mouse.up()
+        assert page.evaluate(arrow) != start and _state(page) == state and _readout(page) == readout
+        page.locator(".qb-reset").click()
+        assert page.evaluate(arrow) == start
+        view.focus()
+        page.keyboard.press("ArrowLeft")
+        assert page.evaluate(arrow) != start and view.get_attribute("aria-label") != name
+        assert "azimuth −45°" in view.get_attribute("aria-label")
+        page.keyboard.press("ArrowRight")
+        assert page.evaluate(arrow) == start and _state(page) == state
     in_chromium(work)

@@ -55,9 +55,9 @@ def _save_a_run_notebook(path: Path) -> None:
     from quatbook.plots.interactive import RerunNote, live_widget
     from quatbook.plots.rotation import SLIDERS
 
-    box = live_widget(SLIDERS["axis-angle"], figsize=(6, 5))
+    box = live_widget(SLIDERS["half-angle"], figsize=(8, 4))
     note = RerunNote(re.search(r"\.(quatbook-rerun-\w+)", box.children[-1].value)[1])
-    cell = nbformat.v4.new_code_cell('live_widget(SLIDERS["axis-angle"], figsize=(6, 5))', execution_count=2, outputs=[
+    cell = nbformat.v4.new_code_cell('live_widget(SLIDERS["half-angle"], figsize=(8, 4))', execution_count=2, outputs=[
         nbformat.v4.new_output("display_data", data={"text/html": note._repr_html_(), "text/plain": repr(note)}),
         nbformat.v4.new_output("execute_result", data=box._repr_mimebundle_(), execution_count=2),
     ])
@@ -129,54 +129,42 @@ def _write_an_explorable_notebook(path: Path) -> None:
 def _run_the_explorable_in(page, output) -> None:
     """Run the explorable's cell, turn the rotor with the keyboard, and read θ back in the kernel; then
     set θ from the kernel and see the page follow."""
+    shown = ".jp-NotebookPanel:not(.lm-mod-hidden)"  # JupyterLab may have other notebooks open, hidden
     page.wait_for_function(
-        "() => document.querySelector('.jp-Notebook-ExecutionIndicator')?.getAttribute('data-status') === 'idle'",
+        f"() => document.querySelector('{shown} .jp-Notebook-ExecutionIndicator')?.getAttribute('data-status') === 'idle'",
         timeout=60_000)
+    # the explorable's notebook, once its tab is the one shown
+    page.locator(".jp-CodeCell:visible", has_text="w = RotorExplorable()").first.wait_for(timeout=60_000)
+    panel = page.locator(shown, has_text="w = RotorExplorable()")
     dialog = page.locator(".jp-Dialog")  # JupyterLab may ask which kernel: the one it offers
     try:
         dialog.wait_for(timeout=3000)
         dialog.locator(".jp-Dialog-button.jp-mod-accept").first.click()
     except playwright_api.TimeoutError:
         pass
-    cells = page.locator(".jp-CodeCell")
+    cells = panel.locator(".jp-CodeCell")
     cells.nth(0).click()
     page.keyboard.press("Shift+Enter")  # run it; the focus moves to the next cell
-    rotor = page.locator('.qb-handle[aria-label^="the rotor q:"]')
+    rotor = panel.locator('.qb-handle[aria-label^="the rotor q:"]')
     rotor.wait_for(timeout=60_000)
-    assert "q = cos θ + i sin θ = 0.866 + 0.500i" in page.locator(".qb-state").inner_text()
+    assert "q = cos θ + i sin θ = 0.866 + 0.500i" in panel.locator(".qb-state").inner_text()
     rotor.focus()
     page.keyboard.press("ArrowRight")
     page.keyboard.press("ArrowRight")
-    assert "θ = 32.0°" in page.locator(".qb-state").inner_text()
-    slider = page.locator('.qb-explorable input[type="range"]')
+    assert "θ = 32.0°" in panel.locator(".qb-state").inner_text()
+    slider = panel.locator('.qb-explorable input[type="range"]')
     slider.focus()
     page.keyboard.press("ArrowLeft")  # a slider's own keys work too, in the notebook's page
-    assert "θ = 31.0°" in page.locator(".qb-state").inner_text()
+    assert "θ = 31.0°" in panel.locator(".qb-state").inner_text()
     cells.nth(1).click()
     page.keyboard.press("Shift+Enter")
     printed = output(cells.nth(1))
     printed.wait_for(timeout=60_000)
     assert "theta from the page: 31.0" in printed.inner_text(), printed.inner_text()
     page.keyboard.press("Shift+Enter")  # the third cell: w.theta = 90 in the kernel
-    page.wait_for_function("() => document.querySelector('.qb-state')?.textContent.includes('θ = 90.0°')", timeout=30_000)
-    assert "p q = −1.000 + 2.000i" in page.locator(".qb-state").inner_text()
-
-
-def test_an_explorable_runs_in_jupyterlab_and_syncs_with_the_kernel(jupyterlab):
-    def work(page):
-        item = page.locator(".jp-DirListing-item", has_text=EXPLORABLE).first
-        item.wait_for(timeout=60_000)
-        item.dblclick()
-        _run_the_explorable_in(page, lambda cell: cell.locator(".jp-OutputArea-output").first)
-    _in_lab(jupyterlab, work, "jupyterlab-explorable-failure.png")
-
-
-def test_an_explorable_runs_in_notebook_7_and_syncs_with_the_kernel(jupyterlab):
-    notebook_7 = jupyterlab.replace("/lab?", f"/notebooks/{EXPLORABLE}?")
-    def work(page):
-        page.goto(notebook_7)
-        _run_the_explorable_in(page, lambda cell: cell.locator(".jp-OutputArea-output").first)
-    _in_lab(jupyterlab, work, "notebook7-explorable-failure.png")
+    page.wait_for_function(f"() => document.querySelector('{shown} .qb-state')?.textContent.includes('θ = 90.0°')",
+                           timeout=30_000)
+    assert "p q = −1.000 + 2.000i" in panel.locator(".qb-state").inner_text()
 
 
 def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
@@ -244,6 +232,10 @@ def _open_run_and_move_a_slider(page) -> None:
                 " return prompts.length && prompts.every(p => /\\[\\d+\\]/.test(p.textContent)); }", timeout=180_000)
             break
         except playwright_api.TimeoutError:
+            print("prompts not yet numbered:", page.evaluate(
+                "() => [...document.querySelectorAll('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-CodeCell')]"
+                ".filter(c => !/\\[\\d+\\]/.test(c.querySelector('.jp-InputPrompt').textContent))"
+                ".map(c => c.querySelector('.jp-InputPrompt').textContent + ' ' + c.innerText.slice(0, 80))"))
             assert tracebacks() == [], tracebacks()
             # Now and then (in CI, and locally while other kernels ran) Run All stops after the first
             # cell with no error: once, a dialog (text not captured) covered the page. Close any dialog and run
@@ -259,10 +251,11 @@ def _open_run_and_move_a_slider(page) -> None:
                 "?.getAttribute('data-status') === 'idle'", timeout=60_000)
     assert tracebacks() == [], tracebacks()
     sliders = notebook.locator(".widget-slider")
-    assert sliders.count() >= 2, "the live sliders did not draw (ipywidgets' JupyterLab extension?)"
+    assert sliders.count() >= 1, "the live slider did not draw (ipywidgets' JupyterLab extension?)"
+    assert notebook.locator(".qb-explorable").count() >= 1, "the explorable did not draw (anywidget's JupyterLab extension?)"
     assert "Error displaying widget" not in notebook.inner_text()
     notes = notebook.locator(".quatbook-rerun-note")
-    assert notes.count() >= 2 and not any(n.is_visible() for n in notes.all()), \
+    assert notes.count() >= 1 and not any(n.is_visible() for n in notes.all()), \
         "the live sliders did not hide the note for a reopened notebook"
     box = sliders.first.locator("xpath=ancestor::div[contains(@class,'jp-OutputArea-output')][1]")
     before = box.screenshot()
@@ -274,3 +267,22 @@ def _open_run_and_move_a_slider(page) -> None:
     page.wait_for_timeout(2000)
     assert readout.inner_text().strip().startswith("120"), readout.inner_text()
     assert box.screenshot() != before, "typing a value into the first slider did not change its figure"
+
+
+# After the chapter's tests: JupyterLab reopens the tabs of the tests before it, and Run All in a
+# chapter beside a second notebook's kernel was slower than the chapter's test allows.
+def test_an_explorable_runs_in_jupyterlab_and_syncs_with_the_kernel(jupyterlab):
+    def work(page):
+        item = page.locator(".jp-DirListing-item", has_text=EXPLORABLE).first
+        item.wait_for(timeout=60_000)
+        item.dblclick()
+        _run_the_explorable_in(page, lambda cell: cell.locator(".jp-OutputArea-output").first)
+    _in_lab(jupyterlab, work, "jupyterlab-explorable-failure.png")
+
+
+def test_an_explorable_runs_in_notebook_7_and_syncs_with_the_kernel(jupyterlab):
+    notebook_7 = jupyterlab.replace("/lab?", f"/notebooks/{EXPLORABLE}?")
+    def work(page):
+        page.goto(notebook_7)
+        _run_the_explorable_in(page, lambda cell: cell.locator(".jp-OutputArea-output").first)
+    _in_lab(jupyterlab, work, "notebook7-explorable-failure.png")

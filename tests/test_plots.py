@@ -43,7 +43,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 BOOK_STEPS = {
     "product-order": (361, "0°", "360°", {"step_degrees": 15}),
     "half-angle": (361, "0°", "360°", {"step_degrees": 15}),
-    "axis-angle": (361, "0°", "360°", {"step_degrees": 30}),
     "slerp": (101, "0", "1", {"steps": 11}),
     "squad": (401, "0.00", "4.00", {"steps": 9}),
     "gimbal": (181, "-90°", "90°", {"step": 10}),
@@ -222,8 +221,9 @@ def test_every_live_slider_is_finite_at_its_extremes(name):
         assert not any(NAN_WORD.search(text) for text in texts), f"{name} shows NaN at {values}"
 
 
-#: Moves worth making beyond the extremes: the zero axis (a message, not a crash), then a real axis again.
-EXTRA_MOVES = {"axis-angle": [{"axis_x": 0.0, "axis_y": 0.0, "axis_z": 0.0}, {}]}
+#: Moves worth making beyond the extremes, by slider (the zero axis of the explorables is refused by
+#: their own validation: tests/test_explorable_widgets.py).
+EXTRA_MOVES: dict = {}
 
 
 @pytest.mark.parametrize("name", SLIDER_NAMES)
@@ -385,17 +385,8 @@ def test_unit_name_reads_signs():
 # =================================================================== rotations (chapter 5)
 def test_angle_sliders_run_over_their_whole_range():
     assert SLIDERS["half-angle"].controls["theta"][:2] == (0.0, 360.0)
-    assert SLIDERS["axis-angle"].controls["angle"][:2] == (0.0, 360.0)
     assert SLIDERS["slerp"].controls["t"][:2] == (0.0, 1.0)
     assert SLIDERS["gimbal"].controls["pitch"][:2] == (-90.0, 90.0)
-
-
-def test_zero_axis_gives_a_message_not_a_crash():
-    fig = new_figure()
-    rotation.draw_axis_angle(fig, angle=90.0, axis_x=0.0, axis_y=0.0, axis_z=0.0)
-    numbers, texts = plotted_numbers(fig)
-    assert any("no direction" in text for text in texts)
-    assert all(np.all(np.isfinite(a)) for a in numbers)
 
 
 def test_half_angle_comparison_reproduces_the_article_at_45_degrees():
@@ -426,28 +417,6 @@ def test_turned_about_range_and_degenerate_input():
     for angle in np.linspace(0, 2 * np.pi, 13):
         turned = rotation.turned_about([1, 1, 0], [1, 0, 0], from_axis_angle([1, 1, 0], angle).rotate([1, 0, 0]))
         assert 0.0 <= turned < 360.0
-
-
-def test_axis_angle_steps_hold_the_cores_box_for_every_axis():
-    """Every step stores the box as the core turns it, all three coordinates, for each preset axis."""
-    figure = coarse_figure("axis-angle")  # 30° apart
-    step = steps_of(figure)[3]
-    assert step.label == "90°"
-    per_axis = len(figure.data) // len(rotation.PRESET_AXES)
-    for a, axis in enumerate(rotation.PRESET_AXES.values()):
-        box, _fin = scene.object_vertices(from_axis_angle(axis, np.radians(90.0)))
-        stored = np.array([step.args[0][key][a * per_axis] for key in ("x", "y", "z")]).T
-        assert np.allclose(stored, box, atol=1e-5), axis
-
-
-def test_axis_angle_buttons_switch_whole_groups_of_traces():
-    figure = coarse_figure("axis-angle")
-    buttons = figure.layout.updatemenus[0].buttons
-    assert len(buttons) == len(rotation.PRESET_AXES)
-    for b in buttons:
-        visible = b.args[0]["visible"]
-        assert len(visible) == len(figure.data)
-        assert sum(visible) == len(figure.data) // len(buttons)
 
 
 def test_object_traces_follow_the_quaternion():

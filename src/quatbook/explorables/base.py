@@ -48,11 +48,16 @@ class Explorable(anywidget.AnyWidget):
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
         if "figure" in cls.__dict__:  # not in the subclasses that traitlets' add_traits makes
-            cls._esm = explorable_module(cls.figure, {"LIMIT": cls.limit})
+            cls._esm = explorable_module(cls.figure, cls.constants())
             # the signature a reader sees (help(), the API page): the figure's state, by name
             cls.__signature__ = inspect.Signature([
                 inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=trait.default())
                 for name, trait in cls.__dict__.items() if isinstance(trait, traitlets.TraitType)])
+
+    @classmethod
+    def constants(cls) -> dict:
+        """Numbers the figure's JavaScript needs, written into its module from here (one place for each)."""
+        return {"LIMIT": cls.limit}
 
     @property
     def state(self) -> dict:
@@ -97,3 +102,22 @@ def point_in_picture(proposal, limit: float) -> list[float]:
     if abs(a) > limit or abs(b) > limit:
         raise ValueError(f"{what} = {a:g} + {b:g}i lies outside the picture: its parts must lie in [−{limit:g}, {limit:g}].")
     return [a, b]
+
+
+def vector_in_picture(proposal, limit: float, nonzero: bool = False) -> list[float]:
+    """A vector of space as three finite floats inside the scene (and not 0, where it is a direction),
+    or a ValueError that names it (a trait's validation: the widget keeps its old value)."""
+    what, value = proposal["trait"].name, proposal["value"]
+    try:
+        vector = [float(v) for v in value]
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be three numbers [x, y, z]; got {value!r}.") from None
+    if len(vector) != 3:
+        raise ValueError(f"{what} must be three numbers [x, y, z]; got {value!r}.")
+    if not all(math.isfinite(v) for v in vector):
+        raise ValueError(f"{what} must be finite; got {value!r}.")
+    if nonzero and not any(vector):
+        raise ValueError(f"{what} = [0, 0, 0] has no direction: an axis needs a non-zero vector.")
+    if any(abs(v) > limit for v in vector):
+        raise ValueError(f"{what} = {vector} lies outside the scene: its coordinates must lie in [−{limit:g}, {limit:g}].")
+    return vector

@@ -341,6 +341,227 @@ function listenForMoveKeys() {
 /** Rounds a dragged coordinate to the grid of the keyboard's step, so that values read cleanly. */
 const snap = (value, step = 0.05) => Math.round(value / step) * step;
 
+// ---------------------------------------------------------------- 3D scenes, drawn in SVG
+// Line art in space (vectors, axes, circles, a small box to turn) needs no WebGL: an orthographic
+// projection into SVG draws it crisp on any screen, on paper and on school machines without WebGL,
+// for no library at all. The camera turns by its azimuth and elevation (degrees).
+const DEFAULT_CAMERA = { azimuth: -50, elevation: 20 };
+
+/** The camera's three directions: right and up on the screen, and towards the reader. */
+function cameraBasis({ azimuth, elevation }) {
+  const a = radians(azimuth), e = radians(elevation);
+  return { right: [-Math.sin(a), Math.cos(a), 0],
+           up: [-Math.sin(e) * Math.cos(a), -Math.sin(e) * Math.sin(a), Math.cos(e)],
+           toward: [Math.cos(e) * Math.cos(a), Math.cos(e) * Math.sin(a), Math.sin(e)] };
+}
+const dot3 = (u, v) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+
+/**
+ * A 3D scene: x, y, z in [−limit, limit], seen by a camera the reader turns with the mouse (drag
+ * the background; a finger there scrolls the page), with the arrow keys (Tab to the scene), or
+ * back with "Reset view". Scenes given the same `camera` object turn together (linked views).
+ */
+function sceneView(frame, { limit, title, camera = null, onTurn = null }) {
+  const k = 3 / limit;
+  const shared = camera || { ...DEFAULT_CAMERA, listeners: [] };
+  const wrapper = element("div", { class: "qb-scene" }, frame.drawing);
+  if (title) element("p", { class: "qb-scene-title", "aria-hidden": "true" }, wrapper, title);
+  const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane qb-space", role: "group",
+                                   "aria-label": `${title || "The scene"}: its view and drag handles` }, wrapper);
+  const view = element("svg:rect", { x: -3, y: -3, width: 6, height: 6, class: "qb-view", tabindex: "0", role: "button",
+                                     "aria-roledescription": "3D view", "aria-describedby": frame.stateId }, svg);
+  const layers = { axes: element("svg:g", { "aria-hidden": "true" }, svg), drawn: element("svg:g", { "aria-hidden": "true" }, svg),
+                   handles: element("svg:g", {}, svg) };
+  const defs = element("svg:defs", { "aria-hidden": "true" }, svg);
+  const markerId = uniqueId("qb-head");
+  const marker = element("svg:marker", { id: markerId, viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 5,
+                                         markerHeight: 5, orient: "auto-start-reverse" }, defs);
+  element("svg:path", { d: "M0,0 L10,5 L0,10 z", fill: "context-stroke" }, marker);
+  const redraws = [];
+  const scene = {
+    svg, limit, layers, markerId, camera: shared,
+    /** The point of the picture (and its depth towards the reader) for a point of space. */
+    at(point) {
+      const { right, up, toward } = cameraBasis(shared);
+      return [k * dot3(point, right), -k * dot3(point, up), dot3(point, toward)];
+    },
+    /** The point of space under a pointer event, at the given depth towards the reader. */
+    pointAt(event, depth = 0) {
+      const p = new DOMPoint(event.clientX, event.clientY).matrixTransform(svg.getScreenCTM().inverse());
+      const { right, up, toward } = cameraBasis(shared);
+      const [sx, sy] = [p.x / k, -p.y / k];
+      return [0, 1, 2].map((n) => sx * right[n] + sy * up[n] + depth * toward[n]);
+    },
+    /** The point of the sphere of this radius under a pointer (its front half; its rim where the pointer is outside). */
+    onSphere(event, radius) {
+      const p = new DOMPoint(event.clientX, event.clientY).matrixTransform(svg.getScreenCTM().inverse());
+      let [sx, sy] = [p.x / k, -p.y / k];
+      const r2 = sx * sx + sy * sy;
+      if (r2 > radius * radius) { const s = radius / Math.sqrt(r2); sx *= s; sy *= s; }
+      const depth = Math.sqrt(Math.max(0, radius * radius - sx * sx - sy * sy));
+      const { right, up, toward } = cameraBasis(shared);
+      return [0, 1, 2].map((n) => sx * right[n] + sy * up[n] + depth * toward[n]);
+    },
+    basis: () => cameraBasis(shared),
+    onRedraw(callback) { redraws.push(callback); },
+    redraw() {
+      view.setAttribute("aria-label", `${title || "The scene"}: turn the view with the arrow keys; `
+        + `azimuth ${decimal(shared.azimuth, 0)}°, elevation ${decimal(shared.elevation, 0)}°`);
+      drawAxes();
+      redraws.forEach((callback) => callback());
+    },
+    turn(azimuth, elevation) {
+      shared.azimuth = ((azimuth + 540) % 360) - 180;
+      shared.elevation = Math.max(-89, Math.min(89, elevation));
+      shared.listeners.forEach((listener) => listener());
+      if (onTurn) onTurn(shared);
+    },
+  };
+  shared.listeners.push(() => scene.redraw());
+  const axisLines = [[1, 0, 0, "x (i)"], [0, 1, 0, "y (j)"], [0, 0, 1, "z (k)"]].map(([x, y, z, label]) => {
+    const line = element("svg:line", { class: "qb-axis3" }, layers.axes);
+    const text = element("svg:text", { class: "qb-axis-label" }, layers.axes, label);
+    return { line, text, direction: [x, y, z] };
+  });
+  function drawAxes() {
+    for (const { line, text, direction } of axisLines) {
+      const [x1, y1] = scene.at(direction.map((v) => -limit * v)), [x2, y2] = scene.at(direction.map((v) => limit * v));
+      line.setAttribute("x1", x1); line.setAttribute("y1", y1); line.setAttribute("x2", x2); line.setAttribute("y2", y2);
+      placeLabel(text, x2 * 0.92, y2 * 0.92, x2);
+    }
+  }
+  // the camera: mouse or pen dragged on the background, the arrow keys on the focused view
+  let turning = null;
+  view.addEventListener("pointerdown", (event) => {
+    if (event.pointerType === "touch") return; // a finger on the background scrolls the page
+    turning = { id: event.pointerId, x: event.clientX, y: event.clientY, ...shared };
+    view.setPointerCapture(event.pointerId);
+  });
+  view.addEventListener("pointermove", (event) => {
+    if (!turning || event.pointerId !== turning.id) return;
+    const size = svg.getBoundingClientRect().width || 1;
+    scene.turn(turning.azimuth - ((event.clientX - turning.x) / size) * 180,
+               turning.elevation + ((event.clientY - turning.y) / size) * 180);
+  });
+  view.addEventListener("pointerup", () => { turning = null; });
+  MOVE_KEYS.set(view, (event) => {
+    const size = event.shiftKey ? 15 : 5;
+    const turns = { ArrowLeft: [size, 0], ArrowRight: [-size, 0], ArrowUp: [0, size], ArrowDown: [0, -size] }[event.key];
+    if (!turns) return;
+    event.preventDefault();
+    scene.turn(shared.azimuth + turns[0], shared.elevation + turns[1]);
+  });
+  listenForMoveKeys();
+  return scene;
+}
+
+/** A "Reset view" button for scenes that share a camera. */
+function resetViewControl(frame, scene) {
+  const button = element("button", { type: "button", class: "qb-reset", "aria-describedby": frame.stateId }, frame.controls, "Reset view");
+  button.addEventListener("click", () => scene.turn(DEFAULT_CAMERA.azimuth, DEFAULT_CAMERA.elevation));
+  return button;
+}
+
+/** A segment or an arrow in space (from, to), with a label near its end. */
+function arrow3(scene, { tone, label = "", dashed = false, head = true }) {
+  const group = element("svg:g", { class: `qb-tone-${tone}` }, scene.layers.drawn);
+  const line = element("svg:line", { class: dashed ? "qb-dashed" : "" }, group);
+  if (head) line.setAttribute("marker-end", `url(#${scene.markerId})`);
+  const text = element("svg:text", { class: "qb-label" }, group, label);
+  return {
+    group, text,
+    update(from, to) {
+      const [x1, y1] = scene.at(from), [x2, y2] = scene.at(to);
+      line.setAttribute("x1", x1); line.setAttribute("y1", y1); line.setAttribute("x2", x2); line.setAttribute("y2", y2);
+      const length = Math.hypot(x2 - x1, y2 - y1) || 1;
+      placeLabel(text, x2 + (0.3 * (x2 - x1)) / length, y2 + (0.3 * (y2 - y1)) / length, x2 - x1);
+    },
+  };
+}
+
+/** A path through points of space (a circle, an arc), drawn dashed where it lies behind `behindDepth`. */
+function path3(scene, { tone, dashed = false }) {
+  const path = element("svg:path", { class: `qb-curve qb-tone-${tone}${dashed ? " qb-dashed" : ""}` }, scene.layers.drawn);
+  return {
+    update(points) {
+      path.setAttribute("d", points.map((point, n) => { const [x, y] = scene.at(point); return `${n ? "L" : "M"}${x},${y}`; }).join(" "));
+    },
+  };
+}
+
+/** The circle of `radius` about the origin, facing the reader: the outline of a sphere. */
+function sphereOutline(scene, { tone, radius }) {
+  return element("svg:circle", { cx: 0, cy: 0, r: (radius * 3) / scene.limit, class: `qb-curve qb-tone-${tone} qb-dashed` },
+                 scene.layers.drawn);
+}
+
+/** Polygons in space (an object's faces), drawn back to front (the painter's rule, enough for a convex box). */
+function solid3(scene, { faces, colours, opacity = 0.85 }) {
+  const group = element("svg:g", { class: "qb-solid" }, scene.layers.drawn);
+  const polygons = faces.map((face, n) => element("svg:polygon", { fill: colours[n], "fill-opacity": opacity }, group));
+  return {
+    update(vertices) {
+      const order = faces.map((face, n) => {
+        const points = face.map((index) => scene.at(vertices[index]));
+        polygons[n].setAttribute("points", points.map(([x, y]) => `${x},${y}`).join(" "));
+        return [points.reduce((sum, p) => sum + p[2], 0) / points.length, n];
+      });
+      order.sort((p, q) => p[0] - q[0]).forEach(([, n]) => group.appendChild(polygons[n]));
+    },
+  };
+}
+
+/**
+ * A handle in space: a pointer drags it (across the screen at its own depth, or on a sphere with
+ * `sphere: radius`); the arrow keys move it by `step` in the screen's right and up directions, or
+ * by the figure's own rule (`keys`). Its target is 44 px across on a phone.
+ */
+function handle3(scene, frame, { tone, name, moveTo, sphere = null, step = 0.1, bigStep = 0.5, keys = null }) {
+  const group = element("svg:g", { class: `qb-handle qb-tone-${tone}`, tabindex: "0", role: "button",
+                                   "aria-roledescription": "draggable point", "aria-label": name,
+                                   "aria-describedby": frame.stateId }, scene.layers.handles);
+  const target = element("svg:circle", { r: 0.42, class: "qb-target", "aria-hidden": "true" }, group);
+  const ring = element("svg:circle", { r: 0.16, class: "qb-ring", "aria-hidden": "true" }, group);
+  let dragging = null;
+  group.addEventListener("pointerdown", (event) => {
+    dragging = { id: event.pointerId, depth: dot3(group.point, scene.basis().toward) };
+    group.setPointerCapture(event.pointerId);
+    group.focus({ preventScroll: true });
+    event.preventDefault();
+  });
+  group.addEventListener("pointermove", (event) => {
+    if (!dragging || event.pointerId !== dragging.id) return;
+    moveTo(sphere ? scene.onSphere(event, sphere) : scene.pointAt(event, dragging.depth));
+  });
+  const release = () => { dragging = null; };
+  group.addEventListener("pointerup", release);
+  group.addEventListener("pointercancel", release);
+  MOVE_KEYS.set(group, (event) => {
+    const direction = { ArrowRight: [1, 0], ArrowLeft: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[event.key];
+    if (!direction) return;
+    event.preventDefault();
+    const size = event.shiftKey ? bigStep : step;
+    if (keys) { keys(direction, size); return; }
+    const { right, up } = scene.basis();
+    moveTo([0, 1, 2].map((n) => group.point[n] + size * (direction[0] * right[n] + direction[1] * up[n])));
+  });
+  listenForMoveKeys();
+  return {
+    group,
+    update(point, valueText) {
+      group.point = point;
+      const [x, y] = scene.at(point);
+      for (const c of [target, ring]) { c.setAttribute("cx", x); c.setAttribute("cy", y); }
+      group.setAttribute("aria-label", `${name}: ${valueText}`);
+    },
+  };
+}
+
+/** (x, y, z) as the book writes a vector: "(0.500, 0.866, 0.000)". */
+const vectorText = (v, digits = 3) => `(${v.map((c) => decimal(c, digits)).join(", ")})`;
+/** [s, x, y, z] as the book writes a quaternion. */
+const quaternionText = (q, digits = 3) => `[${q.map((c) => decimal(c, digits)).join(", ")}]`;
+
 // ---------------------------------------------------------------- the style, once per document
 const STYLE = `
 .qb-explorable { margin: 1rem 0; --qb-ink: #1f2328; --qb-grid: #d0d7de; --qb-blue: #0b5fa5; --qb-orange: #a84a00;
@@ -394,6 +615,14 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-state { font-variant-numeric: tabular-nums; }
 .qb-state .qb-line, .qb-notes .qb-note { display: block; }
 .qb-notes { font-style: italic; min-height: 1.5em; margin: 0.25rem 0; }
+.qb-scene { position: relative; }
+.qb-scene-title { margin: 0 0 0.25rem; font-weight: 600; text-align: center; }
+.qb-space > [aria-hidden="true"] { pointer-events: none; }
+.qb-space .qb-view { fill: transparent; cursor: grab; touch-action: auto; outline: none; }
+.qb-space .qb-view:focus-visible { stroke: var(--qb-blue); stroke-width: 0.04; }
+.qb-space .qb-axis3 { stroke: var(--qb-grey); stroke-width: 0.015; }
+.qb-space text.qb-axis-label { fill: var(--qb-grey); }
+.qb-solid polygon { stroke: var(--qb-ink); stroke-width: 0.01; }
 .qb-live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 .qb-explorable figcaption { font-size: 0.95em; color: var(--qb-grey); margin-top: 0.5rem; }
 @media print { .qb-controls, .qb-live { display: none; } .qb-explorable { break-inside: avoid; } }

@@ -3,14 +3,15 @@
 Everything numeric here is computed by the core (:class:`~quatbook.Quaternion`,
 :func:`~quatbook.from_axis_angle`); this module only measures and draws.
 
-Two sliders are registered in :data:`SLIDERS`:
+One slider is registered in :data:`SLIDERS`:
 
 * ``"half-angle"`` — the article's vectors (p = 2i, v̂ = (i + k)/√2, eq. 81) with
   q = [cos α, sin α v̂] (eq. 71; α is the angle inside q, which the article calls θ).
   It shows qp next to q p q⁻¹: the real part, the length of the vector part and the
   angle actually turned about v̂.
-* ``"axis-angle"`` — an object turned by q = [cos θ/2, sin θ/2 v̂] (eq. 88), with
-  the live quaternion. A zero-length axis shows a message instead of crashing.
+
+The axis-angle figure (an object turned by q = [cos θ/2, sin θ/2 v̂], eq. 88) is the explorable
+:class:`quatbook.explorables.space.AxisAngleExplorable`.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import plotly.graph_objects as go
 from quatbook import Quaternion, from_axis_angle
 
 from .interactive import LiveSlider, reuse_figure, slider_figure
-from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
+from .scene import readout, scene_layout, setup_axes3d
 
 #: The article's example (eq. 81): the axis 45° away from p, and p itself.
 ARTICLE_AXIS = np.array([np.sqrt(2) / 2, 0.0, np.sqrt(2) / 2])
@@ -150,35 +151,6 @@ def draw_half_angle(fig, theta: float = 45.0):
     fig.suptitle(f"α = {theta:.0f}°   q = [cos α, sin α v̂]:  {readout(data['q'])}", fontsize=9)
 
 
-# ------------------------------------------------------------ axis-angle (live)
-def _build_axis_angle(fig, state):
-    ax = fig.add_subplot(1, 1, 1, projection="3d")
-    setup_axes3d(ax, "", limit=1.5)
-
-
-def draw_axis_angle(fig, angle: float = 60.0, axis_x: float = 1.0, axis_y: float = 1.0, axis_z: float = 1.0):
-    """Draw the object turned by θ = ``angle`` degrees about (axis_x, axis_y, axis_z), with its quaternion.
-
-    An axis of length zero has no direction: the figure says so instead of failing.
-    The scene is built on the first call; later calls on the same figure redraw the
-    object, the axis line and the title (:func:`quatbook.plots.interactive.reuse_figure`).
-    """
-    ax = reuse_figure(fig, "axis-angle", _build_axis_angle)["axes"][0]
-    axis = np.array([axis_x, axis_y, axis_z], dtype=float)
-    try:
-        q = from_axis_angle(axis, np.radians(angle))  # eq. 88
-    except ValueError as error:
-        ax.set_title("The axis (0, 0, 0) has no direction:\nmove an axis slider away from 0.", fontsize=10, color="tab:red")
-        ax.text2D(0.0, -0.05, str(error), transform=ax.transAxes, fontsize=7, wrap=True)
-        draw_object(ax, Quaternion(1.0, 0.0, 0.0, 0.0), alpha=0.25)
-        return
-    unit = axis / np.linalg.norm(axis)
-    ax.plot(*np.array([-1.5 * unit, 1.5 * unit]).T, color="k", lw=1.5, ls="--")
-    draw_object(ax, q)
-    ax.set_title(f"θ = {angle:.0f}° about v̂ = ({unit[0]:.2f}, {unit[1]:.2f}, {unit[2]:.2f})\n{readout(q)}", fontsize=9,
-                 color="black")
-
-
 # ------------------------------------------------------------ plotly (kernel-free)
 def _arrow_trace(vector, color, name, scene, width=6):
     return dict(type="scatter3d", x=[0, vector[0]], y=[0, vector[1]], z=[0, vector[2]], mode="lines+markers",
@@ -238,62 +210,11 @@ def half_angle_figure(step_degrees: float = 1.0) -> go.Figure:
     return figure
 
 
-#: Axes offered by the kernel-free axis-angle figure's buttons.
-PRESET_AXES = {"z axis": (0.0, 0.0, 1.0), "x axis": (1.0, 0.0, 0.0), "(1, 1, 1)": (1.0, 1.0, 1.0)}
-
-
-def axis_angle_figure(step_degrees: float = 1.0, axes: dict | None = None) -> go.Figure:
-    """The kernel-free axis-angle slider: θ from 0° to 360°, buttons choose the axis, readout shows q."""
-    axes = axes or PRESET_AXES
-    angles = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
-    names = list(axes)
-
-    def traces(angle):
-        out = []
-        for name in names:
-            axis = np.asarray(axes[name], dtype=float)
-            unit = axis / np.linalg.norm(axis)
-            q = from_axis_angle(axis, np.radians(angle))
-            line = np.array([-1.6 * unit, 1.6 * unit])
-            out += object_traces(q)
-            out.append(dict(type="scatter3d", x=line[:, 0], y=line[:, 1], z=line[:, 2], mode="lines",
-                            line={"color": "black", "width": 3, "dash": "dash"}, showlegend=False, hoverinfo="skip"))
-            # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
-            out.append(dict(type="scatter", x=[0.0], y=[0.0], mode="text",
-                            text=[f"θ = {angle:.0f}° about {name}:<br>{readout(q)}"],
-                            textfont={"family": "monospace", "size": 13}, xaxis="x", yaxis="y", showlegend=False,
-                            hoverinfo="skip", meta="readout"))
-        return out
-
-    figure = slider_figure(
-        traces, angles, label=lambda a: f"{a:.0f}°", prefix="θ = ", active=int(round(60 / step_degrees)),
-        layout={
-            "scene": dict(scene_layout([0.0, 1.0], limit=1.6), domain={"x": [0.0, 1.0], "y": [0.0, 1.0]}),
-            "height": 480, "showlegend": False,
-        },
-    )
-    per_axis = len(figure.data) // len(names)
-    for n, trace in enumerate(figure.data):
-        trace.visible = n // per_axis == 0
-    buttons = []
-    for a, name in enumerate(names):
-        visible = [n // per_axis == a for n in range(len(figure.data))]
-        buttons.append({"label": f"axis: {name}", "method": "restyle", "args": [{"visible": visible}]})
-    figure.update_layout(updatemenus=[{"type": "buttons", "direction": "right", "x": 0.0, "y": 1.08,
-                                       "xanchor": "left", "buttons": buttons}])
-    return figure
-
 
 SLIDERS = {
     "half-angle": LiveSlider("half-angle", draw_half_angle, {"theta": (0.0, 360.0, 5.0, 45.0)}),
-    "axis-angle": LiveSlider(
-        "axis-angle",
-        draw_axis_angle,
-        {"angle": (0.0, 360.0, 5.0, 60.0), "axis_x": (-1.0, 1.0, 0.1, 1.0), "axis_y": (-1.0, 1.0, 0.1, 1.0),
-         "axis_z": (-1.0, 1.0, 0.1, 1.0)},
-    ),
 }
 
 #: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
 #: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
-HTML_SLIDERS = {"half-angle": half_angle_figure, "axis-angle": axis_angle_figure}
+HTML_SLIDERS = {"half-angle": half_angle_figure}

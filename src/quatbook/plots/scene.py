@@ -59,24 +59,24 @@ def scene_layout(domain_x, limit=2.2, domain_y=(0.12, 1.0), ticks=True):
 
 # ------------------------------------------------------------ the object to turn
 #: A flat box, longer along x, with a fin on top: its orientation is easy to read.
-_BOX = np.array(
+BOX = np.array(
     [[x, y, z] for x in (-1.0, 1.0) for y in (-0.5, 0.5) for z in (-0.2, 0.2)]
 )
-_FIN = np.array([[-1.0, 0.0, 0.2], [-0.2, 0.0, 0.2], [-1.0, 0.0, 0.8]])
-_BOX_FACES = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 4), (1, 3, 7, 5)]
-_FACE_COLOURS = ["#4c72b0", "#4c72b0", "#dd8452", "#dd8452", "#55a868", "#c44e52"]
+FIN = np.array([[-1.0, 0.0, 0.2], [-0.2, 0.0, 0.2], [-1.0, 0.0, 0.8]])
+BOX_FACES = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 4), (1, 3, 7, 5)]
+FACE_COLOURS = ["#4c72b0", "#4c72b0", "#dd8452", "#dd8452", "#55a868", "#c44e52"]
 
 
 def object_vertices(q, scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """The box's and the fin's vertices, scaled, then turned by the quaternion q (via ``q.rotate``)."""
     q = q if isinstance(q, Quaternion) else Quaternion.from_array(q)
-    return q.rotate(scale * _BOX), q.rotate(scale * _FIN)
+    return q.rotate(scale * BOX), q.rotate(scale * FIN)
 
 
 def _triangles():
     """The box faces split into triangles, for plotly's mesh3d (i, j, k) and their colours."""
     i, j, k, colours = [], [], [], []
-    for face, colour in zip(_BOX_FACES, _FACE_COLOURS):
+    for face, colour in zip(BOX_FACES, FACE_COLOURS):
         a, b, c, d = face
         i += [a, a]
         j += [b, c]
@@ -105,6 +105,6 @@ def draw_object(ax, q, alpha=0.85, scale=1.0):
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     box, fin = object_vertices(q, scale)
-    polygons = [box[list(face)] for face in _BOX_FACES]
-    ax.add_collection3d(Poly3DCollection(polygons, facecolors=_FACE_COLOURS, edgecolors="k", linewidths=0.5, alpha=alpha))
+    polygons = [box[list(face)] for face in BOX_FACES]
+    ax.add_collection3d(Poly3DCollection(polygons, facecolors=FACE_COLOURS, edgecolors="k", linewidths=0.5, alpha=alpha))
     ax.add_collection3d(Poly3DCollection([fin], facecolors="0.2", edgecolors="k", alpha=alpha))

@@ -1,0 +1,68 @@
+"""The explorables of rotations in space (chapter 5 on), and their readouts computed by the Python core.
+
+* :class:`AxisAngleExplorable` (ch. 5): drag the axis v̂ on its sphere, the vector p, and the angle θ;
+  q = [cos θ/2, sin θ/2 v̂] turns p to p′ = q p q⁻¹ and turns a box with it (eq. 86–88).
+
+Their scenes are drawn in SVG by the runtime's orthographic camera, which the reader turns (drag the
+background with a mouse, or the arrow keys on the scene); see ``runtime.js``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import traitlets
+
+from .. import Quaternion
+from ..plots import scene
+from .base import Explorable, vector_in_picture
+from .plane import decimal
+
+__all__ = ["AxisAngleExplorable"]
+
+
+def vector_text(v, digits: int = 3) -> str:
+    """(x, y, z) as the page writes a vector: ``(0.500, 0.866, 0.000)``."""
+    return "(" + ", ".join(decimal(float(c), digits) for c in v) + ")"
+
+
+def quaternion_text(q, digits: int = 3) -> str:
+    """[s, x, y, z] as the page writes a quaternion."""
+    return "[" + ", ".join(decimal(float(c), digits) for c in q) + "]"
+
+
+class AxisAngleExplorable(Explorable):
+    """Chapter 5: p and a box turned by q = [cos θ/2, sin θ/2 v̂] (eq. 88), p′ = q p q⁻¹ (eq. 86)."""
+
+    figure = "axis_angle"
+    limit = 2.2
+    axis = traitlets.List([0.0, 0.0, 1.0], help="the axis v (any non-zero length)").tag(sync=True)
+    angle = traitlets.Float(60.0, help="the angle θ in degrees").tag(sync=True)
+    p = traitlets.List([1.2, 0.0, 0.6], help="the vector p to turn").tag(sync=True)
+
+    @classmethod
+    def constants(cls) -> dict:
+        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.6, "BOX": (0.7 * scene.BOX).tolist(), "FIN": (0.7 * scene.FIN).tolist(),
+                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS)}
+
+    @traitlets.validate("axis")
+    def _direction(self, proposal):
+        return vector_in_picture(proposal, math.inf, nonzero=True)
+
+    @traitlets.validate("p")
+    def _in_scene(self, proposal):
+        return vector_in_picture(proposal, self.limit)
+
+    @traitlets.validate("angle")
+    def _angle(self, proposal):
+        if not math.isfinite(proposal["value"]):
+            raise ValueError(f"angle must be a finite angle in degrees; got {proposal['value']!r}.")
+        return proposal["value"]
+
+    def describe(self) -> list[str]:
+        q = Quaternion.from_axis_angle(self.axis, math.radians(self.angle))
+        unit = [c / math.hypot(*self.axis) for c in self.axis]
+        return [f"θ = {decimal(self.angle, 1)}° about v̂ = {vector_text(unit)}",
+                f"q = [cos θ/2, sin θ/2 v̂] = {quaternion_text(q.components)}",
+                f"p = {vector_text(self.p)}",
+                f"p′ = q p q⁻¹ = {vector_text(q.rotate(self.p))}"]
