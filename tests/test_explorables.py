@@ -293,6 +293,7 @@ def test_no_serious_accessibility_violations(tmp_path, theme, viewport):
         page = browser.new_page(viewport=viewport, color_scheme=theme)
         page.goto(path.as_uri())
         page.wait_for_selector(".qb-explorable figcaption")
+        assert page.locator("figure.qb-explorable").count() == len(EXPLORABLES)  # one page holds them all
         assert axe_violations(page) == []
     in_chromium(work)
 

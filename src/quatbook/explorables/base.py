@@ -74,13 +74,19 @@ class Explorable(anywidget.AnyWidget):
         raise NotImplementedError(f"{type(self).__name__} must say what its figure reads out")
 
     def page_html(self) -> str:
-        """The figure for a page with no kernel: a host element and the module, started on the state."""
+        """The figure for a page with no kernel: a host element and the module, started on the state.
+
+        The module runs as a classic script, inside a function of its own (so that two figures on a page
+        keep their names apart), while the page is being read: the figure is drawn where it stands before
+        the page is first shown, and nothing below it moves when it appears.
+        """
         host = f"qb-explorable-{next(_page_ids)}"
         state = json.dumps(self.state, allow_nan=False).replace("</", "<\\/")
         module = self._esm.replace("</script", "<\\/script")
+        script = module.replace("export function pageModel", "function pageModel").replace("export default { render };", "")
         return (f'<div class="qb-explorable-page" id="{host}" data-explorable="{html.escape(self.figure)}"></div>\n'
-                f'<script type="module">\n{module}\n'
-                f'render({{ model: pageModel({state}), el: document.getElementById("{host}") }});\n</script>\n')
+                f'<script>\n(() => {{\n{script}\n'
+                f'render({{ model: pageModel({state}), el: document.getElementById("{host}") }});\n}})();\n</script>\n')
 
     def _repr_mimebundle_(self, **kwargs):
         """anywidget's (data, metadata), with the page's figure added to the data as ``text/html``."""
