@@ -332,3 +332,33 @@ def test_a_scene_turns_with_the_mouse_and_the_keyboard_and_comes_back_with_reset
         page.keyboard.press("ArrowRight")
         assert page.evaluate(arrow) == start and _state(page) == state
     in_chromium(work)
+
+
+def _open_state(browser, tmp_path, cls, **state):
+    path = tmp_path / f"{cls.figure}-state.html"
+    path.write_text(_page_html([cls(**state)]), encoding="utf-8")
+    page = browser.new_page()
+    page.goto(path.as_uri())
+    page.wait_for_selector(".qb-explorable figcaption")
+    return page
+
+
+def test_the_rotor_turns_round_from_0_to_359_degrees_as_its_slider_does(tmp_path):
+    def work(browser):
+        page = _open_state(browser, tmp_path, RotorExplorable, theta=0.0)
+        _handle(page, "the rotor q").focus()
+        page.keyboard.press("ArrowLeft")
+        assert _state(page)["theta"] == 359
+        page.keyboard.press("Shift+ArrowRight")
+        assert _state(page)["theta"] == 14  # 359° + 15°, once round
+        _assert_readout_is_the_cores(page, "rotor")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("angle, note", [(720.0, "two full turns bring q itself back"), (0.0, "θ = 0°: q = [1, 0]"),
+                                         (360.0, "yet q = [−1, 0]")])
+def test_the_axis_angle_notes_name_the_turn_reached(tmp_path, angle, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, AxisAngleExplorable, angle=angle)
+        assert note in page.inner_text(".qb-notes")
+    in_chromium(work)

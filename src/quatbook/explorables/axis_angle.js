@@ -16,7 +16,8 @@ function describe(axis, angle, p) {
   const notes = [];
   const turn = ((angle % 720) + 720) % 720;
   const near = (value) => Math.abs(turn - value) < 0.05;
-  if (near(0)) notes.push("θ = 0°: q = [1, 0], whatever the axis, and nothing turns.");
+  if (Math.abs(angle - 720) < 0.05) notes.push("θ = 720°: two full turns bring q itself back to [1, 0].");
+  else if (near(0)) notes.push("θ = 0°: q = [1, 0], whatever the axis, and nothing turns.");
   if (near(180) || near(540)) notes.push("A half turn: the scalar part cos θ/2 is 0, so q is a pure quaternion.");
   if (near(360)) notes.push("θ = 360°: everything is back where it started, yet q = [−1, 0] = −[1, 0]. Turn on to 720° to bring q back.");
   const [, , , length] = unit_vector(f, ...p);

@@ -18,11 +18,12 @@ function describe(n, z) {
   const lines = [`i${superscript(n)} = ${complexText(...power, 0)}`, `z = ${complexText(...z)}`,
                  `i·z = ${complexText(...iz)}`, `iⁿ·z = ${complexText(...powerZ)}`];
   const remainder = ((n % 4) + 4) % 4;
-  const notes = [`n = ${n} leaves the remainder ${remainder} on division by 4, so iⁿ = i${superscript(remainder)}: the powers repeat every four steps.`];
+  const notes = [`n = ${decimal(n, 0)} leaves the remainder ${remainder} on division by 4, so iⁿ = i${superscript(remainder)}: the powers repeat every four steps.`];
   if (n < 0) notes.push("A negative power multiplies by i⁻¹ = −i: quarter turns the other way (eq. 15).");
   const [length] = complex_absolute(f, ...z);
   if (length > 0) notes.push(`i·z is z turned a quarter turn counter-clockwise: it keeps the length ${decimal(length)}.`);
-  return { lines, notes, summary: `i to the ${n} is ${complexText(...power, 0)}; i·z = ${complexText(...iz)}`, power, iz, powerZ };
+  return { lines, notes, summary: `i to the ${decimal(n, 0)} is ${complexText(...power, 0)}; iⁿ·z = ${complexText(...powerZ)}`,
+           power, iz, powerZ };
 }
 
 function render({ model, el }) {
@@ -45,7 +46,7 @@ function render({ model, el }) {
   const zHandle = handle(view, frame, { tone: "blue", name: "z", moveTo: (point) => {
     model.set("z", point.map((v) => Number(snap(v).toFixed(2)))); model.save_changes(); } });
   const slider = rangeControl(frame, { label: "n", min: -8, max: 8, step: 1, get: () => model.get("n"),
-    set: (n) => { model.set("n", n); model.save_changes(); }, format: (n) => `n = ${n}` });
+    set: (n) => { model.set("n", n); model.save_changes(); }, format: (n) => `n = ${decimal(n, 0)}` });
   const fields = complexControl(frame, { label: "z", limit: LIMIT, get: () => model.get("z"),
     set: (z) => { model.set("z", z); model.save_changes(); } });
 

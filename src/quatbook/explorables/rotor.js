@@ -16,7 +16,8 @@ function describe(theta, p) {
   if (near(180)) notes.push("θ = 180°: q = −1, so p q = −p, a half turn.");
   if (near(270)) notes.push("θ = 270°: q = −i, a quarter turn clockwise.");
   const [length] = complex_absolute(f, ...p), [turnedLength] = complex_absolute(f, ...turned);
-  notes.push(`|p q| = ${decimal(turnedLength)} = |p|: a rotor has length 1, so it turns p without stretching it.`);
+  if (length === 0) notes.push("p = 0: turning leaves it at 0.");
+  else notes.push(`|p q| = ${decimal(turnedLength)} = |p|: a rotor has length 1, so it turns p without stretching it.`);
   return { lines, notes, summary: `θ ${decimal(theta, 0)} degrees: p q = ${complexText(...turned)}`, q, turned, length };
 }
 
@@ -35,7 +36,7 @@ function render({ model, el }) {
   const setTheta = (theta) => { model.set("theta", Number(theta.toFixed(1))); model.save_changes(); };
   const qHandle = handle(view, frame, { tone: "purple", name: "the rotor q",
     moveTo: ([a, b]) => { if (a !== 0 || b !== 0) setTheta(((degrees(Math.atan2(b, a)) % 360) + 360) % 360); },
-    keys: ([dx, dy], size) => setTheta(model.get("theta") + (dx + dy) * size), step: 1, bigStep: 15 });
+    keys: ([dx, dy], size) => setTheta((((model.get("theta") + (dx + dy) * size) % 360) + 360) % 360), step: 1, bigStep: 15 });
   const pHandle = handle(view, frame, { tone: "blue", name: "the point p", moveTo: (point) => {
     model.set("p", point.map((v) => Number(snap(v).toFixed(2)))); model.save_changes(); } });
   const slider = rangeControl(frame, { label: "θ (degrees)", min: 0, max: 360, step: 1, get: () => model.get("theta"),

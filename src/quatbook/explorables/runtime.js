@@ -216,7 +216,8 @@ function arrow(view, { tone, label, dashed = false }) {
     group,
     /** Draws it, or hides it where b is outside the picture; returns whether it is shown. */
     update(from, to) {
-      const visible = view.inside(to);
+      // a zero arrow (its tip on its start) has no direction: nothing is drawn, not a stray arrowhead
+      const visible = view.inside(to) && (to[0] !== from[0] || to[1] !== from[1]);
       group.style.display = visible ? "" : "none";
       const [x1, y1] = view.at(from), [x2, y2] = view.at(to);
       line.setAttribute("x1", x1); line.setAttribute("y1", y1);
@@ -598,7 +599,9 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-handle { cursor: grab; touch-action: none; outline: none; }
 .qb-handle .qb-target { fill: transparent !important; }
 .qb-handle .qb-ring { stroke: var(--qb-ink); stroke-width: 0.03; }
-.qb-handle:focus-visible .qb-target, .qb-handle:hover .qb-target { fill: currentColor !important; fill-opacity: 0.18; }
+.qb-handle:hover .qb-target { fill: currentColor !important; fill-opacity: 0.18; }
+/* the keyboard's focus: a solid ring in the ink colour round the handle, plain on a projector */
+.qb-handle:focus-visible .qb-target { fill: transparent !important; stroke: var(--qb-ink); stroke-width: 0.06; }
 .qb-handle:focus-visible .qb-ring { stroke-width: 0.06; }
 .qb-controls { display: flex; flex-wrap: wrap; gap: 0.5rem 1.25rem; align-items: end; margin: 0.5rem 0; }
 .qb-controls input[type="range"] { width: 14rem; max-width: 100%; min-height: 44px; }
