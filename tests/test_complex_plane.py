@@ -103,7 +103,7 @@ def test_arrays_broadcast():
 import math  # noqa: E402
 import pickle  # noqa: E402
 
-from hypothesis import assume, settings  # noqa: E402
+from hypothesis import assume, example, settings  # noqa: E402
 
 EPS = np.finfo(np.float64).eps
 
@@ -164,6 +164,7 @@ wide = st.builds(complex, magnitudes, magnitudes)
 
 @settings(max_examples=300, deadline=None)
 @given(wide, wide)
+@example(z1=-1 - 2.5e262j, z2=-2e45 - 7e45j)  # a product whose parts are floats but whose modulus is beyond them
 def test_against_python_complex_over_the_whole_range(z1, z2):
     """Product, quotient and modulus agree with Python's complex (which scales its division) wherever
     Python's result is a normal float; where the result overflows, quatbook raises OverflowError.
@@ -175,9 +176,10 @@ def test_against_python_complex_over_the_whole_range(z1, z2):
     for ours, theirs, size in cases:
         try:
             expected = theirs()
+            magnitude = abs(expected)  # |z₁z₂| may overflow where its two parts do not
         except OverflowError:
             continue
-        if not 1e-290 < abs(expected) < 1e290 or not 1e-290 < size < 1e290:
+        if not 1e-290 < magnitude < 1e290 or not 1e-290 < size < 1e290:
             continue
         got = ours(z1, z2)
         got = complex(got) if isinstance(got, cp.ComplexNumber) else got
