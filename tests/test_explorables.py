@@ -260,13 +260,18 @@ def test_play_names_its_state_is_quiet_while_playing_and_keeps_time(explorable_p
         page.wait_for_timeout(700)
         spoken = page.inner_text(".qb-live")
         start = _state(page)["theta"]
+        # the page's own clock at each press of Play: how long it really played, however loaded the machine
+        page.evaluate("window.qbPresses = []; document.querySelector('.qb-play')"
+                      ".addEventListener('click', () => qbPresses.push(performance.now()), true)")
         play.click()
         assert play.get_attribute("aria-label").startswith("Pause") and play.inner_text() == "Pause"
         page.wait_for_timeout(1500)
         assert page.inner_text(".qb-live") == spoken, "the live region spoke while playing"
         play.click()
         turned = (_state(page)["theta"] - start) % 360
-        assert 60 <= turned <= 130, f"θ moved {turned}° in 1.5 s at 60°/s"  # by elapsed time, not frames
+        seconds = page.evaluate("(qbPresses[1] - qbPresses[0]) / 1000")
+        # by elapsed time, not frames: 60°/s for the time it played, less at most its first frames
+        assert 60 * seconds - 6 <= turned <= 60 * seconds + 1, f"θ moved {turned}° in {seconds:.2f} s at 60°/s"
         assert play.get_attribute("aria-label").startswith("Play")
         page.wait_for_timeout(700)
         assert page.inner_text(".qb-live") != spoken and "θ" in page.inner_text(".qb-live") or "degrees" in page.inner_text(".qb-live")
