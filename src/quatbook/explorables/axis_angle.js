@@ -45,14 +45,15 @@ function render({ model, el }) {
   const circle = path3(scene, { tone: "green", dashed: true });
   const arrows = { p: arrow3(scene, { tone: "blue", label: "p" }), turned: arrow3(scene, { tone: "green", label: "p′" }) };
   const save = (name, value) => { model.set(name, value.map((v) => Number(v.toFixed(3)))); model.save_changes(); };
-  const axisHandle = handle3(scene, frame, { tone: "purple", name: "the axis v̂", sphere: AXIS_LENGTH,
+  const axisHandle = handle(scene, frame, { tone: "purple", name: "the axis v̂",
+    dragTo: (event) => scene.onSphere(event, AXIS_LENGTH),  // over its sphere
     moveTo: (point) => save("axis", unit_vector(f, ...point).slice(0, 3)),
     keys: ([dx, dy], size) => {  // longitude and latitude of the axis, 5° a step (15° with Shift)
       const [x, y, z] = unit_vector(f, ...model.get("axis"));
       const longitude = Math.atan2(y, x) + radians(dx * size), latitude = Math.max(-1.55, Math.min(1.55, Math.asin(z) + radians(dy * size)));
       save("axis", [Math.cos(latitude) * Math.cos(longitude), Math.cos(latitude) * Math.sin(longitude), Math.sin(latitude)]);
     }, step: 5, bigStep: 15 });
-  const pHandle = handle3(scene, frame, { tone: "blue", name: "the vector p",
+  const pHandle = handle(scene, frame, { tone: "blue", name: "the vector p",
     moveTo: (point) => save("p", point.map((v) => Math.max(-LIMIT, Math.min(LIMIT, v)))) });
   const setAngle = (angle) => { model.set("angle", Number(angle.toFixed(1))); model.save_changes(); };
   const slider = rangeControl(frame, { label: "θ (degrees)", min: 0, max: 720, step: 1, get: () => model.get("angle"),

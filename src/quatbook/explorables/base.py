@@ -94,6 +94,14 @@ class Explorable(anywidget.AnyWidget):
         return {**data, "text/html": self.page_html()}, metadata
 
 
+def finite_angle(proposal) -> float:
+    """An angle in degrees that is a finite number, or a ValueError that names it (a trait's validation)."""
+    angle = proposal["value"]
+    if not math.isfinite(angle):
+        raise ValueError(f"{proposal['trait'].name} must be a finite angle in degrees; got {angle!r}.")
+    return angle
+
+
 def point_in_picture(proposal, limit: float) -> list[float]:
     """A point of the plane as two finite floats inside the picture, or a ValueError that names it
     (a trait's validation: the widget keeps its old value)."""

@@ -16,7 +16,7 @@ import math
 import traitlets
 
 from .. import complex_plane as cp
-from .base import Explorable, point_in_picture
+from .base import Explorable, finite_angle, point_in_picture
 
 __all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable"]
 
@@ -106,10 +106,7 @@ class RotorExplorable(Explorable):
 
     @traitlets.validate("theta")
     def _angle(self, proposal):
-        theta = proposal["value"]
-        if not math.isfinite(theta):
-            raise ValueError(f"theta must be a finite angle in degrees; got {theta!r}.")
-        return theta
+        return finite_angle(proposal)
 
     def describe(self) -> list[str]:
         p = cp.ComplexNumber(*self.p)

@@ -204,7 +204,13 @@ function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
     const p = new DOMPoint(event.clientX, event.clientY).matrixTransform(svg.getScreenCTM().inverse());
     return [clamp(p.x / k), clamp(-p.y / k)];
   };
-  return { svg, limit, layers, markerId, pointAt, at, clamp, inside: ([a, b]) => Math.abs(a) <= limit && Math.abs(b) <= limit };
+  return {
+    svg, limit, layers, markerId, pointAt, at, clamp, inside: ([a, b]) => Math.abs(a) <= limit && Math.abs(b) <= limit,
+    /** Where a handle dragged by this pointer goes: the point under it. */
+    dragTo: (event) => pointAt(event),
+    /** Where an arrow key takes a point: `size` along the plane's direction, kept inside the picture. */
+    stepped: ([a, b], [dx, dy], size) => [clamp(a + dx * size), clamp(b + dy * size)],
+  };
 }
 
 /** An arrow from a to b (points of the plane) with a label near its tip; update(a, b) moves it. */
@@ -277,10 +283,11 @@ function planeArc(view, { tone, dashed = false }) {
  * A handle the reader grabs: with a pointer (mouse, pen or finger: only the handle takes the
  * touch, so the page still scrolls elsewhere), or with the keyboard (Tab to it; the arrow keys
  * move it by `step`, with Shift by `bigStep`). Its target is at least 44 px across on a phone.
- * `moveTo(point)` receives the wanted point of the plane and applies the figure's own rule;
- * `keys(direction, size)`, when given, replaces the arrow keys' plain move.
+ * The view (a plane or a 3D scene) says where a drag takes it (`view.dragTo(event, start)`, or the
+ * handle's own `dragTo`) and where an arrow key does (`view.stepped`, or the figure's `keys`).
+ * `moveTo(point)` receives the wanted point and applies the figure's own rule.
  */
-function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, keys = null }) {
+function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, keys = null, dragTo = view.dragTo }) {
   const group = element("svg:g", { class: `qb-handle qb-tone-${tone}`, tabindex: "0", role: "button",
                                    "aria-roledescription": "draggable point", "aria-label": name,
                                    "aria-describedby": frame.stateId }, view.layers.handles);
@@ -288,15 +295,15 @@ function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, ke
   const ring = element("svg:circle", { r: 0.16, class: "qb-ring", "aria-hidden": "true" }, group);
   let dragging = null;
   group.addEventListener("pointerdown", (event) => {
-    dragging = event.pointerId;
+    dragging = { id: event.pointerId, start: group.point };
     group.setPointerCapture(event.pointerId);
     group.focus({ preventScroll: true });
     event.preventDefault();
   });
   group.addEventListener("pointermove", (event) => {
-    if (event.pointerId === dragging) moveTo(view.pointAt(event));
+    if (dragging && event.pointerId === dragging.id) moveTo(dragTo(event, dragging.start));
   });
-  const release = (event) => { if (event.pointerId === dragging) dragging = null; };
+  const release = (event) => { if (dragging && event.pointerId === dragging.id) dragging = null; };
   group.addEventListener("pointerup", release);
   group.addEventListener("pointercancel", release);
   MOVE_KEYS.set(group, (event) => {
@@ -304,9 +311,7 @@ function handle(view, frame, { tone, name, moveTo, step = 0.1, bigStep = 0.5, ke
     if (!direction) return;
     event.preventDefault();
     const size = event.shiftKey ? bigStep : step;
-    if (keys) { keys(direction, size); return; }
-    const [a, b] = group.point;
-    moveTo([view.clamp(a + direction[0] * size), view.clamp(b + direction[1] * size)]);
+    if (keys) keys(direction, size); else moveTo(view.stepped(group.point, direction, size));
   });
   listenForMoveKeys();
   return {
@@ -404,6 +409,13 @@ function sceneView(frame, { limit, title, camera = null, onTurn = null }) {
       return [0, 1, 2].map((n) => sx * right[n] + sy * up[n] + depth * toward[n]);
     },
     basis: () => cameraBasis(shared),
+    /** Where a handle dragged by this pointer goes: across the screen, at the depth it started from. */
+    dragTo(event, start) { return scene.pointAt(event, dot3(start, cameraBasis(shared).toward)); },
+    /** Where an arrow key takes a point: `size` along the screen's right or up direction. */
+    stepped(point, [dx, dy], size) {
+      const { right, up } = cameraBasis(shared);
+      return [0, 1, 2].map((n) => point[n] + size * (dx * right[n] + dy * up[n]));
+    },
     onRedraw(callback) { redraws.push(callback); },
     redraw() {
       view.setAttribute("aria-label", `${title || "The scene"}: turn the view with the arrow keys; `
@@ -508,52 +520,6 @@ function solid3(scene, { faces, colours, opacity = 0.85 }) {
         return [points.reduce((sum, p) => sum + p[2], 0) / points.length, n];
       });
       order.sort((p, q) => p[0] - q[0]).forEach(([, n]) => group.appendChild(polygons[n]));
-    },
-  };
-}
-
-/**
- * A handle in space: a pointer drags it (across the screen at its own depth, or on a sphere with
- * `sphere: radius`); the arrow keys move it by `step` in the screen's right and up directions, or
- * by the figure's own rule (`keys`). Its target is 44 px across on a phone.
- */
-function handle3(scene, frame, { tone, name, moveTo, sphere = null, step = 0.1, bigStep = 0.5, keys = null }) {
-  const group = element("svg:g", { class: `qb-handle qb-tone-${tone}`, tabindex: "0", role: "button",
-                                   "aria-roledescription": "draggable point", "aria-label": name,
-                                   "aria-describedby": frame.stateId }, scene.layers.handles);
-  const target = element("svg:circle", { r: 0.42, class: "qb-target", "aria-hidden": "true" }, group);
-  const ring = element("svg:circle", { r: 0.16, class: "qb-ring", "aria-hidden": "true" }, group);
-  let dragging = null;
-  group.addEventListener("pointerdown", (event) => {
-    dragging = { id: event.pointerId, depth: dot3(group.point, scene.basis().toward) };
-    group.setPointerCapture(event.pointerId);
-    group.focus({ preventScroll: true });
-    event.preventDefault();
-  });
-  group.addEventListener("pointermove", (event) => {
-    if (!dragging || event.pointerId !== dragging.id) return;
-    moveTo(sphere ? scene.onSphere(event, sphere) : scene.pointAt(event, dragging.depth));
-  });
-  const release = () => { dragging = null; };
-  group.addEventListener("pointerup", release);
-  group.addEventListener("pointercancel", release);
-  MOVE_KEYS.set(group, (event) => {
-    const direction = { ArrowRight: [1, 0], ArrowLeft: [-1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[event.key];
-    if (!direction) return;
-    event.preventDefault();
-    const size = event.shiftKey ? bigStep : step;
-    if (keys) { keys(direction, size); return; }
-    const { right, up } = scene.basis();
-    moveTo([0, 1, 2].map((n) => group.point[n] + size * (direction[0] * right[n] + direction[1] * up[n])));
-  });
-  listenForMoveKeys();
-  return {
-    group,
-    update(point, valueText) {
-      group.point = point;
-      const [x, y] = scene.at(point);
-      for (const c of [target, ring]) { c.setAttribute("cx", x); c.setAttribute("cy", y); }
-      group.setAttribute("aria-label", `${name}: ${valueText}`);
     },
   };
 }

@@ -15,7 +15,7 @@ import traitlets
 
 from .. import Quaternion
 from ..plots import scene
-from .base import Explorable, vector_in_picture
+from .base import Explorable, finite_angle, vector_in_picture
 from .plane import decimal
 
 __all__ = ["AxisAngleExplorable"]
@@ -55,9 +55,7 @@ class AxisAngleExplorable(Explorable):
 
     @traitlets.validate("angle")
     def _angle(self, proposal):
-        if not math.isfinite(proposal["value"]):
-            raise ValueError(f"angle must be a finite angle in degrees; got {proposal['value']!r}.")
-        return proposal["value"]
+        return finite_angle(proposal)
 
     def describe(self) -> list[str]:
         q = Quaternion.from_axis_angle(self.axis, math.radians(self.angle))
