@@ -774,23 +774,23 @@ def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, 
 
 # ------------------------------------------------------- show(fig) for both readers
 # ------------------------------------------------------- the page draws the core's numbers
-def test_the_half_angle_figure_draws_the_cores_numbers_at_each_step(site, offline):
-    """Move the chapter 5 slider to several steps; the drawn data equal the core's to within 16-bit storage."""
+def test_the_double_cover_figure_draws_the_cores_numbers_at_each_step(site, offline):
+    """Move chapter 9's first slider to several steps; the drawn data equal the core's to within 16-bit storage."""
     import json
 
     from quatbook.plots.explorable import explorable_spec, quantisation_error
-    from quatbook.plots.rotation import half_angle_figure
+    from quatbook.plots.hypersphere import double_cover_figure
 
-    figure = half_angle_figure()
+    figure = double_cover_figure()
     steps = figure.layout.sliders[0].steps
     spec = explorable_spec(json.loads(figure.to_json()))
     page = offline.context.new_page()
     try:
-        page.goto(site.url + "book/05-rotations.html", wait_until="load")
+        page.goto(site.url + "book/09-the-3-sphere.html", wait_until="load")
         box = page.locator(".quatbook-explorable").first
         scroll_to(box)
         page.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-drawn')", timeout=15_000)
-        for target in (0, 1, 45, 180, 359, 360):
+        for target in (0, 1, 90, 360, 719, 720):
             box.locator("input[type=range]").evaluate(
                 "(r, n) => { r.value = n; r.dispatchEvent(new Event('input')); }", target)
             page.wait_for_function(f"document.querySelector('.quatbook-slider output').textContent === {json.dumps(steps[target].label)}")
@@ -837,8 +837,8 @@ def test_a_page_is_in_the_readers_theme_before_the_themes_script_runs(scheme, ch
         context.close()
 
 
-#: The chapters with plotly figures (chapters 1–3 have explorables instead: tests/test_explorables.py).
-FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"04", "05", "06", "07", "08", "09"}]
+#: The chapters with plotly figures (chapters 1–3 and 5 have explorables instead: tests/test_explorables.py).
+FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"04", "06", "07", "08", "09"}]
 
 
 @pytest.mark.parametrize("page", FIGURE_PAGES)

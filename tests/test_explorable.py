@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from quatbook.plots import algebra, euler, explorable, interpolation, rotation
+from quatbook.plots import algebra, euler, explorable, hypersphere, interpolation
 from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
 from quatbook.plots.interactive import show, slider_figure
 
@@ -54,7 +54,7 @@ def test_a_smoothly_moving_point_is_stored_as_small_second_differences():
 
 def test_the_packed_spec_unpacks_to_the_same_spec_and_is_much_smaller():
     """The page stores each figure's spec deflated: it must come back exactly, and be worth it."""
-    figure = rotation.half_angle_figure(step_degrees=5)
+    figure = hypersphere.double_cover_figure(step_degrees=10)
     spec = explorable_spec(_dict(figure))
     packed = explorable.pack_spec(spec)
     assert explorable.unpack_spec(packed) == json.loads(json.dumps(spec))
@@ -92,8 +92,8 @@ def test_only_what_moves_is_stored_per_step():
 
 
 def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
-    """half_angle_figure: each decoded step equals the core's plotly step to within half a level."""
-    figure = rotation.half_angle_figure(step_degrees=10)
+    """double_cover_figure: each decoded step equals the core's plotly step to within half a level."""
+    figure = hypersphere.double_cover_figure(step_degrees=20)
     steps = figure.layout.sliders[0].steps
     spec = explorable_spec(_dict(figure))
     assert len(spec["slider"]["labels"]) == len(steps) == 37
@@ -106,10 +106,9 @@ def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
 
 
 def test_annotations_become_html_readouts_in_reading_order():
-    spec = explorable_spec(_dict(rotation.half_angle_figure(step_degrees=15)))
+    spec = explorable_spec(_dict(interpolation.squad_figure(steps=9)))
     first = [r["html"][spec["slider"]["active"]] for r in spec["readouts"]]
-    assert first[0].startswith("q = [cos α, sin α v̂]")  # the line across the top comes first
-    assert first[1].startswith("<b>qp</b>") and first[2].startswith("<b>q p q⁻¹</b>")
+    assert first[0].startswith("<b>SQUAD (eq. 103)</b><br>") and first[1].startswith("<b>piecewise slerp</b>")  # left to right
     assert "annotations" not in spec["layout"]
 
 
@@ -160,7 +159,7 @@ def test_each_figure_asks_for_the_smallest_plotly_bundle():
     assert explorable.bundle_for({"scatter3d", "mesh3d", "scatter"}) == "gl3d"
     assert explorable.bundle_for({"bar", "mesh3d"}) == "full"
     assert 'data-quatbook-bundle="basic"' in show(algebra.product_order_figure(step_degrees=30))._repr_html_()
-    assert 'data-quatbook-bundle="gl3d"' in show(rotation.half_angle_figure(step_degrees=30))._repr_html_()
+    assert 'data-quatbook-bundle="gl3d"' in show(hypersphere.double_cover_figure(step_degrees=60))._repr_html_()
 
 
 def test_the_html_has_labelled_keyboard_controls_and_no_plotly_slider():

@@ -18,15 +18,15 @@ import re
 import pytest
 from browser_support import axe_violations, in_chromium
 
-from quatbook.explorables import AxisAngleExplorable, ComplexOperations, PowersOfI, RotorExplorable
+from quatbook.explorables import AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, RotorExplorable
 
 pytestmark = pytest.mark.book
 
 EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
-               "axis_angle": AxisAngleExplorable}
+               "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
-           "axis_angle": ["the axis v̂", "the vector p"]}
+           "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -132,8 +132,9 @@ def test_each_handle_follows_a_finger_on_a_phone(explorable_page, name):
             assert _state(page) != before, f"{name}: a finger dragging {label} changed nothing"
             _assert_readout_is_the_cores(page, name)
         # only the handles take the touch: elsewhere on the drawing a finger scrolls the page
-        actions = page.eval_on_selector_all(".qb-plane, .qb-handle", "els => els.map(e => getComputedStyle(e).touchAction)")
-        assert actions[0] == "auto" and set(actions[1:]) == {"none"}, actions
+        touch = "els => els.map(e => getComputedStyle(e).touchAction)"
+        drawings, handles = page.eval_on_selector_all(".qb-plane", touch), page.eval_on_selector_all(".qb-handle", touch)
+        assert set(drawings) == {"auto"} and set(handles) == {"none"}, (drawings, handles)
         assert page.errors == []
     in_chromium(work)
 
@@ -183,6 +184,9 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("axis_angle", {"angle": 0.0}), ("axis_angle", {"angle": 360.0}), ("axis_angle", {"angle": 720.0, "p": [0.0, 0.0, 0.0]}),
     ("axis_angle", {"axis": [1e300, 1e300, 0.0], "angle": 90.0}), ("axis_angle", {"axis": [1e-300, 0.0, 0.0], "angle": 180.0}),
     ("axis_angle", {"axis": [0.0, 0.0, -1.0], "p": [0.0, 0.0, 2.0]}),
+    ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
+    ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
+    ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
 ])
 def test_the_extremes_read_out_numbers_not_nan(tmp_path, name, state):
     def work(browser):
@@ -230,7 +234,8 @@ def test_each_figure_is_described_for_every_reader(explorable_page, name):
             caption: figure.querySelector('figcaption').textContent.trim(),
             // every part of the drawing but its handles (and a 3D scene's view, which turns) is hidden from screen readers
             hidden: [...figure.querySelectorAll('svg')].every(svg => [...svg.children].every(part =>
-                      part.getAttribute('aria-hidden') === 'true' || part.querySelector('.qb-handle') || part.matches('.qb-view'))),
+                      part.getAttribute('aria-hidden') === 'true' || part.querySelector('.qb-handle') || part.matches('.qb-view')
+                      || part.childElementCount === 0)),  // an empty layer (a scene with no handles) says nothing
             handlesOnly: [...figure.querySelectorAll('svg .qb-handle')].every(h => [...h.children].every(
                                                                            c => c.getAttribute('aria-hidden') === 'true')),
             focusableInHidden: figure.querySelectorAll('[aria-hidden="true"] [tabindex], [aria-hidden="true"] input').length,
@@ -366,4 +371,39 @@ def test_the_axis_angle_notes_name_the_turn_reached(tmp_path, angle, note):
     def work(browser):
         page = _open_state(browser, tmp_path, AxisAngleExplorable, angle=angle)
         assert note in page.inner_text(".qb-notes")
+    in_chromium(work)
+
+
+def test_paired_scenes_share_one_camera(explorable_page):
+    """Turning either of the half-angle figure's two scenes turns both, by the same angles; Reset turns both back."""
+    def work(browser):
+        page = explorable_page(browser, "half_angle")
+        views = page.locator(".qb-view")
+        assert views.count() == 2
+        names = lambda: [views.nth(n).get_attribute("aria-label").split(": ", 1)[1] for n in range(2)]  # noqa: E731
+        tips = "() => [...document.querySelectorAll('.qb-tone-blue line')].map(l => l.getAttribute('x2'))"
+        start = page.evaluate(tips)
+        views.nth(1).focus()
+        page.keyboard.press("Shift+ArrowLeft")
+        assert names()[0] == names()[1] and "azimuth −35°" in names()[0], names()
+        turned = page.evaluate(tips)
+        assert turned[0] != start[0] and turned[0] == turned[1], (start, turned)  # p drawn alike in both
+        box = views.nth(0).bounding_box()
+        page.mouse.move(box["x"] + 20, box["y"] + box["height"] - 20)
+        page.mouse.down()
+        page.mouse.move(box["x"] + 70, box["y"] + box["height"] - 40, steps=4)
+        page.mouse.up()
+        assert names()[0] == names()[1] and page.evaluate(tips)[0] == page.evaluate(tips)[1] != turned[0]
+        page.locator(".qb-reset").click()
+        assert page.evaluate(tips) == start and "azimuth −50°, elevation 20°" in names()[1]
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("alpha, note", [(45.0, "qp has left the circle"), (90.0, "half-way round, 180°"),
+                                         (180.0, "q = −1, so qp = −p is pure again"), (0.0, "both products give p back")])
+def test_the_half_angle_notes_name_the_state_reached(tmp_path, alpha, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, HalfAngleExplorable, alpha=alpha)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "half_angle")
     in_chromium(work)

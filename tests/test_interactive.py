@@ -10,7 +10,7 @@ from quatbook import Quaternion
 from quatbook.plots import explorable
 from quatbook.plots.interactive import (FIGURE_FORMAT, PLOTLY_JSON_LIMIT, LiveSlider, quaternion_readout, show,
                                         slider_figure)
-from quatbook.plots.rotation import half_angle_figure
+from quatbook.plots.hypersphere import double_cover_figure
 
 
 def test_readout_shows_components_without_negative_zero():
@@ -88,8 +88,8 @@ def test_show_offers_plotly_json_for_notebooks_and_html_for_the_book():
 
 
 def test_a_book_slider_figure_is_offered_as_html_only_so_that_notebooks_stay_small():
-    figure = half_angle_figure(step_degrees=5)
-    assert len(figure.to_json()) > PLOTLY_JSON_LIMIT  # 73 steps of plotly's own slider (the book's has 361)
+    figure = double_cover_figure(step_degrees=10)
+    assert len(figure.to_json()) > PLOTLY_JSON_LIMIT  # 73 steps of plotly's own slider (the book's has 721)
     bundle = show(figure)._repr_mimebundle_()
     assert set(bundle) == {"text/html"}
 

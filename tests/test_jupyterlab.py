@@ -53,16 +53,16 @@ def _save_a_run_notebook(path: Path) -> None:
     here, just before JupyterLab starts, would leave JupyterLab's own kernel unable to run cells.
     """
     from quatbook.plots.interactive import RerunNote, live_widget
-    from quatbook.plots.rotation import SLIDERS
+    from quatbook.plots.hypersphere import SLIDERS
 
-    box = live_widget(SLIDERS["half-angle"], figsize=(8, 4))
+    box = live_widget(SLIDERS["double-cover"], figsize=(8, 4))
     note = RerunNote(re.search(r"\.(quatbook-rerun-\w+)", box.children[-1].value)[1])
-    cell = nbformat.v4.new_code_cell('live_widget(SLIDERS["half-angle"], figsize=(8, 4))', execution_count=2, outputs=[
+    cell = nbformat.v4.new_code_cell('live_widget(SLIDERS["double-cover"], figsize=(8, 4))', execution_count=2, outputs=[
         nbformat.v4.new_output("display_data", data={"text/html": note._repr_html_(), "text/plain": repr(note)}),
         nbformat.v4.new_output("execute_result", data=box._repr_mimebundle_(), execution_count=2),
     ])
     notebook = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_code_cell("from quatbook.plots.interactive import live_widget\nfrom quatbook.plots.rotation import SLIDERS",
+        nbformat.v4.new_code_cell("from quatbook.plots.interactive import live_widget\nfrom quatbook.plots.hypersphere import SLIDERS",
                                   execution_count=1),
         cell,
     ])
@@ -167,7 +167,7 @@ def _run_the_explorable_in(page, output) -> None:
     assert "p q = −1.000 + 2.000i" in panel.locator(".qb-state").inner_text()
 
 
-def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_sliders(jupyterlab):
+def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_explorables(jupyterlab):
     _in_lab(jupyterlab, _open_run_and_move_a_slider, "jupyterlab-failure.png")
 
 
@@ -250,23 +250,18 @@ def _open_run_and_move_a_slider(page) -> None:
                 "() => document.querySelector('.jp-NotebookPanel:not(.lm-mod-hidden) .jp-Notebook-ExecutionIndicator')"
                 "?.getAttribute('data-status') === 'idle'", timeout=60_000)
     assert tracebacks() == [], tracebacks()
-    sliders = notebook.locator(".widget-slider")
-    assert sliders.count() >= 1, "the live slider did not draw (ipywidgets' JupyterLab extension?)"
-    assert notebook.locator(".qb-explorable").count() >= 1, "the explorable did not draw (anywidget's JupyterLab extension?)"
+    figures = notebook.locator(".qb-explorable")
+    assert figures.count() == 2, "the chapter's two explorables did not draw (anywidget's JupyterLab extension?)"
     assert "Error displaying widget" not in notebook.inner_text()
-    notes = notebook.locator(".quatbook-rerun-note")
-    assert notes.count() >= 1 and not any(n.is_visible() for n in notes.all()), \
-        "the live sliders did not hide the note for a reopened notebook"
-    box = sliders.first.locator("xpath=ancestor::div[contains(@class,'jp-OutputArea-output')][1]")
-    before = box.screenshot()
-    readout = sliders.first.locator(".widget-readout")  # type a value, as the teacher's guide says
-    readout.click()
-    page.keyboard.press("Control+A")
-    page.keyboard.type("120")
-    page.keyboard.press("Enter")
-    page.wait_for_timeout(2000)
-    assert readout.inner_text().strip().startswith("120"), readout.inner_text()
-    assert box.screenshot() != before, "typing a value into the first slider did not change its figure"
+    figure = figures.first
+    figure.scroll_into_view_if_needed()
+    before, readout = figure.screenshot(), figure.locator(".qb-state").inner_text()
+    slider = figure.locator("input[type=range]")  # the keyboard moves its angle, as in the book
+    slider.focus()
+    page.keyboard.press("PageUp")
+    page.wait_for_timeout(500)
+    assert figure.locator(".qb-state").inner_text() != readout, "the slider's keys did not change the readout"
+    assert figure.screenshot() != before, "moving the slider did not change its figure"
 
 
 # After the chapter's tests: JupyterLab reopens the tabs of the tests before it, and Run All in a

@@ -42,7 +42,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
     "product-order": (361, "0°", "360°", {"step_degrees": 15}),
-    "half-angle": (361, "0°", "360°", {"step_degrees": 15}),
     "slerp": (101, "0", "1", {"steps": 11}),
     "squad": (401, "0.00", "4.00", {"steps": 9}),
     "gimbal": (181, "-90°", "90°", {"step": 10}),
@@ -384,7 +383,6 @@ def test_unit_name_reads_signs():
 
 # =================================================================== rotations (chapter 5)
 def test_angle_sliders_run_over_their_whole_range():
-    assert SLIDERS["half-angle"].controls["theta"][:2] == (0.0, 360.0)
     assert SLIDERS["slerp"].controls["t"][:2] == (0.0, 1.0)
     assert SLIDERS["gimbal"].controls["pitch"][:2] == (-90.0, 90.0)
 

@@ -61,11 +61,11 @@ const radians = (deg) => (deg * Math.PI) / 180;
  * (which every control points to with aria-describedby), notes that follow the state, and a
  * live region that speaks a short summary once input pauses (and never while playing).
  */
-function figureFrame(el, { caption, label }) {
+function figureFrame(el, { caption, label, wide = false }) {
   el.classList.add("qb-explorable-host");
   // data-lm-suppress-shortcuts: in JupyterLab and Notebook 7, the arrow keys move the figure's handles,
   // not the notebook's cells
-  const figure = element("figure", { class: "qb-explorable", "aria-label": label, "data-lm-suppress-shortcuts": "true" }, el);
+  const figure = element("figure", { class: wide ? "qb-explorable qb-wide" : "qb-explorable", "aria-label": label, "data-lm-suppress-shortcuts": "true" }, el);
   const drawing = element("div", { class: "qb-drawing" }, figure);
   const controls = element("div", { class: "qb-controls" }, figure);
   const stateId = uniqueId("qb-state");
@@ -164,6 +164,25 @@ function playControl(frame, { what, advance }) {
   return { button, stop };
 }
 
+/**
+ * The arrowheads of a drawing, one marker per tone, made when first asked for: `head(tone)` is the
+ * value of an arrow's marker-end. (A marker's fill cannot follow the line that uses it in every
+ * browser, so each tone has its own, coloured by the tone's class.)
+ */
+function arrowheads(svg) {
+  const defs = element("svg:defs", { "aria-hidden": "true" }, svg);
+  const made = {};
+  return (tone) => {
+    if (!made[tone]) {
+      made[tone] = uniqueId(`qb-head-${tone}`);
+      const marker = element("svg:marker", { id: made[tone], viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 5,
+                                             markerHeight: 5, orient: "auto-start-reverse" }, defs);
+      element("svg:path", { d: "M0,0 L10,5 L0,10 z", class: `qb-tone-${tone}`, fill: "currentColor" }, marker);
+    }
+    return `url(#${made[tone]})`;
+  };
+}
+
 // ---------------------------------------------------------------- the plane
 /**
  * An SVG of the complex plane, x and y in [−limit, limit]; the drawing is hidden from screen readers.
@@ -193,11 +212,7 @@ function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
     element("svg:text", { x: -0.08, y: -k * ticks - 0.06, "text-anchor": "end" }, axes, `${ticks}i`);
   }
   const layers = { drawn: element("svg:g", { "aria-hidden": "true" }, svg), handles: element("svg:g", {}, svg) };
-  const defs = element("svg:defs", { "aria-hidden": "true" }, svg);
-  const markerId = uniqueId("qb-head");
-  const marker = element("svg:marker", { id: markerId, viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 5,
-                                         markerHeight: 5, orient: "auto-start-reverse" }, defs);
-  element("svg:path", { d: "M0,0 L10,5 L0,10 z", fill: "context-stroke" }, marker);
+  const head = arrowheads(svg);
   const clamp = (v) => Math.max(-limit, Math.min(limit, v));
   /** The point of the plane under a pointer event, kept inside the picture. */
   const pointAt = (event) => {
@@ -205,7 +220,7 @@ function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
     return [clamp(p.x / k), clamp(-p.y / k)];
   };
   return {
-    svg, limit, layers, markerId, pointAt, at, clamp, inside: ([a, b]) => Math.abs(a) <= limit && Math.abs(b) <= limit,
+    svg, limit, layers, head, pointAt, at, clamp, inside: ([a, b]) => Math.abs(a) <= limit && Math.abs(b) <= limit,
     /** Where a handle dragged by this pointer goes: the point under it. */
     dragTo: (event) => pointAt(event),
     /** Where an arrow key takes a point: `size` along the plane's direction, kept inside the picture. */
@@ -216,7 +231,7 @@ function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
 /** An arrow from a to b (points of the plane) with a label near its tip; update(a, b) moves it. */
 function arrow(view, { tone, label, dashed = false }) {
   const group = element("svg:g", { class: `qb-tone-${tone}` }, view.layers.drawn);
-  const line = element("svg:line", { "marker-end": `url(#${view.markerId})`, class: dashed ? "qb-dashed" : "" }, group);
+  const line = element("svg:line", { "marker-end": view.head(tone), class: dashed ? "qb-dashed" : "" }, group);
   const text = element("svg:text", { class: "qb-label" }, group, label);
   return {
     group,
@@ -378,14 +393,10 @@ function sceneView(frame, { limit, title, camera = null, onTurn = null }) {
                                      "aria-roledescription": "3D view", "aria-describedby": frame.stateId }, svg);
   const layers = { axes: element("svg:g", { "aria-hidden": "true" }, svg), drawn: element("svg:g", { "aria-hidden": "true" }, svg),
                    handles: element("svg:g", {}, svg) };
-  const defs = element("svg:defs", { "aria-hidden": "true" }, svg);
-  const markerId = uniqueId("qb-head");
-  const marker = element("svg:marker", { id: markerId, viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 5,
-                                         markerHeight: 5, orient: "auto-start-reverse" }, defs);
-  element("svg:path", { d: "M0,0 L10,5 L0,10 z", fill: "context-stroke" }, marker);
+  const head = arrowheads(svg);
   const redraws = [];
   const scene = {
-    svg, limit, layers, markerId, camera: shared,
+    svg, limit, layers, head, camera: shared,
     /** The point of the picture (and its depth towards the reader) for a point of space. */
     at(point) {
       const { right, up, toward } = cameraBasis(shared);
@@ -479,11 +490,13 @@ function resetViewControl(frame, scene) {
 function arrow3(scene, { tone, label = "", dashed = false, head = true }) {
   const group = element("svg:g", { class: `qb-tone-${tone}` }, scene.layers.drawn);
   const line = element("svg:line", { class: dashed ? "qb-dashed" : "" }, group);
-  if (head) line.setAttribute("marker-end", `url(#${scene.markerId})`);
+  if (head) line.setAttribute("marker-end", scene.head(tone));
   const text = element("svg:text", { class: "qb-label" }, group, label);
   return {
     group, text,
     update(from, to) {
+      // a zero arrow has no direction: nothing is drawn, not a stray arrowhead
+      group.style.display = from.every((c, n) => c === to[n]) ? "none" : "";
       const [x1, y1] = scene.at(from), [x2, y2] = scene.at(to);
       line.setAttribute("x1", x1); line.setAttribute("y1", y1); line.setAttribute("x2", x2); line.setAttribute("y2", y2);
       const length = Math.hypot(x2 - x1, y2 - y1) || 1;
@@ -539,6 +552,7 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-explorable { color: var(--qb-ink); }
 .qb-explorable-host { container-type: inline-size; }
 .qb-drawing { max-width: 30rem; margin: 0 auto; }
+.qb-wide > .qb-drawing { display: grid; row-gap: 0.5rem; }
 /* Wide enough (a desktop's column, a notebook's output): the drawing on the left, the rest beside it. */
 @container (min-width: 620px) {
   .qb-explorable { display: grid; grid-template-columns: minmax(0, 26rem) minmax(14rem, 1fr); column-gap: 1.5rem;
@@ -546,6 +560,9 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
   .qb-explorable > .qb-drawing { grid-row: 1 / span 5; margin: 0; width: 100%; }
   .qb-explorable > figcaption { grid-column: 1 / -1; }
   .qb-controls { margin-top: 0; }
+  /* two scenes side by side over the whole width; the controls and the readout below them */
+  .qb-explorable.qb-wide { display: block; }
+  .qb-wide > .qb-drawing { max-width: 50rem; grid-template-columns: 1fr 1fr; column-gap: 1.5rem; }
 }
 .qb-plane { width: 100%; height: auto; display: block; font-size: 0.24px; touch-action: auto; }
 .qb-plane text { fill: var(--qb-ink); font-size: 0.24px; font-family: inherit; }

@@ -1,5 +1,8 @@
 """The explorables of rotations in space (chapter 5 on), and their readouts computed by the Python core.
 
+* :class:`HalfAngleExplorable` (ch. 5): q = [cos α, sin α v̂], the rotor's analogue with no half angle
+  (eq. 71); qp (eq. 82) leaves the circle of true rotations, q p q⁻¹ (eq. 86) turns p by 2α. Two
+  scenes, one camera.
 * :class:`AxisAngleExplorable` (ch. 5): drag the axis v̂ on its sphere, the vector p, and the angle θ;
   q = [cos θ/2, sin θ/2 v̂] turns p to p′ = q p q⁻¹ and turns a box with it (eq. 86–88).
 
@@ -15,10 +18,11 @@ import traitlets
 
 from .. import Quaternion
 from ..plots import scene
+from ..plots.rotation import turned_about
 from .base import Explorable, finite_angle, vector_in_picture
 from .plane import decimal
 
-__all__ = ["AxisAngleExplorable"]
+__all__ = ["AxisAngleExplorable", "HalfAngleExplorable"]
 
 
 def vector_text(v, digits: int = 3) -> str:
@@ -29,6 +33,46 @@ def vector_text(v, digits: int = 3) -> str:
 def quaternion_text(q, digits: int = 3) -> str:
     """[s, x, y, z] as the page writes a quaternion."""
     return "[" + ", ".join(decimal(float(c), digits) for c in q) + "]"
+
+
+class HalfAngleExplorable(Explorable):
+    """Chapter 5: qp (eq. 82) next to q p q⁻¹ (eq. 86) for q = [cos α, sin α v̂] (eq. 71): the sandwich turns by 2α."""
+
+    figure = "half_angle"
+    limit = 2.2
+    alpha = traitlets.Float(45.0, help="the angle α inside q, in degrees").tag(sync=True)
+    axis = traitlets.List([1.0, 0.0, 1.0], help="the axis v (any non-zero length)").tag(sync=True)
+    p = traitlets.List([2.0, 0.0, 0.0], help="the vector p").tag(sync=True)
+
+    @classmethod
+    def constants(cls) -> dict:
+        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.6}
+
+    @traitlets.validate("axis")
+    def _direction(self, proposal):
+        return vector_in_picture(proposal, math.inf, nonzero=True)
+
+    @traitlets.validate("p")
+    def _in_scene(self, proposal):
+        return vector_in_picture(proposal, self.limit)
+
+    @traitlets.validate("alpha")
+    def _angle(self, proposal):
+        return finite_angle(proposal)
+
+    def describe(self) -> list[str]:
+        unit = [c / math.hypot(*self.axis) for c in self.axis]
+        alpha = math.radians(self.alpha)
+        q = Quaternion.from_scalar_vector(math.cos(alpha), [math.sin(alpha) * c for c in unit])  # eq. 71
+        p = Quaternion.pure(self.p)
+
+        def line(name, product):
+            return (f"{name}: real part {decimal(float(product.scalar))}, |vector part| {decimal(math.hypot(*product.vector))}, "
+                    f"turned about v̂ {decimal(turned_about(unit, self.p, product.vector), 1)}°")
+
+        return [f"α = {decimal(self.alpha, 1)}° about v̂ = {vector_text(unit)}",
+                f"q = [cos α, sin α v̂] = {quaternion_text(q.components)}", f"p = {vector_text(self.p)}",
+                line("qp", q * p), line("q p q⁻¹", q * p * q.inverse())]
 
 
 class AxisAngleExplorable(Explorable):
