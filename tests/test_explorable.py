@@ -11,13 +11,24 @@ import re
 import numpy as np
 import pytest
 
-from quatbook.plots import algebra, euler, explorable, hypersphere, interpolation
+from quatbook.plots import euler, explorable, hypersphere, interpolation
 from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
 from quatbook.plots.interactive import show, slider_figure
 
 
 def _dict(figure):
     return json.loads(figure.to_json())
+
+
+def _figure_with_two_choices(step_degrees=15):
+    """A 2D film with a button row choosing one of two groups of traces (as a figure with a choice of axis has)."""
+    def traces(angle):
+        return [dict(type="scatter", x=[0, np.cos(np.radians(angle))], y=[0, np.sin(np.radians(angle))], visible=True),
+                dict(type="scatter", x=[0, np.cos(np.radians(2 * angle))], y=[0, np.sin(np.radians(2 * angle))], visible=False)]
+    buttons = [{"method": "restyle", "label": label, "args": [{"visible": [n == 0, n == 1]}]}
+               for n, label in enumerate(("once", "twice"))]
+    return slider_figure(traces, np.arange(0.0, 360.0 + step_degrees / 2, step_degrees), label=lambda a: f"{a:.0f}°",
+                         prefix="θ = ", active=3, layout={"updatemenus": [{"type": "buttons", "buttons": buttons}]})
 
 
 def test_a_stream_decodes_to_what_was_stored_within_half_a_level():
@@ -158,17 +169,17 @@ def test_each_figure_asks_for_the_smallest_plotly_bundle():
     assert explorable.bundle_for({"scatter", "bar"}) == "basic"
     assert explorable.bundle_for({"scatter3d", "mesh3d", "scatter"}) == "gl3d"
     assert explorable.bundle_for({"bar", "mesh3d"}) == "full"
-    assert 'data-quatbook-bundle="basic"' in show(algebra.product_order_figure(step_degrees=30))._repr_html_()
+    assert 'data-quatbook-bundle="basic"' in show(_figure_with_two_choices())._repr_html_()
     assert 'data-quatbook-bundle="gl3d"' in show(hypersphere.double_cover_figure(step_degrees=60))._repr_html_()
 
 
 def test_the_html_has_labelled_keyboard_controls_and_no_plotly_slider():
-    html = show(algebra.product_order_figure(step_degrees=15))._repr_html_()
+    html = show(_figure_with_two_choices())._repr_html_()
     slider = re.search(r'<input type="range" id="([^"]+)" min="0" max="(\d+)" step="1" value="(\d+)" aria-valuetext="([^"]+)">', html)
     assert slider, html[:500]
     assert f'<label for="{slider.group(1)}">' in html
-    assert slider.group(2) == "24" and slider.group(3) == "3" and slider.group(4) == "α_q (angle inside q) = 45°"
-    assert html.count('class="quatbook-choice"') == len(algebra.P_PRESETS)
+    assert slider.group(2) == "24" and slider.group(3) == "3" and slider.group(4) == "θ = 45°"
+    assert html.count('class="quatbook-choice"') == 2
     assert 'aria-pressed="true"' in html and 'class="quatbook-play"' in html
     spec = explorable.spec_in_html(html)
     assert "sliders" not in spec["layout"] and "updatemenus" not in spec["layout"]

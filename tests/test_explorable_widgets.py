@@ -19,12 +19,13 @@ import subprocess
 import pytest
 import traitlets
 
-from quatbook.explorables import AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, RotorExplorable
+from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
+                                  RotorExplorable)
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
-ALL = [ComplexOperations, PowersOfI, RotorExplorable, HalfAngleExplorable, AxisAngleExplorable]
+ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -91,6 +92,8 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (AxisAngleExplorable, {"axis": [0, 0, 0]}, "no direction"), (AxisAngleExplorable, {"axis": [1, 2]}, "three numbers"),
     (AxisAngleExplorable, {"p": [0, float("nan"), 0]}, "finite"), (AxisAngleExplorable, {"p": [0, 0, 9]}, "outside the scene"),
     (AxisAngleExplorable, {"angle": float("nan")}, "finite angle"),
+    (ProductOrderExplorable, {"axis_p": [0, 0, 0]}, "no direction"), (ProductOrderExplorable, {"alpha_q": float("nan")}, "finite angle"),
+    (ProductOrderExplorable, {"axis_q": ["x", 0, 0]}, "three numbers"),
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
 ])
@@ -105,6 +108,7 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     PowersOfI(n=-8, z=[0, 0]), PowersOfI(n=7),
     AxisAngleExplorable(angle=0), AxisAngleExplorable(angle=360), AxisAngleExplorable(angle=720, p=[0, 0, 0]),
     AxisAngleExplorable(axis=[1e-300, 0, 0], angle=180), AxisAngleExplorable(axis=[1e300, 1e300, 0], angle=90),
+    ProductOrderExplorable(alpha_p=0), ProductOrderExplorable(alpha_q=180, axis_q=[0, 0, -1e300]),
     HalfAngleExplorable(alpha=0), HalfAngleExplorable(alpha=180), HalfAngleExplorable(alpha=90, p=[0, 0, 0]),
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),
 ], ids=repr)
@@ -121,6 +125,8 @@ def test_the_readout_is_the_cores():
     # a quarter turn about z takes x to y (eq. 88); 360° gives q = −1 and p back
     assert AxisAngleExplorable(angle=90, p=[1, 0, 0]).describe()[-1] == "p′ = q p q⁻¹ = (0.000, 1.000, 0.000)"
     assert AxisAngleExplorable(angle=360).describe()[1].endswith("[−1.000, 0.000, 0.000, 0.000]")
+    # eq. 38 with a = sin 60° i, b = sin 45° j: pq − qp = [0, 2 a × b] = 2 (0.866)(0.707) k = 1.225 k
+    assert ProductOrderExplorable().describe()[-1] == "pq − qp = [0, 2 a × b] = [0.000, 0.000, 0.000, 1.225]"
     # the article's example at α = 45° (eq. 83, 86): qp = [−1, …] of vector length √3, turned 45°; q p q⁻¹ turned 90°
     qp, sandwich = HalfAngleExplorable().describe()[3:]
     assert qp == "qp: real part −1.000, |vector part| 1.732, turned about v̂ 45.0°"

@@ -18,15 +18,16 @@ import re
 import pytest
 from browser_support import axe_violations, in_chromium
 
-from quatbook.explorables import AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, RotorExplorable
+from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
+                                  RotorExplorable)
 
 pytestmark = pytest.mark.book
 
 EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
-               "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable}
+               "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
-           "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"]}
+           "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -184,6 +185,8 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("axis_angle", {"angle": 0.0}), ("axis_angle", {"angle": 360.0}), ("axis_angle", {"angle": 720.0, "p": [0.0, 0.0, 0.0]}),
     ("axis_angle", {"axis": [1e300, 1e300, 0.0], "angle": 90.0}), ("axis_angle", {"axis": [1e-300, 0.0, 0.0], "angle": 180.0}),
     ("axis_angle", {"axis": [0.0, 0.0, -1.0], "p": [0.0, 0.0, 2.0]}),
+    ("product_order", {"alpha_p": 0.0, "alpha_q": 360.0}), ("product_order", {"axis_q": [-2.0, 0.0, 0.0]}),
+    ("product_order", {"axis_p": [1e300, 1e300, 0.0], "axis_q": [0.0, 1e-300, 0.0], "alpha_p": 90.0, "alpha_q": 90.0}),
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
@@ -406,4 +409,35 @@ def test_the_half_angle_notes_name_the_state_reached(tmp_path, alpha, note):
         page = _open_state(browser, tmp_path, HalfAngleExplorable, alpha=alpha)
         assert note in page.inner_text(".qb-notes")
         _assert_readout_is_the_cores(page, "half_angle")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("state, note", [({}, "vector parts that differ by 2 a × b, of length 1.225"),
+                                         ({}, "The axes are perpendicular"),
+                                         ({"axis_q": [-1.0, 0.0, 0.0]}, "The axes are parallel (or opposite)"),
+                                         ({"alpha_q": 180.0}, "q is real")])
+def test_the_product_order_notes_name_the_state_reached(tmp_path, state, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, ProductOrderExplorable, **state)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "product_order")
+    in_chromium(work)
+
+
+def test_the_product_order_bars_are_the_components_read_out(explorable_page):
+    """The bars' heights are pq's and qp's components (the readout's numbers), at the start and after a drag."""
+    def work(browser):
+        page = explorable_page(browser, "product_order")
+        heights = """() => [...document.querySelectorAll('.qb-bars rect.qb-bar')].map(r => {
+            const zero = Number(document.querySelector('.qb-bar-zero').getAttribute('y1'));
+            const y = Number(r.getAttribute('y')), h = Number(r.getAttribute('height'));
+            return (y < zero - 1e-9 ? h : -h) / 2.3; })"""
+        for _ in range(2):
+            state = _state(page)
+            widget = ProductOrderExplorable(**state)
+            p, q = (widget.describe()[n].split("= ")[-1] for n in (2, 3))
+            expected = [float(c.replace("−", "-")) for c in (p + q).replace("][", ", ").strip("[]").split(", ")]
+            assert page.evaluate(heights) == pytest.approx(expected, abs=2e-3)
+            _handle(page, "the axis of q").focus()
+            page.keyboard.press("Shift+ArrowUp")
     in_chromium(work)

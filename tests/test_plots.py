@@ -41,7 +41,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 #: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
-    "product-order": (361, "0°", "360°", {"step_degrees": 15}),
     "slerp": (101, "0", "1", {"steps": 11}),
     "squad": (401, "0.00", "4.00", {"steps": 9}),
     "gimbal": (181, "-90°", "90°", {"step": 10}),
@@ -287,13 +286,6 @@ def test_each_step_moves_something_and_keeps_the_traces(name):
     assert any(steps[0].args[0][key] != steps[1].args[0][key] for key in steps[0].args[0])
 
 
-@pytest.mark.parametrize("build, bad", [(algebra.product_order_figure, {"step_degrees": 0}),
-                                        (algebra.product_order_figure, {"step_degrees": -5})])
-def test_slider_figures_reject_bad_steps(build, bad):
-    with pytest.raises(ValueError):
-        build(**bad)
-
-
 # =================================================================== static figures
 STATIC_FIGURES = [plane.operations_figure, plane.powers_of_i_figure, plane.quarter_turns_figure,
                   algebra.multiplication_table_figure, algebra.cycle_figure, interpolation.plot_speed_comparison,
@@ -335,27 +327,6 @@ def test_powers_of_i_figure_refuses_an_empty_range():
 
 
 # =================================================================== quaternion algebra (chapter 4)
-def test_product_order_state_commutator_is_twice_the_cross_product():
-    for alpha, beta, gamma in [(60, 45, 90), (30, 200, 45), (0, 0, 0), (360, 360, 180)]:
-        state = algebra.product_order_state(alpha, beta, gamma)
-        p, q = state["p"], state["q"]
-        expected = 2 * np.cross(p.vector, q.vector)
-        assert np.allclose(state["difference"].as_array(), [0, *expected])
-        a, b, g = np.radians([alpha, beta, gamma])
-        assert np.isclose(state["difference"].z, 2 * np.sin(a) * np.sin(b) * np.sin(g))
-        assert np.isclose(p.norm(), 1) and np.isclose(q.norm(), 1)
-
-
-def test_product_order_figure_has_one_group_of_traces_per_preset():
-    fig = coarse_figure("product-order")
-    assert len(fig.data) == 3 * len(algebra.P_PRESETS)
-    buttons = fig.layout.updatemenus[0].buttons
-    assert len(buttons) == len(algebra.P_PRESETS)
-    for n, button in enumerate(buttons):
-        visible = button.args[0]["visible"]
-        assert sum(visible) == 3 and all(visible[3 * n: 3 * n + 3])
-
-
 def test_polar_quaternion_is_unit_and_validates_its_axis():
     q = algebra.polar_quaternion(0.3, [0, 0, 5])
     assert np.isclose(q.norm(), 1) and np.allclose(q.vector, [0, 0, np.sin(0.3)])

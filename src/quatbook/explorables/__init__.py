@@ -10,11 +10,12 @@ functions that the chapters' proofs run on.
 * :class:`ComplexOperations` (chapter 1): drag z₁ and z₂; their sum, difference, product or quotient.
 * :class:`PowersOfI` (chapter 2): the powers iⁿ, and i·z as a quarter turn of any z.
 * :class:`RotorExplorable` (chapter 3): drag the rotor q = cos θ + i sin θ and the point p it turns.
+* :class:`ProductOrderExplorable` (chapter 4): drag the axes of p and q; pq and qp side by side.
 * :class:`HalfAngleExplorable` (chapter 5): qp next to q p q⁻¹ for q = [cos α, sin α v̂]: the sandwich turns by 2α.
 * :class:`AxisAngleExplorable` (chapter 5): drag the axis v̂, the vector p and the angle θ; q p q⁻¹ turns p and a box.
 """
 
 from .plane import ComplexOperations, PowersOfI, RotorExplorable
-from .space import AxisAngleExplorable, HalfAngleExplorable
+from .space import AxisAngleExplorable, HalfAngleExplorable, ProductOrderExplorable
 
-__all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "HalfAngleExplorable", "AxisAngleExplorable"]
+__all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExplorable", "HalfAngleExplorable", "AxisAngleExplorable"]

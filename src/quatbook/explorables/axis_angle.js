@@ -45,14 +45,8 @@ function render({ model, el }) {
   const circle = path3(scene, { tone: "green", dashed: true });
   const arrows = { p: arrow3(scene, { tone: "blue", label: "p" }), turned: arrow3(scene, { tone: "green", label: "p′" }) };
   const save = (name, value) => { model.set(name, value.map((v) => Number(v.toFixed(3)))); model.save_changes(); };
-  const axisHandle = handle(scene, frame, { tone: "purple", name: "the axis v̂",
-    dragTo: (event) => scene.onSphere(event, AXIS_LENGTH),  // over its sphere
-    moveTo: (point) => save("axis", unit_vector(f, ...point).slice(0, 3)),
-    keys: ([dx, dy], size) => {  // longitude and latitude of the axis, 5° a step (15° with Shift)
-      const [x, y, z] = unit_vector(f, ...model.get("axis"));
-      const longitude = Math.atan2(y, x) + radians(dx * size), latitude = Math.max(-1.55, Math.min(1.55, Math.asin(z) + radians(dy * size)));
-      save("axis", [Math.cos(latitude) * Math.cos(longitude), Math.cos(latitude) * Math.sin(longitude), Math.sin(latitude)]);
-    }, step: 5, bigStep: 15 });
+  const axisHandle = directionHandle(scene, frame, { tone: "purple", name: "the axis v̂", radius: AXIS_LENGTH,
+                                                get: () => model.get("axis"), set: (unit) => save("axis", unit) });
   const pHandle = handle(scene, frame, { tone: "blue", name: "the vector p",
     moveTo: (point) => save("p", point.map((v) => Math.max(-LIMIT, Math.min(LIMIT, v)))) });
   const setAngle = (angle) => { model.set("angle", Number(angle.toFixed(1))); model.save_changes(); };
@@ -71,7 +65,7 @@ function render({ model, el }) {
     circle.update(Array.from({ length: 49 }, (_, n) => rotated(f, ...axis_angle_quaternion(f, ...unit, (n / 48) * 2 * Math.PI), ...p)));
     box.update(BOX.map((vertex) => rotated(f, ...q, ...vertex)));
     fin.update(FIN.map((vertex) => rotated(f, ...q, ...vertex)));
-    axisHandle.update(unit.map((c) => AXIS_LENGTH * c), vectorText(unit, 2));
+    axisHandle.update(unit);
     pHandle.update(p, vectorText(p, 2));
     slider.update();
     frame.show(lines, notes, summary);

@@ -52,7 +52,7 @@ function render({ model, el }) {
   addStyle();
   const frame = figureFrame(el, {
     label: "qp next to q p q⁻¹, for q = [cos α, sin α v̂]",
-    caption: "Two views of one scene, turned together: on the left qp, in orange, on the right q p q⁻¹, in green. "
+    caption: "Two views of one scene, turned together: qp in the first, in orange, and q p q⁻¹ in the second, in green. "
              + "The dashed circle is where true rotations of p about v̂ take it. Drag the axis's handle over its sphere "
              + "and the tip of p (or Tab to them: the arrow keys move them, with Shift further), and set α with the "
              + "slider or Play. Drag either background with a mouse, or Tab to a scene and use the arrow keys, to turn both.",
@@ -68,14 +68,8 @@ function render({ model, el }) {
   }));
   sphereOutline(left, { tone: "grey", radius: AXIS_LENGTH });
   const save = (name, value) => { model.set(name, value.map((v) => Number(v.toFixed(3)))); model.save_changes(); };
-  const axisHandle = handle(left, frame, { tone: "purple", name: "the axis v̂",
-    dragTo: (event) => left.onSphere(event, AXIS_LENGTH),
-    moveTo: (point) => save("axis", unit_vector(f, ...point).slice(0, 3)),
-    keys: ([dx, dy], size) => {  // longitude and latitude of the axis
-      const [x, y, z] = unit_vector(f, ...model.get("axis"));
-      const longitude = Math.atan2(y, x) + radians(dx * size), latitude = Math.max(-1.55, Math.min(1.55, Math.asin(z) + radians(dy * size)));
-      save("axis", [Math.cos(latitude) * Math.cos(longitude), Math.cos(latitude) * Math.sin(longitude), Math.sin(latitude)]);
-    }, step: 5, bigStep: 15 });
+  const axisHandle = directionHandle(left, frame, { tone: "purple", name: "the axis v̂", radius: AXIS_LENGTH,
+                                                get: () => model.get("axis"), set: (unit) => save("axis", unit) });
   const pHandle = handle(left, frame, { tone: "blue", name: "the vector p",
     moveTo: (point) => save("p", point.map((v) => Math.max(-LIMIT, Math.min(LIMIT, v)))) });
   const setAlpha = (alpha) => { model.set("alpha", Number(alpha.toFixed(1))); model.save_changes(); };
@@ -95,7 +89,7 @@ function render({ model, el }) {
       part.p.update([0, 0, 0], p);
       part.result.update([0, 0, 0], (n === 0 ? product : sandwich).slice(1));
     });
-    axisHandle.update(unit.map((c) => AXIS_LENGTH * c), vectorText(unit, 2));
+    axisHandle.update(unit);
     pHandle.update(p, vectorText(p, 2));
     slider.update();
     frame.show(lines, notes, summary);

@@ -479,6 +479,24 @@ function sceneView(frame, { limit, title, camera = null, onTurn = null }) {
   return scene;
 }
 
+/**
+ * A handle for a direction: it sits at `radius` along the unit vector `get()`, a drag takes it over
+ * that sphere, and the arrow keys change its longitude and latitude by 5° (15° with Shift).
+ * `set(unit)` receives the new unit vector.
+ */
+function directionHandle(scene, frame, { tone, name, radius, get, set }) {
+  const control = handle(scene, frame, { tone, name, step: 5, bigStep: 15,
+    dragTo: (event) => scene.onSphere(event, radius),
+    moveTo: (point) => set(unit_vector(f, ...point).slice(0, 3)),
+    keys: ([dx, dy], size) => {
+      const [x, y, z] = unit_vector(f, ...get());
+      const longitude = Math.atan2(y, x) + radians(dx * size);
+      const latitude = Math.max(-1.55, Math.min(1.55, Math.asin(Math.max(-1, Math.min(1, z))) + radians(dy * size)));
+      set([Math.cos(latitude) * Math.cos(longitude), Math.cos(latitude) * Math.sin(longitude), Math.sin(latitude)]);
+    } });
+  return { group: control.group, update: (unit) => control.update(unit.map((c) => radius * c), vectorText(unit, 2)) };
+}
+
 /** A "Reset view" button for scenes that share a camera. */
 function resetViewControl(frame, scene) {
   const button = element("button", { type: "button", class: "qb-reset", "aria-describedby": frame.stateId }, frame.controls, "Reset view");
@@ -533,6 +551,42 @@ function solid3(scene, { faces, colours, opacity = 0.85 }) {
         return [points.reduce((sum, p) => sum + p[2], 0) / points.length, n];
       });
       order.sort((p, q) => p[0] - q[0]).forEach(([, n]) => group.appendChild(polygons[n]));
+    },
+  };
+}
+
+/**
+ * Bars side by side, a group for each component (`groups`, e.g. ["s", "i", "j", "k"]), a bar in each
+ * group for each series (a tone and a label): update(values) takes one array of values per series.
+ * Values lie in [−limit, limit]. The chart is hidden from screen readers (the state is text).
+ */
+function barChart(frame, { groups, series, limit = 1, title = "" }) {
+  const wrapper = element("div", { class: "qb-scene" }, frame.drawing);
+  if (title) element("p", { class: "qb-scene-title", "aria-hidden": "true" }, wrapper, title);
+  const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane qb-bars", "aria-hidden": "true" }, wrapper);
+  const chart = element("svg:g", { "aria-hidden": "true" }, svg);
+  const top = -2.4, bottom = 2.2, y = (value) => ((top + bottom) / 2) - (value / limit) * ((bottom - top) / 2);
+  const left = -2.2, width = (2.9 - left) / groups.length, bar = (0.8 * width) / series.length;
+  for (const value of [-limit, -limit / 2, limit / 2, limit]) {
+    element("svg:line", { x1: left, y1: y(value), x2: 2.9, y2: y(value), class: "qb-bar-grid" }, chart);
+    element("svg:text", { x: left - 0.1, y: y(value) + 0.08, "text-anchor": "end" }, chart, decimal(value, 1));
+  }
+  element("svg:line", { x1: left, y1: y(0), x2: 2.9, y2: y(0), class: "qb-bar-zero" }, chart);
+  groups.forEach((name, n) => element("svg:text", { x: left + (n + 0.5) * width, y: 2.75, "text-anchor": "middle" }, chart, name));
+  series.forEach(({ tone, label }, m) => {  // a legend along the top
+    const key = element("svg:g", { class: `qb-tone-${tone}` }, chart);
+    element("svg:rect", { x: -2.4 + m * 1.6, y: -2.95, width: 0.3, height: 0.3 }, key);
+    element("svg:text", { x: -2.0 + m * 1.6, y: -2.7, class: "qb-label" }, key, label);
+  });
+  const rects = series.map(({ tone }, m) => groups.map((_, n) => element("svg:rect",
+    { x: left + n * width + 0.1 * width + m * bar, width: bar, class: `qb-bar qb-tone-${tone}` }, chart)));
+  return {
+    update(values) {
+      values.forEach((row, m) => row.forEach((value, n) => {
+        const v = Math.max(-limit, Math.min(limit, value));
+        rects[m][n].setAttribute("y", Math.min(y(v), y(0)));
+        rects[m][n].setAttribute("height", Math.abs(y(v) - y(0)));
+      }));
     },
   };
 }
@@ -609,6 +663,9 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-space .qb-axis3 { stroke: var(--qb-grey); stroke-width: 0.015; }
 .qb-space text.qb-axis-label { fill: var(--qb-grey); }
 .qb-solid polygon { stroke: var(--qb-ink); stroke-width: 0.01; }
+.qb-bars .qb-bar-grid { stroke: var(--qb-grid); stroke-width: 0.012; }
+.qb-bars .qb-bar-zero { stroke: var(--qb-grey); stroke-width: 0.025; }
+.qb-bars rect { fill: currentColor; }
 .qb-live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 .qb-explorable figcaption { font-size: 0.95em; color: var(--qb-grey); margin-top: 0.5rem; }
 @media print { .qb-controls, .qb-live { display: none; } .qb-explorable { break-inside: avoid; } }

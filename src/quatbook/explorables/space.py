@@ -1,5 +1,7 @@
 """The explorables of rotations in space (chapter 5 on), and their readouts computed by the Python core.
 
+* :class:`ProductOrderExplorable` (ch. 4): p = [cos α_p, sin α_p â] and q = [cos α_q, sin α_q b̂],
+  with the axes to drag; pq and qp side by side, differing by [0, 2 a × b] (eq. 31, 38).
 * :class:`HalfAngleExplorable` (ch. 5): q = [cos α, sin α v̂], the rotor's analogue with no half angle
   (eq. 71); qp (eq. 82) leaves the circle of true rotations, q p q⁻¹ (eq. 86) turns p by 2α. Two
   scenes, one camera.
@@ -18,11 +20,12 @@ import traitlets
 
 from .. import Quaternion
 from ..plots import scene
+from ..plots.algebra import polar_quaternion
 from ..plots.rotation import turned_about
 from .base import Explorable, finite_angle, vector_in_picture
 from .plane import decimal
 
-__all__ = ["AxisAngleExplorable", "HalfAngleExplorable"]
+__all__ = ["AxisAngleExplorable", "HalfAngleExplorable", "ProductOrderExplorable"]
 
 
 def vector_text(v, digits: int = 3) -> str:
@@ -33,6 +36,33 @@ def vector_text(v, digits: int = 3) -> str:
 def quaternion_text(q, digits: int = 3) -> str:
     """[s, x, y, z] as the page writes a quaternion."""
     return "[" + ", ".join(decimal(float(c), digits) for c in q) + "]"
+
+
+class ProductOrderExplorable(Explorable):
+    """Chapter 4: pq next to qp (eq. 31) for p = [cos α_p, sin α_p â], q = [cos α_q, sin α_q b̂]; pq − qp = [0, 2 a × b]."""
+
+    figure = "product_order"
+    limit = 1.3
+    alpha_p = traitlets.Float(60.0, help="the angle α_p inside p, in degrees").tag(sync=True)
+    axis_p = traitlets.List([1.0, 0.0, 0.0], help="the axis of p (any non-zero length)").tag(sync=True)
+    alpha_q = traitlets.Float(45.0, help="the angle α_q inside q, in degrees").tag(sync=True)
+    axis_q = traitlets.List([0.0, 1.0, 0.0], help="the axis of q (any non-zero length)").tag(sync=True)
+
+    @traitlets.validate("axis_p", "axis_q")
+    def _direction(self, proposal):
+        return vector_in_picture(proposal, math.inf, nonzero=True)
+
+    @traitlets.validate("alpha_p", "alpha_q")
+    def _angle(self, proposal):
+        return finite_angle(proposal)
+
+    def describe(self) -> list[str]:
+        p, q = (polar_quaternion(math.radians(alpha), [c / math.hypot(*axis) for c in axis])  # math.hypot: no overflow
+                for alpha, axis in ((self.alpha_p, self.axis_p), (self.alpha_q, self.axis_q)))
+        return [f"p = [cos α_p, sin α_p â] = {quaternion_text(p.components)}",
+                f"q = [cos α_q, sin α_q b̂] = {quaternion_text(q.components)}",
+                f"pq = {quaternion_text((p * q).components)}", f"qp = {quaternion_text((q * p).components)}",
+                f"pq − qp = [0, 2 a × b] = {quaternion_text((p * q - q * p).components)}"]
 
 
 class HalfAngleExplorable(Explorable):

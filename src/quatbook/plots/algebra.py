@@ -5,24 +5,21 @@ Every product shown here is computed by :class:`quatbook.Quaternion`. The module
 * :func:`units_table` and :func:`multiplication_table_figure`: Hamilton's table of
   1, i, j, k (eq. 25–26) above the cycle i → j → k that the cross product shares (eq. 27),
   drawn narrow enough for a phone (:mod:`quatbook.plots.style`);
-* :func:`polar_quaternion`, the quaternion cos α + sin α û used by the sliders;
-* the live notebook slider ``SLIDERS["product-order"]`` (pq next to qp), drawn by
-  :func:`draw_product_order`, and its kernel-free plotly twin :func:`product_order_figure`.
+* :func:`polar_quaternion`, the quaternion cos α + sin α û of chapter 4's figure pq next to qp
+  (the explorable :class:`quatbook.explorables.space.ProductOrderExplorable`).
 """
 
 from __future__ import annotations
 
 import numpy as np
-import plotly.graph_objects as go
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from quatbook import ONE, I, J, K, Quaternion
 
-from .interactive import LiveSlider, quaternion_readout, reuse_figure, slider_figure
 from .style import SMALLEST_PT, WIDTH
 
-BLUE, ORANGE, GREEN, RED, GREY = "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#7f7f7f"
+BLUE, ORANGE, GREY = "#1f77b4", "#ff7f0e", "#7f7f7f"
 
 UNITS = {"1": ONE, "i": I, "j": J, "k": K}
 
@@ -146,132 +143,9 @@ def polar_quaternion(angle, axis) -> Quaternion:
     return Quaternion.from_scalar_vector(np.cos(angle), np.sin(angle) * u / length)
 
 
-def product_order_state(alpha: float, beta: float, gamma: float) -> dict:
-    """p, q, pq, qp and pq − qp for p = cos α_p + sin α_p i and q = cos α_q + sin α_q (cos δ i + sin δ j).
+#: The live notebook sliders of this module: none now. Chapter 4's pq-next-to-qp figure is the
+#: explorable :class:`quatbook.explorables.space.ProductOrderExplorable`, for the notebook and the HTML book.
+SLIDERS: dict = {}
 
-    Angles in degrees: ``alpha`` = α_p and ``beta`` = α_q are the angles inside p and q, ``gamma`` = δ
-    the angle between the directions of their pure parts, so the commutator
-    pq − qp = [0, 2 a × b] (from eq. 38) is 2 sin α_p sin α_q sin δ k.
-    """
-    for name, value in (("alpha", alpha), ("beta", beta), ("gamma", gamma)):
-        if not np.isfinite(value):
-            raise ValueError(f"{name} must be a finite number of degrees; got {value!r}.")
-    a, b, g = np.radians([alpha, beta, gamma])
-    p = polar_quaternion(a, [1.0, 0.0, 0.0])
-    q = polar_quaternion(b, [np.cos(g), np.sin(g), 0.0])
-    return {"p": p, "q": q, "pq": p * q, "qp": q * p, "difference": p * q - q * p}
-
-
-COMPONENTS = ["s", "x (i)", "y (j)", "z (k)"]
-
-
-def _readouts(state: dict) -> list[str]:
-    lines = []
-    for key in ("p", "q", "pq", "qp"):
-        lines.append(f"{key:>3}" + quaternion_readout(state[key])[1:])
-    lines.append("pq − qp" + quaternion_readout(state["difference"])[1:])
-    return lines
-
-
-def _build_product_order(fig: Figure, state: dict) -> None:
-    """The axes of the pq-and-qp bars, with the bars themselves (their heights change on each move)."""
-    ax = state["ax"] = fig.add_subplot()
-    x = np.arange(4)
-    state["pq"] = ax.bar(x - 0.2, np.zeros(4), width=0.4, color=BLUE, label="pq")
-    state["qp"] = ax.bar(x + 0.2, np.zeros(4), width=0.4, color=ORANGE, label="qp")
-    ax.axhline(0, color="black", lw=0.8)
-    ax.set_xticks(x, COMPONENTS)
-    ax.set_ylim(-1.1, 1.1)
-    ax.set_yticks([-1, -0.5, 0, 0.5, 1])  # five numbers, not eleven: less text to render on each move
-    ax.set_ylabel("component")
-    ax.legend(loc="upper right", fontsize=9)
-    fig.subplots_adjust(bottom=0.36)
-
-
-def draw_product_order(fig: Figure, alpha: float = 60.0, beta: float = 45.0, gamma: float = 90.0) -> None:
-    """Bars of the four components of pq next to those of qp (angles in degrees; see :func:`product_order_state`).
-
-    The axes and bars are built on the first call; later calls on the same figure set the
-    bar heights and the texts (:func:`quatbook.plots.interactive.reuse_figure`).
-    """
-    state = product_order_state(alpha, beta, gamma)
-    bars = reuse_figure(fig, "product-order", _build_product_order)
-    for key in ("pq", "qp"):
-        for rectangle, height in zip(bars[key], np.asarray(state[key].as_array(), dtype=float)):
-            rectangle.set_height(height)
-    bars["ax"].set_title(f"α_p = {float(alpha):.0f}°, α_q = {float(beta):.0f}°, δ = {float(gamma):.0f}°", fontsize=10)
-    fig.text(0.02, 0.01, "\n".join(_readouts(state)), family="monospace", fontsize=8, va="bottom")
-
-
-SLIDERS = {
-    "product-order": LiveSlider(
-        "product-order",
-        draw_product_order,
-        {"alpha": (0.0, 360.0, 5.0, 60.0), "beta": (0.0, 360.0, 5.0, 45.0), "gamma": (0.0, 180.0, 5.0, 90.0)},
-    ),
-}
-
-#: The choices of p in the kernel-free figure: (button label, α in degrees, γ in degrees).
-P_PRESETS = [
-    ("δ = 90°: perpendicular axes", 60.0, 90.0),
-    ("δ = 45°", 60.0, 45.0),
-    ("δ = 0°: the same axis", 60.0, 0.0),
-]
-
-
-def product_order_figure(step_degrees: float = 1.0, alpha: float = 60.0) -> go.Figure:
-    """The kernel-free pq-versus-qp figure for the HTML book.
-
-    The slider moves α_q, the angle inside q = cos α_q + sin α_q (cos δ i + sin δ j); the buttons
-    choose δ, the angle between the pure parts of p and q (p = cos α_p + sin α_p i).
-    Every step is computed at build time by :func:`product_order_state`.
-    """
-    if not step_degrees > 0:
-        raise ValueError(f"the step must be a positive number of degrees; got {step_degrees!r}.")
-    betas = np.arange(0.0, 360.0 + step_degrees / 2, step_degrees)
-    x = np.arange(4)  # numeric positions (labelled s, x, y, z), so that the readout text can sit at x = −0.45
-
-    def traces_at(beta):
-        traces = []
-        for n, (_label, _a, gamma) in enumerate(P_PRESETS):
-            state = product_order_state(alpha, beta, gamma)
-            visible = n == 0
-            traces.append(dict(type="bar", x=x, y=np.asarray(state["pq"].as_array(), dtype=float), name="pq",
-                               marker={"color": BLUE}, visible=visible, showlegend=n == 0, legendgroup="pq"))
-            traces.append(dict(type="bar", x=x, y=np.asarray(state["qp"].as_array(), dtype=float), name="qp",
-                               marker={"color": ORANGE}, visible=visible, showlegend=n == 0, legendgroup="qp"))
-            # The readout: shown as text under the figure in the HTML book (quatbook.plots.explorable).
-            traces.append(dict(type="scatter", x=[-0.45], y=[-1.3], mode="text", text=["<br>".join(_readouts(state))],
-                               textposition="bottom right", textfont={"family": "monospace", "size": 12},
-                               visible=visible, showlegend=False, hoverinfo="skip", meta="readout"))
-        return traces
-
-    per_group = 3
-    buttons = []
-    for n, (label, a, gamma) in enumerate(P_PRESETS):
-        visible = [g == n for g in range(len(P_PRESETS)) for _ in range(per_group)]
-        buttons.append({"method": "restyle", "label": label, "args": [{"visible": visible}]})
-    figure = slider_figure(
-        traces_at,
-        betas,
-        label=lambda d: f"{d:.0f}°",
-        prefix="α_q (angle inside q) = ",
-        active=int(np.argmin(np.abs(betas - 45))),
-        layout={
-            "barmode": "group",
-            "yaxis": {"range": [-1.15, 1.15], "tickvals": [-1, -0.5, 0, 0.5, 1], "title": "component"},
-            "xaxis": {"range": [-0.5, 3.5], "tickvals": list(range(4)), "ticktext": COMPONENTS},
-            "height": 420,
-            "showlegend": True,
-            "legend": {"orientation": "h", "x": 1.0, "xanchor": "right", "y": 1.02, "yanchor": "bottom"},
-            "updatemenus": [{"type": "buttons", "direction": "right", "buttons": buttons, "x": 0.0, "y": 1.12,
-                             "xanchor": "left", "yanchor": "bottom", "showactive": True}],
-        },
-    )
-    # Room for the tick labels (s, x (i), …, and −0.5) on a phone's narrow plot.
-    figure.update_layout(margin={"l": 45, "r": 10, "t": 40, "b": 45})
-    return figure
-
-#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
-#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
-HTML_SLIDERS = {"product-order": product_order_figure}
+#: The kernel-free figures of the HTML book, by slider name: none now (see SLIDERS).
+HTML_SLIDERS: dict = {}
