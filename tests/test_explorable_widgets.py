@@ -20,12 +20,12 @@ import pytest
 import traitlets
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable)
+                                  RotorExplorable, SlerpExplorable)
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
-ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable]
+ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -94,6 +94,8 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (AxisAngleExplorable, {"angle": float("nan")}, "finite angle"),
     (ProductOrderExplorable, {"axis_p": [0, 0, 0]}, "no direction"), (ProductOrderExplorable, {"alpha_q": float("nan")}, "finite angle"),
     (ProductOrderExplorable, {"axis_q": ["x", 0, 0]}, "three numbers"),
+    (SlerpExplorable, {"t": 1.5}, r"t must lie in \[0, 1\]"), (SlerpExplorable, {"t": float("nan")}, "t must lie"),
+    (SlerpExplorable, {"way": "sideways"}, "way"), (SlerpExplorable, {"axis2": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
 ])
@@ -109,6 +111,8 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     AxisAngleExplorable(angle=0), AxisAngleExplorable(angle=360), AxisAngleExplorable(angle=720, p=[0, 0, 0]),
     AxisAngleExplorable(axis=[1e-300, 0, 0], angle=180), AxisAngleExplorable(axis=[1e300, 1e300, 0], angle=90),
     ProductOrderExplorable(alpha_p=0), ProductOrderExplorable(alpha_q=180, axis_q=[0, 0, -1e300]),
+    SlerpExplorable(t=0), SlerpExplorable(t=1, way="long"), SlerpExplorable(angle1=0, angle2=0),
+    SlerpExplorable(axis1=[1, 0, 0], angle1=0, axis2=[1, 0, 0], angle2=360, t=0.5, way="long"),
     HalfAngleExplorable(alpha=0), HalfAngleExplorable(alpha=180), HalfAngleExplorable(alpha=90, p=[0, 0, 0]),
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),
 ], ids=repr)
@@ -127,6 +131,9 @@ def test_the_readout_is_the_cores():
     assert AxisAngleExplorable(angle=360).describe()[1].endswith("[−1.000, 0.000, 0.000, 0.000]")
     # eq. 38 with a = sin 60° i, b = sin 45° j: pq − qp = [0, 2 a × b] = 2 (0.866)(0.707) k = 1.225 k
     assert ProductOrderExplorable().describe()[-1] == "pq − qp = [0, 2 a × b] = [0.000, 0.000, 0.000, 1.225]"
+    # chapter 6's pair: q₁·q₂ = cos 135°; the short way turns 90°, eq. 98 as written 270°; at t = ¼, a quarter of each
+    assert SlerpExplorable().describe()[3].endswith("turned 22.5° of 90.0°")
+    assert SlerpExplorable(way="long").describe()[3].endswith("turned 67.5° of 270.0°")
     # the article's example at α = 45° (eq. 83, 86): qp = [−1, …] of vector length √3, turned 45°; q p q⁻¹ turned 90°
     qp, sandwich = HalfAngleExplorable().describe()[3:]
     assert qp == "qp: real part −1.000, |vector part| 1.732, turned about v̂ 45.0°"

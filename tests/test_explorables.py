@@ -19,15 +19,17 @@ import pytest
 from browser_support import axe_violations, in_chromium
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable)
+                                  RotorExplorable, SlerpExplorable)
 
 pytestmark = pytest.mark.book
 
 EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
-               "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable}
+               "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable,
+               "slerp": SlerpExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
-           "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"]}
+           "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"],
+           "slerp": ["the axis of q₁", "the axis of q₂"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -187,6 +189,9 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("axis_angle", {"axis": [0.0, 0.0, -1.0], "p": [0.0, 0.0, 2.0]}),
     ("product_order", {"alpha_p": 0.0, "alpha_q": 360.0}), ("product_order", {"axis_q": [-2.0, 0.0, 0.0]}),
     ("product_order", {"axis_p": [1e300, 1e300, 0.0], "axis_q": [0.0, 1e-300, 0.0], "alpha_p": 90.0, "alpha_q": 90.0}),
+    ("slerp", {"t": 0.0}), ("slerp", {"t": 1.0, "way": "long"}), ("slerp", {"angle1": 0.0, "angle2": 0.0}),
+    ("slerp", {"axis1": [1.0, 0.0, 0.0], "angle1": 0.0, "axis2": [1.0, 0.0, 0.0], "angle2": 360.0, "t": 0.5, "way": "long"}),
+    ("slerp", {"axis2": [1e-300, 0.0, 0.0], "angle2": 180.0, "way": "long", "t": 0.75}),
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
@@ -440,4 +445,37 @@ def test_the_product_order_bars_are_the_components_read_out(explorable_page):
             assert page.evaluate(heights) == pytest.approx(expected, abs=2e-3)
             _handle(page, "the axis of q").focus()
             page.keyboard.press("Shift+ArrowUp")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("state, note", [({}, "q₁·q₂ < 0: slerp takes −q₂, the same orientation, the short way: 90°"),
+                                         ({"way": "long"}, "the long way round, 270° instead of 90°"),
+                                         ({"way": "long", "t": 0.3}, "nlerp is behind slerp by"),
+                                         ({"angle2": 90.0}, "q₁·q₂ ≥ 0: the arc to q₂ is already the short one"),
+                                         ({}, "it has left the unit sphere")])
+def test_the_slerp_notes_name_the_state_reached(tmp_path, state, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, SlerpExplorable, **state)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "slerp")
+    in_chromium(work)
+
+
+def test_the_slerp_plot_follows_t_and_its_way(explorable_page):
+    """The cursor of the plot beside the path moves with t (slider keys, as a keyboard user moves it), and the
+    way buttons change the path and the readout, which stays the core's."""
+    def work(browser):
+        page = explorable_page(browser, "slerp")
+        cursor = "() => Number(document.querySelector('.qb-cursor').getAttribute('x1'))"
+        trail = "() => document.querySelector('.qb-tone-grey.qb-dashed').getAttribute('d')"
+        start, path = page.evaluate(cursor), page.evaluate(trail)
+        t = page.locator(".qb-range", has=page.locator(".qb-range-label", has_text="t")).locator("input").last
+        t.focus()
+        page.keyboard.press("PageUp")  # a tenth of the range
+        assert _state(page)["t"] > 0.25 and page.evaluate(cursor) > start
+        _assert_readout_is_the_cores(page, "slerp")
+        page.get_by_role("button", name="eq. 98 as written").click()
+        assert _state(page)["way"] == "long" and page.evaluate(trail) != path
+        assert page.get_by_role("button", name="eq. 98 as written").get_attribute("aria-pressed") == "true"
+        _assert_readout_is_the_cores(page, "slerp")
     in_chromium(work)

@@ -41,7 +41,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 #: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
-    "slerp": (101, "0", "1", {"steps": 11}),
     "squad": (401, "0.00", "4.00", {"steps": 9}),
     "gimbal": (181, "-90°", "90°", {"step": 10}),
     "same-motion": (91, "0°", "90°", {"step": 10}),
@@ -354,7 +353,6 @@ def test_unit_name_reads_signs():
 
 # =================================================================== rotations (chapter 5)
 def test_angle_sliders_run_over_their_whole_range():
-    assert SLIDERS["slerp"].controls["t"][:2] == (0.0, 1.0)
     assert SLIDERS["gimbal"].controls["pitch"][:2] == (-90.0, 90.0)
 
 

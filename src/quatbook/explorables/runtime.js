@@ -591,6 +591,55 @@ function barChart(frame, { groups, series, limit = 1, title = "" }) {
   };
 }
 
+/**
+ * Curves over an interval (a plot beside a path): x in `x` = [x0, x1], y in `y` = [y0, y1], one curve
+ * per series (a tone, a label, dashed or not), and a cursor at the current x with a dot on each curve.
+ * update(curves, cursor, values) takes one array of [x, y] per series, the cursor's x and the series'
+ * values there (null: no dot). Hidden from screen readers (the state is text).
+ */
+function lineChart(frame, { title = "", x, y, xLabel, yLabel, series, xTicks, yTicks }) {
+  const wrapper = element("div", { class: "qb-scene" }, frame.drawing);
+  if (title) element("p", { class: "qb-scene-title", "aria-hidden": "true" }, wrapper, title);
+  const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane qb-chart", "aria-hidden": "true" }, wrapper);
+  const chart = element("svg:g", { "aria-hidden": "true" }, svg);
+  const left = -2.2, right = 2.8, top = -2.2, bottom = 2.0;
+  const at = ([u, v]) => [left + ((u - x[0]) / (x[1] - x[0])) * (right - left), bottom - ((v - y[0]) / (y[1] - y[0])) * (bottom - top)];
+  for (const value of yTicks) {
+    const [, py] = at([x[0], value]);
+    element("svg:line", { x1: left, y1: py, x2: right, y2: py, class: "qb-bar-grid" }, chart);
+    element("svg:text", { x: left - 0.1, y: py + 0.08, "text-anchor": "end" }, chart, String(value));
+  }
+  for (const value of xTicks) {
+    const [px] = at([value, y[0]]);
+    element("svg:text", { x: px, y: bottom + 0.35, "text-anchor": "middle" }, chart, String(value));
+  }
+  element("svg:line", { x1: left, y1: bottom, x2: right, y2: bottom, class: "qb-bar-zero" }, chart);
+  element("svg:text", { x: right, y: bottom + 0.7, "text-anchor": "end" }, chart, xLabel);
+  element("svg:text", { x: left - 0.6, y: top - 0.3 }, chart, yLabel);
+  series.forEach(({ tone, label }, m) => {  // a legend along the top
+    const key = element("svg:g", { class: `qb-tone-${tone}` }, chart);
+    element("svg:rect", { x: -2.4 + m * 1.75, y: -2.95, width: 0.3, height: 0.12 }, key);
+    element("svg:text", { x: -2.0 + m * 1.75, y: -2.78, class: "qb-label" }, key, label);
+  });
+  const paths = series.map(({ tone, dashed }) => element("svg:path", { class: `qb-curve qb-tone-${tone}${dashed ? " qb-dashed" : ""}` }, chart));
+  const cursor = element("svg:line", { y1: top, y2: bottom, class: "qb-cursor" }, chart);
+  const dots = series.map(({ tone }) => element("svg:circle", { r: 0.09, class: `qb-tone-${tone}` }, chart));
+  return {
+    update(curves, where, values) {
+      curves.forEach((points, m) => paths[m].setAttribute("d", points.map((point, n) => {
+        const [px, py] = at(point); return `${n ? "L" : "M"}${px},${py}`; }).join(" ")));
+      const [px] = at([where, y[0]]);
+      cursor.setAttribute("x1", px); cursor.setAttribute("x2", px);
+      values.forEach((value, m) => {
+        dots[m].style.display = value === null ? "none" : "";
+        if (value === null) return;
+        const [, py] = at([where, value]);
+        dots[m].setAttribute("cx", px); dots[m].setAttribute("cy", py);
+      });
+    },
+  };
+}
+
 /** (x, y, z) as the book writes a vector: "(0.500, 0.866, 0.000)". */
 const vectorText = (v, digits = 3) => `(${v.map((c) => decimal(c, digits)).join(", ")})`;
 /** [s, x, y, z] as the book writes a quaternion. */
@@ -665,7 +714,8 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-solid polygon { stroke: var(--qb-ink); stroke-width: 0.01; }
 .qb-bars .qb-bar-grid { stroke: var(--qb-grid); stroke-width: 0.012; }
 .qb-bars .qb-bar-zero { stroke: var(--qb-grey); stroke-width: 0.025; }
-.qb-bars rect { fill: currentColor; }
+.qb-bars rect, .qb-chart rect, .qb-chart circle { fill: currentColor; }
+.qb-chart .qb-cursor { stroke: var(--qb-ink); stroke-width: 0.015; stroke-dasharray: 0.06 0.06; }
 .qb-live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 .qb-explorable figcaption { font-size: 0.95em; color: var(--qb-grey); margin-top: 0.5rem; }
 @media print { .qb-controls, .qb-live { display: none; } .qb-explorable { break-inside: avoid; } }

@@ -3,11 +3,12 @@
 All orientations are computed by the core (:func:`~quatbook.slerp`,
 :func:`~quatbook.squad_path`, :func:`~quatbook.slerp_path` …); this module draws them.
 
+Chapter 6's figure (slerp beside nlerp and lerp, the short way or as written) is the explorable
+:class:`quatbook.explorables.interpolation.SlerpExplorable`; :func:`slerp_ways` gives the chapter's
+table of the short and the long way between :data:`SLERP_Q1` and :data:`SLERP_Q2`.
+
 Sliders registered in :data:`SLIDERS`:
 
-* ``"slerp"`` — t from 0 to 1 between two orientations whose quaternions have a
-  negative dot product: the short way (with the sign flip of §7.1.4) next to the
-  long way (eq. 98 taken literally).
 * ``"squad"`` — a parameter u along a path through five keys: SQUAD (eq. 103)
   next to piecewise slerp, with the angular velocity of both.
 """
@@ -70,83 +71,6 @@ def slerp_ways(t) -> dict:
 
 def _trail(path_quaternions, point=NOSE):
     return path_quaternions.rotate(np.broadcast_to(point, path_quaternions.shape + (3,)))
-
-
-# ------------------------------------------------------------ slerp: matplotlib (live)
-@lru_cache(maxsize=2)
-def _slerp_trail(shortest: bool) -> np.ndarray:
-    """Where the nose goes along the whole slerp path (computed once; it does not depend on t)."""
-    return _trail(slerp(SLERP_Q1, SLERP_Q2, np.linspace(0, 1, 61), shortest=shortest))
-
-
-_SLERP_PANELS = (("short", "short way (q₂ → −q₂)"), ("long", "long way (eq. 98 as written)"))
-
-
-def _build_slerp(fig, state):
-    """The two scenes of the slerp slider with the nose's whole trail (it does not depend on t)."""
-    for n, (name, title) in enumerate(_SLERP_PANELS):
-        ax = fig.add_subplot(1, 2, n + 1, projection="3d")
-        setup_axes3d(ax, title, limit=1.3, tick_labels=False)
-        ax.plot(*_slerp_trail(name == "short").T, color="0.5", lw=1)
-    fig.subplots_adjust(bottom=0.2, top=0.88, left=0.0, right=0.97, wspace=0.05)
-
-
-def draw_slerp(fig, t: float = 0.5):
-    """Draw the short way (left) and the long way (right) from q₁ to q₂ at parameter t.
-
-    The scenes are built on the first call; later calls on the same figure redraw the
-    object, its nose and the texts (:func:`quatbook.plots.interactive.reuse_figure`).
-    """
-    data = slerp_ways(t)
-    axes = reuse_figure(fig, "slerp", _build_slerp)["axes"]
-    for n, (ax, (name, _title)) in enumerate(zip(axes, _SLERP_PANELS)):
-        tip = data[name].rotate(NOSE)
-        ax.scatter(*tip, color="k", s=15)
-        draw_object(ax, data[name], scale=0.6)
-        ax.plot(*np.array([np.zeros(3), tip]).T, color="k", lw=1.5)
-        fig.text(0.08 + 0.5 * n, 0.03, f"{readout(data[name])}\nturned so far {data[name + '_turned']:.0f}°",
-                 fontsize=8, family="monospace")
-    fig.suptitle(f"t = {t:.2f}    q₁·q₂ = {data['dot']:+.3f} < 0", fontsize=10)
-
-
-# ------------------------------------------------------------ slerp: plotly (kernel-free)
-def slerp_figure(steps: int = 101) -> go.Figure:
-    """The kernel-free t slider: the short way and the long way side by side, t from 0 to 1."""
-    ts = np.linspace(0, 1, 61)
-    trails = {name: _trail(slerp(SLERP_Q1, SLERP_Q2, ts, shortest=(name == "short"))) for name in ("short", "long")}
-
-    def traces(t):
-        data = slerp_ways(t)
-        out = []
-        for scene, name in (("scene", "short"), ("scene2", "long")):
-            trail = trails[name]
-            tip = data[name].rotate(NOSE)
-            out += object_traces(data[name], scene=scene, scale=0.55)
-            out.append(dict(type="scatter3d", x=trail[:, 0], y=trail[:, 1], z=trail[:, 2], mode="lines",
-                            line={"color": "#888888", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines+markers",
-                            line={"color": "black", "width": 3}, marker={"size": [0, 4], "color": "black"},
-                            scene=scene, showlegend=False, hoverinfo="skip"))
-        return out
-
-    def annotations(t):
-        data = slerp_ways(t)
-        notes = [{"x": 0.0, "xanchor": "left", "y": 1.1, "xref": "paper", "yref": "paper", "showarrow": False,
-                  "text": f"q₁·q₂ = {data['dot']:+.3f} < 0: the same two orientations, two ways round"}]
-        for x, name, title in ((0.25, "short", "short way (q₂ → −q₂)"), (0.75, "long", "long way (eq. 98 as written)")):
-            notes.append({"x": x, "y": 0.2, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
-                          "font": {"family": "monospace", "size": 11},
-                          "text": f"<b>{title}</b><br>{readout(data[name])}<br>turned so far {data[name + '_turned']:.0f}°"})
-        return notes
-
-    figure = slider_figure(
-        traces, np.linspace(0, 1, steps), label=lambda t: f"{t:.3f}".rstrip("0").rstrip(".") if t else "0", prefix="t = ",
-        annotations_at=annotations, active=steps // 2,
-        layout={"scene": scene_layout([0.0, 0.5], limit=1.1, domain_y=(0.0, 1.0), ticks=False),
-                "scene2": scene_layout([0.5, 1.0], limit=1.1, domain_y=(0.0, 1.0), ticks=False), "height": 420, "showlegend": False},
-    )
-    figure.update_layout(margin={"l": 10, "r": 10, "t": 10, "b": 10})
-    return figure
 
 
 def speed_comparison(q1=None, q2=None, samples: int = 201) -> dict:
@@ -337,10 +261,9 @@ def squad_figure(steps: int = 401) -> go.Figure:
 
 
 SLIDERS = {
-    "slerp": LiveSlider("slerp", draw_slerp, {"t": (0.0, 1.0, 0.02, 0.5)}),
     "squad": LiveSlider("squad", draw_squad, {"u": (0.0, float(len(SQUAD_KEYS_AXIS_ANGLE) - 1), 0.05, 1.5)}),
 }
 
 #: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
 #: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
-HTML_SLIDERS = {"slerp": slerp_figure, "squad": squad_figure}
+HTML_SLIDERS = {"squad": squad_figure}
