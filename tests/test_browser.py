@@ -837,8 +837,8 @@ def test_a_page_is_in_the_readers_theme_before_the_themes_script_runs(scheme, ch
         context.close()
 
 
-#: The chapters with plotly figures (chapters 1–5 have explorables instead: tests/test_explorables.py).
-FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"06", "07", "08", "09"}]
+#: The chapters with plotly figures (chapters 1–7 have explorables instead: tests/test_explorables.py).
+FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"08", "09"}]
 
 
 @pytest.mark.parametrize("page", FIGURE_PAGES)
@@ -927,7 +927,7 @@ def test_a_browser_that_cannot_unpack_the_figures_data_keeps_the_poster_and_says
     context.context.add_init_script("delete window.DecompressionStream;")
     try:
         tab = context.context.new_page()
-        tab.goto(site.url + "book/06-slerp.html", wait_until="load")
+        tab.goto(site.url + "book/09-the-3-sphere.html", wait_until="load")
         scroll_to(tab.locator(".quatbook-plotly").first)
         tab.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-error')", timeout=10_000)
         message = tab.evaluate("getComputedStyle(document.querySelector('.quatbook-plotly'), '::before').content")

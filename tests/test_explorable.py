@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from quatbook.plots import euler, explorable, hypersphere, interpolation
+from quatbook.plots import euler, explorable, hypersphere
 from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
 from quatbook.plots.interactive import show, slider_figure
 
@@ -117,9 +117,10 @@ def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
 
 
 def test_annotations_become_html_readouts_in_reading_order():
-    spec = explorable_spec(_dict(interpolation.squad_figure(steps=9)))
+    spec = explorable_spec(_dict(euler.same_motion_figure(step=10)))
     first = [r["html"][spec["slider"]["active"]] for r in spec["readouts"]]
-    assert first[0].startswith("<b>SQUAD (eq. 103)</b><br>") and first[1].startswith("<b>piecewise slerp</b>")  # left to right
+    assert first[0].startswith("<b>pitch 60°</b>") and first[1].startswith("<b>pitch 90°</b>"), first  # left to right
+    assert "annotations" not in spec["layout"]
     assert "annotations" not in spec["layout"]
 
 
@@ -151,17 +152,6 @@ def test_side_by_side_scenes_stack_on_a_narrow_screen_keeping_their_pixels():
     top, bottom = update["scene.domain"]["y"], update["scene2.domain"]["y"]
     assert top == [0.5, 1.0] and bottom == [0.0, 0.5] and update["scene.domain"]["x"] == [0.0, 1.0]
     assert narrow_layout({"scene": {}}) is None  # one scene: nothing to stack
-
-
-def test_squads_speed_plot_keeps_its_height_when_the_scenes_stack():
-    figure = _dict(interpolation.squad_figure(steps=9))
-    layout = figure["layout"]
-    update = narrow_layout(layout)
-    plot = layout["height"] - layout["margin"]["t"] - layout["margin"]["b"]
-    new_plot = update["height"] - layout["margin"]["t"] - layout["margin"]["b"]
-    old = np.diff(layout["yaxis"]["domain"])[0] * plot
-    new = np.diff(update["yaxis.domain"])[0] * new_plot
-    assert new == pytest.approx(old)
 
 
 def test_each_figure_asks_for_the_smallest_plotly_bundle():

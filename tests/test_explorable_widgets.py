@@ -20,12 +20,12 @@ import pytest
 import traitlets
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable, SlerpExplorable)
+                                  RotorExplorable, SlerpExplorable, SquadExplorable)
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
-ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable]
+ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable, SquadExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -96,6 +96,9 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (ProductOrderExplorable, {"axis_q": ["x", 0, 0]}, "three numbers"),
     (SlerpExplorable, {"t": 1.5}, r"t must lie in \[0, 1\]"), (SlerpExplorable, {"t": float("nan")}, "t must lie"),
     (SlerpExplorable, {"way": "sideways"}, "way"), (SlerpExplorable, {"axis2": [0, 0, 0]}, "no direction"),
+    (SquadExplorable, {"u": 4.5}, r"u must lie in \[0, 4\]"), (SquadExplorable, {"keyframes": [[1, 0, 0, 0]] * 4}, "5 quaternions"),
+    (SquadExplorable, {"keyframes": [[1, 0, 0, 0]] * 4 + [[0, 0, 0, 0]]}, "key q4 is the zero quaternion"),
+    (SquadExplorable, {"keyframes": [[1, 0, 0, float("inf")]] * 5}, "key q0 .* must be finite"),
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
 ])
@@ -113,6 +116,7 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     ProductOrderExplorable(alpha_p=0), ProductOrderExplorable(alpha_q=180, axis_q=[0, 0, -1e300]),
     SlerpExplorable(t=0), SlerpExplorable(t=1, way="long"), SlerpExplorable(angle1=0, angle2=0),
     SlerpExplorable(axis1=[1, 0, 0], angle1=0, axis2=[1, 0, 0], angle2=360, t=0.5, way="long"),
+    SquadExplorable(u=0), SquadExplorable(u=4), SquadExplorable(keyframes=[[1, 0, 0, 0]] * 5),
     HalfAngleExplorable(alpha=0), HalfAngleExplorable(alpha=180), HalfAngleExplorable(alpha=90, p=[0, 0, 0]),
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),
 ], ids=repr)

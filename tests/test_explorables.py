@@ -19,17 +19,17 @@ import pytest
 from browser_support import axe_violations, in_chromium
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable, SlerpExplorable)
+                                  RotorExplorable, SlerpExplorable, SquadExplorable)
 
 pytestmark = pytest.mark.book
 
 EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
                "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable,
-               "slerp": SlerpExplorable}
+               "slerp": SlerpExplorable, "squad": SquadExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
            "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"],
-           "slerp": ["the axis of q₁", "the axis of q₂"]}
+           "slerp": ["the axis of q₁", "the axis of q₂"], "squad": ["the key q₀", "the key q₂", "the key q₄"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -192,6 +192,9 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("slerp", {"t": 0.0}), ("slerp", {"t": 1.0, "way": "long"}), ("slerp", {"angle1": 0.0, "angle2": 0.0}),
     ("slerp", {"axis1": [1.0, 0.0, 0.0], "angle1": 0.0, "axis2": [1.0, 0.0, 0.0], "angle2": 360.0, "t": 0.5, "way": "long"}),
     ("slerp", {"axis2": [1e-300, 0.0, 0.0], "angle2": 180.0, "way": "long", "t": 0.75}),
+    ("squad", {"u": 0.0}), ("squad", {"u": 4.0}), ("squad", {"u": 2.0}),
+    ("squad", {"keyframes": [[1, 0, 0, 0]] * 5, "u": 1.0}),  # every key the same: no turn at all
+    ("squad", {"keyframes": [[1, 0, 0, 0], [-1, 0, 0, 0], [1e-300, 1e-300, 0, 0], [0, 1e300, 0, 0], [0, 0, -1, 0]], "u": 2.5}),
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
@@ -478,4 +481,32 @@ def test_the_slerp_plot_follows_t_and_its_way(explorable_page):
         assert _state(page)["way"] == "long" and page.evaluate(trail) != path
         assert page.get_by_role("button", name="eq. 98 as written").get_attribute("aria-pressed") == "true"
         _assert_readout_is_the_cores(page, "slerp")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("u, note", [(2.0, "u = 2: both curves pass through the key q₂"), (2.0, "Piecewise slerp's |ω| jumps here"),
+                                     (1.5, "SQUAD bends through the keys with no jump in |ω|"), (0.0, "the key q₀")])
+def test_the_squad_notes_name_the_state_reached(tmp_path, u, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, SquadExplorable, u=u)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "squad")
+    in_chromium(work)
+
+
+def test_the_squad_speed_plot_follows_u_and_the_keys(explorable_page):
+    """The |ω| plot is linked to the path: its cursor moves with u, and its curves change when a key is dragged."""
+    def work(browser):
+        page = explorable_page(browser, "squad")
+        cursor = "() => Number(document.querySelector('.qb-cursor').getAttribute('x1'))"
+        curve = "() => document.querySelector('.qb-chart path.qb-tone-green').getAttribute('d')"
+        start, speeds = page.evaluate(cursor), page.evaluate(curve)
+        page.locator(".qb-range input").focus()
+        page.keyboard.press("End")  # the last key
+        assert _state(page)["u"] == 4 and page.evaluate(cursor) > start
+        _assert_readout_is_the_cores(page, "squad")
+        _handle(page, "the key q₂").focus()
+        page.keyboard.press("Shift+ArrowLeft")
+        assert page.evaluate(curve) != speeds
+        _assert_readout_is_the_cores(page, "squad")
     in_chromium(work)

@@ -41,7 +41,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 #: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
-    "squad": (401, "0.00", "4.00", {"steps": 9}),
     "gimbal": (181, "-90°", "90°", {"step": 10}),
     "same-motion": (91, "0°", "90°", {"step": 10}),
     "double-cover": (721, "0°", "720°", {"step_degrees": 30}),

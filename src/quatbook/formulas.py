@@ -458,6 +458,20 @@ def shortest_slerp(f, s1, x1, y1, z1, s2, x2, y2, z2, t):
     return slerp(f, s1, x1, y1, z1, flip * s2, flip * x2, flip * y2, flip * z2, t)
 
 
+def squad_control_point(f, sp, xp, yp, zp, sk, xk, yk, zk, sn, xn, yn, zn):
+    """SQUAD's control point s_i = exp(−(log(q_{i+1} q_i⁻¹) + log(q_{i−1} q_i⁻¹))/4) q_i (eq. 101).
+
+    For the key q_i = [sk, xk, yk, zk] between its previous key q_{i−1} = [sp, …] and its next key
+    q_{i+1} = [sn, …]. The right-multiplied form equals the article's q_i exp(−(log(q_i⁻¹ q_{i+1})
+    + log(q_i⁻¹ q_{i−1}))/4), since log(q a q⁻¹) = q (log a) q⁻¹.
+    """
+    ik = inverse(f, sk, xk, yk, zk)
+    ahead = logarithm(f, *hamilton_product(f, sn, xn, yn, zn, ik[0], ik[1], ik[2], ik[3]))
+    behind = logarithm(f, *hamilton_product(f, sp, xp, yp, zp, ik[0], ik[1], ik[2], ik[3]))
+    tangent = exponential(f, *scalar_multiple(f, -0.25, *quaternion_sum(f, *ahead, *behind)))
+    return hamilton_product(f, tangent[0], tangent[1], tangent[2], tangent[3], sk, xk, yk, zk)
+
+
 def squad(f, sa, xa, ya, za, sb, xb, yb, zb, sc, xc, yc, zc, sd, xd, yd, zd, t):
     """squad(q₁, q₂, s₁, s₂, t) = slerp(slerp(q₁, q₂, t), slerp(s₁, s₂, t), 2t(1 − t)) (eq. 103).
 

@@ -43,6 +43,8 @@ _NLERP = guard(formulas.nlerp, _Q1, _Q2, scalar("t"), returns=Quaternion, what="
 _SHORTEST_SLERP = guard(formulas.shortest_slerp, _Q1, _Q2, _T, returns=Quaternion, what="slerp",
                         undecided=_UNDECIDED.format("slerp"))
 _SLERP = guard(formulas.slerp, _Q1, _Q2, _T, returns=Quaternion, what="slerp")
+_CONTROL_POINT = guard(formulas.squad_control_point, _orientation("the keys"), _orientation("the keys"),
+                       _orientation("the keys"), returns=Quaternion, what="squad_control_points")
 _SQUAD = guard(formulas.squad, _Q1, _Q2, _orientation("s1"), _orientation("s2"), _T, returns=Quaternion, what="squad")
 _ANGLE_BETWEEN_SAMPLES = guard(formulas.rotation_angle, quaternion("the orientations"), quaternion("the orientations"),
                                returns=SCALAR, what="the angle between samples")
@@ -204,11 +206,8 @@ def squad_control_points(keys):
     _unit(q, "the keys")  # refuses a zero key, by index
     if len(q) <= 2:
         return keys if isinstance(keys, Quaternion) else q.as_array()
-    previous, current, following = q[:-2], q[1:-1], q[2:]
-    inverse = current.inverse()
-    tangent = ((following * inverse).log() + (previous * inverse).log()) / -4
     controls = q.as_array()
-    controls[1:-1] = (tangent.exp() * current).as_array()
+    controls[1:-1] = _CONTROL_POINT(q[:-2], q[1:-1], q[2:]).as_array()  # eq. 101 for each inner key
     result = Quaternion.from_array(controls)
     return result if isinstance(keys, Quaternion) else result.as_array()
 

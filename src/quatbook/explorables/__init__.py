@@ -14,10 +14,12 @@ functions that the chapters' proofs run on.
 * :class:`HalfAngleExplorable` (chapter 5): qp next to q p q⁻¹ for q = [cos α, sin α v̂]: the sandwich turns by 2α.
 * :class:`AxisAngleExplorable` (chapter 5): drag the axis v̂, the vector p and the angle θ; q p q⁻¹ turns p and a box.
 * :class:`SlerpExplorable` (chapter 6): q₁ and q₂ as orientations, t to scrub; slerp beside nlerp and lerp.
+* :class:`SquadExplorable` (chapter 7): drag the keys; SQUAD against piecewise slerp, with |ω| along the path.
 """
 
-from .interpolation import SlerpExplorable
+from .interpolation import SlerpExplorable, SquadExplorable
 from .plane import ComplexOperations, PowersOfI, RotorExplorable
 from .space import AxisAngleExplorable, HalfAngleExplorable, ProductOrderExplorable
 
-__all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExplorable", "HalfAngleExplorable", "AxisAngleExplorable", "SlerpExplorable"]
+__all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExplorable", "HalfAngleExplorable", "AxisAngleExplorable", "SlerpExplorable",
+           "SquadExplorable"]

@@ -2,9 +2,11 @@
 
 * :class:`SlerpExplorable` (ch. 6): q₁ and q₂ as orientations (an axis to drag and an angle each), t
   to scrub; the object turns by slerp (eq. 98), beside nlerp and lerp, the short way or as written.
+* :class:`SquadExplorable` (ch. 7): keys to drag (each key turns so that the object's nose follows the
+  handle), u to scrub; SQUAD (eq. 101, 103) against piecewise slerp, with the plot of |ω| following u.
 
 In a notebook: ``w = SlerpExplorable(); w`` shows it; ``w.t = 0.25`` moves it and ``w.way = "long"``
-takes eq. 98 as written.
+takes eq. 98 as written; ``w = SquadExplorable(); w.keyframes`` reads the keys as dragged.
 """
 
 from __future__ import annotations
@@ -14,13 +16,13 @@ import math
 import numpy as np
 import traitlets
 
-from .. import from_axis_angle, lerp, nlerp, slerp
+from .. import Quaternion, angular_speed, from_axis_angle, lerp, nlerp, slerp, slerp_path, squad_path
 from ..plots import interpolation, scene
 from .base import Explorable, finite_angle, vector_in_picture
 from .plane import decimal
 from .space import quaternion_text, vector_text
 
-__all__ = ["SlerpExplorable"]
+__all__ = ["SlerpExplorable", "SquadExplorable"]
 
 
 def _start_of(q) -> tuple[list[float], float]:
@@ -91,3 +93,66 @@ class SlerpExplorable(Explorable):
                 f"slerp: {quaternion_text(slerped.components)}, turned {decimal(_turned(q1, slerped), 1)}° {of}",
                 nlerp_line,
                 f"lerp: {quaternion_text(lerped.components)}, |lerp| = {decimal(float(np.asarray(lerped.norm())))}"]
+
+
+#: The step of u over which the readout measures |ω| (the page uses the same, from constants()).
+SPEED_STEP = 1e-3
+
+
+def keys_in_picture(proposal, count: int) -> list[list[float]]:
+    """``count`` key orientations, each four finite numbers [s, x, y, z] and not all 0, or a ValueError
+    that names the key (a trait's validation: the widget keeps its old keys)."""
+    value = proposal["value"]
+    try:
+        keys = [[float(c) for c in key] for key in value]
+    except (TypeError, ValueError):
+        raise ValueError(f"keyframes must be {count} quaternions [s, x, y, z]; got {value!r}.") from None
+    if len(keys) != count or any(len(key) != 4 for key in keys):
+        raise ValueError(f"keyframes must be {count} quaternions [s, x, y, z]; got {value!r}.")
+    for n, key in enumerate(keys):
+        if not all(math.isfinite(c) for c in key):
+            raise ValueError(f"key q{n} = {key} must be finite.")
+        if not any(key):
+            raise ValueError(f"key q{n} is the zero quaternion, which is no orientation.")
+    return keys
+
+
+class SquadExplorable(Explorable):
+    """Chapter 7: SQUAD (eq. 103) against piecewise slerp (eq. 98) through five keys, and |ω| along u."""
+
+    figure = "squad"
+    limit = 1.6
+    # (not ``keys``: a widget's ``keys`` are the names of its synced traits)
+    keyframes = traitlets.List([[round(float(c), 4) for c in key] for key in interpolation.squad_keys().as_array()],
+                               help="the five key orientations [s, x, y, z]").tag(sync=True)
+    u = traitlets.Float(1.5, help="where along the path: key i at u = i").tag(sync=True)
+
+    @classmethod
+    def constants(cls) -> dict:
+        return {"LIMIT": cls.limit, "BOX": (0.5 * scene.BOX).tolist(), "FIN": (0.5 * scene.FIN).tolist(),
+                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS),
+                "NOSE": (1.2 * interpolation.NOSE).tolist(), "STEP": SPEED_STEP}
+
+    @traitlets.validate("keyframes")
+    def _keys(self, proposal):
+        return keys_in_picture(proposal, len(interpolation.SQUAD_KEYS_AXIS_ANGLE))
+
+    @traitlets.validate("u")
+    def _along(self, proposal):
+        u, last = proposal["value"], len(self.keyframes) - 1
+        if not 0 <= u <= last:
+            raise ValueError(f"u must lie in [0, {last}] for {last + 1} keys; got {u!r}.")
+        return u
+
+    def describe(self) -> list[str]:
+        keys, u, last = Quaternion.from_array(np.array(self.keyframes)), self.u, len(self.keyframes) - 1
+        i = min(math.floor(u), last - 1)
+        ends = (u, u + SPEED_STEP) if u + SPEED_STEP <= last else (u - SPEED_STEP, u)
+
+        def speed(path) -> float:
+            return float(np.degrees(angular_speed(path(keys, np.array(ends)), SPEED_STEP))[0])
+
+        return [f"u = {decimal(u, 2)}: from q{'₀₁₂₃₄₅₆₇₈₉'[i]} to q{'₀₁₂₃₄₅₆₇₈₉'[i + 1]}, t = {decimal(u - i, 2)}",
+                f"SQUAD: {quaternion_text(squad_path(keys, u).components)}",
+                f"piecewise slerp: {quaternion_text(slerp_path(keys, u).components)}",
+                f"|ω|: SQUAD {decimal(speed(squad_path), 1)}°, piecewise slerp {decimal(speed(slerp_path), 1)}° per unit u"]

@@ -594,8 +594,9 @@ function barChart(frame, { groups, series, limit = 1, title = "" }) {
 /**
  * Curves over an interval (a plot beside a path): x in `x` = [x0, x1], y in `y` = [y0, y1], one curve
  * per series (a tone, a label, dashed or not), and a cursor at the current x with a dot on each curve.
- * update(curves, cursor, values) takes one array of [x, y] per series, the cursor's x and the series'
- * values there (null: no dot). Hidden from screen readers (the state is text).
+ * update(curves, cursor, values, y) takes one array of [x, y] per series, the cursor's x, the series'
+ * values there (null: no dot) and, optionally, a new y range (its ticks follow: `yTicks(range)`).
+ * Hidden from screen readers (the state is text).
  */
 function lineChart(frame, { title = "", x, y, xLabel, yLabel, series, xTicks, yTicks }) {
   const wrapper = element("div", { class: "qb-scene" }, frame.drawing);
@@ -603,14 +604,17 @@ function lineChart(frame, { title = "", x, y, xLabel, yLabel, series, xTicks, yT
   const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane qb-chart", "aria-hidden": "true" }, wrapper);
   const chart = element("svg:g", { "aria-hidden": "true" }, svg);
   const left = -2.2, right = 2.8, top = -2.2, bottom = 2.0;
-  const at = ([u, v]) => [left + ((u - x[0]) / (x[1] - x[0])) * (right - left), bottom - ((v - y[0]) / (y[1] - y[0])) * (bottom - top)];
-  for (const value of yTicks) {
+  let range = y;
+  const at = ([u, v]) => [left + ((u - x[0]) / (x[1] - x[0])) * (right - left), bottom - ((v - range[0]) / (range[1] - range[0])) * (bottom - top)];
+  const grid = element("svg:g", {}, chart);
+  const drawGrid = () => grid.replaceChildren(...(Array.isArray(yTicks) ? yTicks : yTicks(range)).flatMap((value) => {
     const [, py] = at([x[0], value]);
-    element("svg:line", { x1: left, y1: py, x2: right, y2: py, class: "qb-bar-grid" }, chart);
-    element("svg:text", { x: left - 0.1, y: py + 0.08, "text-anchor": "end" }, chart, String(value));
-  }
+    return [element("svg:line", { x1: left, y1: py, x2: right, y2: py, class: "qb-bar-grid" }),
+            element("svg:text", { x: left - 0.1, y: py + 0.08, "text-anchor": "end" }, null, String(value))];
+  }));
+  drawGrid();
   for (const value of xTicks) {
-    const [px] = at([value, y[0]]);
+    const [px] = at([value, range[0]]);
     element("svg:text", { x: px, y: bottom + 0.35, "text-anchor": "middle" }, chart, String(value));
   }
   element("svg:line", { x1: left, y1: bottom, x2: right, y2: bottom, class: "qb-bar-zero" }, chart);
@@ -625,10 +629,11 @@ function lineChart(frame, { title = "", x, y, xLabel, yLabel, series, xTicks, yT
   const cursor = element("svg:line", { y1: top, y2: bottom, class: "qb-cursor" }, chart);
   const dots = series.map(({ tone }) => element("svg:circle", { r: 0.09, class: `qb-tone-${tone}` }, chart));
   return {
-    update(curves, where, values) {
+    update(curves, where, values, newRange = null) {
+      if (newRange && (newRange[0] !== range[0] || newRange[1] !== range[1])) { range = newRange; drawGrid(); }
       curves.forEach((points, m) => paths[m].setAttribute("d", points.map((point, n) => {
         const [px, py] = at(point); return `${n ? "L" : "M"}${px},${py}`; }).join(" ")));
-      const [px] = at([where, y[0]]);
+      const [px] = at([where, range[0]]);
       cursor.setAttribute("x1", px); cursor.setAttribute("x2", px);
       values.forEach((value, m) => {
         dots[m].style.display = value === null ? "none" : "";

@@ -7,10 +7,9 @@ Chapter 6's figure (slerp beside nlerp and lerp, the short way or as written) is
 :class:`quatbook.explorables.interpolation.SlerpExplorable`; :func:`slerp_ways` gives the chapter's
 table of the short and the long way between :data:`SLERP_Q1` and :data:`SLERP_Q2`.
 
-Sliders registered in :data:`SLIDERS`:
-
-* ``"squad"`` — a parameter u along a path through five keys: SQUAD (eq. 103)
-  next to piecewise slerp, with the angular velocity of both.
+Chapter 7's figure (SQUAD against piecewise slerp through keys to drag) is the explorable
+:class:`quatbook.explorables.interpolation.SquadExplorable`; :func:`squad_keys` gives its five keys,
+:func:`squad_comparison` and :func:`plot_angular_velocity` the chapter's plot of ω.
 """
 
 from __future__ import annotations
@@ -18,13 +17,10 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-import plotly.graph_objects as go
 
 from quatbook import (Quaternion, angular_speed, from_axis_angle, lerp, make_continuous, nlerp, slerp, slerp_path,
                       squad_path)
 
-from .interactive import LiveSlider, reuse_figure, slider_figure
-from .scene import draw_object, object_traces, readout, scene_layout, setup_axes3d
 from .style import SMALLEST_PT, WIDTH
 
 #: The slerp example: q₂ is q₁ followed by 270° about a tilted axis, so q₁·q₂ = cos 135° < 0.
@@ -67,10 +63,6 @@ def slerp_ways(t) -> dict:
         "long_turned": turned_so_far(SLERP_Q1, long),
         "dot": float(SLERP_Q1.dot(SLERP_Q2)),
     }
-
-
-def _trail(path_quaternions, point=NOSE):
-    return path_quaternions.rotate(np.broadcast_to(point, path_quaternions.shape + (3,)))
 
 
 def speed_comparison(q1=None, q2=None, samples: int = 201) -> dict:
@@ -165,105 +157,9 @@ def plot_angular_velocity(fig=None):
     return fig
 
 
-def _build_squad(fig, state):
-    """The squad slider's two scenes (trails and keys) and its speed plot: everything but the object and u."""
-    data = squad_comparison(samples=161)
-    key_tips = _trail(data["keys"])
-    for n, name in enumerate(("squad", "slerp")):
-        ax = fig.add_subplot(2, 2, n + 1, projection="3d")
-        setup_axes3d(ax, "SQUAD (eq. 103)" if name == "squad" else "piecewise slerp", limit=1.2,
-                      tick_labels=False)
-        ax.plot(*_trail(data[name]).T, color="tab:blue" if name == "squad" else "tab:orange", lw=1.5)
-        ax.scatter(*key_tips.T, color="k", s=12)
-    ax = fig.add_subplot(2, 1, 2)
-    ax.plot(data["u_mid"], data["squad_speed"], color="tab:blue", lw=2, label="SQUAD")
-    ax.plot(data["u_mid"], data["slerp_speed"], color="tab:orange", lw=2, label="piecewise slerp")
-    ax.set_xlabel("u")
-    ax.set_ylabel("|ω| (°/unit u)")
-    ax.legend(fontsize=8, loc="upper right")
-    state["u_line"] = ax.axvline(1.0, color="k", lw=1)
-    fig.subplots_adjust(left=0.08, right=0.97, bottom=0.09, top=0.93, hspace=0.25)
+#: The live notebook sliders of this module: none now. Chapters 6 and 7's figures are the explorables
+#: :class:`~quatbook.explorables.interpolation.SlerpExplorable` and :class:`~quatbook.explorables.interpolation.SquadExplorable`.
+SLIDERS: dict = {}
 
-
-def draw_squad(fig, u: float = 1.5):
-    """Draw the object at u on SQUAD (left) and on piecewise slerp (right), with the nose trails and keys.
-
-    The scenes and the speed plot are built on the first call; later calls on the same
-    figure redraw the objects, move the u line and rewrite the texts
-    (:func:`quatbook.plots.interactive.reuse_figure`).
-    """
-    keys = squad_comparison(samples=161)["keys"]
-    state = reuse_figure(fig, "squad", _build_squad)
-    for ax, name in zip(state["axes"], ("squad", "slerp")):
-        q = (squad_path if name == "squad" else slerp_path)(keys, u)
-        draw_object(ax, q, alpha=0.6, scale=0.5)
-        ax.text2D(0.0, 0.95, readout(q), transform=ax.transAxes, fontsize=7, family="monospace")
-    state["u_line"].set_xdata([u, u])
-    fig.suptitle(f"u = {u:.2f}", fontsize=10)
-
-
-def squad_figure(steps: int = 401) -> go.Figure:
-    """The kernel-free squad slider: u along the path, SQUAD (left) next to piecewise slerp (right)."""
-    data = squad_comparison(samples=97)
-    keys = data["keys"]
-    key_tips = _trail(keys)
-    trails = {name: _trail(data[name]) for name in ("squad", "slerp")}
-    colours = {"squad": "#1f77b4", "slerp": "#ff7f0e"}
-    max_speed = float(max(data["squad_speed"].max(), data["slerp_speed"].max()))
-
-    @lru_cache(maxsize=None)
-    def on_paths(u):
-        """The orientation at u on SQUAD and on piecewise slerp, computed once for the traces and the readouts."""
-        return {"squad": squad_path(keys, u), "slerp": slerp_path(keys, u)}
-
-    def traces(u):
-        out = []
-        for scene, name in (("scene", "squad"), ("scene2", "slerp")):
-            q = on_paths(u)[name]
-            tip = q.rotate(NOSE)
-            out += object_traces(q, scene=scene, opacity=0.7, scale=0.45)
-            out.append(dict(type="scatter3d", x=[0, tip[0]], y=[0, tip[1]], z=[0, tip[2]], mode="lines",
-                            line={"color": "black", "width": 3}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(dict(type="scatter3d", x=trails[name][:, 0], y=trails[name][:, 1], z=trails[name][:, 2],
-                            mode="lines", line={"color": colours[name], "width": 4}, scene=scene, showlegend=False,
-                            hoverinfo="skip"))
-            out.append(dict(type="scatter3d", x=key_tips[:, 0], y=key_tips[:, 1], z=key_tips[:, 2], mode="markers",
-                            marker={"size": 4, "color": "black"}, scene=scene, showlegend=False, hoverinfo="skip"))
-            out.append(dict(type="scatter3d", x=[tip[0]], y=[tip[1]], z=[tip[2]], mode="markers",
-                            marker={"size": 6, "color": colours[name]}, scene=scene, showlegend=False,
-                            hoverinfo="skip"))
-        for name, label in (("squad", "SQUAD"), ("slerp", "piecewise slerp")):
-            out.append(dict(type="scatter", x=data["u_mid"], y=data[name + "_speed"], mode="lines", name=label,
-                            line={"color": colours[name], "width": 2}, xaxis="x", yaxis="y"))
-        out.append(dict(type="scatter", x=[u, u], y=[0, max_speed * 1.05], mode="lines",
-                        line={"color": "black", "width": 1}, showlegend=False, xaxis="x", yaxis="y", hoverinfo="skip"))
-        return out
-
-    def annotations(u):
-        notes = []
-        for x, name, title in ((0.25, "squad", "SQUAD (eq. 103)"), (0.75, "slerp", "piecewise slerp")):
-            q = on_paths(u)[name]
-            notes.append({"x": x, "y": 0.4, "yanchor": "top", "xanchor": "center", "xref": "paper", "yref": "paper", "showarrow": False,
-                          "font": {"family": "monospace", "size": 11}, "text": f"<b>{title}</b><br>{readout(q)}"})
-        return notes
-
-    return slider_figure(
-        traces, np.linspace(0, len(keys) - 1, steps), label=lambda u: f"{u:.2f}", prefix="u = ",
-        annotations_at=annotations, active=steps // 3,
-        layout={
-            "scene": scene_layout([0.0, 0.5], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
-            "scene2": scene_layout([0.5, 1.0], limit=1.1, domain_y=(0.4, 1.0), ticks=False),
-            "xaxis": {"domain": [0.08, 0.98], "anchor": "y", "title": {"text": "u (key i at u = i)"}},
-            "yaxis": {"domain": [0.0, 0.28], "anchor": "x", "title": {"text": "|ω| (°/unit u)"}, "range": [0, max_speed * 1.05]},
-            "height": 640, "legend": {"orientation": "h", "x": 0.0, "y": 0.31, "font": {"size": 10}},
-        },
-    )
-
-
-SLIDERS = {
-    "squad": LiveSlider("squad", draw_squad, {"u": (0.0, float(len(SQUAD_KEYS_AXIS_ANGLE) - 1), 0.05, 1.5)}),
-}
-
-#: The kernel-free figures of the HTML book, by slider name: a live slider of :data:`SLIDERS` and its twin
-#: share a name. Both are gathered, with every other chapter's, in :mod:`quatbook.plots`.
-HTML_SLIDERS = {"squad": squad_figure}
+#: The kernel-free figures of the HTML book, by slider name: none now (see SLIDERS).
+HTML_SLIDERS: dict = {}
