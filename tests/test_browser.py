@@ -837,8 +837,8 @@ def test_a_page_is_in_the_readers_theme_before_the_themes_script_runs(scheme, ch
         context.close()
 
 
-#: The chapters with plotly figures (chapters 1–7 have explorables instead: tests/test_explorables.py).
-FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"08", "09"}]
+#: The chapters with plotly figures (chapters 1–8 have explorables instead: tests/test_explorables.py).
+FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"09"}]
 
 
 @pytest.mark.parametrize("page", FIGURE_PAGES)

@@ -11,7 +11,7 @@ import re
 import numpy as np
 import pytest
 
-from quatbook.plots import euler, explorable, hypersphere
+from quatbook.plots import explorable, hypersphere
 from quatbook.plots.explorable import decode_stream, encode_stream, explorable_spec, narrow_layout, quantisation_error
 from quatbook.plots.interactive import show, slider_figure
 
@@ -114,21 +114,6 @@ def test_the_page_gets_the_cores_numbers_for_every_step_of_a_book_figure():
         for step, values in zip(steps, decoded):
             core = np.asarray(step.args[0][stream["key"]][stream["trace"]], dtype=float)
             assert np.abs(core - values).max() <= bound
-
-
-def test_annotations_become_html_readouts_in_reading_order():
-    spec = explorable_spec(_dict(euler.same_motion_figure(step=10)))
-    first = [r["html"][spec["slider"]["active"]] for r in spec["readouts"]]
-    assert first[0].startswith("<b>pitch 60°</b>") and first[1].startswith("<b>pitch 90°</b>"), first  # left to right
-    assert "annotations" not in spec["layout"]
-    assert "annotations" not in spec["layout"]
-
-
-def test_gimbal_lock_readout_is_flagged():
-    spec = explorable_spec(_dict(euler.gimbal_figure(step=10)))
-    labels = spec["slider"]["labels"]
-    alert = spec["readouts"][0]["alert"]
-    assert alert[labels.index("90°")] and alert[labels.index("-90°")] and not alert[labels.index("40°")]
 
 
 def test_two_sliders_or_dropdowns_are_refused_with_a_reason():

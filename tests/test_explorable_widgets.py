@@ -20,12 +20,13 @@ import pytest
 import traitlets
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable, SlerpExplorable, SquadExplorable)
+                                  RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable)
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
-ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable, SquadExplorable]
+ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable,
+       SameMotionExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -99,6 +100,8 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (SquadExplorable, {"u": 4.5}, r"u must lie in \[0, 4\]"), (SquadExplorable, {"keyframes": [[1, 0, 0, 0]] * 4}, "5 quaternions"),
     (SquadExplorable, {"keyframes": [[1, 0, 0, 0]] * 4 + [[0, 0, 0, 0]]}, "key q4 is the zero quaternion"),
     (SquadExplorable, {"keyframes": [[1, 0, 0, float("inf")]] * 5}, "key q0 .* must be finite"),
+    (GimbalExplorable, {"pitch": 91}, r"pitch must be an angle in \[-90°, 90°\]"), (GimbalExplorable, {"yaw": float("nan")}, "yaw must be"),
+    (SameMotionExplorable, {"a": -1}, r"a must be an angle in \[0°, 90°\]"),
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
 ])
@@ -117,6 +120,7 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     SlerpExplorable(t=0), SlerpExplorable(t=1, way="long"), SlerpExplorable(angle1=0, angle2=0),
     SlerpExplorable(axis1=[1, 0, 0], angle1=0, axis2=[1, 0, 0], angle2=360, t=0.5, way="long"),
     SquadExplorable(u=0), SquadExplorable(u=4), SquadExplorable(keyframes=[[1, 0, 0, 0]] * 5),
+    GimbalExplorable(pitch=90), GimbalExplorable(pitch=-90, yaw=180, roll=-180), SameMotionExplorable(a=0, pitch=90),
     HalfAngleExplorable(alpha=0), HalfAngleExplorable(alpha=180), HalfAngleExplorable(alpha=90, p=[0, 0, 0]),
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),
 ], ids=repr)

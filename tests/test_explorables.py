@@ -19,17 +19,20 @@ import pytest
 from browser_support import axe_violations, in_chromium
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable, SlerpExplorable, SquadExplorable)
+                                  RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable)
 
 pytestmark = pytest.mark.book
 
 EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
                "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable,
-               "slerp": SlerpExplorable, "squad": SquadExplorable}
+               "slerp": SlerpExplorable, "squad": SquadExplorable,
+               "gimbal": GimbalExplorable, "same_motion": SameMotionExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
            "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"],
-           "slerp": ["the axis of q₁", "the axis of q₂"], "squad": ["the key q₀", "the key q₂", "the key q₄"]}
+           "slerp": ["the axis of q₁", "the axis of q₂"], "squad": ["the key q₀", "the key q₂", "the key q₄"],
+           "gimbal": ["the yaw ring", "the pitch ring", "the roll ring"],
+           "same_motion": ["the yaw ring", "the pitch ring", "the yaw ring at pitch 90°"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -195,6 +198,9 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("squad", {"u": 0.0}), ("squad", {"u": 4.0}), ("squad", {"u": 2.0}),
     ("squad", {"keyframes": [[1, 0, 0, 0]] * 5, "u": 1.0}),  # every key the same: no turn at all
     ("squad", {"keyframes": [[1, 0, 0, 0], [-1, 0, 0, 0], [1e-300, 1e-300, 0, 0], [0, 1e300, 0, 0], [0, 0, -1, 0]], "u": 2.5}),
+    ("gimbal", {"pitch": 90.0}), ("gimbal", {"pitch": -90.0, "yaw": 180.0, "roll": -180.0}),
+    ("gimbal", {"yaw": -180.0, "pitch": 0.0, "roll": 180.0}), ("gimbal", {"yaw": 0.0, "pitch": 0.0, "roll": 0.0}),
+    ("same_motion", {"a": 0.0, "pitch": 90.0}), ("same_motion", {"a": 90.0, "pitch": -90.0}),
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
@@ -241,6 +247,7 @@ def test_each_figure_is_described_for_every_reader(explorable_page, name):
           const figure = document.querySelector('figure.qb-explorable');
           const state = figure.querySelector('.qb-state');
           const controls = [...figure.querySelectorAll('input, button, [tabindex="0"]')].filter(c => !c.hidden);
+          const shown = (e) => { for (; e && e !== figure; e = e.parentElement) if (getComputedStyle(e).display === 'none') return false; return true; };
           return {
             caption: figure.querySelector('figcaption').textContent.trim(),
             // every part of the drawing but its handles (and a 3D scene's view, which turns) is hidden from screen readers
@@ -253,7 +260,8 @@ def test_each_figure_is_described_for_every_reader(explorable_page, name):
             described: controls.every(c => c.getAttribute('aria-describedby') === state.id || c.closest('[role=group]')),
             targets: [...figure.querySelectorAll('.qb-target')].map(t => t.getBoundingClientRect().width),
             controls: controls.filter(c => c.localName !== 'g').map(c => c.getBoundingClientRect().height),
-            text: [...figure.querySelectorAll('svg text')].filter(t => t.textContent && getComputedStyle(t).display !== 'none')
+            // (checkVisibility() says true for SVG text inside a group that is display: none)
+            text: [...figure.querySelectorAll('svg text')].filter(t => t.textContent && shown(t))
                     .map(t => t.getBoundingClientRect().height),
             live: figure.querySelector('[aria-live]').getAttribute('aria-live'),
           };
@@ -509,4 +517,45 @@ def test_the_squad_speed_plot_follows_u_and_the_keys(explorable_page):
         page.keyboard.press("Shift+ArrowLeft")
         assert page.evaluate(curve) != speeds
         _assert_readout_is_the_cores(page, "squad")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("state, note", [({"pitch": 90.0}, "pitch = 90°: gimbal lock. The roll axis is the yaw axis reversed"),
+                                         ({"pitch": -90.0}, "only ψ + φ counts"), ({"pitch": 90.0}, "No angle turns the object about the lost direction"),
+                                         ({"pitch": 80.0}, "The roll axis is 10° from the line of the yaw axis"),
+                                         ({}, "Three independent axes")])
+def test_the_gimbal_notes_name_the_state_reached(tmp_path, state, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, GimbalExplorable, **state)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "gimbal")
+    in_chromium(work)
+
+
+def test_turning_the_pitch_ring_to_the_lock_shows_the_lost_direction(explorable_page):
+    """With the keyboard only: Tab to the pitch ring, Shift+arrows until it stops at 90°; the lost direction appears."""
+    def work(browser):
+        page = explorable_page(browser, "gimbal")
+        lost = "() => getComputedStyle(document.querySelector('.qb-tone-purple.qb-dashed, .qb-tone-purple line.qb-dashed')" \
+               ".closest('g')).display"
+        assert page.evaluate(lost) == "none"
+        _handle(page, "the pitch ring").focus()
+        for _ in range(5):
+            page.keyboard.press("Shift+ArrowUp")
+        assert _state(page)["pitch"] == 90, _state(page)
+        assert page.evaluate(lost) != "none" and "gimbal lock" in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "gimbal")
+    in_chromium(work)
+
+
+def test_at_the_lock_moving_yaw_and_roll_together_moves_nothing(explorable_page):
+    def work(browser):
+        page = explorable_page(browser, "same_motion")
+        locked = lambda: _readout(page)[2]  # noqa: E731
+        free = lambda: _readout(page)[1]  # noqa: E731
+        before = (locked(), free())
+        _handle(page, "the yaw ring at pitch 90°").focus()
+        page.keyboard.press("Shift+ArrowRight")
+        assert _state(page)["a"] == 45 and locked() == before[0] and free() != before[1]
+        _assert_readout_is_the_cores(page, "same_motion")
     in_chromium(work)

@@ -41,8 +41,6 @@ pytestmark = pytest.mark.xdist_group("plots")
 #: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
 #: arguments that build a coarse version of it (a few steps) for the structural tests.
 BOOK_STEPS = {
-    "gimbal": (181, "-90°", "90°", {"step": 10}),
-    "same-motion": (91, "0°", "90°", {"step": 10}),
     "double-cover": (721, "0°", "720°", {"step_degrees": 30}),
     "slerp-on-s3": (101, "0.00", "1.00", {"steps": 11}),
     "squad-on-s3": (401, "0.00", "4.00", {"steps": 9}),
@@ -351,10 +349,6 @@ def test_unit_name_reads_signs():
 
 
 # =================================================================== rotations (chapter 5)
-def test_angle_sliders_run_over_their_whole_range():
-    assert SLIDERS["gimbal"].controls["pitch"][:2] == (-90.0, 90.0)
-
-
 def test_half_angle_comparison_reproduces_the_article_at_45_degrees():
     d = rotation.half_angle_comparison(45.0)
     assert d["qp_real"] == pytest.approx(-1.0)            # eq. 83
@@ -439,21 +433,10 @@ def test_gimbal_lock_detected_and_angles_recovered(pitch):
     assert abs(float(recovered.dot(d["q"]))) == pytest.approx(1.0)
 
 
-def test_gimbal_status_names_what_survives_the_lock():
-    assert "only yaw − roll counts" in euler._status(euler.gimbal_axes(30.0, 90.0, 40.0))
-    assert "only yaw + roll counts" in euler._status(euler.gimbal_axes(30.0, -90.0, 40.0))
-    assert "GIMBAL" not in euler._status(euler.gimbal_axes(30.0, 60.0, 40.0))
-
-
 def test_gimbal_free_case():
     d = euler.gimbal_axes(30.0, 0.0, 40.0)
     assert not d["locked"] and d["axes_angle"] == pytest.approx(90.0)
     assert d["recovered"] == pytest.approx((30.0, 0.0, 40.0))
-
-
-def test_ring_lies_around_its_axis():
-    circle = euler.ring([0.0, 0.0, 1.0], 1.5)
-    assert np.allclose(circle[:, 2], 0.0) and np.allclose(np.linalg.norm(circle, axis=1), 1.5)
 
 
 # =================================================================== the 3-sphere (chapter 9)

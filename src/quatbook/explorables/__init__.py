@@ -15,11 +15,15 @@ functions that the chapters' proofs run on.
 * :class:`AxisAngleExplorable` (chapter 5): drag the axis v̂, the vector p and the angle θ; q p q⁻¹ turns p and a box.
 * :class:`SlerpExplorable` (chapter 6): q₁ and q₂ as orientations, t to scrub; slerp beside nlerp and lerp.
 * :class:`SquadExplorable` (chapter 7): drag the keys; SQUAD against piecewise slerp, with |ω| along the path.
+* :class:`GimbalExplorable` (chapter 8): turn the yaw, pitch and roll rings; reach gimbal lock and see the lost direction.
+* :class:`SameMotionExplorable` (chapter 8): yaw and roll moved together, at a free pitch and at the lock.
 """
 
+from .euler import GimbalExplorable, SameMotionExplorable
 from .interpolation import SlerpExplorable, SquadExplorable
 from .plane import ComplexOperations, PowersOfI, RotorExplorable
 from .space import AxisAngleExplorable, HalfAngleExplorable, ProductOrderExplorable
 
 __all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExplorable", "HalfAngleExplorable", "AxisAngleExplorable", "SlerpExplorable",
-           "SquadExplorable"]
+           "SquadExplorable", "GimbalExplorable",
+           "SameMotionExplorable"]

@@ -35,6 +35,8 @@ class Explorable(anywidget.AnyWidget):
 
     #: The figure's JavaScript file beside this module, without ``.js``.
     figure: ClassVar[str] = ""
+    #: Files that this figure shares with others, put before its own (``("gimbal_rings",)``).
+    parts: ClassVar[tuple[str, ...]] = ()
     #: The largest |a| and |b| that the picture shows (a point set from Python must lie inside it).
     limit: ClassVar[float] = 3.0
 
@@ -48,7 +50,7 @@ class Explorable(anywidget.AnyWidget):
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
         if "figure" in cls.__dict__:  # not in the subclasses that traitlets' add_traits makes
-            cls._esm = explorable_module(cls.figure, cls.constants())
+            cls._esm = explorable_module(cls.figure, cls.constants(), cls.parts)
             # the signature a reader sees (help(), the API page): the figure's state, by name
             cls.__signature__ = inspect.Signature([
                 inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=trait.default())

@@ -51,14 +51,16 @@ def formulas_module() -> str:
     return f"{formulas_script()}export {{ f, {', '.join(FORMULA_NAMES)} }};\n"
 
 
-def explorable_module(figure: str, constants: dict | None = None) -> str:
+def explorable_module(figure: str, constants: dict | None = None, parts: tuple[str, ...] = ()) -> str:
     """The ES module of one explorable: the formulas, the shared runtime and the figure's own file.
 
     ``figure`` names a file beside this module (``complex_operations`` for ``complex_operations.js``);
     ``constants`` are declared before it (``{"LIMIT": 5}`` gives ``const LIMIT = 5;``), so that a
     number the Python class checks against (the picture's extent) is written in one place.
+    ``parts`` are files that figures share (``gimbal_rings`` for chapter 8's two), put before it.
     The module's default export is anywidget's ``{ render }``, which runs the same in a notebook
     (anywidget's model, synced with the kernel) and in the HTML book (the page's model, no kernel).
     """
     declared = "".join(f"const {name} = {json.dumps(value)};\n" for name, value in (constants or {}).items())
-    return f"{formulas_script()}\n{_read('runtime.js')}\n{declared}{_read(figure + '.js')}"
+    shared = "".join(_read(part + ".js") + "\n" for part in parts)
+    return f"{formulas_script()}\n{_read('runtime.js')}\n{declared}{shared}{_read(figure + '.js')}"

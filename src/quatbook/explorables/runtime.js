@@ -709,6 +709,7 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-state { font-variant-numeric: tabular-nums; }
 .qb-state .qb-line, .qb-notes .qb-note { display: block; }
 .qb-notes { font-style: italic; min-height: 1.5em; margin: 0.25rem 0; }
+.qb-alert .qb-notes { font-weight: 700; }
 .qb-scene { position: relative; }
 .qb-scene-title { margin: 0 0 0.25rem; font-weight: 600; text-align: center; }
 .qb-space > [aria-hidden="true"] { pointer-events: none; }
