@@ -19,20 +19,24 @@ import pytest
 from browser_support import axe_violations, in_chromium
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
-                                  RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable)
+                                  RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable,
+                                  DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable)
 
 pytestmark = pytest.mark.book
 
 EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI, "rotor": RotorExplorable,
                "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable,
                "slerp": SlerpExplorable, "squad": SquadExplorable,
-               "gimbal": GimbalExplorable, "same_motion": SameMotionExplorable}
+               "gimbal": GimbalExplorable, "same_motion": SameMotionExplorable, "double_cover": DoubleCoverExplorable,
+               "slerp_on_s3": SlerpOnS3Explorable, "squad_on_s3": SquadOnS3Explorable, "fibre": FibreExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
            "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"],
            "slerp": ["the axis of q₁", "the axis of q₂"], "squad": ["the key q₀", "the key q₂", "the key q₄"],
            "gimbal": ["the yaw ring", "the pitch ring", "the roll ring"],
-           "same_motion": ["the yaw ring", "the pitch ring", "the yaw ring at pitch 90°"]}
+           "same_motion": ["the yaw ring", "the pitch ring", "the yaw ring at pitch 90°"],
+           "double_cover": ["the axis v̂", "the point q"], "slerp_on_s3": ["the short way's q", "the long way's q"],
+           "squad_on_s3": ["SQUAD's q", "piecewise slerp's q"], "fibre": ["the direction w", "q(τ) on its circle"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -201,6 +205,11 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("gimbal", {"pitch": 90.0}), ("gimbal", {"pitch": -90.0, "yaw": 180.0, "roll": -180.0}),
     ("gimbal", {"yaw": -180.0, "pitch": 0.0, "roll": 180.0}), ("gimbal", {"yaw": 0.0, "pitch": 0.0, "roll": 0.0}),
     ("same_motion", {"a": 0.0, "pitch": 90.0}), ("same_motion", {"a": 90.0, "pitch": -90.0}),
+    ("double_cover", {"theta": 0.0}), ("double_cover", {"theta": 360.0}), ("double_cover", {"theta": 359.0}),
+    ("double_cover", {"theta": 720.0}), ("double_cover", {"axis": [1e-300, 0.0, 0.0], "theta": 540.0}),
+    ("slerp_on_s3", {"t": 0.0}), ("slerp_on_s3", {"t": 1.0, "way": "long"}), ("squad_on_s3", {"u": 0.0}), ("squad_on_s3", {"u": 4.0}),
+    ("fibre", {"beta": 0.0, "tau": 0.0}), ("fibre", {"beta": 180.0, "tau": 720.0}), ("fibre", {"beta": 0.0, "tau": 360.0}),
+    ("fibre", {"beta": 90.0, "gamma": 360.0, "tau": 180.0}),
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
@@ -558,4 +567,32 @@ def test_at_the_lock_moving_yaw_and_roll_together_moves_nothing(explorable_page)
         page.keyboard.press("Shift+ArrowRight")
         assert _state(page)["a"] == 45 and locked() == before[0] and free() != before[1]
         _assert_readout_is_the_cores(page, "same_motion")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("name, state, note", [
+    ("double_cover", {"theta": 360.0}, "q = −1, the pole: its image is at infinity"),
+    ("double_cover", {"theta": 180.0}, "a half turn"), ("double_cover", {"theta": 720.0}, "two turns for one loop"),
+    ("fibre", {"beta": 0.0}, "the z axis, out to infinity"), ("fibre", {"beta": 180.0}, "the unit circle of that plane"),
+    ("slerp_on_s3", {"t": 1.0}, "antipodes of S³"), ("squad_on_s3", {"u": 2.0}, "piecewise slerp turns a corner here"),
+])
+def test_the_3_sphere_notes_name_the_state_reached(tmp_path, name, state, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, EXPLORABLES[name], **state)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, name)
+    in_chromium(work)
+
+
+def test_dragging_q_in_the_projection_turns_the_object(explorable_page):
+    """The linked views, the reverse way: move q in the projected S³ and the object (its box) turns to it."""
+    def work(browser):
+        page = explorable_page(browser, "double_cover")
+        box = "() => [...document.querySelectorAll('.qb-solid polygon')].map(p => p.getAttribute('points')).join(' ')"
+        before, state = page.evaluate(box), _state(page)
+        _handle(page, "the point q").focus()
+        page.keyboard.press("Shift+ArrowRight")
+        after = _state(page)
+        assert after["axis"] != state["axis"] and page.evaluate(box) != before
+        _assert_readout_is_the_cores(page, "double_cover")
     in_chromium(work)

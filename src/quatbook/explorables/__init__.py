@@ -17,13 +17,17 @@ functions that the chapters' proofs run on.
 * :class:`SquadExplorable` (chapter 7): drag the keys; SQUAD against piecewise slerp, with |ω| along the path.
 * :class:`GimbalExplorable` (chapter 8): turn the yaw, pitch and roll rings; reach gimbal lock and see the lost direction.
 * :class:`SameMotionExplorable` (chapter 8): yaw and roll moved together, at a free pitch and at the lock.
+* :class:`DoubleCoverExplorable`, :class:`SlerpOnS3Explorable`, :class:`SquadOnS3Explorable` and :class:`FibreExplorable`
+  (chapter 9): an object and its quaternion on the 3-sphere in projection, linked both ways.
 """
 
 from .euler import GimbalExplorable, SameMotionExplorable
+from .hypersphere import DoubleCoverExplorable, FibreExplorable, SlerpOnS3Explorable, SquadOnS3Explorable
 from .interpolation import SlerpExplorable, SquadExplorable
 from .plane import ComplexOperations, PowersOfI, RotorExplorable
 from .space import AxisAngleExplorable, HalfAngleExplorable, ProductOrderExplorable
 
 __all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExplorable", "HalfAngleExplorable", "AxisAngleExplorable", "SlerpExplorable",
            "SquadExplorable", "GimbalExplorable",
-           "SameMotionExplorable"]
+           "SameMotionExplorable",
+           "DoubleCoverExplorable", "SlerpOnS3Explorable", "SquadOnS3Explorable", "FibreExplorable"]

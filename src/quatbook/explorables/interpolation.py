@@ -121,6 +121,7 @@ class SquadExplorable(Explorable):
     """Chapter 7: SQUAD (eq. 103) against piecewise slerp (eq. 98) through five keys, and |ω| along u."""
 
     figure = "squad"
+    parts = ("key_paths",)
     limit = 1.6
     # (not ``keys``: a widget's ``keys`` are the names of its synced traits)
     keyframes = traitlets.List([[round(float(c), 4) for c in key] for key in interpolation.squad_keys().as_array()],

@@ -3,40 +3,14 @@
 // shortest arc (the compiled formula shortest_arc) that takes the nose there. SQUAD (eq. 103, with the
 // control points of eq. 101: the compiled formulas squad and squad_control_point) and piecewise slerp
 // (eq. 98) are evaluated at u; the plot of |ω| beside the path follows u.
-// LIMIT, BOX, FIN, FACES, COLOURS, NOSE and STEP (the step of u for |ω|) come from the Python class.
-
-/** A key as a unit quaternion. It is divided by its largest component first, as the Python boundary
- *  brings a key into range: one set from a notebook as [1e-300, 1e-300, 0, 0] neither underflows nor overflows. */
-const unitKey = (key) => normalized(f, ...key.map((c) => c / f.largest(...key)));
-
-/** The keys as unit quaternions with consecutive dot products ≥ 0 (make_continuous, §7.1.4). */
-function continuous(keys) {
-  const out = [];
-  for (const key of keys) {
-    const q = unitKey(key);
-    out.push(out.length && dot(f, ...out[out.length - 1], ...q)[0] < 0 ? q.map((c) => -c) : q);
-  }
-  return out;
-}
-
-/** The two paths through the keys, as functions of u ∈ [0, n − 1] (segment i from key i to key i + 1). */
-function paths(keys) {
-  const q = continuous(keys);
-  const controls = q.map((key, i) => (i === 0 || i === q.length - 1 ? key : squad_control_point(f, ...q[i - 1], ...key, ...q[i + 1])));
-  const segment = (u) => { const i = Math.min(Math.floor(u), q.length - 2); return [i, u - i]; };
-  return {
-    squad: (u) => { const [i, t] = segment(u); return squad(f, ...q[i], ...q[i + 1], ...controls[i], ...controls[i + 1], t); },
-    slerp: (u) => { const [i, t] = segment(u); return slerp(f, ...q[i], ...q[i + 1], t); },
-  };
-}
+// LIMIT, BOX, FIN, FACES, COLOURS, NOSE and STEP (the step of u for |ω|) come from the Python class;
+// the paths through the keys from key_paths.js.
 
 /** |ω| at u in degrees per unit u: the angle turned over the next STEP of u (the last STEP at the end). */
 function speedAt(path, u, last) {
   const [a, b] = u + STEP <= last ? [u, u + STEP] : [u - STEP, u];
   return degrees(rotation_angle(f, ...path(a), ...path(b))[0]) / STEP;
 }
-
-const SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉";
 
 function describe(keys, u) {
   const last = keys.length - 1;
