@@ -45,7 +45,7 @@ launch_buttons:
 
 sphinx:
   recursive_update: true   # config: below adds to Jupyter Book's settings (html_theme_options) instead of replacing them
-  # book/_ext/offline_assets.py: one shared local plotly.js, and a build warning for anything remote.
+  # book/_ext/offline_assets.py: a build warning for anything remote.
   local_extensions:
     offline_assets: book/_ext
     notebook_downloads: book/_ext   # teacher/student .ipynb per chapter, download links (issue 6)
@@ -55,7 +55,6 @@ sphinx:
     a11y_fixes: book/_ext           # hidden code cells' toggles named by their visible text (axe)
     meta_description: book/_ext     # <meta name="description"> from each page's first paragraph
     static_maths: book/_ext         # maths typeset at build time: no MathJax script in the pages
-    figure_posters: book/_ext       # a picture of each explorable figure until plotly.js draws it, and in print
     student_edition: book/_ext      # quatbook_edition: student leaves the solutions out (make book builds both)
     api_reference: book/_ext        # the API part (book/api/): docstrings' "eq. N" linked to the chapters, quatbook.X names
   extra_extensions:
@@ -82,10 +81,8 @@ sphinx:
     # Node: TeX with the ams and boldsymbol packages, CommonHTML output, hidden MathML for screen
     # readers), so pages load no MathJax script and their text does not move as formulas arrive.
     html_math_renderer: static_mathjax
-    nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN:
-                                                 # live widgets are notebook-only (remove-cell)
-    # show(fig) offers plotly's own mimetype (for JupyterLab) next to text/html; the HTML book
-    # renders the text/html. An output with nothing renderable still warns (mystnb.mime_priority).
+    nb_ipywidgets_js: {}                         # no require.js or widget manager from a CDN
+    # An output with nothing renderable still warns (mystnb.mime_priority).
     # An explorable (quatbook.explorables) is a widget in a notebook and its text/html in the book:
     # the same module on a model in the page, so the widget view is never rendered here.
     nb_mime_priority_overrides: [[html, application/vnd.jupyter.widget-view+json, null]]

@@ -5,14 +5,14 @@ For every page in ``_toc.yml`` (and the search page) it prints:
 * ``html kB``    the page's HTML file;
 * ``own kB``     the HTML plus what only this page loads (images, ...), i.e. everything
   apart from the shared assets under ``_static/`` and the search index;
-* ``shared kB``  the shared assets that this page loads (plotly.js, MathJax, the theme);
+* ``shared kB``  the shared assets that this page loads (MathJax's fonts, the theme);
 * ``total kB``   everything the page loaded, own and shared: what a first visit downloads
   (files as they are on disk, uncompressed);
 * ``gzip kB``    the same files gzip-compressed, about what a static host that compresses
   (GitHub Pages) sends over the network;
 * ``load ms``    the browser's load event, with an empty cache;
-* ``ready ms``   interactive: maths typeset, fonts loaded and every plotly figure drawn;
-* ``sliders``    plotly sliders found / moved and seen to change their figure;
+* ``ready ms``   interactive: maths typeset, fonts loaded and every figure drawn;
+* ``sliders``    the figures' sliders found / moved and seen to change their figure;
 * ``ext``        requests that tried to leave the machine (all blocked).
 
 and then the size of the whole ``_build/html``. Goals: ``own kB`` under 1.5 MB for every
@@ -213,10 +213,9 @@ def main(argv=None) -> int:
         + ", ".join(f"{name} {size / 1e6:.2f} MB" for name, size in parts.items())
         + f", HTML pages {page_bytes / 1e6:.2f} MB)"
     )
-    plotly_js = html / "_static" / "vendor" / "plotly" / "plotly.min.js"
     mathjax = html / "_static" / "mathjax"
-    if plotly_js.is_file():
-        print(f"shared plotly.js {plotly_js.stat().st_size / 1e6:.2f} MB, MathJax's fonts {folder_size(mathjax) / 1e6:.2f} MB (a page loads those it uses; cached)")
+    if mathjax.is_dir():
+        print(f"shared MathJax's fonts {folder_size(mathjax) / 1e6:.2f} MB (a page loads those it uses; cached)")
     if missed:
         print("\nGoals missed:")
         for page, flags, problems in missed:

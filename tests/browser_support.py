@@ -306,7 +306,7 @@ def _gzipped(path: Path, mtime: float) -> bytes:
 
 class _Server(http.server.ThreadingHTTPServer):
     def handle_error(self, request, client_address):
-        """A page closed while it still loads (plotly.js, say) breaks its connection: not a server error."""
+        """A page closed while it still loads (a font, say) breaks its connection: not a server error."""
         if not isinstance(sys.exc_info()[1], (BrokenPipeError, ConnectionResetError)):
             super().handle_error(request, client_address)
 
@@ -462,7 +462,7 @@ class SliderResult:
     moved: bool = False
     changed: bool = False
     note: str = ""
-    kind: str = "slider"  # or "buttons": an HTML button of the figure (a choice such as the axis, or play)
+    kind: str = "slider"  # or "buttons": an HTML button of the figure (a choice such as the way round, or play)
 
 
 @dataclass
@@ -527,7 +527,7 @@ class PageReport:
                 out.append(f"layout shift {shift:.3f} at {width} px while scrolling (limit {LAYOUT_SHIFT_LIMIT}; "
                            f"moved most: {self.layout_shift_cause})")
         if self.figures_drawn < self.figures:
-            out.append(f"only {self.figures_drawn} of {self.figures} plotly figures drawn")
+            out.append(f"only {self.figures_drawn} of {self.figures} figures drawn")
         out += [f"image not shown: {src}" for src in self.broken_images]
         if self.hidden_left:
             out.append(f"{self.hidden_left} collapsed block(s) did not open when clicked")
@@ -553,11 +553,8 @@ _READY_JS = """
 async () => {
   await document.fonts.ready;
   const deadline = performance.now() + 10000;
-  // Figures are drawn when they come near the screen: wait for those on the first screen
-  // (a figure whose plotly.js failed to load is settled too: it is reported undrawn).
-  const onScreen = d => { const r = d.getBoundingClientRect(); return r.bottom > 0 && r.top < innerHeight; };
-  const drawn = () => Array.from(document.querySelectorAll('.quatbook-plotly, .plotly-graph-div'))
-      .filter(onScreen).every(d => (d._fullLayout && d.querySelector('.main-svg')) || d.hasAttribute('data-quatbook-error'));
+  // The figures (the explorables) draw as the page is read: wait until each has its readout
+  const drawn = () => Array.from(document.querySelectorAll('.qb-explorable-page')).every(d => d.querySelector('.qb-state .qb-line'));
   while (!drawn() && performance.now() < deadline) { await new Promise(r => setTimeout(r, 20)); }
   await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
   return performance.now();
@@ -570,7 +567,7 @@ _INSPECT_JS = r"""
   const maths = Array.from(article.querySelectorAll('.math'));
   const clone = article.cloneNode(true);
   clone.querySelectorAll('pre, code, script, style, mjx-container, .highlight, textarea').forEach(e => e.remove());
-  const figures = Array.from(document.querySelectorAll('.quatbook-plotly, .plotly-graph-div'));
+  const figures = Array.from(document.querySelectorAll('.qb-explorable-page'));
   return {
     math_elements: maths.length,
     math_rendered: maths.filter(m => m.querySelector('mjx-container')).length,
@@ -580,9 +577,9 @@ _INSPECT_JS = r"""
     mathjax_in_browser: !!window.MathJax || !!document.querySelector('script[src*="mathjax" i]'),
     text: clone.textContent,
     figures: figures.length,
-    figures_drawn: figures.filter(d => d._fullLayout && d.querySelector('.main-svg')).length,
+    // drawn: the drawing is there, with something in it, and the readout has its lines
+    figures_drawn: figures.filter(d => d.querySelector('.qb-drawing svg path, .qb-drawing svg line') && d.querySelector('.qb-state .qb-line')).length,
     broken_images: Array.from(article.querySelectorAll('img'))
-        .filter(i => !(i.classList.contains('quatbook-poster') && i.getClientRects().length === 0))  // the other mode's, not fetched
         .filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src')),
     dead_widgets: document.querySelectorAll(
         'script[type="application/vnd.jupyter.widget-view+json"], script[type="application/vnd.jupyter.widget-state+json"], .jupyter-widgets').length,
@@ -596,19 +593,21 @@ _INSPECT_JS = r"""
 _INSPECT_JS = _INSPECT_JS.replace("ARTICLE", _ARTICLE)
 
 _CONTROLS_JS = """
-() => Array.from(document.querySelectorAll('.quatbook-explorable')).map((box, f) => {
+() => Array.from(document.querySelectorAll('figure.qb-explorable')).map((box, f) => {
   box.setAttribute('data-quatbook-index', f);
-  const plot = box.querySelector('.quatbook-plotly');
-  if (plot) plot.setAttribute('data-quatbook-plot', f);
-  const name = e => ((e.labels && e.labels.length ? Array.from(e.labels).map(l => l.textContent).join(' ') : '')
+  const name = e => ((e.labels && e.labels.length ? Array.from(e.labels).map(l => l.querySelector('.qb-range-label')?.textContent || l.textContent).join(' ') : '')
                      || e.getAttribute('aria-label') || '').trim();
   return {
-    sliders: Array.from(box.querySelectorAll('input[type=range]')).map(r => ({
-      id: r.id, name: name(r), steps: Number(r.max) - Number(r.min) + 1, active: Number(r.value),
-      valuetext: r.getAttribute('aria-valuetext') || ''})),
-    buttons: Array.from(box.querySelectorAll('.quatbook-controls button')).map(b => ({
+    sliders: Array.from(box.querySelectorAll('.qb-controls input[type=range]')).map((r, s) => {
+      r.id = r.id || `quatbook-check-${f}-${s}`;
+      const step = Number(r.step) || 1;
+      return {id: r.id, name: name(r), steps: Math.round((Number(r.max) - Number(r.min)) / step) + 1,
+              active: Math.round((Number(r.value) - Number(r.min)) / step), valuetext: r.getAttribute('aria-valuetext') || ''};
+    }),
+    // the figure's choices and Play ("Reset view" changes nothing until the view has been turned)
+    buttons: Array.from(box.querySelectorAll('.qb-controls button')).filter(b => !b.classList.contains('qb-reset') && !b.hidden).map(b => ({
       label: (b.getAttribute('aria-label') || b.textContent).trim(), pressed: b.getAttribute('aria-pressed'),
-      play: b.classList.contains('quatbook-play')})),
+      play: b.classList.contains('qb-play')})),
   };
 })
 """
@@ -643,49 +642,13 @@ def scroll_to(locator) -> None:
     locator.evaluate("e => e.scrollIntoView({block: 'center'})")
 
 
-def _scroll_through_figures(page, timeout_ms: int = 10_000) -> None:
-    """Bring every plotly figure on screen in turn, so that it draws (figures draw when near)."""
-    figures = page.locator(".quatbook-plotly, .plotly-graph-div")
-    for i in range(figures.count()):
-        scroll_to(figures.nth(i))
-        try:
-            page.wait_for_function(
-                """(i) => { const d = document.querySelectorAll('.quatbook-plotly, .plotly-graph-div')[i];
-                           return (d._fullLayout && d.querySelector('.main-svg')) || d.hasAttribute('data-quatbook-error'); }""",
-                arg=i,
-                timeout=timeout_ms,
-            )
-        except Exception:  # noqa: BLE001 - an undrawn figure is reported by the inspection
-            pass
-    page.evaluate("window.scrollTo(0, 0)")
-
-
 def _figure_pixels(page, figure_index: int) -> bytes:
-    """The drawing's pixels, with plotly's tool bar painted over (it comes and goes with the pointer)."""
-    from PIL import Image, ImageDraw
-
-    plot = page.locator(f'[data-quatbook-plot="{figure_index}"]')
-    png = plot.screenshot(animations="disabled")
-    boxes = page.evaluate(
-        """(f) => {
-          const plot = document.querySelector(`[data-quatbook-plot="${f}"]`);
-          const origin = plot.getBoundingClientRect();
-          return Array.from(plot.querySelectorAll('.modebar-container'))
-            .map(e => e.getBoundingClientRect())
-            .map(r => [r.left - origin.left, r.top - origin.top, r.right - origin.left, r.bottom - origin.top]);
-        }""",
-        figure_index,
-    )
-    image = Image.open(io.BytesIO(png)).convert("RGB")
-    scale = image.width / max(1.0, plot.bounding_box()["width"])
-    draw = ImageDraw.Draw(image)
-    for left, top, right, bottom in boxes:
-        draw.rectangle([left * scale, top * scale, right * scale, bottom * scale], fill=(255, 0, 255))
-    return image.tobytes()
+    """The pixels of a figure's drawing (its scenes and plots)."""
+    return page.locator(f'[data-quatbook-index="{figure_index}"] .qb-drawing').screenshot(animations="disabled")
 
 
 def _redrawn(page, figure_index: int, before: bytes) -> bool:
-    """Whether the drawing differs from ``before``: plotly redraws (WebGL scenes too) on the next frames."""
+    """Whether the drawing differs from ``before`` (a figure redraws on the frame after its input)."""
     for _ in range(10):
         page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
         if _figure_pixels(page, figure_index) != before:
@@ -706,10 +669,10 @@ def tab_reachable(page, wanted: set[str], limit: int = 800) -> set[str]:
     for _ in range(limit):
         page.keyboard.press("Tab")
         here = page.evaluate(
-            """() => { const e = document.activeElement; const box = e && e.closest('.quatbook-explorable');
+            """() => { const e = document.activeElement; const box = e && e.closest('figure.qb-explorable');
                        if (!e || e === document.body) return null;
                        const key = e.id || e.outerHTML.slice(0, 120);
-                       if (!box || !box.querySelector('.quatbook-controls').contains(e)) return ['other', key];
+                       if (!box || !box.querySelector('.qb-controls').contains(e)) return ['other', key];
                        return ['control', e.matches('input') ? e.id
                                : `f${box.dataset.quatbookIndex}:${(e.getAttribute('aria-label') || e.textContent).trim()}`]; }"""
         )
@@ -739,10 +702,6 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict, reachabl
         problems.append("fewer than two steps")
     slider = page.locator(f"#{info['id']}")
     scroll_to(slider)
-    page.wait_for_function(
-        "(f) => { const d = document.querySelector(`[data-quatbook-plot=\"${f}\"]`); return d.hasAttribute('data-quatbook-drawn') || d.hasAttribute('data-quatbook-error'); }",
-        arg=figure_index, timeout=15_000,
-    )
     page.mouse.move(0, 0)  # a hover label would change the picture by itself
     before = _figure_pixels(page, figure_index)
     slider.focus()
@@ -787,7 +746,7 @@ def press_buttons(page, figure_index: int, buttons: list[dict], reachable: set[s
             problems.append("Tab does not reach it")
         if info["pressed"] == "true" and not info["play"]:
             continue  # the choice already shown: pressing it again changes nothing, by design
-        button = box.locator(".quatbook-controls button").nth(b)
+        button = box.locator(".qb-controls button:not(.qb-reset)").nth(b)
         scroll_to(button)
         page.mouse.move(0, 0)
         before = _figure_pixels(page, figure_index)
@@ -832,7 +791,6 @@ def check_page(offline: OfflineContext, url: str, move_sliders: bool = True) -> 
         report.layout_shift_cause = f"{cause} at 1280 px" if report.layout_shift > LAYOUT_SHIFT_LIMIT else ""
         report.hidden_left = _reveal_hidden_content(page)
         _scroll_through_page(page)
-        _scroll_through_figures(page)
         seen = page.evaluate(_INSPECT_JS)
         for key in ("math_elements", "math_rendered", "math_errors", "math_without_mathml", "mathjax_in_browser",
                     "figures", "figures_drawn", "broken_images", "dead_widgets", "lazy_boxes"):
@@ -954,7 +912,7 @@ _FIGURE_TEXT_JS = f"""async ([glyphUnits]) => {{
   // from those units to CSS px (getScreenCTM includes the viewBox and the element's own transforms).
   const scale = e => {{ const m = e.getScreenCTM(); return Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)); }};
   const figures = [];
-  for (const img of {_ARTICLE}.querySelectorAll('.cell_output img:not(.quatbook-poster)')) {{  // a poster stands in for a live figure
+  for (const img of {_ARTICLE}.querySelectorAll('.cell_output img')) {{
     // The picture's own box: the img's box less any padding and border (the dark theme's card has some).
     const style = getComputedStyle(img), px = name => parseFloat(style[name]) || 0;
     const outer = img.getBoundingClientRect();
@@ -1232,9 +1190,8 @@ _AXE_RUN_JS = """async ([exclude, rules]) => {
 
 
 def draw_figures(page) -> None:
-    """Every figure drawn, as a reader scrolling past each would see it (figures draw when near)."""
+    """Every figure drawn, as a reader would see it (the figures draw as the page is read)."""
     page.evaluate(_READY_JS)
-    _scroll_through_figures(page)
 
 
 def open_everything(page) -> None:
@@ -1292,8 +1249,7 @@ NOT_PRINTED = {
     ".bd-header-article": "the header buttons (launch, download, fullscreen, mode, search)",
     ".prev-next-footer": "the previous/next links",
     "#pst-back-to-top": "the back-to-top button",
-    ".quatbook-controls": "the slider controls under a figure",
-    ".modebar-container": "plotly's toolbar",
+    ".qb-controls": "the controls of a figure (sliders, handles' fields, Play)",
     "button.copybtn": "the copy buttons of code blocks",
     "button.toggle-button": "the show/hide buttons of solutions",
     ".notebook-downloads": "the notebook download links",
@@ -1307,14 +1263,10 @@ _PRINTED_JS = """(notPrinted) => {
     const n = Array.from(document.querySelectorAll(selector)).filter(shown).length;
     if (n) problems.push(`prints ${what} (${n} × ${selector})`);
   }
-  const figures = Array.from(document.querySelectorAll('.quatbook-plotly, .js-plotly-plot'));
+  // a figure prints its drawing (SVG, in the state its readout prints)
+  const figures = Array.from(document.querySelectorAll('.qb-explorable .qb-drawing'));
   const gone = figures.filter(f => !shown(f) || f.getBoundingClientRect().height < 50).length;
   if (gone) problems.push(`${gone} of ${figures.length} figures not printed`);
-  // WebGL does not print: a 3D figure prints its poster (book/_ext/figure_posters.py).
-  for (const f of document.querySelectorAll('.quatbook-plotly[data-quatbook-bundle="gl3d"]')) {
-    const poster = Array.from(f.querySelectorAll('img.quatbook-poster')).find(shown);
-    if (!poster || !poster.complete || !poster.naturalWidth) problems.push(`a 3D figure (#${f.id}) prints no picture: WebGL does not print, its poster should`);
-  }
   for (const pre of document.querySelectorAll('article pre'))
     if (shown(pre) && pre.scrollWidth > pre.clientWidth + 1)
       problems.push(`a code line runs off the paper: ${pre.textContent.trim().split('\\n')[0].slice(0, 60)}`);

@@ -1,7 +1,7 @@
 """The built HTML book in a real browser with the network cut off.
 
 For every page that ``_toc.yml`` lists: no page or console error, no request
-leaves the machine, MathJax rendered the maths, every plotly slider moves and
+leaves the machine, MathJax rendered the maths, every figure's slider moves and
 changes its figure, images and figures appear, no dead ipywidget is shown, and on a
 390 px phone no formula runs off the screen or needs sideways scrolling. The search page finds "quaternion".
 On a 390 px phone every static figure's text is at least 9 CSS px tall, no PNG figure is blurry on
@@ -179,28 +179,18 @@ def test_search_field_of_a_chapter_page(where, book_build, site, offline):
     assert landed.startswith(base + "search.html?q=slerp") and results > 0, (landed, results)
 
 
-def test_each_page_loads_the_smallest_plotly_bundle_it_needs(book_build):
-    """Pages with figures share one plotly.js bundle per kind, made for their trace types; none is inlined."""
-    import re
-
-    from quatbook.plots.explorable import BUNDLES
-
+def test_no_page_loads_plotly_and_each_figure_is_drawn_by_its_own_script(book_build):
+    """The figures are explorables: each page holds its figures' scripts and no plotly.js is built or fetched."""
     html = Path(book_build.html)
-    chosen = {}
+    assert not (html / "_static" / "vendor" / "plotly").exists()
+    figures = 0
     for page in PAGES:
         text = (html / page_url_path(page)).read_text(encoding="utf-8")
-        assert "* plotly.js v" not in text, f"{page} inlines plotly.js: display figures with quatbook.plots.interactive.show"
-        if "Plotly.newPlot" not in text:
-            continue
-        url = re.search(r'window.quatbookPlotlyJs = "([^"]+)"', text)
-        assert url, f"{page} draws plotly figures without pointing them at a shared plotly.js"
-        bundle = re.search(r"plotly-(basic|gl3d)\.min\.js$", url.group(1))
-        assert bundle, f"{page} loads {url.group(1)}, not one of the partial bundles"
-        types = {t for m in re.finditer(r'data-quatbook-traces="([a-z0-9,]*)"', text) for t in m.group(1).split(",")}
-        assert types <= BUNDLES[bundle.group(1)], f"{page}: {types - BUNDLES[bundle.group(1)]} not in the {bundle.group(1)} bundle"
-        assert (html / "book" / url.group(1)).resolve().is_file()
-        chosen[page] = bundle.group(1)
-    assert set(chosen.values()) == {"basic", "gl3d"}, chosen  # 2D chapters take the lighter bundle
+        assert "plotly" not in text.lower(), f"{page} still speaks of plotly"
+        hosts = text.count('class="qb-explorable-page"')
+        assert text.count("render({ model: pageModel(") == hosts, page
+        figures += hosts
+    assert figures >= 14, figures  # chapters 1–9: every figure a reader grabs
 
 
 # ------------------------------------------------------------- the trimmed theme CSS
@@ -315,17 +305,17 @@ def test_theme_icons_show(page, screen, site, browser):
     assert not problems, "\n".join(problems)
 
 
-#: The figures' font colours, to see when a change of theme has reached every drawn figure.
-_FIGURE_FONT_COLOURS = "Array.from(document.querySelectorAll('.quatbook-plotly[data-quatbook-drawn]')).map(d => d._fullLayout.font.color)"
+#: The figures' ink, to see when a change of theme has reached every figure (their CSS follows the page's theme).
+_FIGURE_INKS = "Array.from(document.querySelectorAll('figure.qb-explorable')).map(f => getComputedStyle(f).color)"
 
 
 def switch_theme(tab, scheme: str) -> None:
     """The reader's system turns light or dark while the page is open: wait until the theme and every
-    drawn figure have followed (the figures restyle themselves, src/quatbook/plots/explorable.js)."""
-    before = tab.evaluate(_FIGURE_FONT_COLOURS)
+    figure have followed (the explorables' colours are CSS variables of the page's theme: runtime.js)."""
+    before = tab.evaluate(_FIGURE_INKS)
     tab.emulate_media(color_scheme=scheme)
     tab.wait_for_function("(scheme) => document.documentElement.dataset.theme === scheme", arg=scheme)
-    tab.wait_for_function(f"(before) => {{ const now = {_FIGURE_FONT_COLOURS}; "
+    tab.wait_for_function(f"(before) => {{ const now = {_FIGURE_INKS}; "
                           "return now.length === before.length && now.every((c, n) => c !== before[n]); }", arg=before)
 
 
@@ -407,7 +397,6 @@ def test_a_reader_goes_from_a_chapter_to_the_entry_its_equation_and_its_source(s
 
 
 # ------------------------------------------------------------- the checks can fail
-PLOTLY_JS = Path(__import__("plotly").__file__).parent / "package_data" / "plotly.min.js"
 import static_maths  # noqa: E402 - the book's build-time MathJax (book/_ext/static_maths.py)
 
 
@@ -445,21 +434,16 @@ _FIGURE_CSS = "<style>img { max-width: 100%; height: auto; }</style>"
 @pytest.fixture(scope="module")
 def broken_site(tmp_path_factory):
     """Small pages, each broken in one way (and two that work), served like the book."""
-    from quatbook.plots.interactive import show, slider_figure
+    from quatbook.explorables import RotorExplorable
 
     root = tmp_path_factory.mktemp("broken-site")
-    shutil.copy(PLOTLY_JS, root / "plotly.min.js")
     shutil.copytree(static_maths.FONT_SOURCE, root / "fonts")
-    plotly = "<script src='plotly.min.js'></script>"
+    # a figure whose slider moves but draws nothing new: its input never reaches the figure
+    deaf = "<script>addEventListener('input', (event) => event.stopImmediatePropagation(), true);</script>"
     formula = "<p>Rendered: <span class='math'>\\(q = [\\cos\\tfrac{\\theta}{2}, \\boldsymbol{v}]\\)</span></p>"
-    angles = np.radians(np.arange(0, 361, 30))
-    label = lambda t: f"{np.degrees(t):.0f}°"  # noqa: E731
-    turning = slider_figure(lambda t: [dict(type="scatter", x=[0, np.cos(t)], y=[0, np.sin(t)])], angles, label=label)
-    frozen = slider_figure(lambda t: [dict(type="scatter", x=[0, 1], y=[0, 0])], angles, label=label)
     pages = {
-        "good-slider.html": _page(plotly, show(turning)._repr_html_()),
-        "frozen-slider.html": _page(plotly, show(frozen)._repr_html_()),
-        "no-plotly.html": _page("", show(turning)._repr_html_()),
+        "good-slider.html": _page("", RotorExplorable().page_html()),
+        "frozen-slider.html": _page(deaf, RotorExplorable().page_html()),
         "cdn.html": _page("<script src='https://cdn.invalid/lib.js'></script>", "<p>hello</p>"),
         "font.html": _page("<link rel='stylesheet' href='https://fonts.invalid/css?family=Lato'>", "<p>hi</p>"),
         "raw-tex.html": _page("", "<p>The maths $$q p q^{-1}$$ stayed as text, and so did $\\theta$.</p>"),
@@ -505,24 +489,19 @@ def broken_site(tmp_path_factory):
 
 
 def test_checks_pass_a_working_slider_page(broken_site, offline):
+    """A figure's slider, from the keyboard: it moves, says where (aria-valuetext) and redraws; its Play plays."""
     report = check_page(offline, broken_site.url + "good-slider.html")
     assert report.problems() == []
+    assert report.figures == report.figures_drawn == 1
     assert [(s.moved, s.changed, s.note) for s in report.sliders] == [(True, True, "")]
-    assert report.sliders[0].labels == ["value = 0°", "value = 300°"]  # before and after ten presses of →
+    assert report.sliders[0].labels == ["θ = 30°", "θ = 40°"]  # before and after ten presses of →
+    assert [(b.moved, b.changed) for b in report.buttons] == [(True, True)]  # Play
 
 
 def test_checks_catch_a_slider_that_changes_nothing(broken_site, offline):
     report = check_page(offline, broken_site.url + "frozen-slider.html")
-    assert [(s.moved, s.changed) for s in report.sliders] == [(True, False)]
-    assert any("unchanged" in p for p in report.problems())
-
-
-def test_checks_catch_a_figure_without_plotly_js(broken_site, offline):
-    """Without the book's plotly.js the figure reaches for a CDN: blocked, counted, not drawn."""
-    report = check_page(offline, broken_site.url + "no-plotly.html")
-    assert report.external and all(not u.startswith(broken_site.url) for u in report.external)
-    assert report.figures_drawn == 0 and report.figures == 1
-    assert any("left the machine" in p for p in report.problems())
+    assert [(s.moved, s.changed) for s in report.sliders] == [(False, False)]
+    assert any("did not move" in p for p in report.problems())
 
 
 @pytest.mark.parametrize("name", ["cdn.html", "font.html"])
@@ -647,11 +626,11 @@ def broken_shell(tmp_path_factory):
     titled = "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>A page</title>{}</head><body><main>{}</main></body></html>"
     # A collapsed code cell whose code scrolls sideways once opened.
     closed_cell = "<details><summary>Show code</summary><pre style='overflow-x: auto'>" + "code_" * 80 + "</pre></details>"
-    # An explorable figure (plotly's toolbar, a row of sliders) and a long code line, to print.
+    # An explorable figure (its drawing and its controls, without the runtime's own style) and a long
+    # code line, to print.
     explorable = (
-        "<div class='quatbook-explorable'><div class='js-plotly-plot' style='height: 300px'>"
-        "<div class='modebar-container'>zoom</div>a figure</div>"
-        "<div class='quatbook-controls'><input type='range' aria-label='angle'></div></div>"
+        "<figure class='qb-explorable'><div class='qb-drawing' style='height: 300px'>a figure</div>"
+        "<div class='qb-controls'><input type='range' aria-label='angle'></div></figure>"
         "<article><pre>" + "long_code_line_" * 20 + "</pre></article>"
     )
     pages = {
@@ -688,7 +667,7 @@ def broken_shell(tmp_path_factory):
 def test_search_check_catches_a_search_page_that_fetches_from_disk(book_build, tmp_path, offline):
     """The built search page without search_from_disk.py's line: from disk, every excerpt fails."""
     html = Path(book_build.html)
-    shutil.copytree(html / "_static", tmp_path / "_static", ignore=shutil.ignore_patterns("plotly"))
+    shutil.copytree(html / "_static", tmp_path / "_static")
     shutil.copy(html / "searchindex.js", tmp_path)
     search = (html / "search.html").read_text(encoding="utf-8")
     (tmp_path / "search.html").write_text(search.replace("SHOW_SEARCH_SUMMARY = false", "SHOW_SEARCH_SUMMARY"), encoding="utf-8")
@@ -749,7 +728,7 @@ def test_description_check_catches_a_missing_or_raw_description(broken_shell, br
 def test_print_check_catches_controls_on_paper(broken_shell, browser):
     """The page without the book's style sheet prints its controls and cuts its code; with it, neither."""
     problems = _problems_on(browser, broken_shell.url + "print-without-book-css.html", printed_page_problems)
-    assert any("slider controls" in p for p in problems) and any("toolbar" in p for p in problems), problems
+    assert any("the controls of a figure" in p for p in problems), problems
     assert any("runs off the paper" in p for p in problems), problems
     assert _problems_on(browser, broken_shell.url + "print-with-book-css.html", printed_page_problems) == []
 
@@ -772,53 +751,7 @@ def test_icon_check_catches_icons_a_reader_would_not_see(broken_shell, browser, 
     assert any(expected in p for p in problems), problems
 
 
-# ------------------------------------------------------- show(fig) for both readers
-# ------------------------------------------------------- the page draws the core's numbers
-def test_the_double_cover_figure_draws_the_cores_numbers_at_each_step(site, offline):
-    """Move chapter 9's first slider to several steps; the drawn data equal the core's to within 16-bit storage."""
-    import json
-
-    from quatbook.plots.explorable import explorable_spec, quantisation_error
-    from quatbook.plots.hypersphere import double_cover_figure
-
-    figure = double_cover_figure()
-    steps = figure.layout.sliders[0].steps
-    spec = explorable_spec(json.loads(figure.to_json()))
-    page = offline.context.new_page()
-    try:
-        page.goto(site.url + "book/09-the-3-sphere.html", wait_until="load")
-        box = page.locator(".quatbook-explorable").first
-        scroll_to(box)
-        page.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-drawn')", timeout=15_000)
-        for target in (0, 1, 90, 360, 719, 720):
-            box.locator("input[type=range]").evaluate(
-                "(r, n) => { r.value = n; r.dispatchEvent(new Event('input')); }", target)
-            page.wait_for_function(f"document.querySelector('.quatbook-slider output').textContent === {json.dumps(steps[target].label)}")
-            page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-            for stream in spec["slider"]["streams"]:
-                drawn = page.evaluate(
-                    "([t, key]) => Array.from(document.querySelector('.quatbook-plotly').data[t][key])",
-                    [stream["trace"], stream["key"]])
-                core = steps[target].args[0][stream["key"]][stream["trace"]]
-                bound = quantisation_error(stream["low"], stream["low"] + stream["span"]) + 1e-9
-                assert np.abs(np.asarray(drawn, dtype=float) - np.asarray(core, dtype=float)).max() <= bound, (target, stream["key"])
-    finally:
-        page.close()
-
-
-def _luminance(css_colour: str) -> float:
-    """Relative luminance (0 black … 1 white) of an rgb()/rgba()/#rrggbb colour."""
-    import re
-
-    css_colour = {"black": "#000000", "white": "#ffffff"}.get(css_colour.lower(), css_colour)
-    if css_colour.startswith("#"):
-        values = [int(css_colour[i:i + 2], 16) for i in (1, 3, 5)]
-    else:
-        values = [float(v) for v in re.findall(r"[\d.]+", css_colour)[:3]]
-    r, g, b = ((v / 255) ** 2.2 for v in values)
-    return 0.2126 * r + 0.7152 * g + 0.0722 * b
-
-
+# ------------------------------------------------------- the theme before its script
 @pytest.mark.parametrize("scheme, chosen", [("light", None), ("dark", None), ("light", "dark"), ("dark", "light")])
 def test_a_page_is_in_the_readers_theme_before_the_themes_script_runs(scheme, chosen, site, browser):
     """The head settles light or dark before the first paint (book/_ext/lean_theme.py): with the theme's
@@ -835,107 +768,3 @@ def test_a_page_is_in_the_readers_theme_before_the_themes_script_runs(scheme, ch
         assert tab.evaluate("getComputedStyle(document.querySelector('div.highlight pre')).borderTopStyle") == "solid"
     finally:
         context.close()
-
-
-#: The chapters with plotly figures (chapters 1–8 have explorables instead: tests/test_explorables.py).
-FIGURE_PAGES = [p for p in PAGES if p.split("/")[-1][:2] in {"09"}]
-
-
-@pytest.mark.parametrize("page", FIGURE_PAGES)
-def test_figures_follow_dark_mode_and_switch_live(page, site, browser):
-    """In dark mode every figure draws on a dark background with light text and ink; the mode button switches it back."""
-    context = OfflineContext(browser)
-    context.context.add_init_script("localStorage.setItem('mode', 'dark');")
-    tab = context.context.new_page()
-    look = """() => Array.from(document.querySelectorAll('.quatbook-plotly')).map(d => {
-        const L = d._fullLayout, scene = L.scene;
-        const background = scene ? scene.xaxis.backgroundcolor : L.plot_bgcolor;
-        const inks = d.data.flatMap(t => [t.line && t.line.color, t.marker && t.marker.color]).filter(c => typeof c === 'string');
-        return {background, font: L.font.color, inks};
-      })"""
-    try:
-        tab.goto(site.url + page_url_path(page), wait_until="load")
-        assert tab.evaluate("document.documentElement.dataset.theme") == "dark"
-        figures = tab.locator(".quatbook-plotly")
-        for i in range(figures.count()):
-            scroll_to(figures.nth(i))
-            tab.wait_for_function("(i) => document.querySelectorAll('.quatbook-plotly')[i].hasAttribute('data-quatbook-drawn')", arg=i, timeout=15_000)
-        dark = tab.evaluate(look)
-        assert dark, f"{page}: no figure"
-        for n, figure in enumerate(dark):
-            assert _luminance(figure["background"]) < 0.1 and _luminance(figure["font"]) > 0.5, (page, n, figure)
-            assert all(_luminance(c) > 0.05 for c in figure["inks"] if c.startswith(("#", "rgb", "black"))), (page, n, figure["inks"])
-        for _ in range(3):  # the theme's button cycles light → dark → system
-            if tab.evaluate("document.documentElement.dataset.theme") == "light":
-                break
-            tab.locator(".theme-switch-button").first.click()
-        assert tab.evaluate("document.documentElement.dataset.theme") == "light"
-        tab.wait_for_timeout(300)
-        for n, figure in enumerate(tab.evaluate(look)):
-            assert _luminance(figure["background"]) > 0.5 and _luminance(figure["font"]) < 0.2, (page, n, figure)
-    finally:
-        context.close()
-
-
-_POSTERS_JS = """() => Array.from(document.querySelectorAll('.quatbook-plotly')).map(box => {
-    const shown = Array.from(box.querySelectorAll('img.quatbook-poster')).filter(i => i.getClientRects().length > 0);
-    const b = box.getBoundingClientRect(), p = shown.length ? shown[0].getBoundingClientRect() : {};
-    return {id: box.id, shown: shown.map(i => i.className), loaded: shown.every(i => i.complete && i.naturalWidth > 0),
-            fills: shown.length === 1 && Math.abs(p.width - b.width) < 1 && Math.abs(p.height - b.height) < 1,
-            drawn: box.hasAttribute('data-quatbook-drawn')};
-  })"""
-
-
-@pytest.mark.parametrize("screen", [(VIEWPORT, "light"), (PHONE, "dark")], ids=["1280px-light", "390px-dark"])
-@pytest.mark.parametrize("page", FIGURE_PAGES)
-def test_figures_show_their_poster_until_plotly_draws(page, screen, site, browser):
-    """With plotly.js held back, each figure's box shows its poster for the screen and mode: loaded, filling the box, light or dark."""
-    from PIL import Image, ImageStat
-
-    viewport, scheme = screen
-    layout = "narrow" if viewport["width"] <= 600 else "wide"
-    context = OfflineContext(browser, viewport=viewport, color_scheme=scheme)
-    context.context.route("**/vendor/plotly/**", lambda route: route.abort())  # the newest route is tried first
-    try:
-        tab = context.context.new_page()
-        tab.goto(site.url + page_url_path(page), wait_until="load")
-        boxes = tab.locator(".quatbook-plotly")
-        brightness = []
-        for i in range(boxes.count()):
-            scroll_to(boxes.nth(i))
-            tab.wait_for_function(
-                """(i) => Array.from(document.querySelectorAll('.quatbook-plotly')[i].querySelectorAll('img.quatbook-poster'))
-                             .some(p => p.getClientRects().length > 0 && p.complete && p.naturalWidth > 0)""", arg=i, timeout=10_000)
-            picture = Image.open(io.BytesIO(boxes.nth(i).screenshot())).convert("L")
-            brightness.append(ImageStat.Stat(picture).mean[0])
-        posters = tab.evaluate(_POSTERS_JS)
-    finally:
-        context.close()
-    assert posters, f"{page}: no figure"
-    for poster, mean in zip(posters, brightness):
-        assert poster["shown"] == [f"quatbook-poster quatbook-poster-{scheme} quatbook-poster-{layout}"], poster
-        assert poster["loaded"] and poster["fills"], poster
-        assert not poster["drawn"], poster
-        assert (mean > 150) if scheme == "light" else (mean < 100), (poster["id"], scheme, mean)
-
-
-def test_a_browser_that_cannot_unpack_the_figures_data_keeps_the_poster_and_says_why(site, browser):
-    """The figures' data are deflated in the page (DecompressionStream: Chrome 80, Firefox 113,
-    Safari 16.4): an older browser keeps each poster, under a message saying why it stays, and
-    its slider, which could move nothing, is disabled."""
-    context = OfflineContext(browser, viewport=VIEWPORT, color_scheme="light")
-    context.context.add_init_script("delete window.DecompressionStream;")
-    try:
-        tab = context.context.new_page()
-        tab.goto(site.url + "book/09-the-3-sphere.html", wait_until="load")
-        scroll_to(tab.locator(".quatbook-plotly").first)
-        tab.wait_for_function("document.querySelector('.quatbook-plotly').hasAttribute('data-quatbook-error')", timeout=10_000)
-        message = tab.evaluate("getComputedStyle(document.querySelector('.quatbook-plotly'), '::before').content")
-        posters = tab.evaluate(_POSTERS_JS)
-        enabled = tab.evaluate("[...document.querySelector('.quatbook-explorable').querySelectorAll('input, button')]"
-                               ".filter(c => !c.disabled).length")
-    finally:
-        context.close()
-    assert "cannot unpack the figure's data" in message, message
-    assert enabled == 0, f"{enabled} controls of the first figure are still enabled"
-    assert posters[0]["shown"] and posters[0]["loaded"] and not posters[0]["drawn"], posters[0]

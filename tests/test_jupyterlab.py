@@ -4,8 +4,9 @@ Open With → Jupytext Notebook, then run it.
 This starts JupyterLab 4 (as ``make lab`` does, on a copy of ``book/``, with a token) and drives it in
 headless Chromium, as a teacher would: open chapter 5 from the file browser's context menu, run
 all cells, and look at the page. It checks that the chapter opened as a notebook, that no cell
-showed an error, and that the live sliders drew as sliders (ipywidgets' JupyterLab extension is
-there) and redraw the figure when a value is typed into one.
+showed an error, and that its explorables drew (anywidget's JupyterLab extension is there) and
+redraw when a slider is moved from the keyboard. An explorable also runs in a notebook of its own,
+in JupyterLab and in Notebook 7, synced with the kernel both ways.
 """
 
 from __future__ import annotations
@@ -35,7 +36,6 @@ pytestmark = [pytest.mark.book, pytest.mark.xdist_group("jupyterlab")]
 
 playwright_api = pytest.importorskip("playwright.sync_api")
 CHAPTER = "05-rotations.md"
-SAVED = "saved-sliders.ipynb"
 EXPLORABLE = "explorable.ipynb"
 
 
@@ -43,31 +43,6 @@ def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
-
-
-def _save_a_run_notebook(path: Path) -> None:
-    """A notebook with a live slider as JupyterLab saves it after a run: its outputs, no widget state.
-
-    The outputs are the ones the cell displays in a kernel: :class:`RerunNote`, then the sliders'
-    box (a reference to a widget model, which is gone once the kernel stops). Running a kernel
-    here, just before JupyterLab starts, would leave JupyterLab's own kernel unable to run cells.
-    """
-    from quatbook.plots.interactive import RerunNote, live_widget
-    from quatbook.plots.hypersphere import SLIDERS
-
-    box = live_widget(SLIDERS["double-cover"], figsize=(8, 4))
-    note = RerunNote(re.search(r"\.(quatbook-rerun-\w+)", box.children[-1].value)[1])
-    cell = nbformat.v4.new_code_cell('live_widget(SLIDERS["double-cover"], figsize=(8, 4))', execution_count=2, outputs=[
-        nbformat.v4.new_output("display_data", data={"text/html": note._repr_html_(), "text/plain": repr(note)}),
-        nbformat.v4.new_output("execute_result", data=box._repr_mimebundle_(), execution_count=2),
-    ])
-    notebook = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_code_cell("from quatbook.plots.interactive import live_widget\nfrom quatbook.plots.hypersphere import SLIDERS",
-                                  execution_count=1),
-        cell,
-    ])
-    notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
-    nbformat.write(notebook, path)
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +54,6 @@ def jupyterlab(tmp_path_factory):
     shutil.copytree(REPO / "book", home / "book", ignore=shutil.ignore_patterns("_static", "_templates", "_build"))
     for name in ("_toc.yml", "_config.yml"):
         shutil.copy2(REPO / name, home / name)
-    _save_a_run_notebook(home / "book" / SAVED)
     _write_an_explorable_notebook(home / "book" / EXPLORABLE)
     env = {**os.environ, "JUPYTER_CONFIG_DIR": str(home / "config"), "JUPYTERLAB_WORKSPACES_DIR": str(home / "ws")}
     settings = home / "config" / "lab" / "user-settings" / "@jupyterlab"
@@ -171,10 +145,6 @@ def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_explorables(jupyterlab
     _in_lab(jupyterlab, _open_run_and_move_a_slider, "jupyterlab-failure.png")
 
 
-def test_a_saved_notebook_opened_again_says_how_to_bring_its_sliders_back(jupyterlab):
-    _in_lab(jupyterlab, _open_saved_notebook, "jupyterlab-saved-failure.png")
-
-
 def _in_lab(jupyterlab: str, work, failure_picture: str) -> None:
     """``work(page)`` on JupyterLab in Chromium (a fresh thread: browser_support.in_chromium); on a
     failure, a screenshot into _build, the notebook's first cells and the server's log."""
@@ -191,18 +161,6 @@ def _in_lab(jupyterlab: str, work, failure_picture: str) -> None:
             raise
 
     in_chromium(browse)
-
-
-def _open_saved_notebook(page) -> None:
-    from quatbook.plots.interactive import RERUN_NOTE
-
-    saved = page.locator(".jp-DirListing-item", has_text=SAVED).first
-    saved.wait_for(timeout=60_000)
-    saved.dblclick()
-    note = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .quatbook-rerun-note")
-    note.wait_for(state="visible", timeout=60_000)
-    assert note.inner_text().strip() == RERUN_NOTE
-    assert page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .widget-slider").count() == 0
 
 
 def _open_run_and_move_a_slider(page) -> None:

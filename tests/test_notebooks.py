@@ -65,11 +65,6 @@ from quatbook import from_axis_angle
 ```
 
 ```{code-cell} ipython3
-:tags: [remove-input, html-slider]
-print("HTML ONLY")
-```
-
-```{code-cell} ipython3
 :tags: [remove-cell, book-only]
 print("BOOK ONLY")
 ```
@@ -136,7 +131,7 @@ def test_student_edition_has_no_solutions_but_keeps_the_exercise(sample):
     chapter = jupytext.read(sample)
     student = notebooks.make_edition(chapter, "student", WHEEL, "9.9.9")
     text = _text(student)
-    for leftover in ("SOLUTION", "{solution", "HTML ONLY", "BOOK ONLY"):
+    for leftover in ("SOLUTION", "{solution", "BOOK ONLY"):
         assert leftover not in text
     assert "**✏️ Exercise: A turn of 45°**" in text and "Remember the half angle." in text
     exercise_cells = [c for c in student.cells if c.cell_type == "code" and "answer = ...  # your answer here" in c.source]
@@ -149,7 +144,7 @@ def test_teacher_edition_has_everything_but_the_html_only_cells(sample):
     text = _text(teacher)
     for kept in ("SOLUTION TEXT", "SOLUTION WORDS", "SOLUTION CODE", "SOLUTION TAGGED", "<details>"):
         assert kept in text
-    assert "HTML ONLY" not in text and "BOOK ONLY" not in text
+    assert "BOOK ONLY" not in text
 
 
 def test_a_block_for_one_edition_is_left_out_of_the_others_notebook():
@@ -277,44 +272,33 @@ def test_notebook_runs_top_to_bottom(chapter, edition, tmp_path):
 
 
 @pytest.mark.book
-def test_live_slider_redraws_with_inline_matplotlib_and_no_ipympl(tmp_path):
-    """In a real kernel: moving a live slider calls the core again and redraws its figure, inline."""
+def test_every_explorable_shows_in_a_kernel_and_follows_a_cell_that_sets_it(tmp_path):
+    """In a real kernel: each of the book's explorables displays as a widget (with the page's figure beside
+    it), and a cell that sets a trait changes its state and its readout, computed by the core."""
     code = """
-%matplotlib inline
-import sys, matplotlib
-from quatbook.plots import SLIDERS
-from quatbook.plots.interactive import live_widget
-images = []
-for name, slider in SLIDERS.items():
-    original = slider.draw
-    drawn = []
-    def spy(fig, _original=original, _drawn=drawn, **values):
-        _original(fig, **values)
-        fig.canvas.draw()
-        _drawn.append(bytes(fig.canvas.buffer_rgba()))
-    slider.draw = spy
-    try:
-        box = live_widget(slider)
-        first = box.children[0]
-        first.value = first.max if first.value != first.max else first.min
-    finally:
-        slider.draw = original
-    assert len(drawn) == 2, (name, len(drawn))
-    assert drawn[0] != drawn[1], f"{name}: the figure did not change when the slider moved"
-    images.append(name)
-assert "ipympl" not in sys.modules
-assert "inline" in matplotlib.get_backend(), matplotlib.get_backend()
-print("redrawn:", ", ".join(images))
+import quatbook.explorables as ex
+from IPython.display import display
+changed = []
+for name in ex.__all__:
+    widget = getattr(ex, name)()
+    before = widget.describe()
+    display(widget)
+    # the first trait that is a number (or else a point): halved (inside every figure's range), as a cell would set it
+    trait, value = next((t, v) for t, v in sorted(widget.state.items(), key=lambda item: not isinstance(item[1], float))
+                        if isinstance(v, float) or (isinstance(v, list) and all(isinstance(c, (int, float)) for c in v)))
+    setattr(widget, trait, value * 0.5 if isinstance(value, float) else [c * 0.5 for c in value])
+    if widget.describe() != before:
+        changed.append(name)
+print("changed:", ", ".join(changed))
 """
     notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(code)])
     notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
     executed = _execute(notebook, tmp_path)
+    from quatbook import explorables
     printed = _outputs(executed.cells[0])
-    assert "redrawn:" in printed and "product-order" in printed and "fibre" in printed
-    widget_views = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
-    assert widget_views == []  # the boxes were built but not displayed; displaying is the notebook's job
-    pictures = [o for o in executed.cells[0].outputs if any(k.startswith("image/") for k in o.get("data", {}))]
-    assert pictures == [], "a live slider's figure also showed as a static picture under the cell"
+    assert "changed:" in printed and all(name in printed for name in explorables.__all__), printed
+    shown = [o for o in executed.cells[0].outputs if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
+    assert len(shown) == len(explorables.__all__) and all("text/html" in o["data"] for o in shown)
 
 
 # ------------------------------------------------------- the Sphinx extension
@@ -526,7 +510,7 @@ def test_setup_cell_says_when_a_reload_is_needed(monkeypatch, tmp_path):
     monkeypatch.chdir(tmp_path)
     _, printed, raised = _run_setup_cell(monkeypatch, {"quatbook": None, "ipywidgets": None})
     assert raised is None and "is ready" in printed  # pip brought ipywidgets with quatbook, but the page must load its script:
-    assert "ipywidgets, which draws the sliders, was just installed: reload this page" in printed
+    assert "ipywidgets, which draws the figures, was just installed: reload this page" in printed
 
 
 @pytest.mark.book
@@ -546,7 +530,7 @@ def test_the_wheel_is_built_from_the_books_sources_into_the_site(tmp_path):
     wheels = list((tmp_path / "html" / "python").iterdir())
     assert [w.name for w in wheels] == [notebooks.wheel_name(notebooks.book_version(REPO))]
     names = zipfile.ZipFile(wheels[0]).namelist()
-    assert "quatbook/quaternion.py" in names and "quatbook/plots/explorable.js" in names
+    assert "quatbook/quaternion.py" in names and "quatbook/explorables/runtime.js" in names
     assert not [n for n in names if "notebook" in n or "__pycache__" in n]
     built = wheels[0].stat().st_mtime_ns
     extension.publish_wheel(app, None)

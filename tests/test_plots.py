@@ -1,19 +1,13 @@
-"""The figures and sliders of every chapter (quatbook.plots), run over the registry of the book's sliders.
+"""The static figures of every chapter (quatbook.plots), and what the chapters' tables and explorables measure.
 
-* The layer: quatbook.plots.SLIDERS and HTML_SLIDERS gather every chapter module's sliders, and the
-  presentation modules take the core only through its public names, and nothing private from one another.
-* The live notebook sliders (SLIDERS): each drawn at its extremes (no exception, nothing NaN), and a
-  figure reused from move to move shows what a fresh one shows.
-* The kernel-free figures of the HTML book (HTML_SLIDERS): each built once per session with the book's
-  steps and checked step by step (finite, the right steps, none coarser than 1° or 0.01, well under
-  1 MB in its page); the structural tests use coarse figures (a few steps).
-* The static figures: readable on a phone.
+* The layer: the presentation modules take the core only through its public names, and nothing
+  private from one another.
+* The static figures: finite, and readable on a phone.
 * Then each chapter's own pictures, by subject: the complex plane, quaternion algebra, rotations,
   interpolation, Euler angles, the 3-sphere.
 """
 
 import ast
-import re
 from pathlib import Path
 
 import matplotlib
@@ -30,58 +24,14 @@ import quatbook  # noqa: E402
 import quatbook.plots  # noqa: E402
 from quatbook import ONE, I, J, K, Quaternion, from_axis_angle, from_euler, slerp, stereographic_projection  # noqa: E402
 from quatbook import complex_plane as cp  # noqa: E402
-from quatbook.plots import (CHAPTER_MODULES, HTML_SLIDERS, SLIDERS, algebra, euler, hypersphere,  # noqa: E402
-                            interpolation, plane, rotation, scene)
-from quatbook.plots.interactive import show  # noqa: E402
+from quatbook.plots import algebra, euler, hypersphere, interpolation, plane, rotation, scene  # noqa: E402
 from quatbook.plots.style import phone_problems  # noqa: E402
 
-#: Under pytest-xdist the module's tests run in one worker: the book's figures are built once (book_figure).
-pytestmark = pytest.mark.xdist_group("plots")
-
-#: What each kernel-free figure of the book holds: its number of steps, its first and last labels, and the
-#: arguments that build a coarse version of it (a few steps) for the structural tests.
-BOOK_STEPS = {
-    "double-cover": (721, "0°", "720°", {"step_degrees": 30}),
-    "slerp-on-s3": (101, "0.00", "1.00", {"steps": 11}),
-    "squad-on-s3": (401, "0.00", "4.00", {"steps": 9}),
-    "fibre": (181, "0°", "180°", {"step_degrees": 10}),
-}
-
-#: The most one figure may add to its page in the HTML book (its controls, readouts and step data).
-FIGURE_HTML_BYTES = 250_000
-
-
-@pytest.fixture(scope="session")
-def book_figure():
-    """``book_figure(name)``: the kernel-free figure of HTML_SLIDERS[name] with the book's steps, built once
-    per session on first use (the 12 take some seconds). Every test that asks shares it: read it, never change it."""
-    built = {}
-
-    def figure(name):
-        if name not in built:
-            built[name] = HTML_SLIDERS[name]()
-        return built[name]
-
-    return figure
-
-
-def coarse_figure(name):
-    """The kernel-free figure of HTML_SLIDERS[name] with a few steps (BOOK_STEPS), for the structural tests."""
-    return HTML_SLIDERS[name](**BOOK_STEPS[name][3])
-
-
-def steps_of(figure):
-    return figure.layout.sliders[0].steps
-
-
 def new_figure(figsize=(8, 5)) -> Figure:
-    """A matplotlib figure drawn by Agg, outside pyplot: the kind live_widget draws each move into."""
+    """A matplotlib figure drawn by Agg, outside pyplot."""
     fig = Figure(figsize=figsize)
     FigureCanvasAgg(fig)
     return fig
-
-
-NAN_WORD = re.compile(r"\bnan\b", re.I)
 
 
 def plotted_numbers(fig):
@@ -106,24 +56,7 @@ def plotted_numbers(fig):
     return numbers, texts
 
 
-def _pixels(fig):
-    fig.canvas.draw()
-    return np.asarray(fig.canvas.buffer_rgba(), dtype=int)
-
-
-# =================================================================== the registry and the layer
-def test_the_registry_gathers_every_chapter_modules_sliders_once():
-    assert len(SLIDERS) == sum(len(module.SLIDERS) for module in CHAPTER_MODULES), "a slider name is used twice"
-    assert len(HTML_SLIDERS) == sum(len(module.HTML_SLIDERS) for module in CHAPTER_MODULES), "a figure name is used twice"
-    assert all(slider.name == name for name, slider in SLIDERS.items())
-    assert set(BOOK_STEPS) == set(HTML_SLIDERS), "BOOK_STEPS says what each registered figure holds"
-
-
-def test_every_live_slider_has_a_kernel_free_twin():
-    """DESIGN.md: each notebook slider needs a counterpart that works in the browser alone."""
-    assert set(SLIDERS) <= set(HTML_SLIDERS), set(SLIDERS) - set(HTML_SLIDERS)
-
-
+# =================================================================== the layer
 #: The attributes of the core's objects that are its own business.
 CORE_PRIVATE_ATTRIBUTES = {"_c", "_kind", "_make"}
 
@@ -181,105 +114,15 @@ from .rotation import _scene
 from quatbook import Quaternion, from_axis_angle
 
 def f(q):
-    from .explorable import explorable_html
+    from .scene import object_vertices
     return q._c
 '''
     problems = layer_problems(source, "quatbook.plots.example")
     assert len(problems) == 7, problems
     for expected in ("quatbook._kinds is the core's inside", "quatbook.quaternion is the core's inside",
                      "_kinds is not a public name of quatbook", "_scene is private to quatbook.plots.rotation",
-                     "quatbook.plots.explorable is imported inside a function", "._c is the core's own"):
+                     "quatbook.plots.scene is imported inside a function", "._c is the core's own"):
         assert any(expected in p for p in problems), (expected, problems)
-
-
-# =================================================================== live notebook sliders
-SLIDER_NAMES = list(SLIDERS)
-
-
-@pytest.mark.parametrize("name", SLIDER_NAMES)
-def test_slider_controls_are_well_formed(name):
-    for arg, (lo, hi, step, initial) in SLIDERS[name].controls.items():
-        assert lo < hi and step > 0 and lo <= initial <= hi, arg
-
-
-@pytest.mark.parametrize("name", SLIDER_NAMES)
-def test_every_live_slider_is_finite_at_its_extremes(name):
-    slider = SLIDERS[name]
-    for values in slider.extremes():
-        fig = new_figure()
-        slider.draw(fig, **values)
-        numbers, texts = plotted_numbers(fig)
-        assert numbers, f"{name} drew nothing at {values}"
-        for array in numbers:
-            assert np.all(np.isfinite(array)), f"{name} plotted NaN or inf at {values}"
-        assert not any(NAN_WORD.search(text) for text in texts), f"{name} shows NaN at {values}"
-
-
-#: Moves worth making beyond the extremes, by slider (the zero axis of the explorables is refused by
-#: their own validation: tests/test_explorable_widgets.py).
-EXTRA_MOVES: dict = {}
-
-
-@pytest.mark.parametrize("name", SLIDER_NAMES)
-def test_a_reused_figure_shows_what_a_fresh_one_shows(name):
-    """live_widget draws every move into the same figure: the picture must not depend on the moves before."""
-    slider = SLIDERS[name]
-    reused = new_figure()
-    reused.add_subplot().plot([0, 1])  # something else in the figure first: the draw function must replace it
-    axes = None
-    moves = slider.extremes() + [dict(slider.start(), **extra) for extra in EXTRA_MOVES.get(name, [])]
-    for values in moves:
-        slider.draw(reused, **values)
-        fresh = new_figure()
-        slider.draw(fresh, **values)
-        differing = (np.abs(_pixels(reused) - _pixels(fresh)).max(axis=-1) > 40).mean()
-        assert differing < 1e-3, f"{name} at {values}: {differing:.2%} of the pixels differ from a fresh figure"
-        axes = axes or list(reused.axes)
-        assert reused.axes == axes, f"{name} built new axes instead of reusing them"
-
-
-# =================================================================== kernel-free figures
-FIGURE_NAMES = list(HTML_SLIDERS)
-
-
-def shown_text(figure_html: str) -> str:
-    """A figure's HTML without its packed step data (base64, in which "NaN" may occur by chance; the data
-    themselves cannot hold NaN: quatbook.plots.explorable.pack_spec refuses it)."""
-    return re.sub(r'<script type="text/plain" class="quatbook-spec"[^>]*>[^<]*</script>', "", figure_html)
-
-
-@pytest.mark.parametrize("name", FIGURE_NAMES)
-def test_the_book_figure_has_every_step_finite_and_fine_and_fits_its_page(name, book_figure):
-    """n steps from the first label to the last, none coarser than 1° (or 0.01), all finite, and the figure adds
-    less than FIGURE_HTML_BYTES to its page."""
-    n_steps, first, last, _coarse = BOOK_STEPS[name]
-    figure = book_figure(name)
-    steps = steps_of(figure)
-    assert len(steps) == n_steps
-    assert steps[0].label == first and steps[-1].label == last
-    for step in steps:
-        for key in ("x", "y", "z"):
-            for values in step.args[0].get(key, []):
-                if values is not None:
-                    assert np.all(np.isfinite(np.asarray(values, dtype=float))), (step.label, key)
-    values = np.array([float(step.label.rstrip("°")) for step in steps])
-    fine_enough = 1.0 if first.endswith("°") else 0.01  # issue 12: no coarser than 1°, or 0.01 in t or u
-    assert np.all(np.diff(values) <= fine_enough + 1e-12), f"{name}: steps of {np.diff(values).max()}"
-    html = show(figure)._repr_html_()
-    assert len(html.encode()) < FIGURE_HTML_BYTES, f"{name}: {len(html.encode())} bytes in the page"
-    assert "NaN" not in shown_text(html)
-
-
-@pytest.mark.parametrize("name", FIGURE_NAMES)
-def test_each_step_moves_something_and_keeps_the_traces(name):
-    """A coarse figure: every step restyles one list per trace, and the first move of the slider changes the figure."""
-    figure = coarse_figure(name)
-    steps = steps_of(figure)
-    assert 3 <= len(steps) <= 40
-    for step in steps:
-        restyle = step.args[0]
-        assert restyle and all(len(values) == len(figure.data) for values in restyle.values()), step.label
-    assert any(steps[0].args[0][key] != steps[1].args[0][key] for key in steps[0].args[0])
 
 
 # =================================================================== static figures
@@ -379,13 +222,10 @@ def test_turned_about_range_and_degenerate_input():
         assert 0.0 <= turned < 360.0
 
 
-def test_object_traces_follow_the_quaternion():
+def test_the_object_turns_with_the_quaternion():
     q = from_axis_angle([0, 0, 1], np.pi / 2)
     box, fin = scene.object_vertices(q)
-    assert np.allclose(box, q.rotate(scene.object_vertices(ONE)[0]))
-    mesh, outline = scene.object_traces(q)
-    assert mesh["type"] == "mesh3d" and np.allclose(mesh["x"], box[:, 0]) and len(mesh["i"]) == 12
-    assert np.allclose(outline["x"][:3], fin[:, 0])
+    assert np.allclose(box, q.rotate(scene.object_vertices(ONE)[0])) and np.allclose(fin, q.rotate(scene.FIN))
 
 
 # =================================================================== interpolation (chapters 6-7)
@@ -453,39 +293,6 @@ def test_the_double_cover_passes_its_landmarks():
         state = hypersphere.double_cover_state(degrees)
         assert state["distance"] > 200 and np.linalg.norm(state["shown"]) == pytest.approx(hypersphere.SHOWN)
     assert hypersphere.double_cover_state(359)["shown"][2] > 0 > hypersphere.double_cover_state(361)["shown"][2]
-
-
-def test_the_double_cover_readout_names_infinity_at_360_degrees():
-    step = steps_of(coarse_figure("double-cover"))[12]  # 30° apart
-    assert step.label == "360°"
-    texts = [t for t in step.args[0]["text"] if t]
-    assert any("at infinity" in str(t) for t in texts), texts
-
-
-@pytest.mark.parametrize("beta", [0.0, 0.5, 1.0, 10.0, 60.0, 90.0, 179.0, 180.0])
-def test_each_fibre_is_drawn_as_one_unbroken_curve(beta):
-    """The clipped picture of a fibre has no jump: no step between neighbours longer than a few samples' worth."""
-    curve = hypersphere.fibre(hypersphere.direction(beta))
-    assert len(curve) > 20 and np.all(np.linalg.norm(curve, axis=1) <= hypersphere.SHOWN + 1e-12)
-    jumps = np.linalg.norm(np.diff(curve, axis=0), axis=1)
-    assert jumps.max() < 0.5, (beta, jumps.max())
-
-
-def test_the_fibres_at_the_two_ends_are_the_z_axis_and_the_unit_circle():
-    """w = z: the rotations about z, whose projection is the z axis. w = −z: the half turns about axes in the xy plane."""
-    line = hypersphere.fibre(hypersphere.direction(0.0))
-    assert np.allclose(line[:, :2], 0, atol=1e-12)
-    assert line[:, 2].min() < -0.9 * hypersphere.SHOWN and line[:, 2].max() > 0.9 * hypersphere.SHOWN
-    circle = hypersphere.fibre(hypersphere.direction(180.0))
-    assert np.allclose(circle[:, 2], 0, atol=1e-12) and np.allclose(np.linalg.norm(circle, axis=1), 1, atol=1e-12)
-
-
-def test_slerp_on_s3_ends_at_antipodes():
-    """At t = 1 the long way is at q₂ and the short way at −q₂: in projection, p and −p/|p|²."""
-    end = hypersphere.slerp_ways_on_s3(1.0)
-    p = stereographic_projection(interpolation.SLERP_Q2)
-    assert np.allclose(stereographic_projection(end["long"]), p, atol=1e-12)
-    assert np.allclose(stereographic_projection(end["short"]), -p / (p @ p), atol=1e-12)
 
 
 def test_a_projected_rotation_lies_on_its_axis():

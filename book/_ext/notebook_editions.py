@@ -13,14 +13,12 @@ Both start with a setup cell that installs the book's own ``quatbook`` when the
 kernel lacks it (on Colab, Binder or a fresh JupyterHub account): the wheel the
 build puts into the site, at ``<html.baseurl>/python/quatbook-<version>-py3-none-any.whl``,
 where ``html.baseurl`` is the site's address in ``_config.yml``. It then selects the
-inline matplotlib backend (the sliders need no ipympl) and imports the checker.
+inline matplotlib backend (for the static figures) and imports the checker.
 Jupyter does not understand MyST's directives and roles, so they become plain
 Markdown: an ``{exercise}`` becomes a bold heading, a ``{solution}`` a
 ``<details>`` block, ``{eq}`eq-38``` the text (38).
 
-Cells tagged ``html-slider`` are left out: they are the HTML book's kernel-free
-copies of the live sliders, which the notebook has. Cells tagged ``book-only``
-are left out too (e.g. a check that reads the book's own source files, which a
+Cells tagged ``book-only`` are left out (e.g. a check that reads the book's own source files, which a
 downloaded notebook does not have). Cells tagged ``solution`` are teacher-only,
 like the ``{solution-start}`` … ``{solution-end}`` blocks. A page whose front
 matter says ``notebook_downloads: false`` gets no notebooks at all.
@@ -330,16 +328,16 @@ if installed_version("quatbook") != QUATBOOK_VERSION:
             f"pip install {{QUATBOOK_WHEEL}}\\n(on a class hub, ask whoever runs it to add quatbook for everyone). "
             "Then run this cell again.") from None
 
-if "google.colab" in sys.modules:  # Colab shows ipywidgets 8 sliders with its custom widget manager
+if "google.colab" in sys.modules:  # Colab shows the figures (ipywidgets 8, anywidget) with its custom widget manager
     from google.colab import output
     output.enable_custom_widget_manager()
 %matplotlib inline
 import quatbook
 from quatbook.exercises import check
-print(f"quatbook {{quatbook.__version__}} is ready. The sliders redraw with plain inline matplotlib (no ipympl needed).")
+print(f"quatbook {{quatbook.__version__}} is ready. Its figures are widgets you grab; the static ones are inline matplotlib.")
 if not had_widgets and installed_version("ipywidgets"):
-    print("ipywidgets, which draws the sliders, was just installed: reload this page in the browser once "
-          "(the kernel keeps running). If the sliders still show as text, the Jupyter server needs ipywidgets too.")'''
+    print("ipywidgets, which draws the figures, was just installed: reload this page in the browser once "
+          "(the kernel keeps running). If the figures still show as text, the Jupyter server needs ipywidgets too.")'''
 
 
 # ======================================================= MyST → Markdown
@@ -544,8 +542,6 @@ def make_edition(notebook, edition: str, wheel: str, version: str, title: str = 
                 cells.append(cell)
             continue
         if state["in_solution"] and edition == "student":
-            continue
-        if "html-slider" in tags:
             continue
         if "solution" in tags and edition == "student":
             continue

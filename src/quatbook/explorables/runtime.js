@@ -724,7 +724,7 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
 .qb-chart .qb-cursor { stroke: var(--qb-ink); stroke-width: 0.015; stroke-dasharray: 0.06 0.06; }
 .qb-live { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 .qb-explorable figcaption { font-size: 0.95em; color: var(--qb-grey); margin-top: 0.5rem; }
-@media print { .qb-controls, .qb-live { display: none; } .qb-explorable { break-inside: avoid; } }
+@media print { .qb-controls, .qb-live { display: none; } .qb-scene, .qb-drawing > svg { break-inside: avoid; } }
 `;
 
 function addStyle() {

@@ -141,11 +141,3 @@ def polar_quaternion(angle, axis) -> Quaternion:
     if not np.isfinite(length) or length == 0:
         raise ValueError("the axis must be a finite, non-zero 3-vector: it gives the direction of the pure part.")
     return Quaternion.from_scalar_vector(np.cos(angle), np.sin(angle) * u / length)
-
-
-#: The live notebook sliders of this module: none now. Chapter 4's pq-next-to-qp figure is the
-#: explorable :class:`quatbook.explorables.space.ProductOrderExplorable`, for the notebook and the HTML book.
-SLIDERS: dict = {}
-
-#: The kernel-free figures of the HTML book, by slider name: none now (see SLIDERS).
-HTML_SLIDERS: dict = {}

@@ -49,12 +49,3 @@ def gimbal_axes(yaw: float, pitch: float, roll: float) -> dict:
         "locked": bool(is_gimbal_locked(beta, atol=1e-6)),
         "recovered": tuple(round(float(np.degrees(a)), 6) + 0.0 for a in to_euler(q, atol=1e-6)),
     }
-
-
-#: The live notebook sliders of this module: none now. Chapter 8's figures are the explorables
-#: :class:`~quatbook.explorables.euler.GimbalExplorable` and :class:`~quatbook.explorables.euler.SameMotionExplorable`,
-#: which draw the rings of :data:`RADII` round the axes that :func:`gimbal_axes` finds.
-SLIDERS: dict = {}
-
-#: The kernel-free figures of the HTML book, by slider name: none now (see SLIDERS).
-HTML_SLIDERS: dict = {}

@@ -155,11 +155,3 @@ def plot_angular_velocity(fig=None):
     axes[1].set_xlabel("u (key i at u = i)")
     axes[0].legend(fontsize=SMALLEST_PT, ncols=3)
     return fig
-
-
-#: The live notebook sliders of this module: none now. Chapters 6 and 7's figures are the explorables
-#: :class:`~quatbook.explorables.interpolation.SlerpExplorable` and :class:`~quatbook.explorables.interpolation.SquadExplorable`.
-SLIDERS: dict = {}
-
-#: The kernel-free figures of the HTML book, by slider name: none now (see SLIDERS).
-HTML_SLIDERS: dict = {}

@@ -219,9 +219,3 @@ def quarter_turns_figure(p=cp.ComplexNumber(2, 1)) -> Figure:
     return fig
 
 
-# ------------------------------------------------------------------ the rotor slider (§4.1)
-
-#: The live notebook sliders and kernel-free HTML figures of chapters 1–3: none now. Their explorables
-#: (drag z₁ and z₂, the powers of i, the rotor) are quatbook.explorables.plane, one widget for both.
-SLIDERS: dict = {}
-HTML_SLIDERS: dict = {}

@@ -71,11 +71,3 @@ def half_angle_comparison(theta_degrees: float) -> dict:
         result[name + "_along"] = float(np.dot(vector, ARTICLE_AXIS))
         result[name + "_turned"] = turned_about(ARTICLE_AXIS, ARTICLE_P, vector)
     return result
-
-
-#: The live notebook sliders of this module: none now. Both figures of chapter 5 are explorables
-#: (quatbook.explorables.space), one widget for the notebook and the HTML book.
-SLIDERS: dict = {}
-
-#: The kernel-free figures of the HTML book, by slider name: none now (see SLIDERS).
-HTML_SLIDERS: dict = {}
