@@ -27,10 +27,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from _machine import header  # noqa: E402
 from browser_support import CHROMIUM, CHROMIUM_ARGS  # noqa: E402
 
-from quatbook.explorables import AxisAngleExplorable, ComplexOperations, PowersOfI, RotorExplorable  # noqa: E402
+import quatbook.explorables  # noqa: E402
 
-HANDLES = {ComplexOperations: ["z₁", "z₂"], PowersOfI: ["z"], RotorExplorable: ["the rotor q", "the point p"],
-           AxisAngleExplorable: ["the axis v̂", "the vector p"]}
+#: Every explorable of the book; each of its handles is dragged (found on its page by their names).
+EXPLORABLES = [getattr(quatbook.explorables, name) for name in quatbook.explorables.__all__]
+#: Runs in the page: the names of the figure's handles (their aria-label up to its colon).
+HANDLE_NAMES_JS = "() => [...document.querySelectorAll('.qb-handle')].map(h => h.getAttribute('aria-label').split(':')[0])"
 
 #: Runs in the page: a drag of the handle, frame by frame; returns [[compute ms, frame ms], ...].
 DRAG_JS = """async ([label, frames]) => {
@@ -67,24 +69,24 @@ def main(argv=None) -> int:
     from playwright.sync_api import sync_playwright
 
     print(header("Drag frame time of the explorables", {"frames": f"{args.frames} per handle"}))
-    print(f"\n{'figure':22} {'handle':14} {'compute ms':>11} {'frame ms':>9} {'frame p95':>9}")
+    print(f"\n{'figure':22} {'handle':26} {'compute ms':>11} {'frame ms':>9} {'frame p95':>9}")
     with tempfile.TemporaryDirectory() as folder, sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
         worst = 0.0
-        for cls, labels in HANDLES.items():
+        for cls in EXPLORABLES:
             page_file = Path(folder) / f"{cls.figure}.html"
             page_file.write_text(f"<!doctype html><html lang='en'><head><meta charset='utf-8'><title>{cls.__name__}</title>"
                                  f"</head><body>{cls().page_html()}</body></html>", encoding="utf-8")
             page = browser.new_page(viewport={"width": 1280, "height": 900})
             page.goto(page_file.as_uri())
             page.wait_for_selector(".qb-explorable figcaption")
-            for label in labels:
+            for label in page.evaluate(HANDLE_NAMES_JS):
                 times = page.evaluate(DRAG_JS, [label, args.frames])
                 compute = statistics.median(t[0] for t in times)
                 frame = statistics.median(t[1] for t in times)
                 p95 = sorted(t[1] for t in times)[int(0.95 * len(times)) - 1]
                 worst = max(worst, frame)
-                print(f"{cls.__name__:22} {label:14} {compute:11.2f} {frame:9.2f} {p95:9.2f}")
+                print(f"{cls.__name__:22} {label:26} {compute:11.2f} {frame:9.2f} {p95:9.2f}")
             page.close()
         browser.close()
     print(f"\nworst median frame: {worst:.2f} ms (goal: at most 16 ms)")

@@ -603,6 +603,7 @@ _CONTROLS_JS = """
       const step = Number(r.step) || 1;
       return {id: r.id, name: name(r), steps: Math.round((Number(r.max) - Number(r.min)) / step) + 1,
               active: Math.round((Number(r.value) - Number(r.min)) / step), valuetext: r.getAttribute('aria-valuetext') || ''};
+      // (steps count from 0 at the slider's min: "step" below is (value - min) / step)
     }),
     // the figure's choices and Play ("Reset view" changes nothing until the view has been turned)
     buttons: Array.from(box.querySelectorAll('.qb-controls button')).filter(b => !b.classList.contains('qb-reset') && !b.hidden).map(b => ({
@@ -708,7 +709,8 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict, reachabl
     key = "ArrowLeft" if info["active"] == info["steps"] - 1 else "ArrowRight"
     for _ in range(min(10, info["steps"] - 1)):
         page.keyboard.press(key)
-    moved_to = page.evaluate(f"[Number(document.getElementById('{info['id']}').value), document.getElementById('{info['id']}').getAttribute('aria-valuetext')]")
+    step_of = f"(() => {{ const r = document.getElementById('{info['id']}'); return Math.round((Number(r.value) - Number(r.min)) / (Number(r.step) || 1)); }})()"
+    moved_to = page.evaluate(f"[{step_of}, document.getElementById('{info['id']}').getAttribute('aria-valuetext')]")
     result.labels.append(moved_to[1])
     result.moved = moved_to[0] != info["active"] and moved_to[1] != info["valuetext"]
     if not result.moved:
@@ -718,17 +720,18 @@ def move_slider(page, figure_index: int, slider_index: int, info: dict, reachabl
         if not result.changed:
             problems.append(f"{info['valuetext']!r} → {moved_to[1]!r} drew the same picture")
     page.keyboard.press("End")
-    end = page.evaluate(f"Number(document.getElementById('{info['id']}').value)")
+    end = page.evaluate(step_of)
     if end != info["steps"] - 1:
         problems.append(f"End took it to step {end}, not the last ({info['steps'] - 1})")
     page.keyboard.press("Home")
-    home = page.evaluate(f"Number(document.getElementById('{info['id']}').value)")
+    home = page.evaluate(step_of)
     if home != 0:
         problems.append(f"Home took it to step {home}, not the first (0)")
     # Back where it started, so that the buttons are tried there: set as the slider's own input event
     # does, since the keys are tried above (one key press per step was a redraw per step, 40 s a page).
-    page.evaluate("([id, step]) => { const range = document.getElementById(id); range.value = step; "
-                  "range.dispatchEvent(new Event('input')); }", [info["id"], info["active"]])
+    page.evaluate("([id, step]) => { const range = document.getElementById(id); "
+                  "range.value = Number(range.min) + step * (Number(range.step) || 1); range.dispatchEvent(new Event('input')); }",
+                  [info["id"], info["active"]])
     result.note = "; ".join(problems)  # any problem is reported (PageReport.problems)
     return result
 
@@ -752,12 +755,16 @@ def press_buttons(page, figure_index: int, buttons: list[dict], reachable: set[s
         before = _figure_pixels(page, figure_index)
         button.focus()
         page.keyboard.press("Enter")
-        if info["play"]:
+        if info["play"]:  # playing, its name says "Pause …"; pressed again, it pauses
+            result.moved = (button.get_attribute("aria-label") or "").startswith("Pause")
             page.wait_for_timeout(700)
-            page.keyboard.press("Enter")  # pause
-        result.moved = button.get_attribute("aria-pressed") == ("false" if info["play"] else "true")
-        if not result.moved:
-            problems.append(f"aria-pressed is {button.get_attribute('aria-pressed')!r} after Enter")
+            page.keyboard.press("Enter")
+            if not result.moved:
+                problems.append(f"its name is {button.get_attribute('aria-label')!r} while it plays")
+        else:
+            result.moved = button.get_attribute("aria-pressed") == "true"
+            if not result.moved:
+                problems.append(f"aria-pressed is {button.get_attribute('aria-pressed')!r} after Enter")
         result.changed = _redrawn(page, figure_index, before)
         if not result.changed:
             problems.append("drew the same picture")

@@ -91,10 +91,12 @@ def jupyterlab(tmp_path_factory):
 
 
 def _write_an_explorable_notebook(path: Path) -> None:
-    """A notebook that shows an explorable, then reads its state back in the kernel."""
+    """A notebook that shows an explorable, reads its state back in the kernel and sets it; then shows every one."""
     cells = [nbformat.v4.new_code_cell("from quatbook.explorables import RotorExplorable\nw = RotorExplorable()\nw"),
              nbformat.v4.new_code_cell('print(f"theta from the page: {w.theta}")'),
-             nbformat.v4.new_code_cell("w.theta = 90.0")]
+             nbformat.v4.new_code_cell("w.theta = 90.0"),
+             nbformat.v4.new_code_cell("import quatbook.explorables as ex\nfrom IPython.display import display\n"
+                                       "for name in ex.__all__:\n    display(getattr(ex, name)())")]
     notebook = nbformat.v4.new_notebook(cells=cells)
     notebook.metadata["kernelspec"] = {"display_name": "Python 3", "language": "python", "name": "python3"}
     nbformat.write(notebook, path)
@@ -139,6 +141,13 @@ def _run_the_explorable_in(page, output) -> None:
     page.wait_for_function(f"() => document.querySelector('{shown} .qb-state')?.textContent.includes('θ = 90.0°')",
                            timeout=30_000)
     assert "p q = −1.000 + 2.000i" in panel.locator(".qb-state").inner_text()
+    page.keyboard.press("Shift+Enter")  # the fourth cell: every explorable of the book, as widgets
+    from quatbook.explorables import __all__ as every
+    page.wait_for_function(f"() => document.querySelectorAll('{shown} .qb-explorable .qb-state .qb-line').length > 0 && "
+                           f"document.querySelectorAll('{shown} figure.qb-explorable').length === {1 + len(every)}", timeout=60_000)
+    drawn = panel.locator("figure.qb-explorable").evaluate_all(
+        "figures => figures.filter(f => f.querySelector('.qb-state .qb-line') && f.querySelector('.qb-drawing svg')).length")
+    assert drawn == 1 + len(every) and "Error displaying widget" not in panel.inner_text()
 
 
 def test_a_chapter_opens_as_a_notebook_runs_and_draws_its_explorables(jupyterlab):
