@@ -303,8 +303,9 @@ def test_play_names_its_state_is_quiet_while_playing_and_keeps_time(explorable_p
         play.click()
         turned = (_state(page)["theta"] - start) % 360
         seconds = page.evaluate("(qbPresses[1] - qbPresses[0]) / 1000")
-        # by elapsed time, not frames: 60°/s for the time it played, less at most its first frames
-        assert 60 * seconds - 6 <= turned <= 60 * seconds + 1, f"θ moved {turned}° in {seconds:.2f} s at 60°/s"
+        # by elapsed time, not frames: 60°/s for the time it played, less the wait for its first frame
+        # (up to a quarter of a second on a loaded machine; counting frames lost a third there)
+        assert 60 * (seconds - 0.25) <= turned <= 60 * seconds + 1, f"θ moved {turned}° in {seconds:.2f} s at 60°/s"
         assert play.get_attribute("aria-label").startswith("Play")
         page.wait_for_timeout(700)
         assert page.inner_text(".qb-live") != spoken and "θ" in page.inner_text(".qb-live") or "degrees" in page.inner_text(".qb-live")
@@ -312,14 +313,41 @@ def test_play_names_its_state_is_quiet_while_playing_and_keeps_time(explorable_p
     in_chromium(work)
 
 
-def test_reduced_motion_offers_no_play_and_nothing_moves(explorable_page):
+#: The figures that offer Play (the others have nothing to run through: a product, the gimbal's three angles).
+PLAYING = [name for name, cls in EXPLORABLES.items() if "playControl(" in cls._esm.rsplit("// quatbook.formulas", 1)[-1].split("function render", 1)[-1]]
+
+
+@pytest.mark.parametrize("name", PLAYING)
+def test_every_play_names_its_state_moves_and_is_quiet_while_playing(explorable_page, name):
     def work(browser):
-        page = explorable_page(browser, "rotor", reduced_motion="reduce")
-        assert not page.locator(".qb-play").is_visible()
+        page = explorable_page(browser, name)
+        play = page.locator(".qb-play")
+        assert play.get_attribute("aria-label").startswith("Play")
+        page.wait_for_timeout(700)
+        spoken, start = page.inner_text(".qb-live"), _state(page)
+        play.click()
+        assert play.get_attribute("aria-label").startswith("Pause") and play.inner_text() == "Pause"
+        page.wait_for_timeout(1200)
+        assert page.inner_text(".qb-live") == spoken, "the live region spoke while playing"
+        play.click()
+        assert play.get_attribute("aria-label").startswith("Play") and _state(page) != start
+        _assert_readout_is_the_cores(page, name)
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("name", PLAYING)
+def test_reduced_motion_offers_no_play_and_nothing_moves(explorable_page, name):
+    def work(browser):
+        page = explorable_page(browser, name, reduced_motion="reduce")
+        assert page.locator(".qb-play").count() == 1 and not page.locator(".qb-play").is_visible()
         start = _state(page)
         page.wait_for_timeout(1000)
         assert _state(page) == start
     in_chromium(work)
+
+
+def test_the_figures_without_play_are_the_ones_with_nothing_to_run_through():
+    assert set(EXPLORABLES) - set(PLAYING) == {"complex_operations", "powers_of_i", "product_order", "gimbal"}
 
 
 @pytest.mark.parametrize("theme", ["light", "dark"])

@@ -33,7 +33,7 @@ function render({ model, el }) {
     caption: "First scene: z (grey), the direction w (purple) and the object turned by q(τ), whose z axis is drawn in green. "
              + "Second scene: every rotation that takes z to w, projected (the purple circle), with q(τ) on it and six grey "
              + "circles for directions on the equator. Drag w over its sphere, or q(τ) along its circle (or Tab to them: the "
-             + "arrow keys move them), or use the sliders. The two scenes turn together.",
+             + "arrow keys move them), or use the sliders or Play. The two scenes turn together.",
     wide: true,
   });
   const left = sceneView(frame, { limit: 1.6, title: "z, w and the object" });
@@ -57,6 +57,7 @@ function render({ model, el }) {
                    ["tau", "τ, the twist about z (degrees)", 720, "τ"]].map(([name, label, max, symbol]) =>
     rangeControl(frame, { label, min: 0, max, step: 1, get: () => model.get(name), set: (value) => save({ [name]: value }),
                           format: (value) => `${symbol} = ${decimal(value, 0)}°` }));
+  playControl(frame, { what: "τ", advance: (seconds) => save({ tau: (model.get("tau") + 90 * seconds) % 720 }) });
   resetViewControl(frame, left);
 
   const draw = () => {
