@@ -138,6 +138,44 @@ def test_search_page_finds_quaternion(site, offline):
     assert not offline.external(), offline.external()
 
 
+def test_a_served_search_fetches_the_pages_of_its_first_results_only(site, offline):
+    """Excerpts for the first results only (each is a fetch of that result's whole page), titles for the rest."""
+    from search_from_disk import EXCERPTS
+
+    page = offline.context.new_page()
+    fetched = []
+    page.on("request", lambda request: fetched.append(request.url) if request.resource_type == "fetch" else None)
+    try:
+        page.goto(site.url + "search.html?q=quaternion", wait_until="load")
+        results = _search_results(page)
+        page.wait_for_timeout(1000)  # the excerpts' fetches follow the list
+        excerpts = page.locator("#search-results p.context").count()
+    finally:
+        page.close()
+    # (a result that is an API entry shows its own description: no fetch, no excerpt)
+    assert 0 < len(fetched) == excerpts <= EXCERPTS < results, (results, len(fetched), excerpts)
+
+
+def test_on_a_phone_the_query_clears_the_search_icon_and_no_pill_floats_over_the_page(site, browser):
+    """The search field's text starts after its magnifier; scrolling back up, no "Back to top" pill covers the text."""
+    context, tab = _open(browser, site.url + page_url_path("book/05-rotations"), PHONE, "light")
+    try:
+        tab.locator("button.search-button").first.click()
+        tab.keyboard.type("slerp")
+        icon, field = (tab.evaluate(f"document.querySelector('#pst-search-dialog {what}').getBoundingClientRect().{side}")
+                       for what, side in (("form i", "right"), ("form input", "left")))
+        text_starts = field + float(tab.evaluate("parseFloat(getComputedStyle(document.querySelector('#pst-search-dialog form input')).paddingLeft)"))
+        assert text_starts >= icon, (icon, text_starts)
+        tab.keyboard.press("Escape")
+        tab.mouse.wheel(0, 4000)
+        tab.wait_for_timeout(300)
+        tab.mouse.wheel(0, -600)  # the theme shows its pill when the reader scrolls up
+        tab.wait_for_timeout(500)
+        assert not tab.locator("#pst-back-to-top").is_visible()
+    finally:
+        context.close()
+
+
 def test_search_page_finds_nothing_for_a_word_not_in_the_book(site, offline):
     results, errors = check_search(offline, site.url, "zyzzyvaquux")
     assert (results, errors) == (0, [])
@@ -670,7 +708,8 @@ def test_search_check_catches_a_search_page_that_fetches_from_disk(book_build, t
     shutil.copytree(html / "_static", tmp_path / "_static")
     shutil.copy(html / "searchindex.js", tmp_path)
     search = (html / "search.html").read_text(encoding="utf-8")
-    (tmp_path / "search.html").write_text(search.replace("SHOW_SEARCH_SUMMARY = false", "SHOW_SEARCH_SUMMARY"), encoding="utf-8")
+    assert "location.protocol !== 'file:' && " in search
+    (tmp_path / "search.html").write_text(search.replace("location.protocol !== 'file:' && ", ""), encoding="utf-8")
     results, errors = check_search(offline, tmp_path.as_uri() + "/", "slerp")
     assert results > 0 and any("Failed to fetch" in e for e in errors), errors
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import re
+from importlib import resources
 
 import pytest
 from browser_support import axe_violations, in_chromium
@@ -314,7 +315,8 @@ def test_play_names_its_state_is_quiet_while_playing_and_keeps_time(explorable_p
 
 
 #: The figures that offer Play (the others have nothing to run through: a product, the gimbal's three angles).
-PLAYING = [name for name, cls in EXPLORABLES.items() if "playControl(" in cls._esm.rsplit("// quatbook.formulas", 1)[-1].split("function render", 1)[-1]]
+PLAYING = [name for name in EXPLORABLES
+           if "playControl(" in (resources.files("quatbook.explorables") / f"{name}.js").read_text(encoding="utf-8")]
 
 
 @pytest.mark.parametrize("name", PLAYING)
@@ -430,28 +432,38 @@ def test_the_axis_angle_notes_name_the_turn_reached(tmp_path, angle, note):
     in_chromium(work)
 
 
-def test_paired_scenes_share_one_camera(explorable_page):
-    """Turning either of the half-angle figure's two scenes turns both, by the same angles; Reset turns both back."""
+#: The figures with two scenes side by side (one camera for both).
+PAIRED = [name for name in EXPLORABLES
+          if (resources.files("quatbook.explorables") / f"{name}.js").read_text(encoding="utf-8").count("sceneView(frame") == 2]
+
+
+def test_the_paired_figures_are_the_ones_with_two_views():
+    assert set(PAIRED) == {"half_angle", "same_motion", "double_cover", "slerp_on_s3", "squad_on_s3", "fibre"}
+
+
+@pytest.mark.parametrize("name", PAIRED)
+def test_paired_scenes_share_one_camera(explorable_page, name):
+    """Turning either of a figure's two scenes turns both, by the same angles; Reset turns both back."""
     def work(browser):
-        page = explorable_page(browser, "half_angle")
+        page = explorable_page(browser, name)
         views = page.locator(".qb-view")
         assert views.count() == 2
-        names = lambda: [views.nth(n).get_attribute("aria-label").split(": ", 1)[1] for n in range(2)]  # noqa: E731
-        tips = "() => [...document.querySelectorAll('.qb-tone-blue line')].map(l => l.getAttribute('x2'))"
-        start = page.evaluate(tips)
+        names = lambda: [views.nth(n).get_attribute("aria-label").split("; ", 1)[1] for n in range(2)]  # noqa: E731
+        axes = "() => [...document.querySelectorAll('.qb-axis3')].map(l => l.getAttribute('x2'))"  # 3 axes a scene
+        start = page.evaluate(axes)
         views.nth(1).focus()
         page.keyboard.press("Shift+ArrowLeft")
         assert names()[0] == names()[1] and "azimuth −35°" in names()[0], names()
-        turned = page.evaluate(tips)
-        assert turned[0] != start[0] and turned[0] == turned[1], (start, turned)  # p drawn alike in both
+        turned = page.evaluate(axes)
+        assert turned[:3] != start[:3] and turned[3:] != start[3:]  # both scenes turned
         box = views.nth(0).bounding_box()
-        page.mouse.move(box["x"] + 20, box["y"] + box["height"] - 20)
+        page.mouse.move(box["x"] + 12, box["y"] + box["height"] - 12)
         page.mouse.down()
-        page.mouse.move(box["x"] + 70, box["y"] + box["height"] - 40, steps=4)
+        page.mouse.move(box["x"] + 62, box["y"] + box["height"] - 32, steps=4)
         page.mouse.up()
-        assert names()[0] == names()[1] and page.evaluate(tips)[0] == page.evaluate(tips)[1] != turned[0]
+        assert names()[0] == names()[1] and names()[0] != "azimuth −35°, elevation 20°"
         page.locator(".qb-reset").click()
-        assert page.evaluate(tips) == start and "azimuth −50°, elevation 20°" in names()[1]
+        assert page.evaluate(axes) == start and "azimuth −50°, elevation 20°" in names()[1]
     in_chromium(work)
 
 
