@@ -17,16 +17,15 @@ purpose, so that a check which cannot fail would show up here.
 
 from __future__ import annotations
 
-import io
 import os
 import re
 import shutil
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from browser_support import (
+    LAYOUT_SHIFT_LIMIT,
     MIN_FIGURE_TEXT_PX,
     AXE_JS,
     PHONE,
@@ -45,6 +44,7 @@ from browser_support import (
     header_icon_problems,
     icon_problems,
     launch_chromium,
+    layout_shift_while_scrolling,
     open_everything,
     page_url_path,
     printed_page_problems,
@@ -174,6 +174,21 @@ def test_on_a_phone_the_query_clears_the_search_icon_and_no_pill_floats_over_the
         assert not tab.locator("#pst-back-to-top").is_visible()
     finally:
         context.close()
+
+
+@pytest.mark.parametrize("page", [p for p in PAGES if p.split("/")[-1][:2] in {"04", "05", "06", "08", "09"}])
+def test_a_fast_fling_on_a_phone_shifts_no_layout(page, site, browser):
+    """Flung through at 3000 px a frame (about 190 000 px/s) on a phone, a chapter with figures keeps its
+    layout: its figures are drawn as the page is read, at their own height (CLS was 0.7–0.8 in ch. 4 and 6
+    when plotly drew each figure as it neared the screen)."""
+    context = OfflineContext(browser, viewport=PHONE)
+    try:
+        tab = context.context.new_page()
+        tab.goto(site.url + page_url_path(page), wait_until="load")
+        shift, cause = layout_shift_while_scrolling(tab, pixels_per_step=3000, pause_ms=16)
+    finally:
+        context.close()
+    assert shift <= LAYOUT_SHIFT_LIMIT, (shift, cause)
 
 
 def test_search_page_finds_nothing_for_a_word_not_in_the_book(site, offline):
