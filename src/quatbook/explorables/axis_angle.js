@@ -39,8 +39,7 @@ function render({ model, el }) {
   });
   const scene = sceneView(frame, { limit: LIMIT, title: "" });
   sphereOutline(scene, { tone: "grey", radius: AXIS_LENGTH });
-  const box = solid3(scene, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(scene, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(scene);
   const axisLine = arrow3(scene, { tone: "purple", label: "v̂", dashed: true });
   const circle = path3(scene, { tone: "green", dashed: true });
   const arrows = { p: arrow3(scene, { tone: "blue", label: "p" }), turned: arrow3(scene, { tone: "green", label: "p′" }) };
@@ -63,8 +62,7 @@ function render({ model, el }) {
     arrows.turned.update([0, 0, 0], turned);
     // the circle p travels about the axis: p turned by every angle, by the same compiled formulas
     circle.update(Array.from({ length: 49 }, (_, n) => rotated(f, ...axis_angle_quaternion(f, ...unit, (n / 48) * 2 * Math.PI), ...p)));
-    box.update(BOX.map((vertex) => rotated(f, ...q, ...vertex)));
-    fin.update(FIN.map((vertex) => rotated(f, ...q, ...vertex)));
+    object.update(q);
     axisHandle.update(unit);
     pHandle.update(p, vectorText(p, 2));
     slider.update();

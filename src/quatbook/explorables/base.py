@@ -25,6 +25,7 @@ from typing import ClassVar
 import anywidget
 import traitlets
 
+from ..plots import scene
 from .javascript import explorable_module
 
 _page_ids = itertools.count()
@@ -94,6 +95,13 @@ class Explorable(anywidget.AnyWidget):
         """anywidget's (data, metadata), with the page's figure added to the data as ``text/html``."""
         data, metadata = super()._repr_mimebundle_(**kwargs)
         return {**data, "text/html": self.page_html()}, metadata
+
+
+def turned_object(scale: float) -> dict:
+    """The constants of the object that a 3D figure turns (runtime.js's turnedObject): the box and its
+    fin of :mod:`quatbook.plots.scene`, scaled, with their faces and colours."""
+    return {"BOX": (scale * scene.BOX).tolist(), "FIN": (scale * scene.FIN).tolist(),
+            "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS)}
 
 
 def finite_angle(proposal) -> float:

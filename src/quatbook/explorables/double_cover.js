@@ -35,8 +35,7 @@ function render({ model, el }) {
   });
   const left = sceneView(frame, { limit: 1.8, title: "the object" });
   const right = sceneView(frame, { limit: SHOWN, title: "q, projected", camera: left.camera });
-  const box = solid3(left, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(left, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(left);
   const axisLine = arrow3(left, { tone: "purple", label: "v̂", dashed: true });
   unitCircles(right);
   const track = arrow3(right, { tone: "purple", dashed: true, head: false });
@@ -63,8 +62,7 @@ function render({ model, el }) {
     const { lines, notes, summary, q, unit, where } = describe(axis, theta);
     axisLine.update(unit.map((c) => -1.5 * c), unit.map((c) => 1.5 * c));
     axisHandle.update(unit);
-    box.update(BOX.map((vertex) => rotated(f, ...q, ...vertex)));
-    fin.update(FIN.map((vertex) => rotated(f, ...q, ...vertex)));
+    object.update(q);
     track.update(unit.map((c) => -SHOWN * c), unit.map((c) => SHOWN * c));
     qHandle.update(where.shown, where.p ? vectorText(where.p, 2) : "at infinity");
     slider.update();

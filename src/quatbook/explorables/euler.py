@@ -17,8 +17,7 @@ import traitlets
 
 from .. import from_euler, to_euler
 from ..plots import euler as drawings
-from ..plots import scene
-from .base import Explorable
+from .base import Explorable, turned_object
 from .plane import decimal
 from .space import quaternion_text
 
@@ -42,8 +41,7 @@ class _Rings(Explorable):
 
     @classmethod
     def constants(cls) -> dict:
-        return {"LIMIT": cls.limit, "RADII": drawings.RADII, "BOX": (0.7 * scene.BOX).tolist(), "FIN": (0.7 * scene.FIN).tolist(),
-                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS)}
+        return {"LIMIT": cls.limit, "RADII": drawings.RADII, **turned_object(0.7)}
 
 
 class GimbalExplorable(_Rings):

@@ -40,7 +40,7 @@ function render({ model, el }) {
   const right = sceneView(frame, { limit: SHOWN, title: "every q with q z q* = w, projected", camera: left.camera });
   sphereOutline(left, { tone: "grey", radius: 1 });
   arrow3(left, { tone: "grey", label: "z" }).update([0, 0, 0], [0, 0, 1.2]);
-  const box = solid3(left, { faces: FACES, colours: COLOURS, opacity: 0.45 });
+  const object = turnedObject(left, { opacity: 0.45, fin: false });
   const bodyZ = arrow3(left, { tone: "green", label: "" });
   const wLine = arrow3(left, { tone: "purple", label: "w", dashed: true, head: false });
   for (let gamma = 0; gamma < 360; gamma += 60) curveInPicture(right, { tone: "grey" }).update(TAUS.map((tau) => taking(towards(90, gamma), tau)));
@@ -65,7 +65,7 @@ function render({ model, el }) {
     const { lines, notes, summary, w, q, where } = describe(beta, gamma, tau);
     wLine.update([0, 0, 0], w);
     wHandle.update(w);
-    box.update(BOX.map((vertex) => rotated(f, ...q, ...vertex)));
+    object.update(q);
     bodyZ.update([0, 0, 0], rotated(f, ...q, 0, 0, 1.35));
     circle.update(TAUS.map((t) => taking(w, t)));
     qHandle.update(where.shown, `τ = ${decimal(tau, 0)}°`);

@@ -41,8 +41,7 @@ function angleOnRing(scene, event, axis, start) {
 /** The box, the three rings and their axes in a scene; with `frame` and `set` (name, degrees), handles
  *  that turn the rings (`names` says which; `where` ends their names). update(yaw, pitch, roll) draws them and returns gimbalTurns. */
 function gimbalRings(scene, { frame = null, set = null, names = ["yaw", "pitch", "roll"], where = "" }) {
-  const box = solid3(scene, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(scene, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(scene);
   const lostArrow = arrow3(scene, { tone: "purple", label: "lost", dashed: true });
   const parts = Object.fromEntries(Object.keys(RADII).map((name) => [name, {
     ring: path3(scene, { tone: RING_TONES[name] }),
@@ -70,8 +69,7 @@ function gimbalRings(scene, { frame = null, set = null, names = ["yaw", "pitch",
       }
       lostArrow.group.style.display = turns.locked ? "" : "none";
       if (turns.locked) lostArrow.update([0, 0, 0], turns.lost.map((c) => 1.6 * c));
-      box.update(BOX.map((vertex) => rotated(f, ...turns.q, ...vertex)));
-      fin.update(FIN.map((vertex) => rotated(f, ...turns.q, ...vertex)));
+      object.update(turns.q);
       return turns;
     },
   };

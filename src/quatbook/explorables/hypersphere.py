@@ -19,8 +19,8 @@ import traitlets
 
 from .. import from_axis_angle, rotations_taking, slerp, slerp_path, squad_path, stereographic_projection
 from ..plots import hypersphere as drawings
-from ..plots import interpolation, scene
-from .base import Explorable, vector_in_picture
+from ..plots import interpolation
+from .base import Explorable, turned_object, vector_in_picture
 from .euler import angle_in
 from .plane import decimal
 from .space import quaternion_text, vector_text
@@ -47,8 +47,7 @@ class _OnS3(Explorable):
     @classmethod
     def constants(cls) -> dict:
         return {"LIMIT": cls.limit, "SHOWN": drawings.SHOWN, "AT_INFINITY": drawings.AT_INFINITY,
-                "BOX": (0.6 * scene.BOX).tolist(), "FIN": (0.6 * scene.FIN).tolist(),
-                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS)}
+                **turned_object(0.6)}
 
 
 class DoubleCoverExplorable(_OnS3):

@@ -17,8 +17,8 @@ import numpy as np
 import traitlets
 
 from .. import Quaternion, angular_speed, from_axis_angle, lerp, nlerp, slerp, slerp_path, squad_path
-from ..plots import interpolation, scene
-from .base import Explorable, finite_angle, vector_in_picture
+from ..plots import interpolation
+from .base import Explorable, finite_angle, turned_object, vector_in_picture
 from .plane import decimal
 from .space import quaternion_text, vector_text
 
@@ -54,8 +54,7 @@ class SlerpExplorable(Explorable):
 
     @classmethod
     def constants(cls) -> dict:
-        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.5, "BOX": (0.6 * scene.BOX).tolist(), "FIN": (0.6 * scene.FIN).tolist(),
-                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS),
+        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.5, **turned_object(0.6),
                 "NOSE": (1.2 * interpolation.NOSE).tolist()}  # the nose sticks out of the box, which is 1.2 long
 
     @traitlets.validate("axis1", "axis2")
@@ -130,8 +129,7 @@ class SquadExplorable(Explorable):
 
     @classmethod
     def constants(cls) -> dict:
-        return {"LIMIT": cls.limit, "BOX": (0.5 * scene.BOX).tolist(), "FIN": (0.5 * scene.FIN).tolist(),
-                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS),
+        return {"LIMIT": cls.limit, **turned_object(0.5),
                 "NOSE": (1.2 * interpolation.NOSE).tolist(), "STEP": SPEED_STEP}
 
     @traitlets.validate("keyframes")

@@ -645,6 +645,22 @@ function lineChart(frame, { title = "", x, y, xLabel, yLabel, series, xTicks, yT
   };
 }
 
+/**
+ * The object that the 3D figures turn: the box with its fin, from the module's constants BOX, FIN,
+ * FACES and COLOURS (quatbook.plots.scene, written in by the Python class: base.turned_object).
+ * update(q) draws it turned by the unit quaternion q, by the compiled formula rotated (eq. 86).
+ */
+function turnedObject(scene, { opacity = 0.55, fin = true } = {}) {
+  const box = solid3(scene, { faces: FACES, colours: COLOURS, opacity });
+  const finSolid = fin ? solid3(scene, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 }) : null;
+  return {
+    update(q) {
+      box.update(BOX.map((vertex) => rotated(f, ...q, ...vertex)));
+      if (finSolid) finSolid.update(FIN.map((vertex) => rotated(f, ...q, ...vertex)));
+    },
+  };
+}
+
 /** (x, y, z) as the book writes a vector: "(0.500, 0.866, 0.000)". */
 const vectorText = (v, digits = 3) => `(${v.map((c) => decimal(c, digits)).join(", ")})`;
 /** [s, x, y, z] as the book writes a quaternion. */

@@ -61,8 +61,7 @@ function render({ model, el }) {
     wide: true,
   });
   const scene = sceneView(frame, { limit: LIMIT, title: "the object" });
-  const box = solid3(scene, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(scene, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(scene);
   const trail = path3(scene, { tone: "grey", dashed: true });
   const marks = {
     axis1: arrow3(scene, { tone: "blue", dashed: true, head: false }), axis2: arrow3(scene, { tone: "purple", dashed: true, head: false }),
@@ -104,8 +103,7 @@ function render({ model, el }) {
     marks.slerp.update([0, 0, 0], rotated(f, ...at.slerped, ...NOSE));
     marks.nlerp.group.style.display = at.nlerped ? "" : "none";
     if (at.nlerped) marks.nlerp.update([0, 0, 0], rotated(f, ...at.nlerped, ...NOSE));
-    box.update(BOX.map((vertex) => rotated(f, ...at.slerped, ...vertex)));
-    fin.update(FIN.map((vertex) => rotated(f, ...at.slerped, ...vertex)));
+    object.update(at.slerped);
     // the plot: the share of the turn done (turned / total; t itself where there is no turn) and |lerp|
     const share = (turned, t) => (at.total > 1e-9 ? turned / at.total : t);
     const samples = Array.from({ length: 41 }, (_, n) => [n / 40, interpolate(q1, q2, n / 40, short)]);

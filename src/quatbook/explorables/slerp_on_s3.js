@@ -30,8 +30,7 @@ function render({ model, el }) {
   });
   const left = sceneView(frame, { limit: 1.8, title: "the object" });
   const right = sceneView(frame, { limit: SHOWN, title: "q, projected", camera: left.camera });
-  const box = solid3(left, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(left, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(left);
   unitCircles(right);
   // the whole great circle: slerp as written, run on past t = 1 until it has gone once round (tΩ = 360°)
   curveInPicture(right, { tone: "grey" }).update(Array.from({ length: 361 }, (_, n) => along(false, (n / 360) * (360 / OMEGA))));
@@ -64,8 +63,7 @@ function render({ model, el }) {
     const t = model.get("t"), way = model.get("way");
     const { lines, notes, summary, short, long } = describe(t, way);
     const q = way === "short" ? short : long;
-    box.update(BOX.map((vertex) => rotated(f, ...q, ...vertex)));
-    fin.update(FIN.map((vertex) => rotated(f, ...q, ...vertex)));
+    object.update(q);
     handles[0].update(projectedPoint(short).shown, `t = ${decimal(t, 2)}`);
     handles[1].update(projectedPoint(long).shown, `t = ${decimal(t, 2)}`);
     slider.update();

@@ -19,10 +19,9 @@ import math
 import traitlets
 
 from .. import Quaternion
-from ..plots import scene
 from ..plots.algebra import polar_quaternion
 from ..plots.rotation import turned_about
-from .base import Explorable, finite_angle, vector_in_picture
+from .base import Explorable, finite_angle, turned_object, vector_in_picture
 from .plane import decimal
 
 __all__ = ["AxisAngleExplorable", "HalfAngleExplorable", "ProductOrderExplorable"]
@@ -65,18 +64,10 @@ class ProductOrderExplorable(Explorable):
                 f"pq − qp = [0, 2 a × b] = {quaternion_text((p * q - q * p).components)}"]
 
 
-class HalfAngleExplorable(Explorable):
-    """Chapter 5: qp (eq. 82) next to q p q⁻¹ (eq. 86) for q = [cos α, sin α v̂] (eq. 71): the sandwich turns by 2α."""
+class _AxisAndVector(Explorable):
+    """What chapter 5's two figures share: an axis v (any non-zero length) and a vector p inside the scene."""
 
-    figure = "half_angle"
     limit = 2.2
-    alpha = traitlets.Float(45.0, help="the angle α inside q, in degrees").tag(sync=True)
-    axis = traitlets.List([1.0, 0.0, 1.0], help="the axis v (any non-zero length)").tag(sync=True)
-    p = traitlets.List([2.0, 0.0, 0.0], help="the vector p").tag(sync=True)
-
-    @classmethod
-    def constants(cls) -> dict:
-        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.6}
 
     @traitlets.validate("axis")
     def _direction(self, proposal):
@@ -85,6 +76,19 @@ class HalfAngleExplorable(Explorable):
     @traitlets.validate("p")
     def _in_scene(self, proposal):
         return vector_in_picture(proposal, self.limit)
+
+
+class HalfAngleExplorable(_AxisAndVector):
+    """Chapter 5: qp (eq. 82) next to q p q⁻¹ (eq. 86) for q = [cos α, sin α v̂] (eq. 71): the sandwich turns by 2α."""
+
+    figure = "half_angle"
+    alpha = traitlets.Float(45.0, help="the angle α inside q, in degrees").tag(sync=True)
+    axis = traitlets.List([1.0, 0.0, 1.0], help="the axis v (any non-zero length)").tag(sync=True)
+    p = traitlets.List([2.0, 0.0, 0.0], help="the vector p").tag(sync=True)
+
+    @classmethod
+    def constants(cls) -> dict:
+        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.6}
 
     @traitlets.validate("alpha")
     def _angle(self, proposal):
@@ -105,27 +109,17 @@ class HalfAngleExplorable(Explorable):
                 line("qp", q * p), line("q p q⁻¹", q * p * q.inverse())]
 
 
-class AxisAngleExplorable(Explorable):
+class AxisAngleExplorable(_AxisAndVector):
     """Chapter 5: p and a box turned by q = [cos θ/2, sin θ/2 v̂] (eq. 88), p′ = q p q⁻¹ (eq. 86)."""
 
     figure = "axis_angle"
-    limit = 2.2
     axis = traitlets.List([0.0, 0.0, 1.0], help="the axis v (any non-zero length)").tag(sync=True)
     angle = traitlets.Float(60.0, help="the angle θ in degrees").tag(sync=True)
     p = traitlets.List([1.2, 0.0, 0.6], help="the vector p to turn").tag(sync=True)
 
     @classmethod
     def constants(cls) -> dict:
-        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.6, "BOX": (0.7 * scene.BOX).tolist(), "FIN": (0.7 * scene.FIN).tolist(),
-                "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS)}
-
-    @traitlets.validate("axis")
-    def _direction(self, proposal):
-        return vector_in_picture(proposal, math.inf, nonzero=True)
-
-    @traitlets.validate("p")
-    def _in_scene(self, proposal):
-        return vector_in_picture(proposal, self.limit)
+        return {"LIMIT": cls.limit, "AXIS_LENGTH": 1.6, **turned_object(0.7)}
 
     @traitlets.validate("angle")
     def _angle(self, proposal):

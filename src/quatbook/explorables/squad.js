@@ -48,8 +48,7 @@ function render({ model, el }) {
     wide: true,
   });
   const scene = sceneView(frame, { limit: LIMIT, title: "the path" });
-  const box = solid3(scene, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(scene, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(scene);
   const trails = { squad: path3(scene, { tone: "green" }), slerp: path3(scene, { tone: "orange", dashed: true }) };
   const noses = { squad: arrow3(scene, { tone: "green", label: "SQUAD" }), slerp: arrow3(scene, { tone: "orange" }) };
   const chart = lineChart(frame, { title: "|ω| against u", x: [0, last], y: [0, 100], xLabel: "u", yLabel: "|ω| (° per unit u)",
@@ -82,8 +81,7 @@ function render({ model, el }) {
       noses[name].update([0, 0, 0], rotated(f, ...at[name], ...NOSE));
     }
     keys.forEach((key, n) => { const nose = noseOf(key); handles[n].update(nose); labels[n].update(nose.map((c) => radius * c), nose.map((c) => 1.12 * radius * c)); });  // a tick outward from the handle, and its name
-    box.update(BOX.map((vertex) => rotated(f, ...at.squad, ...vertex)));
-    fin.update(FIN.map((vertex) => rotated(f, ...at.squad, ...vertex)));
+    object.update(at.squad);
     // the plot: |ω| between neighbouring samples, at their midpoints, for both paths
     const speeds = ["squad", "slerp"].map((name) => samples.slice(1).map((v, n) =>
       [(v + samples[n]) / 2, degrees(rotation_angle(f, ...path[name](samples[n]), ...path[name](v))[0]) * 40]));

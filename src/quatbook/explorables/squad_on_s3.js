@@ -30,8 +30,7 @@ function render({ model, el }) {
   });
   const left = sceneView(frame, { limit: 1.8, title: "the object" });
   const right = sceneView(frame, { limit: SHOWN, title: "q, projected", camera: left.camera });
-  const box = solid3(left, { faces: FACES, colours: COLOURS, opacity: 0.55 });
-  const fin = solid3(left, { faces: [[0, 1, 2]], colours: ["#444c56"], opacity: 0.8 });
+  const object = turnedObject(left);
   unitCircles(right);
   const path = paths(KEYS);
   const us = Array.from({ length: 40 * last + 1 }, (_, n) => n / 40);
@@ -54,8 +53,7 @@ function render({ model, el }) {
   const draw = () => {
     const u = model.get("u");
     const { lines, notes, summary, on } = describe(u);
-    box.update(BOX.map((vertex) => rotated(f, ...on.squad, ...vertex)));
-    fin.update(FIN.map((vertex) => rotated(f, ...on.squad, ...vertex)));
+    object.update(on.squad);
     handles.forEach((control, n) => control.update(projectedPoint(on[n ? "slerp" : "squad"]).shown, `u = ${decimal(u, 2)}`));
     slider.update();
     frame.show(lines, notes, summary);
