@@ -99,7 +99,7 @@ class Explorable(anywidget.AnyWidget):
 
 def turned_object(scale: float) -> dict:
     """The constants of the object that a 3D figure turns (runtime.js's turnedObject): the box and its
-    fin of :mod:`quatbook.plots.scene`, scaled, with their faces and colours."""
+    fin of ``quatbook.plots.scene``, scaled, with their faces and colours."""
     return {"BOX": (scale * scene.BOX).tolist(), "FIN": (scale * scene.FIN).tolist(),
             "FACES": [list(face) for face in scene.BOX_FACES], "COLOURS": list(scene.FACE_COLOURS)}
 
