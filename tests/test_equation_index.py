@@ -56,7 +56,14 @@ def test_a_row_without_a_kind_fails(book):
 def test_a_claimed_proof_without_a_verify_fails(book):
     for page in (book / "book").glob("*.md"):
         page.write_text(page.read_text(encoding="utf-8").replace("eq. 57:", "eq. fifty-seven:"), encoding="utf-8")
-    assert "eq. 57: 'general proof', but no verify without case= names eq. 57" in _problems(book)
+    assert "eq. 57: 'general proof', but no verify without case= or definition=True names eq. 57" in _problems(book)
+
+
+def test_a_definition_check_is_not_a_general_proof(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 53 |"))
+    _edit(index, row, row.replace("| definition |", "| general proof |"))
+    assert "eq. 53: 'general proof', but no verify without case= or definition=True names eq. 53" in _problems(book)
 
 
 def test_a_claimed_special_case_needs_case(book):
@@ -101,3 +108,18 @@ for product, expected, label in table:
     assert [(c.function, sorted(c.equations()), c.special_case) for c in checks] == [
         ("verify", [33, 34, 35, 38], False), ("verify", [93], True), ("verify_numerically", [5], False),
         ("verify", [26], False), ("verify", [26], False)]
+
+
+def test_the_totals_are_counted_from_the_rows_and_the_chapters(book):
+    before = equation_index.kind_counts(book / "book")
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| 57 |"))
+    _edit(index, row, row.replace("| general proof |", "| definition |"))
+    after = equation_index.kind_counts(book / "book")
+    assert after[equation_index.GENERAL] == before[equation_index.GENERAL] - 1
+    assert after[equation_index.DEFINITION] == before[equation_index.DEFINITION] + 1
+    sentence = equation_index.kind_counts_sentence(book / "book")
+    assert f"{after[equation_index.GENERAL]} name a *general proof*" in sentence
+    written = sum(page.read_text(encoding="utf-8").count("definition=True") for page in (book / "book").glob("*.md")
+                  if page.name != PAGE)   # the index's prose names the keyword; its code does not use it
+    assert written >= 7 and f"In the chapters, {written} `verify` checks are definition checks" in sentence

@@ -12,6 +12,7 @@ from quatbook.symbolic import (
     quaternion_symbols,
     simplify,
     to_sympy,
+    DEFINITION,
     EXACT_EXAMPLE,
     GENERAL,
     NUMERIC,
@@ -54,6 +55,24 @@ def test_each_verdict_names_its_kind():
     assert verify((p * q) * r, p * (q * r)).scope == "all real s_p, x_p, y_p, z_p, s_q, x_q, … (12 symbols)"
     with pytest.raises(ValueError, match="kind must be one of"):
         Verified("x", "a hunch")
+
+
+def test_a_definition_is_its_own_kind_and_needs_symbols_and_exact_input():
+    q = quaternion_symbols("q")
+    conjugate = Quaternion(q.scalar, *(-q.vector))
+    checked = verify(q.conjugate(), conjugate, "eq. 53", definition=True)
+    assert checked.kind == DEFINITION
+    assert checked.scope == "the code computes it for all real s_q, x_q, y_q, z_q"
+    assert verify(q.inverse(), q.conjugate() / q.norm_squared(), "eq. 62", definition=True,
+                  where="q ≠ 0").scope.endswith(", where q ≠ 0")
+    with pytest.raises(AssertionError, match="does not hold"):   # a wrong definition still fails
+        verify(q.conjugate(), q, "not eq. 53", definition=True)
+    one, i, j, k = exact_units()
+    for lhs, rhs, options in [(i.conjugate(), -i, {}),                       # no symbols: an example, not a definition
+                              (I.conjugate(), -I, {}),                       # floats
+                              (q.conjugate(), conjugate, {"case": "q = i"})]:
+        with pytest.raises(ValueError, match="needs symbols, exact input and no case="):
+            verify(lhs, rhs, "eq. 53", definition=True, **options)
 
 
 def test_numeric_check_states_its_points_and_fails_when_it_should():

@@ -5,8 +5,8 @@ The appendix's table has a row per article equation with a **kind** column. When
 build warning (an error under ``-W``), every row that
 
 * is missing, repeated, or has no kind from :data:`KINDS`;
-* claims a *general proof* while no chapter has a ``verify(...)`` without ``case=`` whose label
-  names the equation ("eq. 57: …");
+* claims a *general proof* while no chapter has a ``verify(...)`` without ``case=`` or
+  ``definition=True`` whose label names the equation ("eq. 57: …");
 * claims a *proof for a special case* while no chapter has a ``verify(..., case=…)`` naming it;
 * claims an *exact worked example* while no chapter has a ``verify`` naming it;
 * claims a *numeric check* while no chapter has a ``verify_numerically`` naming it and the row
@@ -33,10 +33,10 @@ from quatbook import symbolic
 PAGE = "appendix-errata-and-equation-index.md"
 EQUATIONS = range(1, 104)
 
-# The words of the verdicts, taken from the code that prints them, and one for an equation that
-# only defines a name.
+# The words of the verdicts, taken from the code that prints them; "definition" is also the kind of
+# an equation that only gives something a name.
 GENERAL, SPECIAL, EXACT, NUMERIC = symbolic.GENERAL, symbolic.SPECIAL_CASE, symbolic.EXACT_EXAMPLE, symbolic.NUMERIC
-DEFINITION = "definition"
+DEFINITION = symbolic.DEFINITION
 KINDS = (GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION)
 
 CODE_CELL = re.compile(r"^```\{code-cell\}[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
@@ -53,6 +53,7 @@ class Check:
     function: str          # "verify" or "verify_numerically"
     label: str
     special_case: bool     # verify(..., case=...)
+    definition: bool       # verify(..., definition=True)
 
     def equations(self) -> set[int]:
         """The equations its label names before the first colon: 'eq. 33–37, 38: …' → {33, …, 38}."""
@@ -99,12 +100,13 @@ def checks_in(page: str, text: str) -> list[Check]:
             if name not in ("verify", "verify_numerically"):
                 continue
             special = any(k.arg == "case" for k in call.keywords)
+            definition = any(k.arg == "definition" and getattr(k.value, "value", False) is True for k in call.keywords)
             node = _label_node(call, name)
             if isinstance(node, ast.Constant) and isinstance(node.value, str):
                 labels = [node.value]
             else:
                 labels = label_like if isinstance(node, ast.Name) else []
-            found += [Check(page, name, label, special) for label in labels]
+            found += [Check(page, name, label, special, definition) for label in labels]
     return found
 
 
@@ -130,8 +132,11 @@ def problems(book: Path, tests: Path) -> list[str]:
                   for name in re.findall(r"^def (test_\w+)", path.read_text(encoding="utf-8"), re.MULTILINE)}
 
     def named(number: int, function: str, special: bool | None = None) -> bool:
+        """A check of this function names the equation (and, for special=False, proves a theorem:
+        no case= and no definition=True)."""
         return any(number in c.equations() and c.function == function
-                   and (special is None or c.special_case == special) for c in checks)
+                   and (special is None or c.special_case == special)
+                   and not (special is False and c.definition) for c in checks)
 
     for number in EQUATIONS:
         if number not in rows:
@@ -148,7 +153,7 @@ def problems(book: Path, tests: Path) -> list[str]:
             if test not in test_names:
                 found.append(f"eq. {number}: the row names {test}, which is not a test in {tests.name}/")
         if GENERAL in kinds and not named(number, "verify", special=False):
-            found.append(f"eq. {number}: '{GENERAL}', but no verify without case= names eq. {number}")
+            found.append(f"eq. {number}: '{GENERAL}', but no verify without case= or definition=True names eq. {number}")
         if SPECIAL in kinds and not named(number, "verify", special=True):
             found.append(f"eq. {number}: '{SPECIAL}', but no verify(..., case=...) names eq. {number}")
         if EXACT in kinds and not named(number, "verify"):
@@ -176,6 +181,26 @@ def kind_counts(book: Path) -> dict[str, int]:
     return {kind: sum(kind in kinds_of(cells[0]) for cells in rows.values()) for kind in KINDS}
 
 
+def kind_counts_sentence(book: Path) -> str:
+    """'Of the 103 rows, 61 name a general proof, …': the index's totals, counted from its rows, and
+    the chapters' definition checks, counted from their code."""
+    counts = kind_counts(book)
+    shares = [f"{counts[kind]} {'an' if kind[0] in 'aeiou' else 'a'} *{kind}*" for kind in KINDS]
+    definitions = sum(check.definition for path in sorted(book.glob("*.md"))
+                      for check in checks_in(path.name, path.read_text(encoding="utf-8")))
+    return (f"Of the {len(EQUATIONS)} rows, " + ", ".join([shares[0].replace(" ", " name ", 1)] + shares[1:-1]) + f" and {shares[-1]} (a row may name "
+            f"two kinds). In the chapters, {definitions} `verify` checks are definition checks, counted apart "
+            "from the proofs.")
+
+
+def _count_at_build(app, config) -> None:
+    """The substitution {{ equation_index_totals }}, so that the appendix's totals are counted, not typed."""
+    book = Path(app.srcdir) / "book"
+    if (book / PAGE).exists():
+        config.myst_substitutions = {**config.myst_substitutions,
+                                     "equation_index_totals": kind_counts_sentence(book)}
+
+
 def _check_at_build(app) -> None:
     from sphinx.util import logging
 
@@ -188,5 +213,6 @@ def _check_at_build(app) -> None:
 
 
 def setup(app):
+    app.connect("config-inited", _count_at_build)
     app.connect("builder-inited", _check_at_build)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

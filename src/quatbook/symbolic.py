@@ -83,13 +83,15 @@ def _is_zero(value) -> bool:
     return value == 0 or value.is_zero is True
 
 
-# The four kinds of check the book makes, from strongest to weakest. Every verdict names its kind,
-# so that no reader takes a worked example for a proof.
+# The four kinds of check the book makes, from strongest to weakest, and a fifth that proves nothing
+# new: that the core's code computes what a definition says. Every verdict names its kind, so that
+# no reader takes a worked example for a proof, or a definition for a theorem.
 GENERAL = "general proof"
 SPECIAL_CASE = "proof for a special case"
 EXACT_EXAMPLE = "exact worked example"
 NUMERIC = "numeric check"
-KINDS = (GENERAL, SPECIAL_CASE, EXACT_EXAMPLE, NUMERIC)
+DEFINITION = "definition"
+KINDS = (GENERAL, SPECIAL_CASE, EXACT_EXAMPLE, NUMERIC, DEFINITION)
 
 # The assumption a symbol was made with, strongest first, as a reader would say it.
 _ASSUMPTION_WORDS = (("integer", "integer"), ("positive", "positive"), ("nonnegative", "non-negative"),
@@ -149,7 +151,8 @@ class Verified:
         return f"✔ {self.label} *({self._verdict()})*"
 
 
-def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where: str | None = None) -> Verified:
+def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where: str | None = None,
+           definition: bool = False) -> Verified:
     """Prove lhs = rhs with sympy, or raise ``AssertionError`` showing what is left over.
 
     Both sides may be Quaternions, vectors, matrices or expressions, built with
@@ -164,6 +167,10 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where:
     - ``where="…"`` states a condition the proof used beyond the symbols' assumptions, such as
       ``where="0 < α < π"`` when a simplification holds only on that branch; the verdict then
       says the proof holds there and nowhere else;
+    - symbols and ``definition=True``: a **definition**. The identity is what an equation defines
+      (eq. 53: q* = [s, −v]) and the proof shows that the core's code computes it, for all values of
+      the symbols; it proves nothing beyond the definition. It needs symbols, exact input and no
+      ``case``;
     - no symbols: an **exact worked example** with sympy numbers;
     - ``lhs`` (the side computed) computed in floating point, or ``rhs`` holding a float that is not
       a whole number: a **numeric check**, since floats are rounded. An expected value written with
@@ -172,6 +179,9 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where:
     >>> one, i, j, k = exact_units()
     >>> verify(i * j * k, -1, "eq. 25: ijk = −1")
     ✔ eq. 25: ijk = −1 (exact worked example)
+    >>> q = quaternion_symbols("q")
+    >>> verify(q.conjugate(), Quaternion(q.scalar, *(-q.vector)), "eq. 53: q* = [s, −v]", definition=True)
+    ✔ eq. 53: q* = [s, −v] (definition, the code computes it for all real s_q, x_q, y_q, z_q)
     >>> from quatbook import from_axis_angle
     >>> verify(from_axis_angle([0, 0, 1], 0.5).norm(), 1, "|q| = 1")
     ✔ |q| = 1 (numeric check, in floating point)
@@ -181,6 +191,12 @@ def verify(lhs, rhs, label: str = "identity", *, case: str | None = None, where:
         raise AssertionError(f"{label} does not hold: lhs − rhs simplifies to {leftover}")
     left, right = _flatten(lhs), _flatten(rhs)
     symbols = _free_symbols(left + right)
+    if definition:
+        if case or not symbols or _made_of_floats(lhs, left) or _made_of_floats(rhs, right):
+            raise ValueError(f"{label}: definition=True says the code computes a definition for every value, "
+                             "so it needs symbols, exact input and no case=")
+        return Verified(label, DEFINITION, "the code computes it for " + _describe_symbols(symbols)
+                        + (f", where {where}" if where else ""))
     if _made_of_floats(lhs, left) or (_made_of_floats(rhs, right) and not _whole_numbers(right)):
         return Verified(label, NUMERIC, "in floating point" + (f", at {case}" if case else ""))
     if not symbols:
