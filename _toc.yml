@@ -34,6 +34,7 @@ parts:
       - file: book/api/euler
       - file: book/api/interpolation
       - file: book/api/hypersphere
+      - file: book/api/four_dimensions
       - file: book/api/symbolic
       - file: book/api/explorables
       - file: book/api/formulas

@@ -31,14 +31,16 @@ Quaternions are immutable: their components are copied when built and are read-o
 Modules: :mod:`~quatbook.complex_plane` (§2–4), :mod:`~quatbook.quaternion` (§5),
 :mod:`~quatbook.rotation` (§6, §8), :mod:`~quatbook.euler` (§8),
 :mod:`~quatbook.interpolation` (§7), :mod:`~quatbook.hypersphere` (the unit quaternions as the
-3-sphere, seen by stereographic projection: beyond the article) and :mod:`~quatbook.symbolic` (sympy helpers);
+3-sphere, seen by stereographic projection: beyond the article), :mod:`~quatbook.four_dimensions`
+(left and right multiplication as rotations of ℝ⁴: why the half angle, beyond the article) and :mod:`~quatbook.symbolic` (sympy helpers);
 :mod:`~quatbook.kinds` holds the two kinds and the rule for mixing them, :mod:`~quatbook.formulas` the
 equations (one plain function each), and :mod:`~quatbook.boundary` the one place where arguments
 are read and checked and results shaped.
 """
 
-from . import boundary, complex_plane, euler, formulas, hypersphere, interpolation, kinds, rotation, symbolic
+from . import boundary, complex_plane, euler, formulas, four_dimensions, hypersphere, interpolation, kinds, rotation, symbolic
 from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler
+from .four_dimensions import left_and_right_factors, left_multiplication_matrix, right_multiplication_matrix
 from .hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from .interpolation import (
     angular_speed,
@@ -79,5 +81,6 @@ __all__ = [
     "lerp", "nlerp", "slerp", "slerp_by_power", "squad", "squad_control_points", "squad_path",
     "slerp_path", "make_continuous", "angular_speed",
     "stereographic_projection", "inverse_stereographic_projection", "rotations_taking",
-    "boundary", "complex_plane", "euler", "formulas", "hypersphere", "interpolation", "kinds", "rotation", "symbolic",
+    "left_multiplication_matrix", "right_multiplication_matrix", "left_and_right_factors",
+    "boundary", "complex_plane", "euler", "formulas", "four_dimensions", "hypersphere", "interpolation", "kinds", "rotation", "symbolic",
 ]

@@ -268,6 +268,29 @@ def nearest_rotation(value, name, atol):
     return m
 
 
+def rotation_of_four_dimensions(value, name, atol):
+    """A 4×4 matrix argument checked to be a rotation of ℝ⁴: shape ``(..., 4, 4)``, numbers, finite,
+    M Mᵀ = I and det M = +1 to within ``atol`` (by default :func:`quatbook.kinds.half_the_digits`)."""
+    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(
+            value if isinstance(value, np.ndarray) else np.asarray(value, dtype=object)):
+        raise TypeError(f"{name} must hold numbers: finding its two factors needs from_matrix, which cannot "
+                        "work with sympy entries. Convert with numpy.array(M, dtype=float).")
+    m = kinds.as_array(value, name)
+    if m.ndim < 2 or m.shape[-2:] != (4, 4):
+        raise ValueError(f"{name} must have shape (..., 4, 4); got shape {m.shape}.")
+    m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
+    kinds.require_finite_array(m, name)
+    atol = kinds.half_the_digits(m.dtype) if atol is None else kinds.tolerance(atol)
+    gram_error = np.max(np.abs(m @ np.swapaxes(m, -1, -2) - np.eye(4, dtype=m.dtype)), axis=(-2, -1))
+    not_rotation = (gram_error > atol) | (np.abs(np.linalg.det(m) - 1) > atol)
+    if np.any(not_rotation):
+        where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
+        raise ValueError(f"{name} is not a rotation of ℝ⁴{where}: it must be orthonormal (M Mᵀ = I) with "
+                         f"determinant +1, to within atol = {atol:.3g}. A determinant of −1 is a reflection, "
+                         "p ↦ a p* b, which no pair of factors a p b gives.")
+    return m
+
+
 _AXES = "xyz"
 
 
@@ -308,6 +331,8 @@ VECTOR = Shape("vector", 3, lambda kind, c: kind.stack(c))
 SCALAR = Shape("scalar", 1, lambda kind, c: kind.scalar(c[0]))
 #: A 3×3 matrix, ndarray ``(..., 3, 3)``; a ``sympy.Matrix`` for one exact value.
 MATRIX = Shape("matrix", 9, lambda kind, c: kind.matrix(c, 3))
+#: A 4×4 matrix, ndarray ``(..., 4, 4)``; a ``sympy.Matrix`` for one exact value.
+MATRIX_4 = Shape("4×4 matrix", 16, lambda kind, c: kind.matrix(c, 4))
 
 
 def _build(returns, kind, results, arrays_only):

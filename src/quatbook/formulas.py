@@ -617,3 +617,37 @@ def inverse_stereographic_projection(f, x, y, z):
     inverse_m2 = 1 / (m * m)
     weight = 2 / m / (inverse_m2 + r2)
     return (inverse_m2 - r2) / (inverse_m2 + r2), xs * weight, ys * weight, zs * weight
+
+
+# ================================================================ rotations of four dimensions (beyond the article)
+def left_multiplication_matrix(f, s, x, y, z):
+    """The 4×4 matrix L(q) with L(q) p = q p: the Hamilton product (eq. 31) read as a linear map of p.
+
+    Its columns are q·1, q·i, q·j, q·k, row by row::
+
+        L(q) = [[s, −x, −y, −z],
+                [x,  s, −z,  y],
+                [y,  z,  s, −x],
+                [z, −y,  x,  s]]
+    """
+    return (s, -x, -y, -z,
+            x, s, -z, y,
+            y, z, s, -x,
+            z, -y, x, s)
+
+
+def right_multiplication_matrix(f, s, x, y, z):
+    """The 4×4 matrix R(q) with R(q) p = p q: the Hamilton product (eq. 31) read as a linear map of its left factor.
+
+    Its columns are 1·q, i·q, j·q, k·q; it is L(q) with the 3×3 block of the cross product
+    turned round (a × b = −b × a)::
+
+        R(q) = [[s, −x, −y, −z],
+                [x,  s,  z, −y],
+                [y, −z,  s,  x],
+                [z,  y, −x,  s]]
+    """
+    return (s, -x, -y, -z,
+            x, s, z, -y,
+            y, -z, s, x,
+            z, y, -x, s)
