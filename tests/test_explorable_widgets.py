@@ -21,13 +21,15 @@ import traitlets
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
                                   RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable,
-                                  DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable)
+                                  DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable,
+                                  TwoPlanesExplorable)
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
 ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable,
-       SameMotionExplorable, DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable]
+       SameMotionExplorable, DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable,
+       TwoPlanesExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -107,6 +109,7 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (FibreExplorable, {"beta": -1}, "beta must be"), (SlerpOnS3Explorable, {"way": "round"}, "way"), (SquadOnS3Explorable, {"u": 9}, "u must be"),
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
+    (TwoPlanesExplorable, {"axis": [0, 0, 0]}, "no direction"), (TwoPlanesExplorable, {"alpha": float("nan")}, "finite angle"),
 ])
 def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     with pytest.raises((ValueError, traitlets.TraitError), match=message):
@@ -128,6 +131,8 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     SlerpOnS3Explorable(t=1, way="long"), SquadOnS3Explorable(u=4),
     HalfAngleExplorable(alpha=0), HalfAngleExplorable(alpha=180), HalfAngleExplorable(alpha=90, p=[0, 0, 0]),
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),
+    TwoPlanesExplorable(alpha=0), TwoPlanesExplorable(alpha=360), TwoPlanesExplorable(alpha=180, p=[0, 0, 0]),
+    TwoPlanesExplorable(axis=[1e-300, 0, 0], p=[0, 0, 0]), TwoPlanesExplorable(axis=[1e300, 1e300, 0], alpha=90),
 ], ids=repr)
 def test_the_readout_at_the_edges_has_numbers_and_no_negative_zero(widget):
     text = " ".join(widget.describe())

@@ -21,7 +21,8 @@ from browser_support import axe_violations, in_chromium
 
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
                                   RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable,
-                                  DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable)
+                                  DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable,
+                                  TwoPlanesExplorable)
 
 pytestmark = pytest.mark.book
 
@@ -29,7 +30,8 @@ EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI
                "product_order": ProductOrderExplorable, "half_angle": HalfAngleExplorable, "axis_angle": AxisAngleExplorable,
                "slerp": SlerpExplorable, "squad": SquadExplorable,
                "gimbal": GimbalExplorable, "same_motion": SameMotionExplorable, "double_cover": DoubleCoverExplorable,
-               "slerp_on_s3": SlerpOnS3Explorable, "squad_on_s3": SquadOnS3Explorable, "fibre": FibreExplorable}
+               "slerp_on_s3": SlerpOnS3Explorable, "squad_on_s3": SquadOnS3Explorable, "fibre": FibreExplorable,
+               "two_planes": TwoPlanesExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
            "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"],
@@ -37,7 +39,8 @@ HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor"
            "gimbal": ["the yaw ring", "the pitch ring", "the roll ring"],
            "same_motion": ["the yaw ring", "the pitch ring", "the yaw ring at pitch 90°"],
            "double_cover": ["the axis v̂", "the point q"], "slerp_on_s3": ["the short way's q", "the long way's q"],
-           "squad_on_s3": ["SQUAD's q", "piecewise slerp's q"], "fibre": ["the direction w", "q(τ) on its circle"]}
+           "squad_on_s3": ["SQUAD's q", "piecewise slerp's q"], "fibre": ["the direction w", "q(τ) on its circle"],
+           "two_planes": ["the axis v̂", "the vector p"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -621,6 +624,38 @@ def test_the_3_sphere_notes_name_the_state_reached(tmp_path, name, state, note):
         page = _open_state(browser, tmp_path, EXPLORABLES[name], **state)
         assert note in page.inner_text(".qb-notes")
         _assert_readout_is_the_cores(page, name)
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("state, note", [
+    ({}, "the two turns cancel, α − α = 0"), ({"alpha": 90.0}, "q = v̂ is pure"),
+    ({"alpha": 180.0}, "q = −1, so qp = pq⁻¹ = −p"), ({"alpha": 0.0}, "none of the three maps moves anything"),
+    ({"p": [0.3, 0.2, 1.0]}, "p lies along v̂"),
+])
+def test_the_two_planes_notes_name_the_state_reached(tmp_path, state, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, TwoPlanesExplorable, **state)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "two_planes")
+    in_chromium(work)
+
+
+def test_turning_q_turns_the_planes_by_alpha_and_the_sandwich_by_two_alpha(explorable_page):
+    """With the keyboard: the slider's arrow key adds 1° to α; the page's measured turns follow, and the
+    sandwich's turn of the plane of 1 and v̂ stays 0 at every α tried."""
+    def work(browser):
+        page = explorable_page(browser, "two_planes")
+        slider = page.get_by_role("slider")
+        for _ in range(3):
+            slider.press("PageUp")
+            alpha = _state(page)["alpha"]
+            lines = _readout(page)
+            left, right, sandwich = ([float(v.replace("−", "-")) for v in re.findall(r"([+−]?\d+\.\d)°", line)]
+                                     for line in lines[2:5])
+            assert left == pytest.approx([alpha, alpha], abs=0.05)
+            assert right == pytest.approx([-alpha, alpha], abs=0.05)
+            assert sandwich == pytest.approx([0, ((2 * alpha + 180) % 360) - 180], abs=0.05)
+        _assert_readout_is_the_cores(page, "two_planes")
     in_chromium(work)
 
 

@@ -19,9 +19,12 @@ functions that the chapters' proofs run on.
 * :class:`SameMotionExplorable` (chapter 8): yaw and roll moved together, at a free pitch and at the lock.
 * :class:`DoubleCoverExplorable`, :class:`SlerpOnS3Explorable`, :class:`SquadOnS3Explorable` and :class:`FibreExplorable`
   (chapter 9): an object and its quaternion on the 3-sphere in projection, linked both ways.
+* :class:`TwoPlanesExplorable` (chapter 10): the two planes of ℝ⁴ that qp, pq⁻¹ and q p q⁻¹ turn, beside the
+  turn of space that the sandwich makes.
 """
 
 from .euler import GimbalExplorable, SameMotionExplorable
+from .four_dimensions import TwoPlanesExplorable
 from .hypersphere import DoubleCoverExplorable, FibreExplorable, SlerpOnS3Explorable, SquadOnS3Explorable
 from .interpolation import SlerpExplorable, SquadExplorable
 from .plane import ComplexOperations, PowersOfI, RotorExplorable
@@ -30,4 +33,5 @@ from .space import AxisAngleExplorable, HalfAngleExplorable, ProductOrderExplora
 __all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExplorable", "HalfAngleExplorable", "AxisAngleExplorable", "SlerpExplorable",
            "SquadExplorable", "GimbalExplorable",
            "SameMotionExplorable",
-           "DoubleCoverExplorable", "SlerpOnS3Explorable", "SquadOnS3Explorable", "FibreExplorable"]
+           "DoubleCoverExplorable", "SlerpOnS3Explorable", "SquadOnS3Explorable", "FibreExplorable",
+           "TwoPlanesExplorable"]

@@ -189,13 +189,19 @@ function arrowheads(svg) {
  * The picture is always 6 units across (view.at maps a point of the plane to it), so that text,
  * strokes and the handles' 44 px targets keep their size whatever the limit.
  */
-function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
+function planeView(frame, { limit, ticks = 1, tickLabels = true, axisLabels = ["real", "imaginary"], title = "" }) {
   const k = 3 / limit;
   const at = ([a, b]) => [k * a, -k * b];
+  // With a title, the plane sits in a titled box as a 3D scene does (a figure with several views).
+  let parent = frame.drawing;
+  if (title) {
+    parent = element("div", { class: "qb-scene" }, frame.drawing);
+    element("p", { class: "qb-scene-title", "aria-hidden": "true" }, parent, title);
+  }
   // The drawing is hidden from screen readers, all but its handles, whose names and values are read
   // out (the state itself is the text that every control points to).
   const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane", role: "group",
-                                   "aria-label": "Drag handles of the figure" }, frame.drawing);
+                                   "aria-label": title ? `${title}: drag handles` : "Drag handles of the figure" }, parent);
   const grid = element("svg:g", { class: "qb-grid", "aria-hidden": "true" }, svg);
   for (let t = -Math.floor(limit / ticks) * ticks; t <= limit; t += ticks) {
     if (Math.abs(t) < 1e-9) continue;
@@ -205,8 +211,8 @@ function planeView(frame, { limit, ticks = 1, tickLabels = true }) {
   const axes = element("svg:g", { class: "qb-axes", "aria-hidden": "true" }, svg);
   element("svg:line", { x1: -3, y1: 0, x2: 3, y2: 0 }, axes);
   element("svg:line", { x1: 0, y1: -3, x2: 0, y2: 3 }, axes);
-  element("svg:text", { x: 2.9, y: -0.12, "text-anchor": "end" }, axes, "real");
-  element("svg:text", { x: 0.12, y: -2.7 }, axes, "imaginary");
+  element("svg:text", { x: 2.9, y: -0.12, "text-anchor": "end" }, axes, axisLabels[0]);
+  element("svg:text", { x: 0.12, y: -2.7 }, axes, axisLabels[1]);
   if (tickLabels) {
     element("svg:text", { x: k * ticks - 0.05, y: 0.3, "text-anchor": "end" }, axes, String(ticks));
     element("svg:text", { x: -0.08, y: -k * ticks - 0.06, "text-anchor": "end" }, axes, `${ticks}i`);
@@ -234,7 +240,7 @@ function arrow(view, { tone, label, dashed = false }) {
   const line = element("svg:line", { "marker-end": view.head(tone), class: dashed ? "qb-dashed" : "" }, group);
   const text = element("svg:text", { class: "qb-label" }, group, label);
   return {
-    group,
+    group, text,
     /** Draws it, or hides it where b is outside the picture; returns whether it is shown. */
     update(from, to) {
       // a zero arrow (its tip on its start) has no direction: nothing is drawn, not a stray arrowhead
@@ -382,10 +388,11 @@ const dot3 = (u, v) => u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
  * the background; a finger there scrolls the page), with the arrow keys (Tab to the scene), or
  * back with "Reset view". Scenes given the same `camera` object turn together (linked views).
  */
-function sceneView(frame, { limit, title, camera = null, onTurn = null }) {
+function sceneView(frame, { limit, title, camera = null, onTurn = null, span = false }) {
   const k = 3 / limit;
   const shared = camera || { ...DEFAULT_CAMERA, listeners: [] };
-  const wrapper = element("div", { class: "qb-scene" }, frame.drawing);
+  // span: in a wide figure, the scene takes a row of its own, above the views side by side
+  const wrapper = element("div", { class: span ? "qb-scene qb-span" : "qb-scene" }, frame.drawing);
   if (title) element("p", { class: "qb-scene-title", "aria-hidden": "true" }, wrapper, title);
   const svg = element("svg:svg", { viewBox: "-3 -3 6 6", class: "qb-plane qb-space", role: "group",
                                    "aria-label": `${title || "The scene"}: its view and drag handles` }, wrapper);
@@ -687,6 +694,7 @@ html[data-theme="dark"] .qb-explorable, body[data-jp-theme-light="false"] .qb-ex
   /* two scenes side by side over the whole width; the controls and the readout below them */
   .qb-explorable.qb-wide { display: block; }
   .qb-wide > .qb-drawing { max-width: 50rem; grid-template-columns: 1fr 1fr; column-gap: 1.5rem; }
+  .qb-wide > .qb-drawing > .qb-span { grid-column: 1 / -1; justify-self: center; width: min(100%, 24rem); }
 }
 .qb-plane { width: 100%; height: auto; display: block; font-size: 0.24px; touch-action: auto; }
 .qb-plane text { fill: var(--qb-ink); font-size: 0.24px; font-family: inherit; }
