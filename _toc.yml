@@ -20,6 +20,7 @@ parts:
     numbered: true
     chapters:
       - file: book/09-the-3-sphere
+      - file: book/10-why-the-half-angle
   - caption: "Appendices"
     chapters:
       - file: book/appendix-errata-and-equation-index

@@ -1,7 +1,8 @@
-"""Checkers for the exercises of Part III: the unit quaternions as the 3-sphere (chapter 9).
+"""Checkers for the exercises of Part III: the unit quaternions as the 3-sphere (chapter 9), and the
+rotations of four dimensions behind the half angle (chapter 10).
 
 As in Part II, every expected answer is computed by the core (here
-:mod:`quatbook.hypersphere`), never typed in, and each checker names the slips that
+:mod:`quatbook.hypersphere` and :mod:`quatbook.four_dimensions`), never typed in, and each checker names the slips that
 the chapter's pictures make likely: projecting from +1 instead of −1, forgetting to
 divide by 1 + s, the sign of s outside the unit sphere, the half angle taken twice.
 """
@@ -9,11 +10,14 @@ divide by 1 + s, the sign of s outside the unit sphere, the half angle taken twi
 from __future__ import annotations
 
 import numpy as np
+import sympy
 
+from ..four_dimensions import left_multiplication_matrix, right_multiplication_matrix
 from ..hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle, rotation_between
-from . import checker, same_angle, same_quaternion, same_rotation, same_vector, vector_text
+from . import (as_expression_answer, as_quaternion_answer, checker, quaternion_text, same_angle, same_expression,
+               same_quaternion, same_rotation, same_vector, tolerance, vector_text)
 
 #: sphere-1: the point q = [1/2, 1/2, 1/2, 1/2] of S³, to project.
 SPHERE_1 = Quaternion(0.5, 0.5, 0.5, 0.5)
@@ -80,3 +84,86 @@ def _sphere_4(answer):
                                  "the exercise asks for the one on the same circle that turns by 180°."),
         (from_axis_angle([0, 0, 1], np.pi), "a half turn about z takes x to −x, not to y."),
     ])
+
+
+# ------------------------------------------------------------------ chapter 10: why the half angle
+#: four-d-1: the rotation (axis z, 120°) whose q turns the plane of 1 and k by p ↦ qp.
+FOUR_D_1 = {"axis": (0.0, 0.0, 1.0), "angle": np.radians(120)}
+
+
+def _turn_of_one(matrix):
+    """The angle by which a 4×4 matrix turns 1 towards k, in the plane of 1 and k (radians)."""
+    image = np.asarray(matrix, dtype=float) @ [1.0, 0.0, 0.0, 0.0]
+    return float(np.arctan2(image[3], image[0]))
+
+
+@checker("four-d-1")
+def _four_d_1(answer):
+    """α = 60°: p ↦ qp turns the plane of 1 and k by the angle inside q, half the rotation's 120°."""
+    q = from_axis_angle(FOUR_D_1["axis"], FOUR_D_1["angle"])
+    expected = _turn_of_one(left_multiplication_matrix(q))
+    return same_angle(answer, expected, degrees=True, mistakes=[
+        (FOUR_D_1["angle"], "120° is the turn of space that the sandwich q p q⁻¹ makes; each side of it, qp alone "
+                            "included, turns by half of that."),
+        (_turn_of_one(right_multiplication_matrix(q.inverse())),
+         "−60° is the turn of p ↦ pq⁻¹, multiplying on the right: in the plane of 1 and k it turns the other way."),
+        (0.0, "0° is the sandwich's turn of this plane, where its two sides cancel; qp alone turns it."),
+    ])
+
+
+#: four-d-2: the symbol α of q = [cos α, sin α v̂], for the pair of turns of p ↦ q p q.
+ALPHA = sympy.Symbol("alpha", real=True)
+
+
+def _cosines_and_sines(angles):
+    return [f(angle) for angle in angles for f in (sympy.cos, sympy.sin)]
+
+
+@checker("four-d-2")
+def _four_d_2(answer):
+    """(2α, 0): p ↦ q p q turns the plane of 1 and v̂ by 2α and leaves the plane ⊥ v̂ alone, computed as
+    L(q) R(q) for the axis k (the turns of the two planes do not depend on the axis)."""
+    angles = as_expression_answer(answer)
+    if not isinstance(angles, list) or len(angles) != 2:
+        return False, ("give two angles as a pair, (the turn of the plane of 1 and v̂, the turn of the plane ⊥ v̂), "
+                       "each an expression in alpha.")
+    q = Quaternion(sympy.cos(ALPHA), 0, 0, sympy.sin(ALPHA))
+    both = left_multiplication_matrix(q) * right_multiplication_matrix(q)
+    one, u = both * sympy.Matrix([1, 0, 0, 0]), both * sympy.Matrix([0, 1, 0, 0])   # u = i, w = k × i = j
+    expected = [one[0], one[3], u[1], u[2]]   # the cosine and sine of each turn, read off the images
+    right, _ = same_expression(_cosines_and_sines(angles), expected, what="the two turns")
+    if right:
+        return True, "2α and 0: q p q swings 1 towards the axis by 2α and leaves the plane of space perpendicular to it alone."
+    for wrong, why in [((ALPHA, ALPHA), "α and α are the turns of p ↦ qp alone; the q on the right turns the planes as well."),
+                       ((0, 2 * ALPHA), "0 and 2α are the turns of the true sandwich q p q⁻¹; with q on the right instead "
+                                        "of q⁻¹ the right factor turns each plane the other way."),
+                       ((2 * ALPHA, 2 * ALPHA), "the right factor q turns the plane ⊥ v̂ by −α, not +α: "
+                                                "u q = cos α u − sin α w."),
+                       ((0, 0), "in the plane of 1 and v̂ both factors turn the same way here, so the turns add.")]:
+        if same_expression(_cosines_and_sines(angles), _cosines_and_sines(wrong))[0]:
+            return False, why
+    return False, ("those are not the turns of p ↦ q p q. Work out q·1·q = q² and q u q for u ⊥ v̂, and read off "
+                   "each plane's angle.")
+
+
+#: four-d-3: the rotation p ↦ a p b of ℝ⁴ whose fixed plane the student finds.
+FOUR_D_3 = {"a": Quaternion(0.0, 1.0, 0.0, 0.0), "b": Quaternion(0.0, 0.0, 1.0, 0.0)}
+
+
+@checker("four-d-3")
+def _four_d_3(answer):
+    """Any non-zero p with i p j = p: the plane of 1 + k and j − i (the kernel of L(i) R(j) − I)."""
+    p = as_quaternion_answer(answer)
+    a, b = FOUR_D_3["a"], FOUR_D_3["b"]
+    length = float(np.sqrt(p.norm_squared()))
+    if length <= tolerance():
+        return False, "0 is left where it is by every linear map: find a non-zero quaternion."
+    image = a * p * b
+    if same_quaternion(image, p, atol=tolerance() * max(1.0, length))[0]:
+        return True, (f"i p j = p for p = {quaternion_text(p)}: it lies in the plane of 1 + k and j − i, "
+                      "which p ↦ i p j leaves where it is.")
+    if same_quaternion(b * p * a, p, atol=tolerance() * max(1.0, length))[0]:
+        return False, ("that p is fixed by j p i, with the sides swapped: here i multiplies on the left and j on the right. "
+                       "Its conjugate p* is a right answer, since conjugating j p i = p gives i p* j = p*.")
+    return False, (f"i p j = {quaternion_text(image)} for your p = {quaternion_text(p)}, so it moves. Write "
+                   "p = s + xi + yj + zk, multiply out i p j, and compare component by component.")

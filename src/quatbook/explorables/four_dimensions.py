@@ -18,7 +18,7 @@ from .. import Quaternion
 from ..four_dimensions import left_multiplication_matrix, right_multiplication_matrix
 from .base import finite_angle, turned_object
 from .plane import decimal
-from .space import _AxisAndVector, quaternion_text, vector_text
+from .space import AxisAndVector, quaternion_text, vector_text
 
 __all__ = ["TwoPlanesExplorable", "plane_basis", "signed_degrees"]
 
@@ -42,7 +42,7 @@ def signed_degrees(radians: float) -> str:
     return ("+" if float(text.replace("−", "-")) > 0 else "") + text + "°"
 
 
-class TwoPlanesExplorable(_AxisAndVector):
+class TwoPlanesExplorable(AxisAndVector):
     """Chapter 10: the two planes that p ↦ qp, p ↦ pq⁻¹ and p ↦ q p q⁻¹ turn, for q = [cos α, sin α v̂]."""
 
     figure = "two_planes"

@@ -64,7 +64,7 @@ class ProductOrderExplorable(Explorable):
                 f"pq − qp = [0, 2 a × b] = {quaternion_text((p * q - q * p).components)}"]
 
 
-class _AxisAndVector(Explorable):
+class AxisAndVector(Explorable):
     """What chapter 5's two figures share: an axis v (any non-zero length) and a vector p inside the scene."""
 
     limit = 2.2
@@ -78,7 +78,7 @@ class _AxisAndVector(Explorable):
         return vector_in_picture(proposal, self.limit)
 
 
-class HalfAngleExplorable(_AxisAndVector):
+class HalfAngleExplorable(AxisAndVector):
     """Chapter 5: qp (eq. 82) next to q p q⁻¹ (eq. 86) for q = [cos α, sin α v̂] (eq. 71): the sandwich turns by 2α."""
 
     figure = "half_angle"
@@ -109,7 +109,7 @@ class HalfAngleExplorable(_AxisAndVector):
                 line("qp", q * p), line("q p q⁻¹", q * p * q.inverse())]
 
 
-class AxisAngleExplorable(_AxisAndVector):
+class AxisAngleExplorable(AxisAndVector):
     """Chapter 5: p and a box turned by q = [cos θ/2, sin θ/2 v̂] (eq. 88), p′ = q p q⁻¹ (eq. 86)."""
 
     figure = "axis_angle"
