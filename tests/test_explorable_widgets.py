@@ -104,7 +104,7 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (GimbalExplorable, {"pitch": 91}, r"pitch must be an angle in \[-90°, 90°\]"), (GimbalExplorable, {"yaw": float("nan")}, "yaw must be"),
     (SameMotionExplorable, {"a": -1}, r"a must be an angle in \[0°, 90°\]"),
     (DoubleCoverExplorable, {"theta": 721}, r"theta must be an angle in \[0°, 720°\]"), (DoubleCoverExplorable, {"axis": [0, 0, 0]}, "no direction"),
-    (FibreExplorable, {"beta": -1}, "beta must be"), (SlerpOnS3Explorable, {"way": "round"}, "way"), (SquadOnS3Explorable, {"u": 9}, "u must be"),
+    (FibreExplorable, {"chi": -1}, "chi must be"), (SlerpOnS3Explorable, {"way": "round"}, "way"), (SquadOnS3Explorable, {"u": 9}, "u must be"),
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
 ])
@@ -124,7 +124,7 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     SlerpExplorable(axis1=[1, 0, 0], angle1=0, axis2=[1, 0, 0], angle2=360, t=0.5, way="long"),
     SquadExplorable(u=0), SquadExplorable(u=4), SquadExplorable(keyframes=[[1, 0, 0, 0]] * 5),
     GimbalExplorable(pitch=90), GimbalExplorable(pitch=-90, yaw=180, roll=-180), SameMotionExplorable(a=0, pitch=90),
-    DoubleCoverExplorable(theta=360), DoubleCoverExplorable(theta=0), FibreExplorable(beta=0, tau=360), FibreExplorable(beta=180),
+    DoubleCoverExplorable(theta=360), DoubleCoverExplorable(theta=0), FibreExplorable(chi=0, tau=360), FibreExplorable(chi=180),
     SlerpOnS3Explorable(t=1, way="long"), SquadOnS3Explorable(u=4),
     HalfAngleExplorable(alpha=0), HalfAngleExplorable(alpha=180), HalfAngleExplorable(alpha=90, p=[0, 0, 0]),
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),

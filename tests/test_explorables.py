@@ -209,8 +209,8 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("double_cover", {"theta": 0.0}), ("double_cover", {"theta": 360.0}), ("double_cover", {"theta": 359.0}),
     ("double_cover", {"theta": 720.0}), ("double_cover", {"axis": [1e-300, 0.0, 0.0], "theta": 540.0}),
     ("slerp_on_s3", {"t": 0.0}), ("slerp_on_s3", {"t": 1.0, "way": "long"}), ("squad_on_s3", {"u": 0.0}), ("squad_on_s3", {"u": 4.0}),
-    ("fibre", {"beta": 0.0, "tau": 0.0}), ("fibre", {"beta": 180.0, "tau": 720.0}), ("fibre", {"beta": 0.0, "tau": 360.0}),
-    ("fibre", {"beta": 90.0, "gamma": 360.0, "tau": 180.0}),
+    ("fibre", {"chi": 0.0, "tau": 0.0}), ("fibre", {"chi": 180.0, "tau": 720.0}), ("fibre", {"chi": 0.0, "tau": 360.0}),
+    ("fibre", {"chi": 90.0, "xi": 360.0, "tau": 180.0}),
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
@@ -613,7 +613,7 @@ def test_at_the_lock_moving_yaw_and_roll_together_moves_nothing(explorable_page)
 @pytest.mark.parametrize("name, state, note", [
     ("double_cover", {"theta": 360.0}, "q = −1, the pole: its image is at infinity"),
     ("double_cover", {"theta": 180.0}, "a half turn"), ("double_cover", {"theta": 720.0}, "two turns for one loop"),
-    ("fibre", {"beta": 0.0}, "the z axis, out to infinity"), ("fibre", {"beta": 180.0}, "the unit circle of that plane"),
+    ("fibre", {"chi": 0.0}, "the z axis, out to infinity"), ("fibre", {"chi": 180.0}, "the unit circle of that plane"),
     ("slerp_on_s3", {"t": 1.0}, "antipodes of S³"), ("squad_on_s3", {"u": 2.0}, "piecewise slerp turns a corner here"),
 ])
 def test_the_3_sphere_notes_name_the_state_reached(tmp_path, name, state, note):

@@ -113,18 +113,18 @@ class FibreExplorable(_OnS3):
     """Chapter 9: every rotation that takes z to w, q(τ) = q₀ [cos τ/2, sin τ/2 ẑ] (eq. fibre), projected."""
 
     figure = "fibre"
-    beta = traitlets.Float(60.0, help="the angle of w from z, in degrees").tag(sync=True)
-    gamma = traitlets.Float(0.0, help="w turned about z, in degrees").tag(sync=True)
+    chi = traitlets.Float(60.0, help="χ, the angle of w from z, in degrees").tag(sync=True)
+    xi = traitlets.Float(0.0, help="ξ, w turned about z, in degrees").tag(sync=True)
     tau = traitlets.Float(90.0, help="the twist τ about z, in degrees, from 0 to 720").tag(sync=True)
-    _beta = traitlets.validate("beta")(angle_in(0, 180))
-    _gamma = traitlets.validate("gamma")(angle_in(0, 360))
+    _chi = traitlets.validate("chi")(angle_in(0, 180))
+    _xi = traitlets.validate("xi")(angle_in(0, 360))
     _tau = traitlets.validate("tau")(angle_in(0, 720))
 
     def describe(self) -> list[str]:
-        w = drawings.direction(self.beta, self.gamma)
+        w = drawings.direction(self.chi, self.xi)
         q0 = rotations_taking(drawings.FIBRE_FROM, w, 0.0)
         q = rotations_taking(drawings.FIBRE_FROM, w, math.radians(self.tau))
-        return [f"w = {vector_text(w)}: β = {decimal(self.beta, 1)}° from z, γ = {decimal(self.gamma, 1)}°",
+        return [f"w = {vector_text(w)}: χ = {decimal(self.chi, 1)}° from z, ξ = {decimal(self.xi, 1)}°",
                 f"q₀ = rotation_between(z, w) = {quaternion_text(q0.components)}",
                 f"τ = {decimal(self.tau, 1)}°: q(τ) = q₀ [cos τ/2, sin τ/2 ẑ] = {quaternion_text(q.components)}",
                 f"q(τ) z q(τ)* = {vector_text(q.rotate(drawings.FIBRE_FROM))}", projected_text(q)]

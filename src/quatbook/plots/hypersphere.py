@@ -26,7 +26,7 @@ SHOWN = 2.5
 AT_INFINITY = 1e12
 #: The axis of the double-cover figure.
 DOUBLE_COVER_AXIS = np.array([0.0, 0.0, 1.0])
-#: The fibre figure's fixed direction a (the z axis): the fibres are of the rotations taking a to w.
+#: The fibre figure's fixed direction d (the z axis): the fibres are of the rotations taking d to w.
 FIBRE_FROM = np.array([0.0, 0.0, 1.0])
 
 
@@ -103,7 +103,7 @@ def double_cover_state(theta_degrees: float, axis=DOUBLE_COVER_AXIS) -> dict:
 
 
 # ------------------------------------------------------------------ the circle of rotations taking a to w
-def direction(beta_degrees: float, gamma_degrees: float = 0.0) -> np.ndarray:
+def direction(chi_degrees: float, xi_degrees: float = 0.0) -> np.ndarray:
     """The unit vector w at angle β from the z axis, turned by γ about it."""
-    beta, gamma = np.radians(beta_degrees), np.radians(gamma_degrees)
-    return np.array([np.sin(beta) * np.cos(gamma), np.sin(beta) * np.sin(gamma), np.cos(beta)])
+    chi, xi = np.radians(chi_degrees), np.radians(xi_degrees)
+    return np.array([np.sin(chi) * np.cos(xi), np.sin(chi) * np.sin(xi), np.cos(chi)])
