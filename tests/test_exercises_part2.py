@@ -18,7 +18,7 @@ from quatbook.exercises import part2
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
 PART2_IDS = ["rotations-1", "rotations-2", "rotations-4", "slerp-1", "slerp-2", "slerp-3",
-             "squad-1", "squad-2", "comparison-1", "comparison-2", "comparison-3"]
+             "squad-1", "squad-2", "squad-5", "comparison-1", "comparison-2", "comparison-3", "comparison-5"]
 
 
 def test_all_part2_checkers_are_registered():
@@ -196,3 +196,33 @@ def test_comparison_3():
     q = from_matrix(m)
     assert check("comparison-3", q).correct and check("comparison-3", -q).correct
     assert "inverse" in check("comparison-3", q.conjugate()).message
+
+
+def test_squad_5_the_turn_of_a_squad_about_one_axis_is_derived():
+    """Every equivalent form of θ(t) = 2πt(1 − t) is right (sympy or text); each named slip gets its message."""
+    t = sp.Symbol("t")
+    t_real = part2.SQUAD_5["t"]
+    assert part2.squad_5_turn().equals(2 * sp.pi * t_real * (1 - t_real))  # the core's squad, read off
+    for answer in (2 * sp.pi * t * (1 - t), sp.pi * 2 * t * (1 - t), "2*pi*t - 2*pi*t**2", sp.Symbol("t", real=True) * 2 * sp.pi
+                   - 2 * sp.pi * sp.Symbol("t", positive=True) ** 2):
+        assert check("squad-5", answer).correct, answer
+    assert "twice it" in check("squad-5", sp.pi * t * (1 - t)).message
+    assert "outer weight 2t(1 − t) alone" in check("squad-5", 2 * t * (1 - t)).message
+    assert "other way round" in check("squad-5", sp.pi * (1 - 2 * t * (1 - t))).message
+    assert "steady rate" in check("squad-5", sp.pi * t).message
+    assert not check("squad-5", 4 * t).correct
+
+
+def test_comparison_5_the_trace_of_a_rotation_matrix_is_derived():
+    theta = sp.Symbol("theta")
+    for answer in (1 + 2 * sp.cos(theta), 4 * sp.cos(theta / 2) ** 2 - 1, "3 - 4*sin(theta/2)**2",
+                   1 + 2 * (sp.cos(theta / 2) ** 2 - sp.sin(theta / 2) ** 2)):
+        assert check("comparison-5", answer).correct, answer
+    assert "subtract the 1" in check("comparison-5", 4 * sp.cos(theta / 2) ** 2).message
+    assert "s = cos(θ/2)" in check("comparison-5", 4 * sp.cos(theta) ** 2 - 1).message
+    assert "turns by θ itself" in check("comparison-5", 1 + 2 * sp.cos(theta / 2)).message
+    assert "identity" in check("comparison-5", 3).message
+    # the trace is the same about every axis: the checker's turn about z stands for all of them
+    axis = np.array(sp.symbols("a b c", real=True), dtype=object)
+    assert sp.simplify(to_matrix(from_axis_angle(axis, theta)).trace() - (1 + 2 * sp.cos(theta))) == 0
+

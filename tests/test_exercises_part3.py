@@ -8,7 +8,7 @@ import sympy as sp
 from quatbook import Quaternion, from_axis_angle, rotation_between, stereographic_projection
 from quatbook.exercises import check, exercise_ids
 
-PART3_IDS = ["sphere-1", "sphere-2", "sphere-3", "sphere-4"]
+PART3_IDS = ["sphere-1", "sphere-2", "sphere-3", "sphere-4", "sphere-6"]
 
 
 def test_all_part3_checkers_are_registered():
@@ -63,3 +63,21 @@ def test_sphere_4_the_half_turn_that_swaps_x_and_y():
     assert "shortest" in check("sphere-4", rotation_between([1, 0, 0], [0, 1, 0])).message
     assert "−x" in check("sphere-4", [0, 0, 0, 1]).message
     assert np.allclose(half_turn.rotate([1, 0, 0]), [0, 1, 0])
+
+
+def test_sphere_6_the_distance_of_a_projected_rotation_is_derived():
+    alpha = sp.Symbol("alpha")
+    for answer in (sp.tan(alpha / 2), sp.sin(alpha) / (1 + sp.cos(alpha)), "(1 - cos(alpha))/sin(alpha)",
+                   sp.sqrt((1 - sp.cos(alpha)) / (1 + sp.cos(alpha)))):
+        assert check("sphere-6", answer).correct, answer
+    assert "rotation angle α, tan(α/4)" in check("sphere-6", sp.tan(alpha / 4)).message
+    assert "square root" in check("sphere-6", sp.tan(alpha / 2) ** 2).message
+    assert "divides v by 1 + s" in check("sphere-6", sp.sin(alpha)).message
+    assert "from +1" in check("sphere-6", sp.sin(alpha) / (1 - sp.cos(alpha))).message
+    assert "halves the angle" in check("sphere-6", sp.tan(alpha)).message
+    # the same distance for every axis, as the chapter's solution proves
+    q = Quaternion(sp.cos(alpha), sp.sin(alpha) * sp.Rational(3, 5), 0, sp.sin(alpha) * sp.Rational(4, 5))
+    p = stereographic_projection(q)
+    for value in (0.3, 1.2, 2.9):
+        assert float((p @ p).subs(alpha, value)) == pytest.approx(np.tan(value / 2) ** 2, rel=1e-12)
+

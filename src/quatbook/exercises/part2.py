@@ -12,12 +12,13 @@ from __future__ import annotations
 import numpy as np
 import sympy
 
-from ..interpolation import make_continuous, slerp, squad_control_points
+from ..interpolation import make_continuous, slerp, squad, squad_control_points
 from ..quaternion import Quaternion
 from ..euler import from_euler
 from ..rotation import from_axis_angle, from_matrix, to_matrix
 from . import (DEGREES_FOR_RADIANS, AnswerError, close as _close_within, same_turn, as_quaternion_answer, as_vector_answer, checker,
-               same_composition, same_quaternion, same_rotated_vector, same_rotation, same_slerp, tolerance)
+               same_composition, same_expression, same_quaternion, same_rotated_vector, same_rotation, same_slerp,
+               tolerance)
 
 
 # ------------------------------------------------------------------ reading answers
@@ -234,6 +235,37 @@ def _squad_2(answer):
     return False, "compare each key with the one before it and flip it when the dot product is negative."
 
 
+#: squad-5: SQUAD with q₁ = q₂ = 1 and s₁ = s₂ = k turns about z only; its turn angle θ(t), derived.
+SQUAD_5 = {"t": sympy.Symbol("t", real=True)}
+
+
+def squad_5_turn():
+    """θ(t) of squad(1, 1, k, k, t), read off the core's exact result [cos(θ/2), 0, 0, sin(θ/2)]."""
+    one, k = Quaternion(sympy.Integer(1), 0, 0, 0), Quaternion(0, 0, 0, sympy.Integer(1))
+    q = squad(one, one, k, k, SQUAD_5["t"])
+    half = q.scalar.args[0]
+    assert q.scalar == sympy.cos(half) and list(q.vector) == [0, 0, sympy.sin(half)], q
+    return 2 * half
+
+
+@checker("squad-5")
+def _squad_5(answer):
+    """The turn angle 2πt(1 − t) = π·2t(1 − t) of squad(1, 1, k, k, t), through :func:`same_expression`."""
+    theta, t = squad_5_turn(), SQUAD_5["t"]
+    weight = theta / sympy.pi  # the outer weight 2t(1 − t): the half turn k is π away from 1
+    verdict = same_expression(answer, theta, what="θ(t)", mistakes=[
+        (theta / 2, "that is the angle inside the quaternion, θ/2: the turn is twice it (q = [cos θ/2, sin θ/2 k])."),
+        (weight, "that is the outer weight 2t(1 − t) alone: the outer slerp goes that fraction of the way from 1 "
+                 "to k, whose turn is 180° = π, so θ = π times the weight."),
+        (sympy.pi * (1 - weight), "the weight is the other way round: at weight w the outer slerp is w of the way "
+                                  "from its first argument, slerp(1, 1, t) = 1, towards slerp(k, k, t) = k."),
+        (sympy.pi * t, "that is slerp(1, k, t), a turn growing at a steady rate: SQUAD's outer weight is 2t(1 − t), not t."),
+    ])
+    if verdict[0]:
+        return True, "θ(t) = π · 2t(1 − t): 0 at both keys, largest at t = ½, where it is π/2, a quarter turn."
+    return verdict
+
+
 # ------------------------------------------------------------------ comparison (chapter 8)
 #: comparison-1: the matrix of a quaternion.
 COMPARISON_1 = {"q": from_axis_angle((0.0, 0.0, 1.0), np.pi / 2)}
@@ -291,4 +323,30 @@ def _comparison_3(answer):
     verdict = same_rotation(answer, expected, mistakes=[inverse])
     if verdict[0]:
         return True, "60° about (1, 1, 0)/√2; q and −q are both right."
+    return verdict
+
+
+#: comparison-5: the trace R₀₀ + R₁₁ + R₂₂ of the matrix of a turn by θ, derived as an expression in θ.
+COMPARISON_5 = {"theta": sympy.Symbol("theta", real=True)}
+
+
+@checker("comparison-5")
+def _comparison_5(answer):
+    """tr R = 1 + 2 cos θ, the trace of the core's to_matrix for a turn by θ (about z: the trace is the same
+    about every axis, as the solution checks), through :func:`same_expression`."""
+    theta = COMPARISON_5["theta"]
+    zero, one = sympy.Integer(0), sympy.Integer(1)
+    expected = to_matrix(from_axis_angle([zero, zero, one], theta)).trace()
+    four_s_squared = expected + 1  # 1 + tr R = 4s², with s = cos(θ/2)
+    verdict = same_expression(answer, expected, what="the trace", mistakes=[
+        (four_s_squared, "that is 1 + tr R = 4s², the step before: subtract the 1."),
+        (four_s_squared.subs(theta, 2 * theta) - 1,
+         "that is 4s² − 1 with s = cos θ: a turn by θ has s = cos(θ/2), the half angle."),
+        (expected.subs(theta, theta / 2), "the half angle belongs to the quaternion: the matrix turns by θ itself, "
+                                          "so its trace has cos θ."),
+        (expected.subs(theta, 0), "that is the trace of the identity, the turn by 0: the trace depends on θ."),
+    ])
+    if verdict[0]:
+        return True, ("tr R = 4s² − 1 = 4cos²(θ/2) − 1 = 1 + 2cos θ, for every axis: the trace gives the angle of "
+                      "a rotation matrix, cos θ = (tr R − 1)/2.")
     return verdict

@@ -9,11 +9,12 @@ divide by 1 + s, the sign of s outside the unit sphere, the half angle taken twi
 from __future__ import annotations
 
 import numpy as np
+import sympy
 
 from ..hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle, rotation_between
-from . import checker, same_angle, same_quaternion, same_rotation, same_vector, vector_text
+from . import checker, same_angle, same_expression, same_quaternion, same_rotation, same_vector, vector_text
 
 #: sphere-1: the point q = [1/2, 1/2, 1/2, 1/2] of S³, to project.
 SPHERE_1 = Quaternion(0.5, 0.5, 0.5, 0.5)
@@ -80,3 +81,30 @@ def _sphere_4(answer):
                                  "the exercise asks for the one on the same circle that turns by 180°."),
         (from_axis_angle([0, 0, 1], np.pi), "a half turn about z takes x to −x, not to y."),
     ])
+
+
+#: sphere-6: how far from the origin q = [cos α, sin α v̂] is drawn, derived as an expression in α (0 < α < π).
+SPHERE_6 = {"alpha": sympy.Symbol("alpha", positive=True)}
+
+
+@checker("sphere-6")
+def _sphere_6(answer):
+    """|p| = sin α/(1 + cos α) = tan(α/2), the length of the core's projection of [cos α, sin α i]
+    (the same for every axis v̂), through :func:`same_expression`."""
+    alpha = SPHERE_6["alpha"]
+    p = stereographic_projection(Quaternion(sympy.cos(alpha), sympy.sin(alpha), sympy.Integer(0), sympy.Integer(0)))
+    assert p[1] == 0 and p[2] == 0, p
+    expected = p[0]  # positive for 0 < α < π
+    verdict = same_expression(answer, expected, what="|p|", mistakes=[
+        (expected.subs(alpha, alpha / 2), "that is the length for a rotation angle α, tan(α/4): here α is already "
+                                          "the angle inside q, half the rotation angle."),
+        (expected ** 2, "that is |p|² = (1 − s)/(1 + s): take its square root."),
+        (sympy.sin(alpha), "that is |v| = sin α itself: the projection divides v by 1 + s."),
+        (sympy.sin(alpha) / (1 - sympy.cos(alpha)), "that is |v|/(1 − s), the projection from +1: the book projects "
+                                                     "from −1, p = v/(1 + s)."),
+        (sympy.tan(alpha), "that is tan α: dividing sin α by 1 + cos α halves the angle, tan(α/2)."),
+    ])
+    if verdict[0]:
+        return True, ("|p| = sin α/(1 + cos α) = tan(α/2): 0 at the identity, 1 for a half turn (α = 90°), "
+                      "without bound as α → 180°, that is as q → −1.")
+    return verdict
