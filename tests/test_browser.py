@@ -176,6 +176,35 @@ def test_on_a_phone_the_query_clears_the_search_icon_and_no_pill_floats_over_the
         context.close()
 
 
+#: How far the ink of chapter 8's R(q) may come to the edge of the column, in CSS px.
+ROTATION_MATRIX_ROOM = 8
+
+_INK_OF_R_JS = """() => {
+  const para = [...document.querySelectorAll('article p')].find((p) => p.textContent.includes('Putting the three columns side by side'));
+  let block = para.nextElementSibling;
+  while (block && !block.matches('div.math')) block = block.nextElementSibling;
+  const column = block.getBoundingClientRect();
+  const ink = Math.max(...[...block.querySelectorAll('mjx-container > mjx-math *')].map((e) => e.getBoundingClientRect().right));
+  const container = block.querySelector('mjx-container');
+  return { column_right: column.right, ink_right: ink, scrolls: container.scrollWidth > container.clientWidth + 1 };
+}"""
+
+
+@pytest.mark.parametrize("viewport", [VIEWPORT, PHONE], ids=["1280px", "390px"])
+def test_chapter_8s_rotation_matrix_fits_the_column_with_room_to_spare(site, browser, viewport):
+    """R(q) in terms of q's components, the widest matrix of the book: every glyph of it, the closing bracket
+    too, ends inside the column, with room to spare, and it needs no sideways scrolling. (Written out entry by
+    entry it reached 366 px of the column's 374 at 390 px, in small type; the general check only sees scrolling.)"""
+    context, page = _open(browser, site.url + page_url_path("book/08-quaternions-matrices-euler-angles"), viewport)
+    try:
+        render_every_section(page)
+        found = page.evaluate(_INK_OF_R_JS)
+    finally:
+        context.close()
+    assert not found["scrolls"], found
+    assert found["ink_right"] <= found["column_right"] - ROTATION_MATRIX_ROOM, found
+
+
 @pytest.mark.parametrize("page", [p for p in PAGES if p.split("/")[-1][:2] in {"04", "05", "06", "08", "09"}])
 def test_a_fast_fling_on_a_phone_shifts_no_layout(page, site, browser):
     """Flung through at 3000 px a frame (about 190 000 px/s) on a phone, a chapter with figures keeps its
