@@ -31,7 +31,8 @@ NAMESPACE = {"sqrt", "sin", "cos", "exp", "atan2", "hypot", "abs", "pi", "where"
              "cancellation_sign", "largest", "nonnegative", "angle", "log_near_one"}
 
 #: Formula parameters that are a configuration, not data (ints chosen by the boundary from an argument such as seq).
-CONFIGURATION = {"axis": 2, "axis1": 2, "axis2": 1, "axis3": 0, "i": 2, "j": 1, "k": 0, "intrinsic": 1, "atol": 1e-12}
+CONFIGURATION = {"axis": 2, "axis1": 2, "axis2": 1, "axis3": 0, "i": 2, "j": 1, "k": 0, "intrinsic": 1, "atol": 1e-12,
+                 "body": 1, "normalize": 1}
 
 
 def test_the_module_imports_nothing():

@@ -171,6 +171,16 @@ def _cases():
         elif "axis" in parameters:
             for axis in range(3):
                 yield name, dict(axis=axis)
+        elif {"body", "normalize"} <= parameters:  # the kinematics' steps: both frames, normalised or not
+            for body in (0, 1):
+                for normalize in (0, 1):
+                    yield name, dict(body=body, normalize=normalize)
+        elif "body" in parameters:
+            for body in (0, 1):
+                yield name, dict(body=body)
+        elif "normalize" in parameters:
+            for normalize in (0, 1):
+                yield name, dict(normalize=normalize)
         else:
             yield name, {}
 

@@ -617,3 +617,96 @@ def inverse_stereographic_projection(f, x, y, z):
     inverse_m2 = 1 / (m * m)
     weight = 2 / m / (inverse_m2 + r2)
     return (inverse_m2 - r2) / (inverse_m2 + r2), xs * weight, ys * weight, zs * weight
+
+
+# ================================================================ kinematics (beyond the article)
+def orientation_rate(f, s, x, y, z, wx, wy, wz, body):
+    """The rate of change q̇ of an orientation q turning at the angular velocity ω (radians per unit time).
+
+    q̇ = ½ ω q for ω in the world frame, q̇ = ½ q ω for ω in the body frame (``body`` = 1), with ω
+    the pure quaternion [0, ω] and the products Hamilton's (eq. 31). Both come from differentiating
+    q(t) = exp(½ t ω) q₀ (world) or q₀ exp(½ t ω) (body) at t = 0 (eq. 92 for exp).
+    """
+    if body:  # the configuration, not the data
+        ds, dx, dy, dz = hamilton_product(f, s, x, y, z, 0, wx, wy, wz)
+    else:
+        ds, dx, dy, dz = hamilton_product(f, 0, wx, wy, wz, s, x, y, z)
+    return ds / 2, dx / 2, dy / 2, dz / 2
+
+
+def step_end(f, s, x, y, z, normalize):
+    """The end of an integration step: q/|q| (eq. 58) when ``normalize`` = 1, q as it is when 0 (its drift kept)."""
+    if normalize:  # the configuration, not the data
+        return normalized(f, s, x, y, z)
+    return s, x, y, z
+
+
+def euler_step(f, s, x, y, z, wx, wy, wz, dt, body, normalize):
+    """One forward Euler step of q̇ (:func:`orientation_rate`): q + dt q̇, then :func:`step_end`.
+
+    With ω held over the step and Ω = ½ ω dt (a pure quaternion), this is (1 + Ω) q in the world
+    frame and q (1 + Ω) in the body frame: exp(Ω) (eq. 92) cut after its first-order term.
+    """
+    ds, dx, dy, dz = orientation_rate(f, s, x, y, z, wx, wy, wz, body)
+    return step_end(f, s + dt * ds, x + dt * dx, y + dt * dy, z + dt * dz, normalize)
+
+
+def midpoint_step(f, s, x, y, z, wx, wy, wz, dt, body, normalize):
+    """One explicit midpoint step (second-order Runge–Kutta) of q̇, with ω held over the step.
+
+    Half an Euler step gives the orientation at the middle of the step, q_m = q + (dt/2) q̇(q); the
+    whole step then uses the rate there: q + dt q̇(q_m), then :func:`step_end`. With Ω = ½ ω dt
+    this is (1 + Ω + Ω²/2) q (world): exp(Ω) cut after its second-order term.
+    """
+    ds, dx, dy, dz = orientation_rate(f, s, x, y, z, wx, wy, wz, body)
+    h = dt / 2
+    ms, mx, my, mz = orientation_rate(f, s + h * ds, x + h * dx, y + h * dy, z + h * dz, wx, wy, wz, body)
+    return step_end(f, s + dt * ms, x + dt * mx, y + dt * my, z + dt * mz, normalize)
+
+
+def rk4_step(f, s, x, y, z, wx, wy, wz, dt, body, normalize):
+    """One classic fourth-order Runge–Kutta step of q̇, with ω held over the step.
+
+    k₁ = q̇(q), k₂ = q̇(q + (dt/2) k₁), k₃ = q̇(q + (dt/2) k₂), k₄ = q̇(q + dt k₃), and
+    q + (dt/6)(k₁ + 2k₂ + 2k₃ + k₄), then :func:`step_end`. With Ω = ½ ω dt this is
+    (1 + Ω + Ω²/2 + Ω³/6 + Ω⁴/24) q (world): exp(Ω) cut after its fourth-order term.
+    """
+    h = dt / 2
+    a = orientation_rate(f, s, x, y, z, wx, wy, wz, body)
+    b = orientation_rate(f, s + h * a[0], x + h * a[1], y + h * a[2], z + h * a[3], wx, wy, wz, body)
+    c = orientation_rate(f, s + h * b[0], x + h * b[1], y + h * b[2], z + h * b[3], wx, wy, wz, body)
+    d = orientation_rate(f, s + dt * c[0], x + dt * c[1], y + dt * c[2], z + dt * c[3], wx, wy, wz, body)
+    w = dt / 6
+    return step_end(f, s + w * (a[0] + 2 * b[0] + 2 * c[0] + d[0]), x + w * (a[1] + 2 * b[1] + 2 * c[1] + d[1]),
+                    y + w * (a[2] + 2 * b[2] + 2 * c[2] + d[2]), z + w * (a[3] + 2 * b[3] + 2 * c[3] + d[3]), normalize)
+
+
+def exponential_step(f, s, x, y, z, wx, wy, wz, dt, body, normalize):
+    """The exact step for ω constant over the step: exp(½ ω dt) q (world) or q exp(½ ω dt) (body), then :func:`step_end`.
+
+    exp(½ ω dt) = [cos(|ω| dt/2), sin(|ω| dt/2) ω̂] (eq. 92) is the turn by |ω| dt about ω̂ (eq. 88).
+    """
+    es, ex, ey, ez = exponential(f, 0 * wx, wx * dt / 2, wy * dt / 2, wz * dt / 2)
+    if body:  # the configuration, not the data
+        turned = hamilton_product(f, s, x, y, z, es, ex, ey, ez)
+    else:
+        turned = hamilton_product(f, es, ex, ey, ez, s, x, y, z)
+    return step_end(f, turned[0], turned[1], turned[2], turned[3], normalize)
+
+
+def step_angular_velocity(f, s1, x1, y1, z1, s2, x2, y2, z2, dt, body):
+    """The angular velocity ω that takes q̂₁ to ±q̂₂ in the time dt by :func:`exponential_step`, the shorter way.
+
+    ω = 2 log(r)/dt with r = q̂₂ q̂₁⁻¹ (world) or r = q̂₁⁻¹ q̂₂ (body, ``body`` = 1), log as in eq. 93.
+    The scalar part of r is q̂₁·q̂₂ in both frames; where it is negative, −r (the same rotation, eq. 67)
+    is taken, so that |ω| dt ≤ π and a sign flip between samples gives no jump of 2π.
+    """
+    s1, x1, y1, z1 = normalized(f, s1, x1, y1, z1)
+    s2, x2, y2, z2 = normalized(f, s2, x2, y2, z2)
+    if body:  # the configuration, not the data
+        r = hamilton_product(f, s1, -x1, -y1, -z1, s2, x2, y2, z2)
+    else:
+        r = hamilton_product(f, s2, x2, y2, z2, s1, -x1, -y1, -z1)
+    flip = f.sign(r[0])
+    log_s, log_x, log_y, log_z = logarithm(f, flip * r[0], flip * r[1], flip * r[2], flip * r[3])
+    return 2 * log_x / dt, 2 * log_y / dt, 2 * log_z / dt
