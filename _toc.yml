@@ -33,6 +33,7 @@ parts:
       - file: book/api/rotation
       - file: book/api/euler
       - file: book/api/interpolation
+      - file: book/api/kinematics
       - file: book/api/hypersphere
       - file: book/api/symbolic
       - file: book/api/explorables

@@ -15,7 +15,7 @@ import quatbook
 
 #: Modules that carry examples today: if one loses them all, that is a mistake, not a refactoring.
 MUST_HAVE_EXAMPLES = {
-    "quatbook.quaternion", "quatbook.rotation", "quatbook.euler", "quatbook.interpolation",
+    "quatbook.quaternion", "quatbook.rotation", "quatbook.euler", "quatbook.interpolation", "quatbook.kinematics",
     "quatbook.hypersphere", "quatbook.symbolic",
 }
 

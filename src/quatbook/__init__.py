@@ -30,14 +30,15 @@ Quaternions are immutable: their components are copied when built and are read-o
 
 Modules: :mod:`~quatbook.complex_plane` (§2–4), :mod:`~quatbook.quaternion` (§5),
 :mod:`~quatbook.rotation` (§6, §8), :mod:`~quatbook.euler` (§8),
-:mod:`~quatbook.interpolation` (§7), :mod:`~quatbook.hypersphere` (the unit quaternions as the
+:mod:`~quatbook.interpolation` (§7), :mod:`~quatbook.kinematics` (angular velocity and its integration:
+beyond the article), :mod:`~quatbook.hypersphere` (the unit quaternions as the
 3-sphere, seen by stereographic projection: beyond the article) and :mod:`~quatbook.symbolic` (sympy helpers);
 :mod:`~quatbook.kinds` holds the two kinds and the rule for mixing them, :mod:`~quatbook.formulas` the
 equations (one plain function each), and :mod:`~quatbook.boundary` the one place where arguments
 are read and checked and results shaped.
 """
 
-from . import boundary, complex_plane, euler, formulas, hypersphere, interpolation, kinds, rotation, symbolic
+from . import boundary, complex_plane, euler, formulas, hypersphere, interpolation, kinematics, kinds, rotation, symbolic
 from .euler import euler_to_matrix, from_euler, is_gimbal_locked, to_euler
 from .hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from .interpolation import (
@@ -52,6 +53,7 @@ from .interpolation import (
     squad_control_points,
     squad_path,
 )
+from .kinematics import angular_velocity, integrate_angular_velocity
 from .quaternion import ONE, I, J, K, Quaternion, as_quaternion
 from .rotation import (
     allclose,
@@ -77,7 +79,8 @@ __all__ = [
     "from_euler", "to_euler", "euler_to_matrix", "is_gimbal_locked", "rotation_between",
     "rotation_angle", "rotation_distance", "isclose", "allclose", "random_rotations", "mean_rotation",
     "lerp", "nlerp", "slerp", "slerp_by_power", "squad", "squad_control_points", "squad_path",
-    "slerp_path", "make_continuous", "angular_speed",
+    "slerp_path", "make_continuous", "angular_speed", "integrate_angular_velocity", "angular_velocity",
     "stereographic_projection", "inverse_stereographic_projection", "rotations_taking",
-    "boundary", "complex_plane", "euler", "formulas", "hypersphere", "interpolation", "kinds", "rotation", "symbolic",
+    "boundary", "complex_plane", "euler", "formulas", "hypersphere", "interpolation", "kinematics", "kinds", "rotation",
+    "symbolic",
 ]
