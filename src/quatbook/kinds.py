@@ -439,6 +439,11 @@ def _decide_one(condition, why):
     raise Undecidable(f"{why}: {condition} cannot be decided for these symbols.")
 
 
+#: value < 0 for each entry of an object array (or for one expression), as sympy relations: numpy's own ``<`` on an
+#: object array asks each relation for its truth, which sympy cannot give for symbols.
+_below_zero = np.frompyfunc(lambda v: v < 0, 1, 1)
+
+
 def _expanded_log1p(x):
     return sympy.log(sympy.expand(1 + x))
 
@@ -487,7 +492,7 @@ class Exact:
     @staticmethod
     def sign(value):
         """−1 where value < 0, else +1; a TypeError where the symbols leave the sign open."""
-        return Exact.where(value < 0, sympy.Integer(-1), sympy.Integer(1))
+        return Exact.where(_below_zero(value), sympy.Integer(-1), sympy.Integer(1))
 
     @staticmethod
     def cancellation_sign(value):
