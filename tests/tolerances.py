@@ -32,3 +32,5 @@ REFERENCE = 8 * EPS
 STATISTICAL = 0.01
 #: Relative agreement of angular velocities from finite differences with step h = 1e-4 either side of a squad key: O(h).
 FINITE_DIFFERENCE = 1e-2
+#: Relative agreement of a measured error ratio, when dt is halved, with 2ᵖ for an integrator of order p (1, 2 or 4): 5 %.
+ORDER_RATIO = 0.05

@@ -94,7 +94,8 @@ def integrate_angular_velocity(q0, omega, dt, method: str = "exponential", frame
     frame : {"world", "body"}
         Whether ω is given in the world (space) frame, q̇ = ½ ω q, or in the body frame, q̇ = ½ q ω.
     normalize : bool
-        Whether each step ends with q/|q|.
+        Whether each step ends with q/|q|. Every method works on exact input; there, normalize=False
+        keeps the expressions plain (a normalised exact step carries √(sin² + cos²) factors along).
 
     Returns
     -------
