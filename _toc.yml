@@ -34,6 +34,7 @@ parts:
       - file: book/api/rotation
       - file: book/api/euler
       - file: book/api/interpolation
+      - file: book/api/kinematics
       - file: book/api/hypersphere
       - file: book/api/four_dimensions
       - file: book/api/symbolic
