@@ -64,7 +64,8 @@ def test_so_near_the_pole_that_the_point_is_beyond_the_largest_float():
 # ------------------------------------------------------------------ one map and its inverse
 @given(unit_quaternions())
 def test_lifting_the_projection_gives_the_quaternion_back(q):
-    assume(not (q.scalar < 0 and np.all(q.vector == 0)))
+    # not the pole, nor so near it that |p| ≈ 2/|v| is beyond the largest float (the OverflowError tested above)
+    assume(not (q.scalar < 0 and np.max(np.abs(q.vector)) < 1e-300))
     back = inverse_stereographic_projection(stereographic_projection(q))
     assert np.allclose(back.as_array(), q.as_array(), rtol=0, atol=WELL_CONDITIONED)
 
