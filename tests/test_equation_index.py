@@ -123,3 +123,22 @@ def test_the_totals_are_counted_from_the_rows_and_the_chapters(book):
     written = sum(page.read_text(encoding="utf-8").count("definition=True") for page in (book / "book").glob("*.md")
                   if page.name != PAGE)   # the index's prose names the keyword; its code does not use it
     assert written >= 7 and f"In the chapters, {written} `verify` checks are definition checks" in sentence
+
+
+def test_a_named_equation_of_part_iii_needs_a_row(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| {eq}`eq-two-planes-right` |"))
+    _edit(index, row + "\n", "")
+    assert any(p.startswith("eq-two-planes-right (10-why-the-half-angle.md) has no row") for p in _problems(book))
+
+
+def test_a_part_iii_row_must_quote_checks_that_exist_and_back_its_kind(book):
+    index = book / "book" / PAGE
+    row = next(line for line in index.read_text().splitlines() if line.startswith("| {eq}`eq-left-right-matrices` |"))
+    _edit(index, row, row.replace('"L(q) p = q p"', '"L(q) p = p q"'))
+    assert 'eq-left-right-matrices: the row quotes "L(q) p = p q", but no check on 10-why-the-half-angle.md has that label' \
+        in _problems(book)
+    # a definition check quoted for a general proof does not back it
+    stereographic = next(line for line in index.read_text().splitlines() if line.startswith("| {eq}`eq-stereographic` |"))
+    _edit(index, stereographic, stereographic.replace('"−q projects to −p/\\|p\\|²" for every $p \\ne 0$; ', ""))
+    assert "eq-stereographic: 'general proof', but the row quotes no check of that kind" in _problems(book)

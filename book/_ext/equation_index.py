@@ -13,7 +13,16 @@ build warning (an error under ``-W``), every row that
   names no test of the suite;
 * names a ``test_…`` that does not exist in ``tests/``;
 
-and every ``{eq}`` reference to a label that is not defined, or defined twice. It reads code cells
+and every ``{eq}`` reference to a label that is not defined, or defined twice.
+
+Part III's equations, beyond the article, have named labels (``eq-stereographic``) and a table of their
+own, a row per label (``| {eq}`eq-stereographic` | what | kind | how |``). Their numbers follow the
+article's and move when an equation is added before them, so a row names its checks by their labels
+instead, in double quotes ("L(q) p = q p"). The build fails if such a label has no row or two; if a row
+names no kind, or quotes a label that no check on the equation's page starts with; and if its kind is not
+backed by a quoted check of that kind (a general proof by a ``verify`` without ``case=`` or
+``definition=True``, a special case by one with ``case=``, an exact example by a ``verify``, a numeric
+check by a ``verify_numerically`` or a named test). It reads code cells
 with :mod:`ast`, so it sees the calls as Python sees them. Labels must be string literals, in the
 call or, for a call in a loop whose label is a variable, anywhere in the same cell.
 
@@ -42,6 +51,9 @@ KINDS = (GENERAL, SPECIAL, EXACT, NUMERIC, DEFINITION)
 CODE_CELL = re.compile(r"^```\{code-cell\}[^\n]*\n(.*?)^```", re.MULTILINE | re.DOTALL)
 ROW = re.compile(r"^\| (\d+) \|(.*)\|\s*$", re.MULTILINE)
 EQ_LABEL = re.compile(r"^\$\$ *\((eq-\d+)\)", re.MULTILINE)
+NAMED_LABEL = re.compile(r"^\$\$ *\((eq-[a-z][\w-]*)\)", re.MULTILINE)
+NAMED_ROW = re.compile(r"^\| \{eq\}`(eq-[a-z][\w-]*)` \|(.*)\|\s*$", re.MULTILINE)
+QUOTED = re.compile(r'"([^"]+)"')
 EQ_REFERENCE = re.compile(r"\{eq\}`(eq-\d+)`")
 TEST_NAME = re.compile(r"`(test_\w+)`")
 
@@ -163,15 +175,64 @@ def problems(book: Path, tests: Path) -> list[str]:
     for number in sorted(set(rows) - set(EQUATIONS)):
         found.append(f"the equation index has a row for eq. {number}, which the article does not have")
 
+    found += named_equation_problems(sources, checks, test_names)
+
     defined: dict[str, list[str]] = {}
     for name, text in sources.items():
-        for label in EQ_LABEL.findall(text):
+        for label in EQ_LABEL.findall(text) + NAMED_LABEL.findall(text):
             defined.setdefault(label, []).append(name)
     for name, text in sources.items():
         for label in sorted(set(EQ_REFERENCE.findall(text)) - set(defined)):
             found.append(f"{name} refers to {label}, which no page defines")
     found += [f"{label} is defined more than once: {', '.join(names)}"
               for label, names in defined.items() if len(names) > 1]
+    return found
+
+
+def named_rows_of(page_text: str) -> dict[str, list[list[str]]]:
+    """Part III's label → its rows' cells after the label (what, kind, how)."""
+    rows: dict[str, list[list[str]]] = {}
+    for label, rest in NAMED_ROW.findall(page_text):
+        rows.setdefault(label, []).append([cell.strip() for cell in rest.split(" | ")])
+    return rows
+
+
+def named_equation_problems(sources: dict[str, str], checks: list[Check], test_names: set[str]) -> list[str]:
+    """Everything wrong with the rows of Part III's named equations (see the module's text)."""
+    found = []
+    rows = named_rows_of(sources[PAGE])
+    pages = {label: name for name, text in sources.items() for label in NAMED_LABEL.findall(text)}
+    for label in sorted(set(pages) - set(rows)):
+        found.append(f"{label} ({pages[label]}) has no row in the equation index")
+    for label, label_rows in rows.items():
+        if label not in pages:
+            found.append(f"the equation index has a row for {label}, which no page defines")
+            continue
+        if len(label_rows) > 1:
+            found.append(f"{label} has {len(label_rows)} rows in the equation index")
+        cells = label_rows[0]
+        kinds = [kind for kind in KINDS if len(cells) >= 3 and kind in cells[1].lower()]
+        if not kinds:
+            found.append(f"{label}: the row names no kind of check (one of {', '.join(KINDS)})")
+        quoted = [text.replace("\\|", "|") for text in QUOTED.findall(cells[-1])]   # a table writes | as \|
+        named = []
+        for text in quoted:
+            matching = [c for c in checks if c.page == pages[label] and c.label.startswith(text)]
+            if not matching:
+                found.append(f'{label}: the row quotes "{text}", but no check on {pages[label]} has that label')
+            named += matching
+        tests_named = TEST_NAME.findall(cells[-1])
+        for test in tests_named:
+            if test not in test_names:
+                found.append(f"{label}: the row names {test}, which is not a test")
+        backed = {GENERAL: any(c.function == "verify" and not c.special_case and not c.definition for c in named),
+                  SPECIAL: any(c.function == "verify" and c.special_case for c in named),
+                  EXACT: any(c.function == "verify" for c in named),
+                  NUMERIC: any(c.function == "verify_numerically" for c in named) or bool(tests_named),
+                  DEFINITION: True}
+        for kind in kinds:
+            if not backed[kind]:
+                found.append(f"{label}: '{kind}', but the row quotes no check of that kind")
     return found
 
 
@@ -188,9 +249,14 @@ def kind_counts_sentence(book: Path) -> str:
     shares = [f"{counts[kind]} {'an' if kind[0] in 'aeiou' else 'a'} *{kind}*" for kind in KINDS]
     definitions = sum(check.definition for path in sorted(book.glob("*.md"))
                       for check in checks_in(path.name, path.read_text(encoding="utf-8")))
+    named = named_rows_of((book / PAGE).read_text(encoding="utf-8"))
+    beyond = {kind: sum(kind in rows[0][1].lower() for rows in named.values() if len(rows[0]) >= 3) for kind in KINDS}
+    beyond_shares = [f"{beyond[kind]} {'an' if kind[0] in 'aeiou' else 'a'} *{kind}*" for kind in KINDS if beyond[kind]]
+    beyond_shares[:1] = [share.replace(" ", " name ", 1) for share in beyond_shares[:1]]
     return (f"Of the {len(EQUATIONS)} rows, " + ", ".join([shares[0].replace(" ", " name ", 1)] + shares[1:-1]) + f" and {shares[-1]} (a row may name "
-            f"two kinds). In the chapters, {definitions} `verify` checks are definition checks, counted apart "
-            "from the proofs.")
+            f"two kinds). Of Part III's {len(named)} equations, " + ", ".join(beyond_shares[:-1])
+            + (" and " if len(beyond_shares) > 1 else "") + (beyond_shares[-1] if beyond_shares else "none")
+            + f". In the chapters, {definitions} `verify` checks are definition checks, counted apart from the proofs.")
 
 
 def _count_at_build(app, config) -> None:
