@@ -21,6 +21,7 @@ parts:
     chapters:
       - file: book/09-the-3-sphere
       - file: book/10-why-the-half-angle
+      - file: book/11-rotations-that-move
   - caption: "Appendices"
     chapters:
       - file: book/appendix-errata-and-equation-index

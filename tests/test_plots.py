@@ -24,7 +24,7 @@ import quatbook  # noqa: E402
 import quatbook.plots  # noqa: E402
 from quatbook import ONE, I, J, K, Quaternion, from_axis_angle, from_euler, slerp, stereographic_projection  # noqa: E402
 from quatbook import complex_plane as cp  # noqa: E402
-from quatbook.plots import algebra, euler, hypersphere, interpolation, plane, rotation, scene  # noqa: E402
+from quatbook.plots import algebra, euler, hypersphere, interpolation, kinematics, plane, rotation, scene  # noqa: E402
 from quatbook.plots.style import phone_problems  # noqa: E402
 
 def new_figure(figsize=(8, 5)) -> Figure:
@@ -128,7 +128,8 @@ def f(q):
 # =================================================================== static figures
 STATIC_FIGURES = [plane.operations_figure, plane.powers_of_i_figure, plane.quarter_turns_figure,
                   algebra.multiplication_table_figure, algebra.cycle_figure, interpolation.plot_speed_comparison,
-                  interpolation.plot_angular_velocity, hypersphere.plot_circle_projection]
+                  interpolation.plot_angular_velocity, hypersphere.plot_circle_projection,
+                  kinematics.plot_integrators, kinematics.plot_gyroscope]
 
 
 @pytest.mark.parametrize("draw", STATIC_FIGURES, ids=lambda f: f"{f.__module__.rsplit('.', 1)[-1]}.{f.__name__}")

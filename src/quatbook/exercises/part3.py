@@ -1,5 +1,5 @@
 """Checkers for the exercises of Part III: the unit quaternions as the 3-sphere (chapter 9), and the
-rotations of four dimensions behind the half angle (chapter 10).
+rotations of four dimensions behind the half angle (chapter 10), and rotations that move (chapter 11).
 
 As in Part II, every expected answer is computed by the core (here
 :mod:`quatbook.hypersphere` and :mod:`quatbook.four_dimensions`), never typed in, and each checker names the slips that
@@ -13,6 +13,7 @@ import numpy as np
 import sympy
 
 from ..four_dimensions import left_multiplication_matrix, right_multiplication_matrix
+from ..kinematics import angular_velocity, integrate_angular_velocity
 from ..hypersphere import inverse_stereographic_projection, rotations_taking, stereographic_projection
 from ..quaternion import Quaternion
 from ..rotation import from_axis_angle, rotation_between
@@ -194,3 +195,53 @@ def _four_d_3(answer):
                        "Its conjugate p* is a right answer, since conjugating j p i = p gives i p* j = p*.")
     return False, (f"i p j = {quaternion_text(image)} for your p = {quaternion_text(p)}, so it moves. Write "
                    "p = s + xi + yj + zk, multiply out i p j, and compare component by component.")
+
+
+# ------------------------------------------------------------------ chapter 11: rotations that move
+#: kinematics-1: the constant world-frame angular velocity (rad/s), held for 1 s from q₀ = 1.
+KINEMATICS_1 = {"omega": (0.0, 0.0, np.pi / 2), "duration": 1.0}
+
+
+@checker("kinematics-1")
+def _kinematics_1(answer):
+    """exp(½ ω t) for ω = (0, 0, π/2) and t = 1 s: the quarter turn about z (either sign)."""
+    omega, duration = np.array(KINEMATICS_1["omega"]), KINEMATICS_1["duration"]
+    expected = integrate_angular_velocity([1.0, 0, 0, 0], [omega], duration)[-1]
+    return same_rotation(answer, Quaternion.from_array(expected), mistakes=[
+        (Quaternion.pure(omega * duration).exp(), "that is exp(ω t), without the ½: it turns by twice the angle, 180°."),
+        (Quaternion(1.0, *(omega * duration / 2)), "that is one Euler step, 1 + ½ ω t: the first terms of the exponential only."),
+    ])
+
+
+#: kinematics-2: the symbols of the rate |ω| and the step Δt, for the factor of one Euler step.
+KINEMATICS_2 = {"w": sympy.Symbol("w", positive=True), "h": sympy.Symbol("h", positive=True)}
+
+
+@checker("kinematics-2")
+def _kinematics_2(answer):
+    """1 + w²h²/4: |q|² after one unnormalised Euler step from a unit q, computed by the core."""
+    w, h = KINEMATICS_2["w"], KINEMATICS_2["h"]
+    expected = integrate_angular_velocity(Quaternion(1, 0, 0, 0), [[0, 0, w]], h, "euler", normalize=False)[1].norm_squared()
+    return same_expression(answer, expected, what="the factor of |q|²", mistakes=[
+        (1 + w**2 * h**2, "that is 1 + |ω Δt|²: the step multiplies q by 1 + ½ ω Δt, with the ½."),
+        (sympy.sqrt(1 + w**2 * h**2 / 4), "that is the factor of |q|, not of |q|²."),
+        (1 + w * h / 2, "the vector part ½ ω Δt adds to |q|² through its square: 1² + |½ ω Δt|²."),
+        ((1 + w * h / 2) ** 2, "1 + ½ ω Δt is a quaternion [1, ½ ω Δt], not a number: its |·|² is 1² + |½ ω Δt|²."),
+    ])
+
+
+#: kinematics-3: two orientations dt apart, the second turned by 0.1 rad about the body's x axis.
+KINEMATICS_3 = {"dt": 0.05, "axis": (1.0, 0.0, 0.0), "angle": 0.1}
+
+
+@checker("kinematics-3")
+def _kinematics_3(answer):
+    """ω = 2 log(q₀⁻¹ q₁)/Δt = (2, 0, 0) rad/s, by :func:`~quatbook.angular_velocity`."""
+    dt = KINEMATICS_3["dt"]
+    q1 = from_axis_angle(KINEMATICS_3["axis"], KINEMATICS_3["angle"])
+    expected = angular_velocity(np.stack([[1.0, 0, 0, 0], q1.as_array()]), dt, "body")[0]
+    return same_vector(answer, expected, what="the angular velocity", mistakes=[
+        (expected / 2, "that is log(q₀⁻¹q₁)/Δt: the quaternion holds half the angle, so ω = 2 log(q₀⁻¹q₁)/Δt."),
+        (expected * dt, "that is the angle turned, ω Δt, in radians: divide by Δt = 0.05 s."),
+        (np.degrees(expected), "that is in degrees per second: the exercise asks for rad/s."),
+    ])
