@@ -32,8 +32,8 @@ def test_kinematics_1_the_exponential_of_half_omega_t():
 
 
 def test_kinematics_2_the_factor_of_one_euler_step():
-    w, h = sp.symbols("w h")
-    for answer in (1 + w**2 * h**2 / 4, 1 + (w * h / 2) ** 2, "1 + (w*h)**2/4", 1 + sp.Symbol("w", positive=True) ** 2 * h**2 / 4):
+    w, h = sp.symbols("speed step")
+    for answer in (1 + w**2 * h**2 / 4, 1 + (w * h / 2) ** 2, "1 + (speed*step)**2/4", 1 + sp.Symbol("speed", positive=True) ** 2 * h**2 / 4):
         assert check("kinematics-2", answer).correct, answer
     assert "with the ½" in check("kinematics-2", 1 + w**2 * h**2).message
     assert "not of |q|²" in check("kinematics-2", sp.sqrt(1 + w**2 * h**2 / 4)).message

@@ -714,11 +714,11 @@ def step_angular_velocity(f, s1, x1, y1, z1, s2, x2, y2, z2, dt, body):
 
 # ================================================================ rotations of four dimensions (beyond the article)
 def left_multiplication_matrix(f, s, x, y, z):
-    """The 4×4 matrix L(q) with L(q) p = q p: the Hamilton product (eq. 31) read as a linear map of p.
+    """The 4×4 matrix [q]_L with [q]_L p = q p: the Hamilton product (eq. 31) read as a linear map of p.
 
     Its columns are q·1, q·i, q·j, q·k, row by row::
 
-        L(q) = [[s, −x, −y, −z],
+        [q]_L = [[s, −x, −y, −z],
                 [x,  s, −z,  y],
                 [y,  z,  s, −x],
                 [z, −y,  x,  s]]
@@ -730,12 +730,12 @@ def left_multiplication_matrix(f, s, x, y, z):
 
 
 def right_multiplication_matrix(f, s, x, y, z):
-    """The 4×4 matrix R(q) with R(q) p = p q: the Hamilton product (eq. 31) read as a linear map of its left factor.
+    """The 4×4 matrix [q]_R with [q]_R p = p q: the Hamilton product (eq. 31) read as a linear map of its left factor.
 
-    Its columns are 1·q, i·q, j·q, k·q; it is L(q) with the 3×3 block of the cross product
+    Its columns are 1·q, i·q, j·q, k·q; it is [q]_L with the 3×3 block of the cross product
     turned round (a × b = −b × a)::
 
-        R(q) = [[s, −x, −y, −z],
+        [q]_R = [[s, −x, −y, −z],
                 [x,  s,  z, −y],
                 [y, −z,  s,  x],
                 [z,  y, −x,  s]]

@@ -1,16 +1,16 @@
 """Rotations of four dimensions, and why a rotation of space needs the half angle (beyond the article).
 
 Multiplying by a unit quaternion keeps lengths (|qp| = |q||p|), so p ↦ q p and p ↦ p q are
-rotations of ℝ⁴, the space of all quaternions. Their matrices are L(q) and R(q):
+rotations of ℝ⁴, the space of all quaternions. Their matrices are [q]_L and [q]_R:
 
-* :func:`left_multiplication_matrix` gives L(q), with L(q) p = q p for p as a column [s, x, y, z];
-* :func:`right_multiplication_matrix` gives R(q), with R(q) p = p q.
+* :func:`left_multiplication_matrix` gives [q]_L, with [q]_L p = q p for p as a column [s, x, y, z];
+* :func:`right_multiplication_matrix` gives [q]_R, with [q]_R p = p q.
 
-For q = [cos α, sin α v̂], L(q) turns two perpendicular planes of ℝ⁴, each by α: the plane of 1
+For q = [cos α, sin α v̂], [q]_L turns two perpendicular planes of ℝ⁴, each by α: the plane of 1
 and v̂, and the plane of the pure quaternions perpendicular to v̂. A rotation that turns two
-perpendicular planes by the same angle is called *isoclinic* (or a Clifford rotation). R(q⁻¹),
+perpendicular planes by the same angle is called *isoclinic* (or a Clifford rotation). [q⁻¹]_R,
 that is p ↦ p q⁻¹, turns the same two planes by α, but the other way in the plane of 1 and v̂.
-The sandwich q p q⁻¹ is the product L(q) R(q⁻¹) of the two (they commute): the turns cancel in
+The sandwich q p q⁻¹ is the product [q]_L [q⁻¹]_R of the two (they commute): the turns cancel in
 the plane of 1 and v̂, which keeps the scalar part and the axis, and add in the other. That
 plane is the plane of space perpendicular to the axis, turned by 2α. So a rotation of space by
 θ needs α = θ/2: the half angle of eq. 88.
@@ -31,12 +31,12 @@ from .rotation import from_matrix
 
 __all__ = ["left_multiplication_matrix", "right_multiplication_matrix", "left_and_right_factors"]
 
-_LEFT = guard(formulas.left_multiplication_matrix, quaternion("q"), returns=MATRIX_4, what="the matrix L(q)")
-_RIGHT = guard(formulas.right_multiplication_matrix, quaternion("q"), returns=MATRIX_4, what="the matrix R(q)")
+_LEFT = guard(formulas.left_multiplication_matrix, quaternion("q"), returns=MATRIX_4, what="the matrix [q]_L")
+_RIGHT = guard(formulas.right_multiplication_matrix, quaternion("q"), returns=MATRIX_4, what="the matrix [q]_R")
 
 
 def left_multiplication_matrix(q):
-    """The 4×4 matrix L(q) of left multiplication, p ↦ q p: L(q) p = q p for p as a column [s, x, y, z].
+    """The 4×4 matrix [q]_L of left multiplication, p ↦ q p: [q]_L p = q p for p as a column [s, x, y, z].
 
     The Hamilton product (eq. 31) is linear in each factor, so multiplying by a fixed q on the left
     is a matrix (:func:`quatbook.formulas.left_multiplication_matrix`). For a unit q it is a rotation
@@ -62,10 +62,10 @@ def left_multiplication_matrix(q):
 
 
 def right_multiplication_matrix(q):
-    """The 4×4 matrix R(q) of right multiplication, p ↦ p q: R(q) p = p q for p as a column [s, x, y, z].
+    """The 4×4 matrix [q]_R of right multiplication, p ↦ p q: [q]_R p = p q for p as a column [s, x, y, z].
 
     As :func:`left_multiplication_matrix`, with the product's other factor fixed
-    (:func:`quatbook.formulas.right_multiplication_matrix`). L(a) and R(b) commute, since
+    (:func:`quatbook.formulas.right_multiplication_matrix`). [a]_L and [b]_R commute, since
     (a p) b = a (p b): the associative law (eq. 35) written with matrices.
 
     Parameters

@@ -130,7 +130,7 @@ def _four_d_1(answer):
     """α = 60°: p ↦ qp turns the plane of 1 and k by the angle inside q, half the rotation's 120°."""
     q = from_axis_angle(FOUR_D_1["axis"], FOUR_D_1["angle"])
     expected = _turn_of_one(left_multiplication_matrix(q))
-    return same_angle(answer, expected, degrees=True, mistakes=[
+    return same_angle(answer, expected, degrees=True, whole_turns=True, mistakes=[
         (FOUR_D_1["angle"], "120° is the turn of space that the sandwich q p q⁻¹ makes; each side of it, qp alone "
                             "included, turns by half of that."),
         (_turn_of_one(right_multiplication_matrix(q.inverse())),
@@ -157,7 +157,7 @@ def _four_d_2(answer):
                        "each an expression in alpha.")
     q = Quaternion(sympy.cos(ALPHA), 0, 0, sympy.sin(ALPHA))
     both = left_multiplication_matrix(q) * right_multiplication_matrix(q)
-    one, u = both * sympy.Matrix([1, 0, 0, 0]), both * sympy.Matrix([0, 1, 0, 0])   # u = i, w = k × i = j
+    one, u = both * sympy.Matrix([1, 0, 0, 0]), both * sympy.Matrix([0, 1, 0, 0])   # u = i, u′ = k × i = j
     expected = [one[0], one[3], u[1], u[2]]   # the cosine and sine of each turn, read off the images
     right, _ = same_expression(_cosines_and_sines(angles), expected, what="the two turns")
     if right:
@@ -166,7 +166,7 @@ def _four_d_2(answer):
                        ((0, 2 * ALPHA), "0 and 2α are the turns of the true sandwich q p q⁻¹; with q on the right instead "
                                         "of q⁻¹ the right factor turns each plane the other way."),
                        ((2 * ALPHA, 2 * ALPHA), "the right factor q turns the plane ⊥ v̂ by −α, not +α: "
-                                                "u q = cos α u − sin α w."),
+                                                "u q = cos α u − sin α u′."),
                        ((0, 0), "in the plane of 1 and v̂ both factors turn the same way here, so the turns add.")]:
         if same_expression(_cosines_and_sines(angles), _cosines_and_sines(wrong))[0]:
             return False, why
@@ -214,13 +214,13 @@ def _kinematics_1(answer):
 
 
 #: kinematics-2: the symbols of the rate |ω| and the step Δt, for the factor of one Euler step.
-KINEMATICS_2 = {"w": sympy.Symbol("w", positive=True), "h": sympy.Symbol("h", positive=True)}
+KINEMATICS_2 = {"speed": sympy.Symbol("speed", positive=True), "step": sympy.Symbol("step", positive=True)}
 
 
 @checker("kinematics-2")
 def _kinematics_2(answer):
-    """1 + w²h²/4: |q|² after one unnormalised Euler step from a unit q, computed by the core."""
-    w, h = KINEMATICS_2["w"], KINEMATICS_2["h"]
+    """1 + speed²·step²/4: |q|² after one unnormalised Euler step from a unit q, computed by the core."""
+    w, h = KINEMATICS_2["speed"], KINEMATICS_2["step"]
     expected = integrate_angular_velocity(Quaternion(1, 0, 0, 0), [[0, 0, w]], h, "euler", normalize=False)[1].norm_squared()
     return same_expression(answer, expected, what="the factor of |q|²", mistakes=[
         (1 + w**2 * h**2, "that is 1 + |ω Δt|²: the step multiplies q by 1 + ½ ω Δt, with the ½."),

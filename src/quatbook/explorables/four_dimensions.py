@@ -3,7 +3,7 @@
 :class:`TwoPlanesExplorable`: q = [cos α, sin α v̂]. p ↦ qp turns the plane of 1 and v̂ by α and the
 plane of space perpendicular to v̂ by α; p ↦ pq⁻¹ turns the first by −α and the second by α; the
 sandwich q p q⁻¹ (their product) turns the first by 0 and the second by 2α: a turn of space by 2α.
-The readout measures each turn from the matrices L(q) and R(q⁻¹) of :mod:`quatbook.four_dimensions`,
+The readout measures each turn from the matrices [q]_L and [q⁻¹]_R of :mod:`quatbook.four_dimensions`,
 and the page from the same formulas, compiled.
 """
 
@@ -24,7 +24,7 @@ __all__ = ["TwoPlanesExplorable", "plane_basis", "signed_degrees"]
 
 
 def plane_basis(unit, p) -> tuple[np.ndarray, np.ndarray]:
-    """u and w = v̂ × u, a basis of the plane perpendicular to v̂: u along p's part perpendicular to v̂,
+    """u and u′ = v̂ × u, a basis of the plane perpendicular to v̂: u along p's part perpendicular to v̂,
     or, for a p along v̂, along v̂ × e for the coordinate axis e least aligned with v̂."""
     unit, p = np.asarray(unit, dtype=float), np.asarray(p, dtype=float)
     perpendicular = p - (p @ unit) * unit

@@ -15,7 +15,7 @@ const product = (a, b) => Array.from({ length: 16 }, (_, n) => {
   return a[4 * r] * b[c] + a[4 * r + 1] * b[4 + c] + a[4 * r + 2] * b[8 + c] + a[4 * r + 3] * b[12 + c];
 });
 
-/** u and w = v̂ × u spanning the plane ⊥ v̂: u along p's part perpendicular to v̂ (the twin of plane_basis). */
+/** u and u′ = v̂ × u spanning the plane ⊥ v̂: u along p's part perpendicular to v̂ (the twin of plane_basis). */
 function planeBasis(unit, p) {
   const along = dot3(p, unit);
   let perpendicular = p.map((c, n) => c - along * unit[n]);
@@ -121,7 +121,7 @@ function render({ model, el }) {
     label: "The two planes of four dimensions turned by qp, by pq⁻¹ and by q p q⁻¹",
     caption: "Top: space, with the axis v̂, the vector p and the box, turned by q p q⁻¹ (p′ in green). Below: two planes "
              + "of the four dimensions of quaternions, the plane of 1 and v̂, and the plane of space perpendicular to v̂ "
-             + "(u along p's part perpendicular to v̂, w = v̂ × u). In each, where qp (orange), pq⁻¹ (grey, dashed) and "
+             + "(u along p's part perpendicular to v̂, u′ = v̂ × u). In each, where qp (orange), pq⁻¹ (grey, dashed) and "
              + "q p q⁻¹ (green) take the blue reference vector. Drag the axis's handle and the tip of p (or Tab to them: the "
              + "arrow keys move them, with Shift further), and set α with the slider or Play.",
     wide: true,
@@ -133,7 +133,7 @@ function render({ model, el }) {
   const circle = path3(scene, { tone: "green", dashed: true });
   const arrows = { p: arrow3(scene, { tone: "blue", label: "p" }), turned: arrow3(scene, { tone: "green", label: "p′" }) };
   const planeA = planeOfTurns(frame, { title: "the plane of 1 and v̂", labels: ["1", "v̂"], reference: "1" });
-  const planeB = planeOfTurns(frame, { title: "the plane ⊥ v̂", labels: ["u", "w = v̂ × u"], reference: "u" });
+  const planeB = planeOfTurns(frame, { title: "the plane ⊥ v̂", labels: ["u", "u′ = v̂ × u"], reference: "u" });
   const save = (name, value) => { model.set(name, value.map((v) => Number(v.toFixed(3)))); model.save_changes(); };
   const axisHandle = directionHandle(scene, frame, { tone: "purple", name: "the axis v̂", radius: AXIS_LENGTH,
                                                 get: () => model.get("axis"), set: (unit) => save("axis", unit) });

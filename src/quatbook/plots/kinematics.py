@@ -1,11 +1,11 @@
 """Figures and data for kinematics (beyond the article): a coning motion, its integration, a gyroscope.
 
-The motion is the textbook **coning motion** q(t) = exp(½Ωt ẑ) exp(½β x̂) exp(−½Ωt ẑ): the body is
-tilted by β about an axis that itself turns about z at the rate Ω, so its own z axis sweeps a cone.
+The motion is the textbook **coning motion** q(t) = exp(½νt ẑ) exp(½κ x̂) exp(−½νt ẑ): the body is
+tilted by κ about an axis that itself turns about z at the rate ν, so its own z axis sweeps a cone.
 Its angular velocity has a closed form (chapter 11 derives it with sympy from q(t)):
 
-    ω_world(t) = Ω (−sin β sin Ωt, sin β cos Ωt, 1 − cos β),
-    ω_body(t)  = Ω (−sin β sin Ωt, sin β cos Ωt, −(1 − cos β)).
+    ω_world(t) = ν (−sin κ sin νt, sin κ cos νt, 1 − cos κ),
+    ω_body(t)  = ν (−sin κ sin νt, sin κ cos νt, −(1 − cos κ)).
 
 Every orientation is computed by the core (:func:`~quatbook.from_axis_angle`,
 :func:`~quatbook.integrate_angular_velocity`, :func:`~quatbook.rotation_angle`); this module
@@ -21,7 +21,7 @@ from quatbook import kinematics as core_kinematics
 
 from .style import SMALLEST_PT, WIDTH
 
-#: The coning motion's rate Ω (radians per second) and tilt β (radians).
+#: The coning motion's rate ν (radians per second) and tilt κ (radians).
 CONING_RATE, CONING_TILT = 2.0, 0.3
 #: The integration methods, in the core's order.
 METHODS = core_kinematics.METHODS
@@ -30,7 +30,7 @@ STYLES = {"euler": ":", "midpoint": "--", "rk4": "-.", "exponential": "-"}
 
 
 def coning_orientation(t):
-    """q(t) = exp(½Ωt ẑ) exp(½β x̂) exp(−½Ωt ẑ), for t a number or an array of times (seconds)."""
+    """q(t) = exp(½νt ẑ) exp(½κ x̂) exp(−½νt ẑ), for t a number or an array of times (seconds)."""
     t = np.asarray(t, dtype=float)
     z = [0.0, 0.0, 1.0]
     return from_axis_angle(z, CONING_RATE * t) * from_axis_angle([1.0, 0.0, 0.0], CONING_TILT) * from_axis_angle(z, -CONING_RATE * t)
