@@ -21,12 +21,15 @@ functions that the chapters' proofs run on.
   (chapter 9): an object and its quaternion on the 3-sphere in projection, linked both ways.
 * :class:`TwoPlanesExplorable` (chapter 10): the two planes of ℝ⁴ that qp, pq⁻¹ and q p q⁻¹ turn, beside the
   turn of space that the sandwich makes.
+* :class:`SpinExplorable` (kinematics): drag the angular velocity ω; the exact turn q(t) = exp(½ ω t) beside
+  Euler's, the midpoint rule's and RK4's steps of q̇ = ½ ω q, their error and their drift off the unit sphere.
 """
 
 from .euler import GimbalExplorable, SameMotionExplorable
 from .four_dimensions import TwoPlanesExplorable
 from .hypersphere import DoubleCoverExplorable, FibreExplorable, SlerpOnS3Explorable, SquadOnS3Explorable
 from .interpolation import SlerpExplorable, SquadExplorable
+from .kinematics import SpinExplorable
 from .plane import ComplexOperations, PowersOfI, RotorExplorable
 from .space import AxisAngleExplorable, HalfAngleExplorable, ProductOrderExplorable
 
@@ -34,4 +37,4 @@ __all__ = ["ComplexOperations", "PowersOfI", "RotorExplorable", "ProductOrderExp
            "SquadExplorable", "GimbalExplorable",
            "SameMotionExplorable",
            "DoubleCoverExplorable", "SlerpOnS3Explorable", "SquadOnS3Explorable", "FibreExplorable",
-           "TwoPlanesExplorable"]
+           "TwoPlanesExplorable", "SpinExplorable"]
