@@ -22,14 +22,14 @@ import traitlets
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
                                   RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable,
                                   DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable,
-                                  TwoPlanesExplorable)
+                                  TwoPlanesExplorable, SpinExplorable)
 from quatbook.explorables.base import Explorable
 from quatbook.explorables.javascript import FORMULA_NAMES, explorable_module, formulas_module
 
 NODE = shutil.which("node") or pytest.fail("Node is needed to check the explorables' modules: `make install` installs it")
 ALL = [ComplexOperations, PowersOfI, RotorExplorable, ProductOrderExplorable, HalfAngleExplorable, AxisAngleExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable,
        SameMotionExplorable, DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable,
-       TwoPlanesExplorable]
+       TwoPlanesExplorable, SpinExplorable]
 
 
 @pytest.mark.parametrize("cls", ALL, ids=lambda c: c.__name__)
@@ -110,6 +110,10 @@ def test_a_bad_value_is_refused_by_name_and_the_old_one_kept(change, message):
     (HalfAngleExplorable, {"alpha": float("-inf")}, "finite angle"), (HalfAngleExplorable, {"axis": [0, 0, 0]}, "no direction"),
     (HalfAngleExplorable, {"p": [3, 0, 0]}, "outside the scene"),
     (TwoPlanesExplorable, {"axis": [0, 0, 0]}, "no direction"), (TwoPlanesExplorable, {"alpha": float("nan")}, "finite angle"),
+    (SpinExplorable, {"omega": [2, 2, 0]}, r"too fast for the scene: \|ω\| = 2.83 rad/s, and it must be at most 2.5"),
+    (SpinExplorable, {"omega": [0, float("nan"), 0]}, "omega must be finite"), (SpinExplorable, {"omega": [1, 2]}, "omega must be three numbers"),
+    (SpinExplorable, {"t": 10.5}, r"t must be a time in \[0, 10\] seconds"), (SpinExplorable, {"t": float("nan")}, "t must be a time"),
+    (SpinExplorable, {"dt": 0.3}, "dt must be one of 0.05, 0.1, 0.25, 0.5 seconds"), (SpinExplorable, {"dt": 0}, "dt must be one of"),
 ])
 def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     with pytest.raises((ValueError, traitlets.TraitError), match=message):
@@ -133,6 +137,8 @@ def test_a_bad_starting_state_is_refused_by_name(cls, state, message):
     HalfAngleExplorable(alpha=90, p=[1, 0, 1]), HalfAngleExplorable(axis=[1e300, 0, 1e300]),
     TwoPlanesExplorable(alpha=0), TwoPlanesExplorable(alpha=360), TwoPlanesExplorable(alpha=180, p=[0, 0, 0]),
     TwoPlanesExplorable(axis=[1e-300, 0, 0], p=[0, 0, 0]), TwoPlanesExplorable(axis=[1e300, 1e300, 0], alpha=90),
+    SpinExplorable(omega=[0, 0, 0]), SpinExplorable(t=0), SpinExplorable(t=10), SpinExplorable(t=10, dt=0.5, omega=[0, 0, 2.5]),
+    SpinExplorable(t=10, dt=0.05, omega=[-1.5, 2.0, 0]), SpinExplorable(omega=[0, 0, 0], t=10, dt=0.5), SpinExplorable(t=0.1, dt=0.5),
 ], ids=repr)
 def test_the_readout_at_the_edges_has_numbers_and_no_negative_zero(widget):
     text = " ".join(widget.describe())

@@ -22,7 +22,7 @@ from browser_support import axe_violations, in_chromium
 from quatbook.explorables import (AxisAngleExplorable, ComplexOperations, HalfAngleExplorable, PowersOfI, ProductOrderExplorable,
                                   RotorExplorable, SlerpExplorable, SquadExplorable, GimbalExplorable, SameMotionExplorable,
                                   DoubleCoverExplorable, SlerpOnS3Explorable, SquadOnS3Explorable, FibreExplorable,
-                                  TwoPlanesExplorable)
+                                  TwoPlanesExplorable, SpinExplorable)
 
 pytestmark = pytest.mark.book
 
@@ -31,7 +31,7 @@ EXPLORABLES = {"complex_operations": ComplexOperations, "powers_of_i": PowersOfI
                "slerp": SlerpExplorable, "squad": SquadExplorable,
                "gimbal": GimbalExplorable, "same_motion": SameMotionExplorable, "double_cover": DoubleCoverExplorable,
                "slerp_on_s3": SlerpOnS3Explorable, "squad_on_s3": SquadOnS3Explorable, "fibre": FibreExplorable,
-               "two_planes": TwoPlanesExplorable}
+               "two_planes": TwoPlanesExplorable, "spin": SpinExplorable}
 #: The handles of each figure, by the name the page gives them (the start of their aria-label).
 HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor": ["the rotor q", "the point p"],
            "product_order": ["the axis of p", "the axis of q"], "half_angle": ["the axis v̂", "the vector p"], "axis_angle": ["the axis v̂", "the vector p"],
@@ -40,7 +40,7 @@ HANDLES = {"complex_operations": ["z₁", "z₂"], "powers_of_i": ["z"], "rotor"
            "same_motion": ["the yaw ring", "the pitch ring", "the yaw ring at pitch 90°"],
            "double_cover": ["the axis v̂", "the point q"], "slerp_on_s3": ["the short way's q", "the long way's q"],
            "squad_on_s3": ["SQUAD's q", "piecewise slerp's q"], "fibre": ["the direction w", "q(τ) on its circle"],
-           "two_planes": ["the axis v̂", "the vector p"]}
+           "two_planes": ["the axis v̂", "the vector p"], "spin": ["the angular velocity ω"]}
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 900}
 NUMBER = re.compile(r"[−-]?\d+(?:\.\d+)?")
@@ -217,6 +217,8 @@ def test_the_rotor_handle_turns_by_one_degree_and_by_fifteen_with_shift(explorab
     ("half_angle", {"alpha": 0.0}), ("half_angle", {"alpha": 180.0}), ("half_angle", {"alpha": 360.0}),
     ("half_angle", {"alpha": 90.0, "p": [1.0, 0.0, 1.0]}), ("half_angle", {"alpha": 90.0, "p": [0.0, 0.0, 0.0]}),
     ("half_angle", {"axis": [1e-300, 0.0, 1e-300], "alpha": 30.0}),
+    ("spin", {"omega": [0.0, 0.0, 0.0]}), ("spin", {"t": 0.0}), ("spin", {"t": 10.0}), ("spin", {"t": 10.0, "dt": 0.5, "omega": [0.0, 0.0, 2.5]}),
+    ("spin", {"t": 10.0, "dt": 0.05, "omega": [-1.5, 2.0, 0.0]}), ("spin", {"omega": [0.0, 0.0, 0.0], "t": 10.0, "dt": 0.5}),
 ])
 def test_the_extremes_read_out_numbers_not_nan(tmp_path, name, state):
     def work(browser):
@@ -441,7 +443,7 @@ PAIRED = [name for name in EXPLORABLES
 
 
 def test_the_paired_figures_are_the_ones_with_two_views():
-    assert set(PAIRED) == {"half_angle", "same_motion", "double_cover", "slerp_on_s3", "squad_on_s3", "fibre"}
+    assert set(PAIRED) == {"half_angle", "same_motion", "double_cover", "slerp_on_s3", "squad_on_s3", "fibre", "spin"}
 
 
 @pytest.mark.parametrize("name", PAIRED)
@@ -670,4 +672,40 @@ def test_dragging_q_in_the_projection_turns_the_object(explorable_page):
         after = _state(page)
         assert after["axis"] != state["axis"] and page.evaluate(box) != before
         _assert_readout_is_the_cores(page, "double_cover")
+    in_chromium(work)
+
+
+@pytest.mark.parametrize("state, note", [
+    ({"omega": [0.0, 0.0, 0.0]}, "ω = 0: nothing turns. q stays 1, and every method is exact"),
+    ({}, "each step multiplies |q| by √(1 + (|ω| dt/2)²) = 1.0515, so after n = 12 steps |qₙ| = 1.0515¹² = 1.827"),
+    ({}, "Euler's fall behind"),
+    ({"t": 0.0}, "t = 0: every method starts at q₀ = 1"),
+    ({"t": 8.0, "dt": 0.5, "omega": [0.0, 0.0, 2.4]}, "|ω| dt = 1.20 rad per step: the step is too coarse"),
+])
+def test_the_spin_notes_name_the_state_reached(tmp_path, state, note):
+    def work(browser):
+        page = _open_state(browser, tmp_path, SpinExplorable, **state)
+        assert note in page.inner_text(".qb-notes")
+        _assert_readout_is_the_cores(page, "spin")
+    in_chromium(work)
+
+
+def test_scrubbing_t_euler_drifts_more_and_more_while_rk4_stays_below_it(explorable_page):
+    """With the keyboard: Page Up on the t slider moves t on by a tenth of its range; Euler's |qₙ| − 1 in the
+    readout grows at every press (each step multiplies |q| by √(1 + (|ω| dt/2)²)), and RK4's stays below it."""
+    def work(browser):
+        page = explorable_page(browser, "spin")
+        slider = page.get_by_role("slider")
+        slider.press("Home")
+        assert _state(page)["t"] == 0
+        drift = lambda name: float(next(line for line in _readout(page) if line.startswith(name + ":"))  # noqa: E731
+                                   .rsplit("= ", 1)[1].replace("−", "-"))
+        euler = [drift("Euler")]
+        for _ in range(10):
+            slider.press("PageUp")
+            euler.append(drift("Euler"))
+            assert abs(drift("RK4")) < euler[-1], _readout(page)
+            _assert_readout_is_the_cores(page, "spin")
+        assert _state(page)["t"] == 10
+        assert euler[0] == 0 and all(b > a for a, b in zip(euler, euler[1:])), euler
     in_chromium(work)

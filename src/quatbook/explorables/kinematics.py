@@ -54,8 +54,8 @@ class SpinExplorable(Explorable):
     #: The largest |ω| (radians per second): the left scene's extent, in which ω is drawn.
     limit = 2.5
     omega = traitlets.List([0.4, 0.3, 1.2], help="the angular velocity ω in the world frame, radians per second").tag(sync=True)
-    t = traitlets.Float(4.0, help=f"the time in seconds, from 0 to {T_MAX:g}").tag(sync=True)
-    dt = traitlets.Float(0.25, help=f"the integrators' step in seconds, one of {', '.join(map(str, DT_CHOICES))}").tag(sync=True)
+    t = traitlets.Float(6.0, help=f"the time in seconds, from 0 to {T_MAX:g}").tag(sync=True)
+    dt = traitlets.Float(0.5, help=f"the integrators' step in seconds, one of {', '.join(map(str, DT_CHOICES))}").tag(sync=True)
     _t = traitlets.validate("t")(_time)
 
     @classmethod

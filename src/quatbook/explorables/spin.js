@@ -80,12 +80,21 @@ function render({ model, el }) {
              + "it, with Shift further), set t with the slider or Play, and choose the step dt. The two scenes turn together.",
     wide: true,
   });
-  const left = sceneView(frame, { limit: LIMIT, title: "space: ω and the body" });
+  const left = sceneView(frame, { limit: LIMIT + 0.3, title: "space: ω and the body" });
   const right = sceneView(frame, { limit: SHOWN, title: "q, projected", camera: left.camera });
   const object = turnedObject(left);
   const omegaArrow = arrow3(left, { tone: "purple", label: "ω" });
   const trail = path3(left, { tone: "green", dashed: true });
-  const axes = [{ tone: "green", name: "x" }, ...METHODS].map(({ tone, name }) => ({ name, arrow: arrow3(left, { tone, label: name }) }));
+  // the methods' x axes first, the exact one last, on top: a method that keeps to it is hidden under it
+  const methodArrows = METHODS.map(({ tone }) => arrow3(left, { tone }));
+  const exactArrow = arrow3(left, { tone: "green", label: "x" });
+  // a key in the scene's corner, fixed on the screen (the arrows' tips are too close to name each)
+  const key = element("svg:g", { class: "qb-key" }, left.layers.drawn);
+  [["green", "exact"], ...METHODS.map(({ tone, name }) => [tone, name])].forEach(([tone, text], m) => {
+    const row = element("svg:g", { class: `qb-tone-${tone}` }, key);
+    element("svg:line", { x1: -2.9, x2: -2.55, y1: -2.82 + 0.3 * m, y2: -2.82 + 0.3 * m }, row);
+    element("svg:text", { x: -2.45, y: -2.74 + 0.3 * m, class: "qb-label" }, row, text);
+  });
   unitCircles(right);
   const path = curveInPicture(right, { tone: "green" });
   const points = METHODS.map((method) => dots3(right, method));
@@ -121,16 +130,9 @@ function render({ model, el }) {
     const samples = Math.max(2, Math.min(400, Math.ceil((speed * t) / 0.05)));
     const along = Array.from({ length: samples + 1 }, (_, m) => exactAt(omega, (t * m) / samples));
     trail.update(along.map((q) => rotated(f, ...q, X_LENGTH, 0, 0)));
-    // the x axis under the exact q and each method's; a method's arrow is named only where it has left
-    // the exact one, and methods that end together share one label
-    const tips = [exact, ...runs.map((run) => run.q)].map((q) => rotated(f, ...normalized(f, ...q), X_LENGTH, 0, 0));
-    const same = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) < 0.15;
-    tips.forEach((tip, m) => {
-      axes[m].arrow.update([0, 0, 0], tip);
-      const first = tips.findIndex((other) => same(other, tip)) === m;
-      axes[m].arrow.text.textContent = !first ? "" : m === 0 ? "x"
-        : axes.filter((_, k) => k > 0 && same(tips[k], tip)).map((a) => a.name).join(" = ");
-    });
+    // the x axis under the exact q, and under each method's (normalised)
+    exactArrow.update([0, 0, 0], rotated(f, ...exact, X_LENGTH, 0, 0));
+    runs.forEach((run, m) => methodArrows[m].update([0, 0, 0], rotated(f, ...normalized(f, ...run.q), X_LENGTH, 0, 0)));
     path.update(along);
     const [x, y] = right.at(projectedPoint(exact).shown);
     now.setAttribute("cx", x); now.setAttribute("cy", y);
