@@ -709,3 +709,20 @@ def test_scrubbing_t_euler_drifts_more_and_more_while_rk4_stays_below_it(explora
         assert _state(page)["t"] == 10
         assert euler[0] == 0 and all(b > a for a, b in zip(euler, euler[1:])), euler
     in_chromium(work)
+
+
+def test_the_spin_step_buttons_set_dt_and_a_finer_step_errs_less(explorable_page):
+    """The dt buttons (a group, one pressed) set the step; at a finer step Euler's error and drift at the same t are smaller."""
+    def work(browser):
+        page = explorable_page(browser, "spin")
+        euler = lambda: [float(n.replace("−", "-")) for n in re.findall(r"off by ([−\d.]+)°, \|qₙ\| − 1 = ([−\d.]+)",  # noqa: E731
+                                                                        _readout(page)[3])[0]]
+        coarse = euler()
+        page.get_by_role("button", name="dt = 0.05 s").click()
+        assert _state(page)["dt"] == 0.05
+        assert page.get_by_role("button", name="dt = 0.05 s").get_attribute("aria-pressed") == "true"
+        assert page.get_by_role("button", name="dt = 0.5 s").get_attribute("aria-pressed") == "false"
+        fine = euler()
+        assert fine[0] < coarse[0] and fine[1] < coarse[1], (coarse, fine)
+        _assert_readout_is_the_cores(page, "spin")
+    in_chromium(work)
