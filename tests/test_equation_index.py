@@ -135,8 +135,8 @@ def test_a_named_equation_of_part_iii_needs_a_row(book):
 def test_a_part_iii_row_must_quote_checks_that_exist_and_back_its_kind(book):
     index = book / "book" / PAGE
     row = next(line for line in index.read_text().splitlines() if line.startswith("| {eq}`eq-left-right-matrices` |"))
-    _edit(index, row, row.replace('"L(q) p = q p"', '"L(q) p = p q"'))
-    assert 'eq-left-right-matrices: the row quotes "L(q) p = p q", but no check on 10-why-the-half-angle.md has that label' \
+    _edit(index, row, row.replace('"[q]_L p = q p"', '"[q]_L p = p q"'))
+    assert 'eq-left-right-matrices: the row quotes "[q]_L p = p q", but no check on 10-why-the-half-angle.md has that label' \
         in _problems(book)
     # a definition check quoted for a general proof does not back it
     stereographic = next(line for line in index.read_text().splitlines() if line.startswith("| {eq}`eq-stereographic` |"))
