@@ -76,8 +76,16 @@ function describe(axis, alpha, p) {
 function placeOnCircle(view, text, [a, b]) {
   const angle = Math.atan2(b, a);
   const [x, y] = view.at([1.2 * Math.cos(angle), 1.2 * Math.sin(angle)]);
+  if (Math.abs(b) < 0.2) {
+    // on the axis: below it, ending at the tip (so that a long label such as "qpq⁻¹ = 1" stays inside the picture)
+    const [tip] = view.at([Math.sign(a || 1), 0]);
+    text.setAttribute("x", tip - Math.sign(a || 1) * 0.1);
+    text.setAttribute("y", y + 0.36);
+    text.setAttribute("text-anchor", a >= 0 ? "end" : "start");
+    return;
+  }
   text.setAttribute("x", x);
-  text.setAttribute("y", Math.abs(b) < 0.2 ? y + 0.32 : y + 0.08);
+  text.setAttribute("y", y + 0.08);
   text.setAttribute("text-anchor", a > 0.3 ? "start" : a < -0.3 ? "end" : "middle");
 }
 
