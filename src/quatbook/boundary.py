@@ -229,6 +229,26 @@ def _matrix_entries(value, name):
     return [m[..., r, c] for r in range(3) for c in range(3)]
 
 
+def _matrices_of_numbers(value, name, size, atol, exact_message):
+    """A matrix argument read as numbers: refused with ``exact_message`` if exact, checked for shape
+    ``(..., size, size)`` and finite entries, float64 (float32 kept); and the tolerance ``atol`` resolved
+    (by default :func:`quatbook.kinds.half_the_digits` of its float type)."""
+    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(
+            value if isinstance(value, np.ndarray) else np.asarray(value, dtype=object)):
+        raise TypeError(exact_message)
+    m = kinds.as_array(value, name)
+    if m.ndim < 2 or m.shape[-2:] != (size, size):
+        raise ValueError(f"{name} must have shape (..., {size}, {size}); got shape {m.shape}.")
+    m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
+    kinds.require_finite_array(m, name)
+    return m, kinds.half_the_digits(m.dtype) if atol is None else kinds.tolerance(atol)
+
+
+def _first_index(bad, m) -> str:
+    """' (at index (2,))' for the first True of ``bad`` in a batch of matrices; '' for one matrix."""
+    return "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(bad)[0])})"
+
+
 def nearest_rotation(value, name, atol):
     """A matrix argument made a rotation: checked (shape, numbers, finite, within ``atol`` of a rotation),
     and, if only nearly orthogonal (drift, rounded entries), replaced by the rotation nearest to it in the
@@ -236,18 +256,9 @@ def nearest_rotation(value, name, atol):
 
     ``atol`` (how far R Rᵀ may be from I, and det R from 1) defaults to :func:`quatbook.kinds.half_the_digits`.
     """
-    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(
-            value if isinstance(value, np.ndarray) else np.asarray(value, dtype=object)):
-        raise TypeError(
-            "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
-            "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float)."
-        )
-    m = kinds.as_array(value, name)
-    if m.ndim < 2 or m.shape[-2:] != (3, 3):
-        raise ValueError(f"{name} must have shape (..., 3, 3); got shape {m.shape}.")
-    m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
-    kinds.require_finite_array(m, name)
-    atol = kinds.half_the_digits(m.dtype) if atol is None else kinds.tolerance(atol)
+    m, atol = _matrices_of_numbers(value, name, 3, atol,
+                                   "from_matrix needs numbers: its choice of the best-conditioned row and of the nearest "
+                                   "rotation cannot be made for sympy entries. Convert with numpy.array(R, dtype=float).")
     entries = [m[..., i, j] for i in range(3) for j in range(3)]
     try:
         gram_error, det_error = ARRAY.evaluate(formulas.rotation_defect, entries, name)
@@ -255,9 +266,8 @@ def nearest_rotation(value, name, atol):
         gram_error, det_error = ARRAY.evaluate(formulas.rotation_defect, [np.clip(e, -2, 2) for e in entries], name)
     not_rotation = (gram_error > atol) | (det_error > atol)
     if np.any(not_rotation):
-        where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
         raise ValueError(
-            f"{name} is not a rotation{where}: it must be orthonormal (R Rᵀ = I) with determinant +1, "
+            f"{name} is not a rotation{_first_index(not_rotation, m)}: it must be orthonormal (R Rᵀ = I) with determinant +1, "
             f"to within atol = {atol:.3g}. Re-orthonormalise it first, or pass a larger atol."
         )
     drifted = gram_error > 8 * kinds.epsilon(m.dtype)
@@ -271,21 +281,13 @@ def nearest_rotation(value, name, atol):
 def rotation_of_four_dimensions(value, name, atol):
     """A 4×4 matrix argument checked to be a rotation of ℝ⁴: shape ``(..., 4, 4)``, numbers, finite,
     M Mᵀ = I and det M = +1 to within ``atol`` (by default :func:`quatbook.kinds.half_the_digits`)."""
-    if isinstance(value, sympy.MatrixBase) or kinds.is_exact(
-            value if isinstance(value, np.ndarray) else np.asarray(value, dtype=object)):
-        raise TypeError(f"{name} must hold numbers: finding its two factors needs from_matrix, which cannot "
-                        "work with sympy entries. Convert with numpy.array(M, dtype=float).")
-    m = kinds.as_array(value, name)
-    if m.ndim < 2 or m.shape[-2:] != (4, 4):
-        raise ValueError(f"{name} must have shape (..., 4, 4); got shape {m.shape}.")
-    m = m.astype(np.float32 if m.dtype == np.float32 else np.float64)
-    kinds.require_finite_array(m, name)
-    atol = kinds.half_the_digits(m.dtype) if atol is None else kinds.tolerance(atol)
+    m, atol = _matrices_of_numbers(value, name, 4, atol,
+                                   f"{name} must hold numbers: finding its two factors needs from_matrix, which cannot "
+                                   "work with sympy entries. Convert with numpy.array(M, dtype=float).")
     gram_error = np.max(np.abs(m @ np.swapaxes(m, -1, -2) - np.eye(4, dtype=m.dtype)), axis=(-2, -1))
     not_rotation = (gram_error > atol) | (np.abs(np.linalg.det(m) - 1) > atol)
     if np.any(not_rotation):
-        where = "" if m.ndim == 2 else f" (at index {tuple(int(i) for i in np.argwhere(not_rotation)[0])})"
-        raise ValueError(f"{name} is not a rotation of ℝ⁴{where}: it must be orthonormal (M Mᵀ = I) with "
+        raise ValueError(f"{name} is not a rotation of ℝ⁴{_first_index(not_rotation, m)}: it must be orthonormal (M Mᵀ = I) with "
                          f"determinant +1, to within atol = {atol:.3g}. A determinant of −1 is a reflection, "
                          "p ↦ a p* b, which no pair of factors a p b gives.")
     return m
